@@ -1,0 +1,34 @@
+# fxr — fixed-point 3D rasterizer for small displays.
+# Layout (see README.md): firmware/ (freestanding core, boards, demo app), hal/, host_sim/,
+# tools/ (the fxr command), tests/, cmake/ (toolchains and helpers).
+cmake_minimum_required(VERSION 3.25)
+project(fxr VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Bare-metal builds (the arm-none-eabi toolchain file sets FXR_BARE_METAL) build the core only.
+option(FXR_BARE_METAL "Build only the freestanding core (set by the Cortex-M toolchain)" OFF)
+option(FXR_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FXR_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(FXR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/FxrWarnings.cmake)
+
+if(FXR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(firmware)
+
+if(NOT FXR_BARE_METAL)
+  add_subdirectory(host_sim)
+  add_subdirectory(tools)
+  if(FXR_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+endif()

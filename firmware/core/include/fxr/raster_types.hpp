@@ -1,0 +1,69 @@
+// The data handed to triangle setup and the state that steers scan conversion.
+#ifndef FXR_RASTER_TYPES_HPP
+#define FXR_RASTER_TYPES_HPP
+
+#include <stdint.h>
+
+#include "fxr/fixed.hpp"
+
+namespace fxr {
+
+/// Window depth z in [0, 1] as Q1.30 (1.0 = 2^30). Values outside [0, 1] are clamped when
+/// converted to the depth format.
+using WindowDepth = Q1_30;
+
+/// Colour channel at a vertex: Q8.8, 0 .. 255.0 (raw 0 .. 65280; up to 65535 accepted).
+using ChannelQ8_8 = uint16_t;
+
+/// One vertex as triangle setup takes it: position already snapped to S subpixel bits
+/// (units of 1 / 2^S pixel, origin at the frame's top-left corner, y down).
+struct RasterVertex {
+  int32_t x;
+  int32_t y;
+  WindowDepth z;
+  ChannelQ8_8 r;
+  ChannelQ8_8 g;
+  ChannelQ8_8 b;
+};
+
+/// Which windings to discard. Winding is as seen on the screen (y down): the triangle
+/// (0,0) (1,0) (0,1) is clockwise.
+enum class CullMode : uint8_t { kNone, kCw, kCcw };
+
+/// Depth compare functions. The value is a mask over the three outcomes of comparing the
+/// incoming depth with the stored one: bit 0 less, bit 1 equal, bit 2 greater (as OpenGL
+/// numbers them), so the per-pixel test is one shift and one AND.
+enum class DepthFunc : uint8_t {
+  kNever = 0,
+  kLess = 1,
+  kEqual = 2,
+  kLequal = 3,
+  kGreater = 4,
+  kNotequal = 5,
+  kGequal = 6,
+  kAlways = 7,
+};
+
+/// Gouraud interpolates the vertex colours; flat uses the first vertex's colour (the
+/// provoking vertex, as Direct3D does).
+enum class ShadeModel : uint8_t { kGouraud, kFlat };
+
+/// Per-draw state (run-time; formats are compile-time, see RasterConfig).
+struct RasterState {
+  DepthFunc depth_func = DepthFunc::kLess;
+  bool depth_write = true;
+  CullMode cull = CullMode::kNone;
+  ShadeModel shade = ShadeModel::kGouraud;
+};
+
+/// What happened to one triangle.
+enum class TriangleResult : uint8_t {
+  kDrawn,             ///< set up and scanned (it may still cover no pixel centre)
+  kCulled,            ///< discarded by the cull mode
+  kDegenerate,        ///< zero area on the snapped grid
+  kOutsideGuardBand,  ///< a vertex lies outside the guard band: the caller must clip
+};
+
+}  // namespace fxr
+
+#endif  // FXR_RASTER_TYPES_HPP

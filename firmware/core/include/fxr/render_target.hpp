@@ -1,0 +1,85 @@
+// A render target: the whole frame, or one horizontal band of it (contract rule 8).
+//
+// The caller owns every buffer. A band covers frame rows [band_y0, band_y0 + band_rows);
+// its colour planes and depth buffer hold only those rows, row 0 being frame row band_y0.
+// Rendering every band of a frame in turn, at any band height, gives the same bytes as
+// rendering the frame whole: every value the core computes for a pixel depends only on the
+// pixel's window position and the triangle, never on the band.
+#ifndef FXR_RENDER_TARGET_HPP
+#define FXR_RENDER_TARGET_HPP
+
+#include <stdint.h>
+
+#include "fxr/pixel_formats.hpp"
+
+namespace fxr {
+
+/// Largest frame side. The screen must lie inside the guard band (see triangle_setup.hpp).
+constexpr int32_t kMaxFrameSide = 2048;
+
+template <class Format, class Depth>
+struct RenderTarget {
+  using format_type = Format;
+  using depth_type = Depth;
+
+  int32_t frame_width = 0;
+  int32_t frame_height = 0;
+  int32_t band_y0 = 0;
+  int32_t band_rows = 0;
+  uint8_t* plane[3] = {nullptr, nullptr, nullptr};
+  uint32_t plane_stride[3] = {0, 0, 0};        ///< bytes from one row to the next
+  typename Depth::value_type* depth = nullptr;  ///< band_rows * frame_width values
+  int32_t band_end() const { return band_y0 + band_rows; }
+
+  /// Plane starts of band row `row` (0-based inside the band).
+  PlaneRows rows_at(int32_t row) const {
+    PlaneRows r{};
+    for (int p = 0; p < 3; ++p) {
+      r.row[p] = plane[p] == nullptr ? nullptr : plane[p] + static_cast<uint32_t>(row) * plane_stride[p];
+    }
+    return r;
+  }
+
+  /// True when sizes are in range, the band lies in the frame and every buffer is there.
+  bool valid() const {
+    if (frame_width <= 0 || frame_height <= 0 || frame_width > kMaxFrameSide ||
+        frame_height > kMaxFrameSide || band_y0 < 0 || band_rows <= 0 ||
+        band_y0 + band_rows > frame_height) {
+      return false;
+    }
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      if (plane[p] == nullptr || plane_stride[p] < Format::row_bytes(frame_width, p)) {
+        return false;
+      }
+    }
+    return !Depth::kEnabled || depth != nullptr;
+  }
+};
+
+/// Fill the band with one colour (through the format, so dithering applies by position)
+/// and set every depth value to `depth_clear` (the far value kMax by default).
+/// Cost: one store per pixel.
+template <class Format, class Depth>
+void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
+                  uint32_t depth_clear = Depth::kMax) {
+  if (!t.valid()) {
+    return;
+  }
+  for (int32_t row = 0; row < t.band_rows; ++row) {
+    const PlaneRows rows = t.rows_at(row);
+    const int32_t wy = t.band_y0 + row;
+    for (int32_t x = 0; x < t.frame_width; ++x) {
+      Format::store(rows, x, wy, colour.r, colour.g, colour.b);
+    }
+    if constexpr (Depth::kEnabled) {
+      typename Depth::value_type* d = t.depth + static_cast<uint32_t>(row) * static_cast<uint32_t>(t.frame_width);
+      for (int32_t x = 0; x < t.frame_width; ++x) {
+        d[x] = static_cast<typename Depth::value_type>(depth_clear);
+      }
+    }
+  }
+}
+
+}  // namespace fxr
+
+#endif  // FXR_RENDER_TARGET_HPP

@@ -1,0 +1,199 @@
+// Triangle setup: snapped vertices -> exact integer edge functions and attribute planes.
+// Kept apart from scan conversion (scan_conversion.hpp); TriangleSetup is the narrow
+// struct between them.
+//
+// Guard band and overflow bounds (S = subpixel bits, 4 <= S <= 8):
+//   vertex coordinates      |x|, |y| <= 2^(11+S)            (the guard band, +-2048 px)
+//   edge coefficients a, b  |a|, |b| <  2^(12+S) <= 2^20    (differences of two coordinates)
+//   twice the area          |area2|  <  2 * 2^(24+2S) <= 2^41
+//   edge value at a pixel   |E|      <  2^(25+2S) + 2 <= 2^42 for pixel centres in the frame
+//                                                         (frame side <= 2048 px)
+//   edge step per pixel     |A| = |a| * 2^S < 2^(12+2S) <= 2^28
+// so every edge function is exact in int64 with more than 20 bits to spare.
+//
+// Attributes are carried in Q.16 of their output unit (8-bit colour LSB, depth LSB):
+//   value       colour <= 2^24, D24 depth <= 2^40
+//   gradient    round((d1 * a1 + d2 * a2) * 2^S / area2) per pixel: the numerator < 2^61;
+//               the quotient saturates at +-2^63, which only happens when no two adjacent
+//               pixel centres can both be inside (their values differ by at most the range).
+#ifndef FXR_TRIANGLE_SETUP_HPP
+#define FXR_TRIANGLE_SETUP_HPP
+
+#include <stdint.h>
+
+#include "fxr/depth_buffer.hpp"
+#include "fxr/raster_types.hpp"
+#include "fxr/wide_math.hpp"
+
+namespace fxr {
+
+constexpr int kDefaultSubpixelBits = 8;
+constexpr int32_t kGuardBandPx = 2048;
+constexpr int kAttributeFracBits = 16;
+
+/// E(X, Y) = a * X + b * Y + c at subpixel position (X, Y); >= 0 inside. `bias` is 0 for a
+/// top or left edge and 1 otherwise: a pixel centre is covered when E - bias >= 0 for all
+/// three edges (the top-left rule: a centre exactly on an edge belongs to a top or left one).
+struct EdgeFunction {
+  int64_t a;
+  int64_t b;
+  int64_t c;
+  int64_t bias;
+};
+
+/// An affine attribute over the snapped triangle, in Q.16 of its output unit.
+struct AttributePlane {
+  int64_t at_v0;  ///< value at vertex 0
+  int64_t d1;     ///< value(v1) - value(v0)
+  int64_t d2;     ///< value(v2) - value(v0)
+  int64_t ddx;    ///< change per pixel step in x (rounded, saturated)
+  int64_t ddy;    ///< change per pixel step in y (rounded, saturated)
+  bool direct;    ///< gradients small enough to evaluate from v0 (see evaluate_attribute)
+};
+
+struct TriangleSetup {
+  EdgeFunction edge[3];  ///< edge[k] is the edge opposite vertex k (its barycentric weight)
+  int64_t area2;         ///< twice the signed area, > 0 after setup orders the vertices
+  int32_t x0;
+  int32_t y0;
+  int32_t ix_min;  ///< inclusive range of pixel columns whose centres the box contains
+  int32_t ix_max;
+  int32_t iy_min;  ///< inclusive range of pixel rows
+  int32_t iy_max;
+  AttributePlane z;
+  AttributePlane r;
+  AttributePlane g;
+  AttributePlane b;
+};
+
+namespace detail {
+
+/// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7).
+inline int64_t floor_div_pos(int64_t n, int64_t d) {
+  if (n >= -INT32_MAX && n <= INT32_MAX && d <= INT32_MAX) {
+    const int32_t n32 = static_cast<int32_t>(n);
+    const int32_t d32 = static_cast<int32_t>(d);
+    const int32_t q = n32 / d32;
+    return q * d32 > n32 ? q - 1 : q;
+  }
+  const int64_t q = n / d;
+  return q * d > n ? q - 1 : q;
+}
+
+inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk, int32_t yk) {
+  const int64_t dx = int64_t{xk} - xj;
+  const int64_t dy = int64_t{yk} - yj;
+  // E(X, Y) = dx * (Y - yj) - dy * (X - xj); > 0 on the interior side for area2 > 0.
+  EdgeFunction e{};
+  e.a = -dy;
+  e.b = dx;
+  e.c = dy * xj - dx * yj;
+  // Top edge: horizontal with the interior below (dx > 0). Left edge: interior to the
+  // right, i.e. E grows with X (dy < 0).
+  const bool top_left = (dy == 0 && dx > 0) || dy < 0;
+  e.bias = top_left ? 0 : 1;
+  return e;
+}
+
+template <int S>
+inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2, const EdgeFunction& e1,
+                                 const EdgeFunction& e2, int64_t area2) {
+  AttributePlane p{};
+  p.at_v0 = a0;
+  p.d1 = a1 - a0;
+  p.d2 = a2 - a0;
+  // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file).
+  p.ddx = mul_div_round(p.d1 * e1.a + p.d2 * e2.a, int64_t{1} << S, area2);
+  p.ddy = mul_div_round(p.d1 * e1.b + p.d2 * e2.b, int64_t{1} << S, area2);
+  // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
+  // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
+  constexpr int64_t kDirectLimit = int64_t{1} << 40;
+  p.direct = p.ddx > -kDirectLimit && p.ddx < kDirectLimit && p.ddy > -kDirectLimit &&
+             p.ddy < kDirectLimit;
+  return p;
+}
+
+inline bool inside_guard_band(const RasterVertex& v, int S) {
+  const int32_t limit = kGuardBandPx << S;
+  return v.x >= -limit && v.x < limit && v.y >= -limit && v.y < limit;
+}
+
+}  // namespace detail
+
+/// Value of an attribute at the pixel centre (X, Y) (subpixels), Q.16. `w1`, `w2` are the
+/// unbiased edge values edge[1], edge[2] there (the barycentric weights times area2).
+/// Error against the exact plane: below 2^-4 LSB (gradients rounded to 2^-17 LSB over at
+/// most 2^12 px in each axis), or 1 ulp on the exact path for very steep planes.
+template <int S>
+inline int64_t evaluate_attribute(const AttributePlane& p, const TriangleSetup& t, int64_t X,
+                                  int64_t Y, int64_t w1, int64_t w2) {
+  if (p.direct) {
+    return p.at_v0 + shift_round(p.ddx * (X - t.x0) + p.ddy * (Y - t.y0), S);
+  }
+  return p.at_v0 + mul_div_round(p.d1, w1, t.area2) + mul_div_round(p.d2, w2, t.area2);
+}
+
+/// Set up a triangle on snapped vertices. Returns kDrawn when `out` is ready to scan.
+/// Cost: a handful of 64-bit multiplies and 8 divides (the gradients).
+template <int S, class Depth>
+TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
+                              const RasterVertex& in2, CullMode cull, TriangleSetup* out) {
+  static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
+  if (!detail::inside_guard_band(in0, S) || !detail::inside_guard_band(in1, S) ||
+      !detail::inside_guard_band(in2, S)) {
+    return TriangleResult::kOutsideGuardBand;
+  }
+  const int64_t area2 = (int64_t{in1.x} - in0.x) * (int64_t{in2.y} - in0.y) -
+                        (int64_t{in2.x} - in0.x) * (int64_t{in1.y} - in0.y);
+  if (area2 == 0) {
+    return TriangleResult::kDegenerate;
+  }
+  // area2 > 0: clockwise on the screen (y down).
+  if ((cull == CullMode::kCw && area2 > 0) || (cull == CullMode::kCcw && area2 < 0)) {
+    return TriangleResult::kCulled;
+  }
+  // Order the vertices so area2 > 0; v0 stays first (it is the flat-shading vertex).
+  const RasterVertex& v0 = in0;
+  const RasterVertex& v1 = area2 > 0 ? in1 : in2;
+  const RasterVertex& v2 = area2 > 0 ? in2 : in1;
+  TriangleSetup& t = *out;
+  t.area2 = area2 > 0 ? area2 : -area2;
+  t.x0 = v0.x;
+  t.y0 = v0.y;
+  t.edge[0] = detail::make_edge(v1.x, v1.y, v2.x, v2.y);
+  t.edge[1] = detail::make_edge(v2.x, v2.y, v0.x, v0.y);
+  t.edge[2] = detail::make_edge(v0.x, v0.y, v1.x, v1.y);
+
+  // Pixel i's centre is X = i * 2^S + 2^(S-1): columns with a centre in [xmin, xmax].
+  const int32_t half = 1 << (S - 1);
+  const int32_t xmin = v0.x < v1.x ? (v0.x < v2.x ? v0.x : v2.x) : (v1.x < v2.x ? v1.x : v2.x);
+  const int32_t xmax = v0.x > v1.x ? (v0.x > v2.x ? v0.x : v2.x) : (v1.x > v2.x ? v1.x : v2.x);
+  const int32_t ymin = v0.y < v1.y ? (v0.y < v2.y ? v0.y : v2.y) : (v1.y < v2.y ? v1.y : v2.y);
+  const int32_t ymax = v0.y > v1.y ? (v0.y > v2.y ? v0.y : v2.y) : (v1.y > v2.y ? v1.y : v2.y);
+  const int32_t one = 1 << S;
+  t.ix_min = static_cast<int32_t>(detail::floor_div_pos(int64_t{xmin} - half + one - 1, one));
+  t.ix_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{xmax} - half, one));
+  t.iy_min = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymin} - half + one - 1, one));
+  t.iy_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymax} - half, one));
+
+  // Depth in Q.16 of depth LSB: round(z * kMax * 2^16); z_raw <= 2^30, kMax < 2^24.
+  auto depth_q16 = [](WindowDepth z) -> int64_t {
+    const int64_t raw = z.raw() < 0 ? 0 : z.raw() > (1 << 30) ? (1 << 30) : z.raw();
+    return (raw * int64_t{Depth::kMax} + (int64_t{1} << 13)) >> 14;
+  };
+  const EdgeFunction& e1 = t.edge[1];
+  const EdgeFunction& e2 = t.edge[2];
+  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, t.area2);
+  // Colour Q8.8 -> Q8.16.
+  t.r = detail::make_plane<S>(int64_t{v0.r} << 8, int64_t{v1.r} << 8, int64_t{v2.r} << 8, e1, e2,
+                              t.area2);
+  t.g = detail::make_plane<S>(int64_t{v0.g} << 8, int64_t{v1.g} << 8, int64_t{v2.g} << 8, e1, e2,
+                              t.area2);
+  t.b = detail::make_plane<S>(int64_t{v0.b} << 8, int64_t{v1.b} << 8, int64_t{v2.b} << 8, e1, e2,
+                              t.area2);
+  return TriangleResult::kDrawn;
+}
+
+}  // namespace fxr
+
+#endif  // FXR_TRIANGLE_SETUP_HPP

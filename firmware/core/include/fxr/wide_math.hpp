@@ -1,0 +1,153 @@
+// Integer helpers the fixed-point core needs beyond plain 32/64-bit arithmetic.
+//
+// Everything here is exact or rounds to nearest with the tie rule stated at each function.
+// No floating point, no libc. On 64-bit hosts `__int128` carries the wide products; on
+// 32-bit targets a portable 64x64->128 multiply and a shift-subtract divide stand in, so the
+// result is the same bit pattern everywhere (contract rule 9, determinism).
+#ifndef FXR_WIDE_MATH_HPP
+#define FXR_WIDE_MATH_HPP
+
+#include <stdint.h>
+
+namespace fxr {
+
+/// Absolute value of a 64-bit integer as unsigned (defined for INT64_MIN too).
+constexpr uint64_t abs_u64(int64_t v) {
+  return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
+}
+
+/// Number of significant bits of v (0 for 0).
+constexpr int bit_width_u64(uint64_t v) {
+  int n = 0;
+  while (v != 0) {
+    v >>= 1;
+    ++n;
+  }
+  return n;
+}
+
+/// Unsigned 128-bit value as two 64-bit halves (portable: no __int128 needed).
+struct U128 {
+  uint64_t hi;
+  uint64_t lo;
+};
+
+/// Full 64x64 -> 128-bit unsigned product.
+constexpr U128 mul_u64_wide(uint64_t a, uint64_t b) {
+  const uint64_t a_lo = a & 0xFFFFFFFFu;
+  const uint64_t a_hi = a >> 32;
+  const uint64_t b_lo = b & 0xFFFFFFFFu;
+  const uint64_t b_hi = b >> 32;
+  const uint64_t p0 = a_lo * b_lo;
+  const uint64_t p1 = a_lo * b_hi;
+  const uint64_t p2 = a_hi * b_lo;
+  const uint64_t p3 = a_hi * b_hi;
+  // Middle column: each term < 2^32, so the sum < 3 * 2^32 and cannot overflow.
+  const uint64_t mid = (p0 >> 32) + (p1 & 0xFFFFFFFFu) + (p2 & 0xFFFFFFFFu);
+  U128 r{};
+  r.lo = (mid << 32) | (p0 & 0xFFFFFFFFu);
+  r.hi = p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
+  return r;
+}
+
+/// Quotient and remainder of a 128-bit value by a 64-bit divisor d > 0, quotient saturated
+/// to UINT64_MAX when it does not fit (callers saturate further). Shift-subtract, 128 steps
+/// at most; only reached when the operands do not fit the 64-bit fast path.
+constexpr U128 divmod_u128_u64(U128 n, uint64_t d, uint64_t* rem) {
+  if (n.hi == 0) {
+    *rem = n.lo % d;
+    return U128{0, n.lo / d};
+  }
+  uint64_t q_hi = 0;
+  uint64_t q_lo = 0;
+  uint64_t r = 0;
+  for (int i = 127; i >= 0; --i) {
+    const uint64_t bit = i >= 64 ? (n.hi >> (i - 64)) & 1u : (n.lo >> i) & 1u;
+    const bool carry = (r >> 63) != 0;
+    r = (r << 1) | bit;
+    if (carry || r >= d) {
+      r -= d;
+      if (i >= 64) {
+        q_hi |= uint64_t{1} << (i - 64);
+      } else {
+        q_lo |= uint64_t{1} << i;
+      }
+    }
+  }
+  *rem = r;
+  return U128{q_hi, q_lo};
+}
+
+/// Saturating conversion of a magnitude and sign to int64.
+constexpr int64_t saturate_signed(uint64_t magnitude, bool negative) {
+  constexpr uint64_t kMax = static_cast<uint64_t>(INT64_MAX);
+  if (negative) {
+    return magnitude > kMax ? INT64_MIN : -static_cast<int64_t>(magnitude);
+  }
+  return magnitude > kMax ? INT64_MAX : static_cast<int64_t>(magnitude);
+}
+
+/// round(a * b / d) for d > 0, ties away from zero, saturated to the int64 range.
+/// Exact for every int64 input (the product is formed in 128 bits when it does not fit
+/// in 63). Cost: one 64-bit divide on the fast path.
+constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
+  const bool negative = (a < 0) != (b < 0);
+  const uint64_t ua = abs_u64(a);
+  const uint64_t ub = abs_u64(b);
+  const uint64_t ud = static_cast<uint64_t>(d);
+  // Fast path: the product and the rounding addend fit in 63 bits.
+  if (bit_width_u64(ua) + bit_width_u64(ub) <= 62) {
+    const uint64_t p = ua * ub;
+    const uint64_t q = p / ud;
+    const uint64_t r = p % ud;
+    // Round half away from zero: up when 2r >= d (r < d < 2^63, so 2r does not overflow).
+    const uint64_t mag = q + (r >= ud - r ? 1u : 0u);
+    return saturate_signed(mag, negative);
+  }
+  const U128 p = mul_u64_wide(ua, ub);
+  uint64_t r = 0;
+  const U128 q = divmod_u128_u64(p, ud, &r);
+  if (q.hi != 0) {
+    return saturate_signed(UINT64_MAX, negative);
+  }
+  uint64_t mag = q.lo;
+  if (r >= ud - r) {
+    mag = mag == UINT64_MAX ? mag : mag + 1u;
+  }
+  return saturate_signed(mag, negative);
+}
+
+/// round(n / d) for d != 0, ties away from zero.
+constexpr int64_t div_round(int64_t n, int64_t d) {
+  return d < 0 ? mul_div_round(-n, 1, -d) : mul_div_round(n, 1, d);
+}
+
+/// floor(sqrt(n)), exact for every 64-bit n (bit-by-bit method, 32 iterations).
+constexpr uint64_t isqrt_floor(uint64_t n) {
+  uint64_t result = 0;
+  uint64_t bit = uint64_t{1} << 62;
+  while (bit > n) {
+    bit >>= 2;
+  }
+  while (bit != 0) {
+    if (n >= result + bit) {
+      n -= result + bit;
+      result = (result >> 1) + bit;
+    } else {
+      result >>= 1;
+    }
+    bit >>= 2;
+  }
+  return result;
+}
+
+/// round(sqrt(n)), nearest. Ties cannot occur: (k + 1/2)^2 is never an integer.
+constexpr uint64_t isqrt_round(uint64_t n) {
+  const uint64_t r = isqrt_floor(n);
+  // sqrt(n) > r + 1/2  <=>  n > r^2 + r (both sides integers, r^2 + r + 1/4 in between).
+  return n - r * r > r ? r + 1 : r;
+}
+
+}  // namespace fxr
+
+#endif  // FXR_WIDE_MATH_HPP

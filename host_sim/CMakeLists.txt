@@ -1,0 +1,1 @@
+# host simulator: file sinks (PNG, PPM/PGM)

@@ -1,0 +1,11 @@
+# Test suites by layer. Each folder adds its own executables and registers them with CTest
+# through gtest_discover_tests (or add_test for script-driven checks).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(tools)
+add_subdirectory(freestanding)
+if(FXR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

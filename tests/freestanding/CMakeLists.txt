@@ -1,0 +1,1 @@
+# owned by the freestanding test suite
