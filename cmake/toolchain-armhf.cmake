@@ -1,0 +1,23 @@
+# Cross toolchain: Raspberry Pi OS 32-bit / Debian armhf (arm-linux-gnueabihf).
+#
+#   cmake --preset armhf            (or: -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-armhf.cmake)
+#
+# Uses Debian's armhf compiler defaults (ARMv7-A, VFPv3-D16, Thumb-2, hard float); no -march
+# is forced, so the binaries run on every Raspberry Pi from the Pi 2 on (not on ARMv6 boards:
+# Pi 1 and Pi Zero). Libraries for the target come from Debian multiarch packages
+# (dpkg --add-architecture armhf; apt-get install libgtest-dev:armhf ...), which live in
+# /usr/lib/arm-linux-gnueabihf; the cross libc is in /usr/arm-linux-gnueabihf.
+# Tests run through qemu-user (package qemu-user), see CMAKE_CROSSCOMPILING_EMULATOR.
+
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR arm)
+
+set(FXR_CROSS_TRIPLE arm-linux-gnueabihf)
+set(CMAKE_C_COMPILER ${FXR_CROSS_TRIPLE}-gcc)
+set(CMAKE_CXX_COMPILER ${FXR_CROSS_TRIPLE}-g++)
+set(CMAKE_LIBRARY_ARCHITECTURE ${FXR_CROSS_TRIPLE})
+
+# ctest (and add_test with a target name) runs target executables through qemu.
+set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-arm;-L;/usr/${FXR_CROSS_TRIPLE}")
+
+include(${CMAKE_CURRENT_LIST_DIR}/FxrCrossDebian.cmake)
