@@ -28,15 +28,21 @@
 #ifndef FXR_CORE_HPP
 #define FXR_CORE_HPP
 
+#include "fxr/clipping.hpp"
 #include "fxr/depth_buffer.hpp"
 #include "fxr/dither.hpp"
 #include "fxr/fixed.hpp"
+#include "fxr/lighting.hpp"
+#include "fxr/mesh_pipeline.hpp"
 #include "fxr/pixel_formats.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/render_target.hpp"
 #include "fxr/scan_conversion.hpp"
 #include "fxr/snap.hpp"
+#include "fxr/transform.hpp"
 #include "fxr/triangle_setup.hpp"
+#include "fxr/trig.hpp"
+#include "fxr/vec_math.hpp"
 #include "fxr/wide_math.hpp"
 #include "fxr/ycgco.hpp"
 #include "fxr/ycgco420.hpp"

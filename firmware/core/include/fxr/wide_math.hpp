@@ -122,6 +122,21 @@ constexpr int64_t div_round(int64_t n, int64_t d) {
   return d < 0 ? mul_div_round(-n, 1, -d) : mul_div_round(n, 1, d);
 }
 
+/// round(n / d) for d > 0, ties to even (the snapping rule). Requires |n| < 2^63.
+constexpr int64_t div_round_half_even(int64_t n, int64_t d) {
+  int64_t q = n / d;
+  int64_t r = n % d;
+  if (r < 0) {  // floor division
+    q -= 1;
+    r += d;
+  }
+  // Compare r with d - r instead of 2r with d: no overflow.
+  if (r > d - r || (r == d - r && (q & 1) != 0)) {
+    q += 1;
+  }
+  return q;
+}
+
 /// floor(sqrt(n)), exact for every 64-bit n (bit-by-bit method, 32 iterations).
 constexpr uint64_t isqrt_floor(uint64_t n) {
   uint64_t result = 0;

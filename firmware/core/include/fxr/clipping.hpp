@@ -1,0 +1,167 @@
+// Homogeneous clipping (lecture 4.9): triangles against the near and far planes and the
+// guard-band planes, so no triangle handed to setup leaves the guard band, then projection
+// and viewport mapping to snapped screen positions.
+//
+// Planes, as distances d >= 0 inside (clip coordinates, Q16.16):
+//   near z + w,  far w - z,  guard x + g_x w, g_x w - x, y + g_y w, g_y w - y
+// where g = (4080 - side) / side puts the guard band's edge at 2040 px, 8 px inside the
+// raster core's +-2048 px, a margin for the rounding of intersections.
+//
+// No cracks: an edge shared by two triangles is cut at the same point in both, because
+// the intersection is always computed from the inside vertex towards the outside one,
+// whatever the direction the triangle walks the edge.
+#ifndef FXR_CLIPPING_HPP
+#define FXR_CLIPPING_HPP
+
+#include <stdint.h>
+
+#include "fxr/raster_types.hpp"
+#include "fxr/vec_math.hpp"
+#include "fxr/wide_math.hpp"
+
+namespace fxr {
+
+/// A vertex in clip space with the attributes that are interpolated across a cut.
+struct ClipVertex {
+  int32_t x;  ///< Q16.16 clip coordinates
+  int32_t y;
+  int32_t z;
+  int32_t w;
+  int32_t r;  ///< Q8.8 colour
+  int32_t g;
+  int32_t b;
+};
+
+enum ClipPlaneBit : uint16_t {
+  kClipNear = 1u << 0,
+  kClipFar = 1u << 1,
+  kClipGuardLeft = 1u << 2,
+  kClipGuardRight = 1u << 3,
+  kClipGuardBottom = 1u << 4,
+  kClipGuardTop = 1u << 5,
+  kClipMustClip = 0x3Fu,  ///< the planes a triangle must be cut against
+  kOutsideLeft = 1u << 6,  ///< outside the view frustum's side planes: for trivial rejects
+  kOutsideRight = 1u << 7,
+  kOutsideBottom = 1u << 8,
+  kOutsideTop = 1u << 9,
+};
+
+constexpr int kClipPlaneCount = 6;
+constexpr int kMaxClippedVertices = 3 + kClipPlaneCount;
+
+/// The frame the clip space maps to.
+struct Viewport {
+  int32_t width;
+  int32_t height;
+  int32_t guard_x;  ///< g_x, Q16.16
+  int32_t guard_y;  ///< g_y, Q16.16
+};
+
+constexpr Viewport make_viewport(int32_t width, int32_t height) {
+  return Viewport{width, height,
+                  static_cast<int32_t>(((int64_t{4080} - width) << 16) / width),
+                  static_cast<int32_t>(((int64_t{4080} - height) << 16) / height)};
+}
+
+/// Signed distance to plane `p` (0..5 in ClipPlaneBit order), Q16.16 in 64 bits.
+constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p) {
+  const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
+  const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
+  switch (p) {
+    case 0: return int64_t{v.z} + v.w;
+    case 1: return int64_t{v.w} - v.z;
+    case 2: return int64_t{v.x} + gxw;
+    case 3: return gxw - v.x;
+    case 4: return int64_t{v.y} + gyw;
+    default: return gyw - v.y;
+  }
+}
+
+/// The planes a vertex is outside of (ClipPlaneBit mask).
+constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
+  uint16_t code = 0;
+  for (int p = 0; p < kClipPlaneCount; ++p) {
+    code = static_cast<uint16_t>(code | (plane_distance(v, vp, p) < 0 ? 1u << p : 0u));
+  }
+  const uint32_t outside = (v.x < -v.w ? uint32_t{kOutsideLeft} : 0u) |
+                           (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
+                           (v.y < -v.w ? uint32_t{kOutsideBottom} : 0u) |
+                           (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
+  code = static_cast<uint16_t>(code | outside);
+  return code;
+}
+
+namespace detail {
+
+constexpr int32_t lerp_q30(int32_t from, int32_t to, int64_t t) {
+  // |to - from| < 2^32, t <= 2^30: the product < 2^62.
+  return static_cast<int32_t>(from + shift_round((int64_t{to} - from) * t, 30));
+}
+
+constexpr ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, int64_t d_in,
+                               int64_t d_out) {
+  // t = d_in / (d_in - d_out) in [0, 1], Q1.30; d_in >= 0 > d_out.
+  const int64_t t = mul_div_round(d_in, int64_t{1} << 30, d_in - d_out);
+  return ClipVertex{lerp_q30(in.x, out.x, t), lerp_q30(in.y, out.y, t), lerp_q30(in.z, out.z, t),
+                    lerp_q30(in.w, out.w, t), lerp_q30(in.r, out.r, t), lerp_q30(in.g, out.g, t),
+                    lerp_q30(in.b, out.b, t)};
+}
+
+}  // namespace detail
+
+/// Sutherland-Hodgman clipping of a convex polygon against the planes in `planes`.
+/// `poly` holds `count` vertices and room for kMaxClippedVertices; returns the new count
+/// (0 when nothing is left).
+inline int clip_polygon(ClipVertex* poly, int count, uint16_t planes, const Viewport& vp) {
+  ClipVertex scratch[kMaxClippedVertices];
+  for (int p = 0; p < kClipPlaneCount && count > 0; ++p) {
+    if ((planes & (1u << p)) == 0) {
+      continue;
+    }
+    int n = 0;
+    for (int i = 0; i < count; ++i) {
+      const ClipVertex& a = poly[i];
+      const ClipVertex& b = poly[(i + 1) % count];
+      const int64_t da = plane_distance(a, vp, p);
+      const int64_t db = plane_distance(b, vp, p);
+      if (da >= 0) {
+        scratch[n++] = a;
+      }
+      if ((da >= 0) != (db >= 0) && n < kMaxClippedVertices) {
+        scratch[n++] = da >= 0 ? detail::intersect(a, b, da, db) : detail::intersect(b, a, db, da);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      poly[i] = scratch[i];
+    }
+    count = n;
+  }
+  return count < 3 ? 0 : count;
+}
+
+/// Perspective divide and viewport mapping: clip coordinates -> snapped screen position
+/// (S subpixel bits, y down) and window depth. X = round_even((x / w + 1) * width / 2 * 2^S),
+/// Y = round_even((1 - y / w) * height / 2 * 2^S), z_w = (z / w + 1) / 2. Requires w > 0.
+/// Bounds: |x + w| < 2^33 raw, width * 2^(S-1) <= 2^18, so the numerators < 2^51.
+template <int S>
+constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp) {
+  const int64_t w = v.w;
+  RasterVertex out{};
+  out.x = static_cast<int32_t>(
+      div_round_half_even((int64_t{v.x} + w) * (int64_t{vp.width} << (S - 1)), w));
+  out.y = static_cast<int32_t>(
+      div_round_half_even((w - int64_t{v.y}) * (int64_t{vp.height} << (S - 1)), w));
+  out.z = WindowDepth::from_raw(static_cast<int32_t>(
+      div_round_half_even((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
+  auto channel = [](int32_t c) {
+    return static_cast<ChannelQ8_8>(c < 0 ? 0 : c > 0xFFFF ? 0xFFFF : c);
+  };
+  out.r = channel(v.r);
+  out.g = channel(v.g);
+  out.b = channel(v.b);
+  return out;
+}
+
+}  // namespace fxr
+
+#endif  // FXR_CLIPPING_HPP

@@ -1,0 +1,129 @@
+// The lecture's lighting model (4.6), per colour channel c:
+//   I_c = k_a,c * I_a,c + sum over lights i of  s_i * I_i,c * (k_d,c * max(0, L.N)
+//                                                            + k_s,c * max(0, R.V)^n)   (Phong)
+//   or with max(0, N.H)^n, H = (L + V) / |L + V|                                     (Blinn)
+// clamped to [0, 1]; the specular term only where L.N > 0. s_i is 1, or for a spot light
+// max(0, -L.D)^falloff inside the cone (-L.D >= cos cutoff) and 0 outside. Lights carry no
+// distance attenuation (as in the lecture). All vectors are in view space.
+//
+// Formats: coefficients and intensities Q16.16 (0..1 typical, at most 16), unit vectors and
+// dot products Q1.30, the sum of terms Q2.30 in 64 bits. Shininess n is an integer 0..65535
+// (powers by repeated squaring, one rounding per multiply: relative error < n * 2^-30).
+#ifndef FXR_LIGHTING_HPP
+#define FXR_LIGHTING_HPP
+
+#include <stdint.h>
+
+#include "fxr/raster_types.hpp"
+#include "fxr/vec_math.hpp"
+
+namespace fxr {
+
+enum class LightType : uint8_t { kDirectional, kPoint, kSpot };
+enum class SpecularModel : uint8_t { kPhong, kBlinn };
+
+struct Light {
+  LightType type = LightType::kDirectional;
+  Unit3 to_light{0, 0, kOneQ30};  ///< directional: unit vector towards the light
+  Vec3 position{0, 0, 0};         ///< point and spot: position, Q16.16
+  Unit3 spot_direction{0, 0, -kOneQ30};  ///< spot: the direction the cone points
+  int32_t spot_cos_cutoff = 0;           ///< spot: cos of the cone's half angle, Q1.30
+  uint16_t spot_falloff = 0;             ///< spot: exponent of -L.D inside the cone
+  int32_t intensity[3] = {kOneQ16, kOneQ16, kOneQ16};  ///< I_i per channel, Q16.16
+};
+
+struct Material {
+  int32_t ambient[3] = {0, 0, 0};   ///< k_a per channel, Q16.16
+  int32_t diffuse[3] = {0, 0, 0};   ///< k_d
+  int32_t specular[3] = {0, 0, 0};  ///< k_s
+  uint16_t shininess = 1;           ///< n
+};
+
+struct LightingModel {
+  const Light* lights = nullptr;
+  uint32_t light_count = 0;
+  int32_t ambient_intensity[3] = {kOneQ16, kOneQ16, kOneQ16};  ///< I_a, Q16.16
+  SpecularModel specular = SpecularModel::kBlinn;
+  bool viewer_at_infinity = true;  ///< V = (0, 0, 1) instead of normalize(-P)
+};
+
+/// x^n for x in [0, 1] as Q1.30, by squaring (each product rounded to nearest).
+constexpr int64_t pow_unit(int64_t x, uint32_t n) {
+  int64_t result = kOneQ30;
+  int64_t base = x;
+  while (n != 0) {
+    if ((n & 1u) != 0) {
+      result = shift_round(result * base, 30);
+    }
+    n >>= 1;
+    if (n != 0) {
+      base = shift_round(base * base, 30);
+    }
+  }
+  return result;
+}
+
+/// Q16.16 * Q16.16 -> Q16.16.
+constexpr int64_t mul_q16(int64_t a, int64_t b) { return shift_round(a * b, 16); }
+
+/// The lit colour of a surface point P with unit normal N (view space), as Q8.8 channels
+/// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power.
+inline void light_vertex(const LightingModel& model, const Material& mat, const Vec3& p,
+                         const Unit3& n, ChannelQ8_8 out[3]) {
+  int64_t sum[3];  // Q2.30
+  for (int c = 0; c < 3; ++c) {
+    sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) << 14;
+  }
+  const Unit3 v = model.viewer_at_infinity ? Unit3{0, 0, kOneQ30}
+                                           : normalize_raw(-int64_t{p.x}, -int64_t{p.y},
+                                                           -int64_t{p.z});
+  for (uint32_t i = 0; i < model.light_count; ++i) {
+    const Light& light = model.lights[i];
+    const Unit3 l = light.type == LightType::kDirectional
+                        ? light.to_light
+                        : normalize_raw(int64_t{light.position.x} - p.x,
+                                        int64_t{light.position.y} - p.y,
+                                        int64_t{light.position.z} - p.z);
+    int64_t spot = kOneQ30;
+    if (light.type == LightType::kSpot) {
+      const int64_t cos_angle = -int64_t{dot_unit(l, light.spot_direction)};
+      spot = cos_angle < light.spot_cos_cutoff ? 0
+                                               : pow_unit(cos_angle < 0 ? 0 : cos_angle,
+                                                          light.spot_falloff);
+    }
+    const int64_t ndotl = dot_unit(n, l);
+    if (ndotl <= 0 || spot == 0) {
+      continue;
+    }
+    int64_t spec_base = 0;
+    if (model.specular == SpecularModel::kBlinn) {
+      const Unit3 h = normalize_raw(int64_t{l.x} + v.x, int64_t{l.y} + v.y, int64_t{l.z} + v.z);
+      spec_base = dot_unit(n, h);
+    } else {
+      // R = 2 (N.L) N - L, a unit vector when N and L are.
+      const int64_t two_ndotl = 2 * ndotl;
+      const Unit3 r{static_cast<int32_t>(shift_round(two_ndotl * n.x, 30) - l.x),
+                    static_cast<int32_t>(shift_round(two_ndotl * n.y, 30) - l.y),
+                    static_cast<int32_t>(shift_round(two_ndotl * n.z, 30) - l.z)};
+      spec_base = dot_unit(r, v);
+    }
+    const int64_t spec = spec_base > 0 ? pow_unit(spec_base, mat.shininess) : 0;
+    for (int c = 0; c < 3; ++c) {
+      // k (Q16, <= 2^20) * dot (Q30) -> Q30 term < 2^35; to Q16 (< 2^21) times I_i
+      // (< 2^20) -> Q16 < 2^25; times the spot factor (Q30) -> Q30 < 2^55.
+      const int64_t term = shift_round(mat.diffuse[c] * ndotl, 16) +
+                           shift_round(mat.specular[c] * spec, 16);
+      const int64_t lit = shift_round(shift_round(term, 14) * light.intensity[c], 16);
+      sum[c] += shift_round(lit * spot, 16);
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    const int64_t clamped = sum[c] < 0 ? 0 : sum[c] > kOneQ30 ? kOneQ30 : sum[c];
+    // [0, 1] in Q1.30 -> 0 .. 255.0 in Q8.8: * 255 * 2^8 / 2^30.
+    out[c] = static_cast<ChannelQ8_8>(shift_round(clamped * 255, 22));
+  }
+}
+
+}  // namespace fxr
+
+#endif  // FXR_LIGHTING_HPP
