@@ -62,6 +62,7 @@ enum class TriangleResult : uint8_t {
   kCulled,            ///< discarded by the cull mode
   kDegenerate,        ///< zero area on the snapped grid
   kOutsideGuardBand,  ///< a vertex lies outside the guard band: the caller must clip
+  kOutsideTarget,     ///< its bounding box holds no pixel centre of the target
 };
 
 }  // namespace fxr

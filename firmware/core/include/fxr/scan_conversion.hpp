@@ -25,6 +25,7 @@ struct RasterStats {
   uint32_t culled = 0;
   uint32_t degenerate = 0;
   uint32_t outside_guard_band = 0;
+  uint32_t outside_target = 0;  ///< no pixel centre of the target in the box
   uint32_t fragments = 0;  ///< covered pixel centres scanned (before the depth test)
   uint32_t written = 0;    ///< fragments that passed the depth test
 };
@@ -150,15 +151,20 @@ template <int S = kDefaultSubpixelBits, class Format, class Depth>
 TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const RasterVertex& v0, const RasterVertex& v1,
                              const RasterVertex& v2, RasterStats* stats = nullptr) {
+  if (!target.valid()) {
+    return TriangleResult::kOutsideTarget;
+  }
+  const TargetBounds bounds{0, target.frame_width - 1, target.band_y0, target.band_end() - 1};
   TriangleSetup setup{};
-  const TriangleResult result = setup_triangle<S, Depth>(v0, v1, v2, state.cull, &setup);
+  const TriangleResult result = setup_triangle<S, Depth>(v0, v1, v2, state.cull, bounds, &setup);
   if (stats != nullptr) {
     stats->drawn += result == TriangleResult::kDrawn ? 1u : 0u;
     stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
     stats->degenerate += result == TriangleResult::kDegenerate ? 1u : 0u;
     stats->outside_guard_band += result == TriangleResult::kOutsideGuardBand ? 1u : 0u;
+    stats->outside_target += result == TriangleResult::kOutsideTarget ? 1u : 0u;
   }
-  if (result != TriangleResult::kDrawn || !target.valid()) {
+  if (result != TriangleResult::kDrawn) {
     return result;
   }
   if (state.shade == ShadeModel::kGouraud) {

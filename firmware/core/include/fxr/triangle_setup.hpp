@@ -133,11 +133,21 @@ inline int64_t evaluate_attribute(const AttributePlane& p, const TriangleSetup& 
   return p.at_v0 + mul_div_round(p.d1, w1, t.area2) + mul_div_round(p.d2, w2, t.area2);
 }
 
+/// The pixel rows and columns a draw may touch (a band's rows, the frame's columns).
+struct TargetBounds {
+  int32_t col_first;
+  int32_t col_last;
+  int32_t row_first;
+  int32_t row_last;
+};
+
 /// Set up a triangle on snapped vertices. Returns kDrawn when `out` is ready to scan.
-/// Cost: a handful of 64-bit multiplies and 8 divides (the gradients).
+/// Culled, degenerate and off-target triangles return early, before the edge functions
+/// and attribute planes are built. Cost: a handful of 64-bit multiplies and 8 divides.
 template <int S, class Depth>
 TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
-                              const RasterVertex& in2, CullMode cull, TriangleSetup* out) {
+                              const RasterVertex& in2, CullMode cull, const TargetBounds& bounds,
+                              TriangleSetup* out) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
   if (!detail::inside_guard_band(in0, S) || !detail::inside_guard_band(in1, S) ||
       !detail::inside_guard_band(in2, S)) {
@@ -160,10 +170,6 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   t.area2 = area2 > 0 ? area2 : -area2;
   t.x0 = v0.x;
   t.y0 = v0.y;
-  t.edge[0] = detail::make_edge(v1.x, v1.y, v2.x, v2.y);
-  t.edge[1] = detail::make_edge(v2.x, v2.y, v0.x, v0.y);
-  t.edge[2] = detail::make_edge(v0.x, v0.y, v1.x, v1.y);
-
   // Pixel i's centre is X = i * 2^S + 2^(S-1): columns with a centre in [xmin, xmax].
   const int32_t half = 1 << (S - 1);
   const int32_t xmin = v0.x < v1.x ? (v0.x < v2.x ? v0.x : v2.x) : (v1.x < v2.x ? v1.x : v2.x);
@@ -175,6 +181,14 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   t.ix_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{xmax} - half, one));
   t.iy_min = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymin} - half + one - 1, one));
   t.iy_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymax} - half, one));
+  if (t.ix_max < bounds.col_first || t.ix_min > bounds.col_last || t.iy_max < bounds.row_first ||
+      t.iy_min > bounds.row_last || t.ix_min > t.ix_max || t.iy_min > t.iy_max) {
+    return TriangleResult::kOutsideTarget;
+  }
+  t.edge[0] = detail::make_edge(v1.x, v1.y, v2.x, v2.y);
+  t.edge[1] = detail::make_edge(v2.x, v2.y, v0.x, v0.y);
+  t.edge[2] = detail::make_edge(v0.x, v0.y, v1.x, v1.y);
+
 
   // Depth in Q.16 of depth LSB: round(z * kMax * 2^16); z_raw <= 2^30, kMax < 2^24.
   auto depth_q16 = [](WindowDepth z) -> int64_t {

@@ -16,15 +16,8 @@ constexpr uint64_t abs_u64(int64_t v) {
   return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
 }
 
-/// Number of significant bits of v (0 for 0).
-constexpr int bit_width_u64(uint64_t v) {
-  int n = 0;
-  while (v != 0) {
-    v >>= 1;
-    ++n;
-  }
-  return n;
-}
+/// Number of significant bits of v (0 for 0). One CLZ instruction on M3 and later.
+constexpr int bit_width_u64(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
 /// Unsigned 128-bit value as two 64-bit halves (portable: no __int128 needed).
 struct U128 {
