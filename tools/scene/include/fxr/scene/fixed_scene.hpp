@@ -1,0 +1,67 @@
+// A scene quantized for the fixed-point core: meshes as Q16.16 positions and Q1.30 normals
+// with 16-bit indices, materials and lights in the core's formats, and the per-frame
+// matrices. Quantization happens once; every frame is then pure fixed-point work.
+#ifndef FXR_SCENE_FIXED_SCENE_HPP
+#define FXR_SCENE_FIXED_SCENE_HPP
+
+#include <string>
+#include <vector>
+
+#include "fxr/core.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace fxr::scene {
+
+struct FixedMesh {
+  std::vector<Vec3> positions;
+  std::vector<Unit3> normals;
+  std::vector<uint16_t> indices;
+  MeshView view() const {
+    return MeshView{positions.data(), normals.data(), static_cast<uint32_t>(positions.size()),
+                    indices.data(), static_cast<uint32_t>(indices.size() / 3)};
+  }
+};
+
+struct FixedObject {
+  FixedMesh mesh;
+  Material material;
+  Vec3 translation{0, 0, 0};
+  int32_t scale = kOneQ16;
+  SpinDesc spin;
+};
+
+/// Everything one frame's draw needs, per object.
+struct FramePlan {
+  std::vector<MeshDraw> draws;  ///< one per object, in scene order
+  std::vector<Light> lights;    ///< view space
+  LightingModel lighting;       ///< points into `lights`
+};
+
+class FixedScene {
+ public:
+  /// Quantize; fails (returns false with a message) when a mesh has more than 65535
+  /// vertices, an index out of range, or a value outside the fixed-point ranges.
+  bool load(const Scene& scene, std::string* error);
+
+  const Scene& desc() const { return desc_; }
+  const std::vector<FixedObject>& objects() const { return objects_; }
+  Viewport viewport() const { return make_viewport(desc_.width, desc_.height); }
+
+  /// Matrices and view-space lights of frame k. The plan's lighting points into itself:
+  /// keep it in place while drawing.
+  void plan_frame(uint32_t frame, FramePlan* plan) const;
+
+ private:
+  Scene desc_;
+  std::vector<FixedObject> objects_;
+  Mat4 view_ = mat4_identity();
+  Mat4 projection_ = mat4_identity();
+};
+
+/// Q16.16 and Q1.30 from double, nearest; the caller checks ranges.
+int32_t to_q16(double v);
+int32_t to_q30(double v);
+
+}  // namespace fxr::scene
+
+#endif  // FXR_SCENE_FIXED_SCENE_HPP

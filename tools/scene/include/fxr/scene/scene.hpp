@@ -1,0 +1,84 @@
+// A scene as the host describes it (double precision): camera, lights, objects with their
+// materials and animation, and the raster options. Built-in scenes come from
+// builtin_scene(); the fixed-point renderer quantizes a scene with FixedScene.
+#ifndef FXR_SCENE_SCENE_HPP
+#define FXR_SCENE_SCENE_HPP
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fxr/core.hpp"
+#include "fxr/scene/mesh_data.hpp"
+
+namespace fxr::scene {
+
+using Rgbd = std::array<double, 3>;
+
+struct CameraDesc {
+  Vec3d eye{0, 0, 3};
+  Vec3d target{0, 0, 0};
+  Vec3d up{0, 1, 0};
+  double fovy_degrees = 60;
+  double near_plane = 0.1;
+  double far_plane = 10;
+};
+
+struct LightDesc {
+  LightType type = LightType::kDirectional;
+  Vec3d direction{0, 0, 1};  ///< directional: towards the light; spot: where the cone points
+  Vec3d position{0, 0, 0};   ///< point and spot, world space
+  double spot_cutoff_degrees = 30;
+  int spot_falloff = 0;
+  Rgbd intensity{1, 1, 1};
+};
+
+struct MaterialDesc {
+  Rgbd ambient{0, 0, 0};
+  Rgbd diffuse{0.8, 0.8, 0.8};
+  Rgbd specular{0, 0, 0};
+  int shininess = 1;
+};
+
+/// Rotation per frame k: first `degrees_per_frame_first * k` about `axis_first`, then
+/// `degrees_per_frame_second * k` about `axis_second` (axes 'x', 'y' or 'z').
+struct SpinDesc {
+  char axis_first = 'y';
+  double degrees_per_frame_first = 0;
+  char axis_second = 'x';
+  double degrees_per_frame_second = 0;
+};
+
+struct ObjectDesc {
+  MeshData mesh;
+  MaterialDesc material;
+  Vec3d translation{0, 0, 0};
+  double scale = 1;
+  SpinDesc spin;
+};
+
+struct Scene {
+  std::string name;
+  int width = 320;
+  int height = 240;
+  CameraDesc camera;
+  std::vector<LightDesc> lights;
+  Rgbd ambient_intensity{1, 1, 1};
+  SpecularModel specular = SpecularModel::kBlinn;
+  bool viewer_at_infinity = true;
+  ShadeModel shading = ShadeModel::kGouraud;
+  bool cull_back_faces = true;
+  std::array<uint8_t, 3> clear_colour{0, 0, 0};
+  std::vector<ObjectDesc> objects;
+};
+
+/// The names builtin_scene() knows, for help texts.
+std::vector<std::string> builtin_scene_names();
+
+/// A built-in scene by name (e.g. "torus-2304"), or nothing.
+std::optional<Scene> builtin_scene(const std::string& name);
+
+}  // namespace fxr::scene
+
+#endif  // FXR_SCENE_SCENE_HPP
