@@ -167,6 +167,7 @@ void FixedScene::plan_frame(uint32_t frame, FramePlan* plan) const {
     d.lighting = &plan->lighting;
     d.material = &o.material;
     d.shade = desc_.shading;
+    d.perspective_correct = desc_.perspective_correct;
     d.cull_back_faces = desc_.cull_back_faces;
     plan->draws.push_back(d);
   }

@@ -30,6 +30,8 @@ struct ClipVertex {
   int32_t r;  ///< Q8.8 colour
   int32_t g;
   int32_t b;
+  Unit3 normal;  ///< view-space normal, Q1.30 (Phong shading)
+  Vec3 view;     ///< view-space position, Q16.16 (Phong and flat shading)
 };
 
 enum ClipPlaneBit : uint16_t {
@@ -102,9 +104,18 @@ constexpr ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, int6
                                int64_t d_out) {
   // t = d_in / (d_in - d_out) in [0, 1], Q1.30; d_in >= 0 > d_out.
   const int64_t t = mul_div_round(d_in, int64_t{1} << 30, d_in - d_out);
-  return ClipVertex{lerp_q30(in.x, out.x, t), lerp_q30(in.y, out.y, t), lerp_q30(in.z, out.z, t),
-                    lerp_q30(in.w, out.w, t), lerp_q30(in.r, out.r, t), lerp_q30(in.g, out.g, t),
-                    lerp_q30(in.b, out.b, t)};
+  return ClipVertex{lerp_q30(in.x, out.x, t),
+                    lerp_q30(in.y, out.y, t),
+                    lerp_q30(in.z, out.z, t),
+                    lerp_q30(in.w, out.w, t),
+                    lerp_q30(in.r, out.r, t),
+                    lerp_q30(in.g, out.g, t),
+                    lerp_q30(in.b, out.b, t),
+                    Unit3{lerp_q30(in.normal.x, out.normal.x, t),
+                          lerp_q30(in.normal.y, out.normal.y, t),
+                          lerp_q30(in.normal.z, out.normal.z, t)},
+                    Vec3{lerp_q30(in.view.x, out.view.x, t), lerp_q30(in.view.y, out.view.y, t),
+                         lerp_q30(in.view.z, out.view.z, t)}};
 }
 
 }  // namespace detail

@@ -1,6 +1,13 @@
 // The 3D pipeline over an indexed mesh (lecture 4.9): vertex stage once per frame
 // (transform, per-vertex lighting, outcodes, projection of unclipped vertices), then per
 // band: trivial reject, clip where needed, cull on snapped positions, scan conversion.
+//
+// Shading models (lecture 4.7): flat evaluates the lighting model once per face (at the
+// centroid, with the face normal); Gouraud once per vertex and interpolates the colour;
+// Phong interpolates the normal and the view-space position and evaluates per pixel.
+// Optionally, colour (Gouraud) or normal and position (Phong) are interpolated
+// perspective-correctly: a * q and q are affine in screen space, with q = 1 / w scaled per
+// triangle to q_i = w_min / w_i in (0, 1] (Q1.30) so a * q keeps every bit.
 #ifndef FXR_MESH_PIPELINE_HPP
 #define FXR_MESH_PIPELINE_HPP
 
@@ -25,8 +32,7 @@ struct MeshView {
 
 /// What the vertex stage leaves per vertex (caller-owned array of vertex_count entries).
 struct ShadedVertex {
-  ClipVertex clip;      ///< clip coordinates and lit colour
-  Vec3 view;            ///< view-space position (flat shading)
+  ClipVertex clip;      ///< clip coordinates, lit colour, view-space normal and position
   uint16_t outcode;     ///< ClipPlaneBit mask
   RasterVertex screen;  ///< projected and snapped, valid when (outcode & kClipMustClip) == 0
 };
@@ -34,31 +40,32 @@ struct ShadedVertex {
 struct MeshDraw {
   Mat4 model_view = mat4_identity();
   Mat4 projection = mat4_identity();
-  const LightingModel* lighting = nullptr;  ///< null: vertices are white
+  const LightingModel* lighting = nullptr;  ///< null: surfaces are white
   const Material* material = nullptr;
   ShadeModel shade = ShadeModel::kGouraud;
   bool cull_back_faces = true;
+  bool perspective_correct = false;  ///< Gouraud colour / Phong varyings divided by w
 };
 
 /// Vertex stage: transform every vertex, light it (Gouraud), compute its outcode and, when
 /// it needs no clipping, its snapped screen position. Cost per vertex: two matrix-vector
-/// products, one normalization, the lighting model, three divides.
+/// products, one normalization, the lighting model (Gouraud only), three divides.
 template <int S>
 void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                     ShadedVertex* out) {
   const Mat4 normal_matrix = mat4_normal_matrix(draw.model_view);
+  const bool lit = draw.lighting != nullptr && draw.material != nullptr;
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     ShadedVertex& sv = out[i];
     const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
-    sv.view = Vec3{view4.x, view4.y, view4.z};
-    const Vec4 clip = mat4_transform_point(draw.projection, sv.view);
+    const Vec3 view{view4.x, view4.y, view4.z};
+    const Vec4 clip = mat4_transform_point(draw.projection, view);
+    const Unit3 n = transform_normal(normal_matrix, mesh.normals[i]);
     ChannelQ8_8 colour[3] = {65280, 65280, 65280};
-    if (draw.lighting != nullptr && draw.material != nullptr &&
-        draw.shade == ShadeModel::kGouraud) {
-      const Unit3 n = transform_normal(normal_matrix, mesh.normals[i]);
-      light_vertex(*draw.lighting, *draw.material, sv.view, n, colour);
+    if (lit && draw.shade == ShadeModel::kGouraud) {
+      light_vertex(*draw.lighting, *draw.material, view, n, colour);
     }
-    sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2]};
+    sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2], n, view};
     sv.outcode = clip_outcode(sv.clip, vp);
     sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0
                     ? project_to_screen<S>(sv.clip, vp)
@@ -69,8 +76,8 @@ void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
 namespace detail {
 
 /// Flat shading: the lighting model once per face, at the centroid with the face normal.
-inline void light_face(const MeshDraw& draw, const ShadedVertex& a, const ShadedVertex& b,
-                       const ShadedVertex& c, ChannelQ8_8 out[3]) {
+inline void light_face(const MeshDraw& draw, const ClipVertex& a, const ClipVertex& b,
+                       const ClipVertex& c, ChannelQ8_8 out[3]) {
   if (draw.lighting == nullptr || draw.material == nullptr) {
     out[0] = out[1] = out[2] = 65280;
     return;
@@ -80,6 +87,111 @@ inline void light_face(const MeshDraw& draw, const ShadedVertex& a, const Shaded
                       static_cast<int32_t>((int64_t{a.view.y} + b.view.y + c.view.y) / 3),
                       static_cast<int32_t>((int64_t{a.view.z} + b.view.z + c.view.z) / 3)};
   light_vertex(*draw.lighting, *draw.material, centroid, normalize_raw(n.x, n.y, n.z), out);
+}
+
+/// Q8.8 channel -> 8-bit, nearest, clamped.
+constexpr uint32_t q8_8_to_u8(int64_t v) {
+  const int64_t i = (v + 128) >> 8;
+  return i < 0 ? 0u : i > 255 ? 255u : static_cast<uint32_t>(i);
+}
+
+/// Per-pixel colour of perspective-correct Gouraud: varyings r q, g q, b q (Q8.8), q.
+struct PerspectiveGouraudShader {
+  void operator()(const int64_t (&v)[4], uint32_t rgb[3]) const {
+    for (int c = 0; c < 3; ++c) {
+      // |a q| < 2^16 * 2^30 / 2^30 and the quotient is a Q8.8 channel.
+      rgb[c] = q8_8_to_u8(v[3] <= 0 ? 0 : div_round(v[c] * (int64_t{1} << 30), v[3]));
+    }
+  }
+};
+
+/// Per-pixel lighting (Phong shading). kPerspective: the varyings are weighted by q (the
+/// 7th varying) and divided back first.
+template <bool kPerspective>
+struct PhongShader {
+  const LightingModel& model;
+  const Material& material;
+  void operator()(const int64_t (&v)[kPerspective ? 7 : 6], uint32_t rgb[3]) const {
+    int64_t a[6];
+    for (int i = 0; i < 6; ++i) {
+      if constexpr (kPerspective) {
+        // a q with |a| < 2^31, q <= 2^30 in Q1.30: the product < 2^61 before the divide.
+        a[i] = v[6] <= 0 ? 0 : div_round(v[i] * (int64_t{1} << 30), v[6]);
+      } else {
+        a[i] = v[i];
+      }
+    }
+    const Unit3 n = normalize_raw(a[0], a[1], a[2]);
+    const Vec3 p{saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]), saturate_to<int32_t>(a[5])};
+    ChannelQ8_8 out[3];
+    light_vertex(model, material, p, n, out);
+    for (int c = 0; c < 3; ++c) {
+      rgb[c] = q8_8_to_u8(out[c]);
+    }
+  }
+};
+
+/// q_i = w_min / w_i in Q1.30 for the three vertices (w > 0).
+inline void perspective_weights(const ClipVertex* const v[3], int64_t q[3]) {
+  int64_t w_min = v[0]->w;
+  for (int i = 1; i < 3; ++i) {
+    w_min = v[i]->w < w_min ? v[i]->w : w_min;
+  }
+  for (int i = 0; i < 3; ++i) {
+    q[i] = mul_div_round(w_min, int64_t{1} << 30, v[i]->w);
+  }
+}
+
+constexpr int32_t weigh(int32_t a, int64_t q) {
+  return static_cast<int32_t>(shift_round(int64_t{a} * q, 30));
+}
+
+/// Draw one (possibly clipped) triangle of the pipeline with the draw's shading model.
+template <int S, class Format, class Depth>
+void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                            const MeshDraw& draw, const RasterVertex* const screen[3],
+                            const ClipVertex* const clip[3], RasterStats* stats) {
+  const bool lit = draw.lighting != nullptr && draw.material != nullptr;
+  if (draw.shade == ShadeModel::kPhong && lit) {
+    if (draw.perspective_correct) {
+      int64_t q[3];
+      perspective_weights(clip, q);
+      VertexVaryings<7> vv[3];
+      for (int i = 0; i < 3; ++i) {
+        const ClipVertex& c = *clip[i];
+        vv[i] = VertexVaryings<7>{{weigh(c.normal.x, q[i]), weigh(c.normal.y, q[i]),
+                                   weigh(c.normal.z, q[i]), weigh(c.view.x, q[i]),
+                                   weigh(c.view.y, q[i]), weigh(c.view.z, q[i]),
+                                   static_cast<int32_t>(q[i])}};
+      }
+      draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
+                               vv[2], PhongShader<true>{*draw.lighting, *draw.material}, stats);
+    } else {
+      VertexVaryings<6> vv[3];
+      for (int i = 0; i < 3; ++i) {
+        const ClipVertex& c = *clip[i];
+        vv[i] = VertexVaryings<6>{
+            {c.normal.x, c.normal.y, c.normal.z, c.view.x, c.view.y, c.view.z}};
+      }
+      draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
+                               vv[2], PhongShader<false>{*draw.lighting, *draw.material}, stats);
+    }
+    return;
+  }
+  if (draw.shade != ShadeModel::kFlat && draw.perspective_correct) {
+    int64_t q[3];
+    perspective_weights(clip, q);
+    VertexVaryings<4> vv[3];
+    for (int i = 0; i < 3; ++i) {
+      const ClipVertex& c = *clip[i];
+      vv[i] = VertexVaryings<4>{
+          {weigh(c.r, q[i]), weigh(c.g, q[i]), weigh(c.b, q[i]), static_cast<int32_t>(q[i])}};
+    }
+    draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
+                             vv[2], PerspectiveGouraudShader{}, stats);
+    return;
+  }
+  draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
 }
 
 }  // namespace detail
@@ -95,7 +207,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   // A front face, counter-clockwise in y-up clip space, still looks counter-clockwise on the
   // screen (y down, shown top row first); back faces look clockwise.
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
-  state.shade = draw.shade;
+  state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
   for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
     const uint16_t i0 = mesh.indices[3 * t];
     const uint16_t i1 = mesh.indices[3 * t + 1];
@@ -111,7 +223,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     }
     ChannelQ8_8 face[3] = {0, 0, 0};
     if (draw.shade == ShadeModel::kFlat) {
-      detail::light_face(draw, a, b, c, face);
+      detail::light_face(draw, a.clip, b.clip, c.clip, face);
     }
     auto with_face_colour = [&](RasterVertex v) {
       if (draw.shade == ShadeModel::kFlat) {
@@ -122,26 +234,25 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       return v;
     };
     if (((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0) {
-      draw_triangle<S>(target, state, with_face_colour(a.screen), b.screen, c.screen, stats);
+      const RasterVertex first = with_face_colour(a.screen);
+      const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
+      const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
+      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
       continue;
     }
     ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
     const uint16_t planes = (a.outcode | b.outcode | c.outcode) & kClipMustClip;
     const int n = clip_polygon(poly, 3, planes, vp);
-    if (n == 0) {
-      continue;
+    RasterVertex projected[kMaxClippedVertices];
+    bool ok = n > 0;
+    for (int k = 0; k < n && ok; ++k) {
+      ok = poly[k].w > 0;
+      projected[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
     }
-    RasterVertex screen[kMaxClippedVertices];
-    bool ok = true;
-    for (int k = 0; k < n; ++k) {
-      ok = ok && poly[k].w > 0;
-      screen[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
-    }
-    if (!ok) {
-      continue;
-    }
-    for (int k = 1; k + 1 < n; ++k) {
-      draw_triangle<S>(target, state, screen[0], screen[k], screen[k + 1], stats);
+    for (int k = 1; ok && k + 1 < n; ++k) {
+      const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
+      const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
+      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
     }
   }
 }

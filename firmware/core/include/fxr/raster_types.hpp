@@ -45,8 +45,9 @@ enum class DepthFunc : uint8_t {
 };
 
 /// Gouraud interpolates the vertex colours; flat uses the first vertex's colour (the
-/// provoking vertex, as Direct3D does).
-enum class ShadeModel : uint8_t { kGouraud, kFlat };
+/// provoking vertex, as Direct3D does). Phong (normals interpolated, lighting per pixel) is
+/// the mesh pipeline's: draw_triangle itself treats it as Gouraud.
+enum class ShadeModel : uint8_t { kGouraud, kFlat, kPhong };
 
 /// Per-draw state (run-time; formats are compile-time, see RasterConfig).
 struct RasterState {

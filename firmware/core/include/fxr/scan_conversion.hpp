@@ -30,6 +30,9 @@ struct RasterStats {
   uint32_t written = 0;    ///< fragments that passed the depth test
 };
 
+/// Extra fraction bits varyings carry while they are interpolated.
+constexpr int kVaryingFracBits = 8;
+
 namespace detail {
 
 /// Clamp a Q.16 value to [0, max] after rounding to an integer (nearest, ties up).
@@ -69,16 +72,78 @@ inline bool covered_span(const TriangleSetup& t, int32_t iy, int32_t clip_lo, in
   return true;
 }
 
-template <int S, bool kGouraud, class Format, class Depth>
+/// Gouraud: colour planes evaluated at the span start, stepped by d/dx along the span.
+template <int S>
+struct GouraudShading {
+  const TriangleSetup& t;
+  int64_t r = 0;
+  int64_t g = 0;
+  int64_t b = 0;
+  void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) {
+    r = evaluate_attribute<S>(t.r, t, X, Y, w1, w2);
+    g = evaluate_attribute<S>(t.g, t, X, Y, w1, w2);
+    b = evaluate_attribute<S>(t.b, t, X, Y, w1, w2);
+  }
+  void colour(uint32_t rgb[3]) const {
+    rgb[0] = round_q16_clamped(r, 255);
+    rgb[1] = round_q16_clamped(g, 255);
+    rgb[2] = round_q16_clamped(b, 255);
+  }
+  void step() {
+    r += t.r.ddx;
+    g += t.g.ddx;
+    b += t.b.ddx;
+  }
+};
+
+/// Flat: one colour for the whole triangle (the provoking vertex's).
+struct FlatShading {
+  uint32_t rgb[3];
+  void begin_span(int64_t, int64_t, int64_t, int64_t) {}
+  void colour(uint32_t out[3]) const {
+    out[0] = rgb[0];
+    out[1] = rgb[1];
+    out[2] = rgb[2];
+  }
+  void step() {}
+};
+
+/// N further varyings (e.g. normals for Phong shading) interpolated like colour and handed
+/// to a shader functor per pixel, which returns the colour.
+template <int S, int N, class Shader>
+struct VaryingShading {
+  const TriangleSetup& t;
+  const AttributePlane* planes;  // N planes, values carry kVaryingFracBits extra bits
+  const Shader& shader;
+  int64_t acc[N] = {};
+  void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) {
+    for (int i = 0; i < N; ++i) {
+      acc[i] = evaluate_attribute<S>(planes[i], t, X, Y, w1, w2);
+    }
+  }
+  void colour(uint32_t rgb[3]) const {
+    int64_t values[N];
+    for (int i = 0; i < N; ++i) {
+      values[i] = shift_round(acc[i], kVaryingFracBits);
+    }
+    shader(values, rgb);
+  }
+  void step() {
+    for (int i = 0; i < N; ++i) {
+      acc[i] += planes[i].ddx;
+    }
+  }
+};
+
+/// The scan loop shared by every shading policy: exact spans, the incremental z-buffer,
+/// the format store.
+template <int S, class Shading, class Format, class Depth>
 void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
-                   const TriangleSetup& t, const RasterVertex& provoking, RasterStats* stats) {
+                   const TriangleSetup& t, Shading& shading, RasterStats* stats) {
   const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
   const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
   const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
   const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
-  const uint32_t flat_r = round_q16_clamped(int64_t{provoking.r} << 8, 255);
-  const uint32_t flat_g = round_q16_clamped(int64_t{provoking.g} << 8, 255);
-  const uint32_t flat_b = round_q16_clamped(int64_t{provoking.b} << 8, 255);
   const int64_t half = int64_t{1} << (S - 1);
   uint32_t fragments = 0;
   uint32_t written = 0;
@@ -95,14 +160,7 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
     const int64_t w1 = e1.a * X + e1.b * Y + e1.c;
     const int64_t w2 = e2.a * X + e2.b * Y + e2.c;
     int64_t z = evaluate_attribute<S>(t.z, t, X, Y, w1, w2);
-    int64_t r = 0;
-    int64_t g = 0;
-    int64_t b = 0;
-    if constexpr (kGouraud) {
-      r = evaluate_attribute<S>(t.r, t, X, Y, w1, w2);
-      g = evaluate_attribute<S>(t.g, t, X, Y, w1, w2);
-      b = evaluate_attribute<S>(t.b, t, X, Y, w1, w2);
-    }
+    shading.begin_span(X, Y, w1, w2);
     const int32_t band_row = iy - target.band_y0;
     const PlaneRows rows = target.rows_at(band_row);
     typename Depth::value_type* depth_row =
@@ -119,20 +177,13 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
         }
       }
       if (pass) {
-        if constexpr (kGouraud) {
-          Format::store(rows, ix, iy, round_q16_clamped(r, 255), round_q16_clamped(g, 255),
-                        round_q16_clamped(b, 255));
-        } else {
-          Format::store(rows, ix, iy, flat_r, flat_g, flat_b);
-        }
+        uint32_t rgb[3];
+        shading.colour(rgb);
+        Format::store(rows, ix, iy, rgb[0], rgb[1], rgb[2]);
         ++written;
       }
       z += t.z.ddx;
-      if constexpr (kGouraud) {
-        r += t.r.ddx;
-        g += t.g.ddx;
-        b += t.b.ddx;
-      }
+      shading.step();
     }
     fragments += static_cast<uint32_t>(hi - lo + 1);
   }
@@ -140,6 +191,27 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
     stats->fragments += fragments;
     stats->written += written;
   }
+}
+
+/// Setup shared by the draw calls: bounds of the target, the counters.
+template <int S, class Format, class Depth>
+TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target,
+                                const RasterState& state, const RasterVertex& v0,
+                                const RasterVertex& v1, const RasterVertex& v2,
+                                TriangleSetup* setup, RasterStats* stats) {
+  if (!target.valid()) {
+    return TriangleResult::kOutsideTarget;
+  }
+  const TargetBounds bounds{0, target.frame_width - 1, target.band_y0, target.band_end() - 1};
+  const TriangleResult result = setup_triangle<S, Depth>(v0, v1, v2, state.cull, bounds, setup);
+  if (stats != nullptr) {
+    stats->drawn += result == TriangleResult::kDrawn ? 1u : 0u;
+    stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
+    stats->degenerate += result == TriangleResult::kDegenerate ? 1u : 0u;
+    stats->outside_guard_band += result == TriangleResult::kOutsideGuardBand ? 1u : 0u;
+    stats->outside_target += result == TriangleResult::kOutsideTarget ? 1u : 0u;
+  }
+  return result;
 }
 
 }  // namespace detail
@@ -151,27 +223,57 @@ template <int S = kDefaultSubpixelBits, class Format, class Depth>
 TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const RasterVertex& v0, const RasterVertex& v1,
                              const RasterVertex& v2, RasterStats* stats = nullptr) {
-  if (!target.valid()) {
-    return TriangleResult::kOutsideTarget;
-  }
-  const TargetBounds bounds{0, target.frame_width - 1, target.band_y0, target.band_end() - 1};
   TriangleSetup setup{};
-  const TriangleResult result = setup_triangle<S, Depth>(v0, v1, v2, state.cull, bounds, &setup);
-  if (stats != nullptr) {
-    stats->drawn += result == TriangleResult::kDrawn ? 1u : 0u;
-    stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
-    stats->degenerate += result == TriangleResult::kDegenerate ? 1u : 0u;
-    stats->outside_guard_band += result == TriangleResult::kOutsideGuardBand ? 1u : 0u;
-    stats->outside_target += result == TriangleResult::kOutsideTarget ? 1u : 0u;
-  }
+  const TriangleResult result =
+      detail::setup_for_target<S>(target, state, v0, v1, v2, &setup, stats);
   if (result != TriangleResult::kDrawn) {
     return result;
   }
-  if (state.shade == ShadeModel::kGouraud) {
-    detail::scan_triangle<S, true>(target, state, setup, v0, stats);
+  if (state.shade != ShadeModel::kFlat) {
+    detail::GouraudShading<S> shading{setup};
+    detail::scan_triangle<S>(target, state, setup, shading, stats);
   } else {
-    detail::scan_triangle<S, false>(target, state, setup, v0, stats);
+    detail::FlatShading shading{{detail::round_q16_clamped(int64_t{v0.r} << 8, 255),
+                                 detail::round_q16_clamped(int64_t{v0.g} << 8, 255),
+                                 detail::round_q16_clamped(int64_t{v0.b} << 8, 255)}};
+    detail::scan_triangle<S>(target, state, setup, shading, stats);
   }
+  return result;
+}
+
+/// Per-vertex values of N further varyings (raw integers, |value| < 2^31).
+template <int N>
+struct VertexVaryings {
+  int32_t v[N];
+};
+
+/// Draw one triangle whose pixel colour comes from `shader`: it is called once per pixel
+/// that passes the depth test, as shader(const int64_t (&values)[N], uint32_t rgb[3]), with
+/// the N varyings interpolated affinely in screen space at the pixel centre (raw units,
+/// rounded) and must write r, g, b in 0..255. The vertices' own colours are not used.
+/// Cost per pixel: N 64-bit adds plus the shader.
+template <int S = kDefaultSubpixelBits, int N, class Shader, class Format, class Depth>
+TriangleResult draw_triangle_varying(const RenderTarget<Format, Depth>& target,
+                                     const RasterState& state, const RasterVertex& v0,
+                                     const RasterVertex& v1, const RasterVertex& v2,
+                                     const VertexVaryings<N>& a0, const VertexVaryings<N>& a1,
+                                     const VertexVaryings<N>& a2, const Shader& shader,
+                                     RasterStats* stats = nullptr) {
+  TriangleSetup setup{};
+  const TriangleResult result =
+      detail::setup_for_target<S>(target, state, v0, v1, v2, &setup, stats);
+  if (result != TriangleResult::kDrawn) {
+    return result;
+  }
+  AttributePlane planes[N];
+  for (int i = 0; i < N; ++i) {
+    // |value| < 2^31, so with 8 extra fraction bits < 2^39: inside the plane bound 2^40.
+    planes[i] = make_attribute_plane<S>(setup, int64_t{a0.v[i]} * (1 << kVaryingFracBits),
+                                        int64_t{a1.v[i]} * (1 << kVaryingFracBits),
+                                        int64_t{a2.v[i]} * (1 << kVaryingFracBits));
+  }
+  detail::VaryingShading<S, N, Shader> shading{setup, planes, shader};
+  detail::scan_triangle<S>(target, state, setup, shading, stats);
   return result;
 }
 

@@ -54,6 +54,7 @@ struct AttributePlane {
 struct TriangleSetup {
   EdgeFunction edge[3];  ///< edge[k] is the edge opposite vertex k (its barycentric weight)
   int64_t area2;         ///< twice the signed area, > 0 after setup orders the vertices
+  bool swapped;          ///< setup exchanged vertices 1 and 2 to make area2 positive
   int32_t x0;
   int32_t y0;
   int32_t ix_min;  ///< inclusive range of pixel columns whose centres the box contains
@@ -168,6 +169,7 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   const RasterVertex& v2 = area2 > 0 ? in2 : in1;
   TriangleSetup& t = *out;
   t.area2 = area2 > 0 ? area2 : -area2;
+  t.swapped = area2 < 0;
   t.x0 = v0.x;
   t.y0 = v0.y;
   // Pixel i's centre is X = i * 2^S + 2^(S-1): columns with a centre in [xmin, xmax].
@@ -206,6 +208,15 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   t.b = detail::make_plane<S>(int64_t{v0.b} << 8, int64_t{v1.b} << 8, int64_t{v2.b} << 8, e1, e2,
                               t.area2);
   return TriangleResult::kDrawn;
+}
+
+/// The plane of a further attribute over a set-up triangle, from its values at the caller's
+/// vertices 0, 1, 2 (setup's reordering is applied here). Values must satisfy |a| <= 2^40.
+template <int S>
+inline AttributePlane make_attribute_plane(const TriangleSetup& t, int64_t a0, int64_t a1,
+                                           int64_t a2) {
+  return detail::make_plane<S>(a0, t.swapped ? a2 : a1, t.swapped ? a1 : a2, t.edge[1], t.edge[2],
+                               t.area2);
 }
 
 }  // namespace fxr

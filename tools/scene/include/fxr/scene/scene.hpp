@@ -67,7 +67,8 @@ struct Scene {
   Rgbd ambient_intensity{1, 1, 1};
   SpecularModel specular = SpecularModel::kBlinn;
   bool viewer_at_infinity = true;
-  ShadeModel shading = ShadeModel::kGouraud;
+  ShadeModel shading = ShadeModel::kGouraud;  ///< flat, Gouraud or Phong
+  bool perspective_correct = false;           ///< interpolate colour / normals over 1 / w
   bool cull_back_faces = true;
   std::array<uint8_t, 3> clear_colour{0, 0, 0};
   std::vector<ObjectDesc> objects;
