@@ -1,1 +1,34 @@
-# owned by the tools test suite
+# Tests of the host side: the exact decimal parser and triangle list, the file sinks, the
+# frame renderer, the demo scene, and the fxr binary end to end.
+add_executable(fxr_tools_tests
+  test_support.cpp
+  exact_decimal_test.cpp
+  triangle_list_test.cpp
+  file_sinks_test.cpp
+  frame_renderer_test.cpp
+  demo_scene_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app GTest::gtest_main)
+
+# The CLI tests run the real binary. Under a cross build it runs through the same emulator as
+# the tests themselves; the list is passed '|'-separated (a ';' would split the definition).
+string(REPLACE ";" "|" fxr_test_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+target_compile_definitions(fxr_tools_tests PRIVATE
+  FXR_TOOL_PATH="$<TARGET_FILE:fxr>"
+  FXR_TOOL_EMULATOR="${fxr_test_emulator}"
+  FXR_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_dependencies(fxr_tools_tests fxr)
+gtest_discover_tests(fxr_tools_tests TEST_PREFIX "tools." DISCOVERY_TIMEOUT 60)
+
+# The demo scene must stay freestanding: compile it with the core's bare-metal flags and,
+# where the compiler can, with no floating-point registers at all (any float is an error).
+include(CheckCXXCompilerFlag)
+add_library(fxr_demo_scene_freestanding OBJECT demo_scene_freestanding.cpp)
+target_link_libraries(fxr_demo_scene_freestanding PRIVATE fxr_app)
+target_compile_options(fxr_demo_scene_freestanding PRIVATE
+  -ffreestanding -fno-exceptions -fno-rtti -nostdinc++)
+check_cxx_compiler_flag(-mgeneral-regs-only FXR_HAVE_GENERAL_REGS_ONLY)
+if(FXR_HAVE_GENERAL_REGS_ONLY)
+  target_compile_options(fxr_demo_scene_freestanding PRIVATE -mgeneral-regs-only)
+endif()

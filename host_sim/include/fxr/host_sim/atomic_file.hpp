@@ -1,0 +1,29 @@
+// Whole-file I/O. Writes are atomic: the bytes go to a temporary file in the destination's
+// directory, which is flushed to disk (fsync) and then renamed over the destination, so a
+// reader sees the old file or the complete new one, never a partial one. On any failure the
+// temporary file is removed and nothing is left at the destination.
+#ifndef FXR_HOST_SIM_ATOMIC_FILE_HPP
+#define FXR_HOST_SIM_ATOMIC_FILE_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fxr/host_sim/status.hpp"
+
+namespace fxr::host_sim {
+
+/// Replace `path` with exactly `size` bytes of `data` (new files get mode 0666 & ~umask).
+Status write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size);
+
+inline Status write_file_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
+  return write_file_atomic(path, bytes.data(), bytes.size());
+}
+
+/// Read the whole of `path` into `out` (regular files only).
+Status read_file(const std::string& path, std::vector<uint8_t>* out);
+
+}  // namespace fxr::host_sim
+
+#endif  // FXR_HOST_SIM_ATOMIC_FILE_HPP

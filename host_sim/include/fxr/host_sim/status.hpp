@@ -1,0 +1,36 @@
+// The result of a host-side operation: ok, or an error carrying a complete message for the
+// user (it names the file and the OS error). Host code returns these instead of throwing.
+#ifndef FXR_HOST_SIM_STATUS_HPP
+#define FXR_HOST_SIM_STATUS_HPP
+
+#include <string>
+#include <utility>
+
+namespace fxr::host_sim {
+
+class [[nodiscard]] Status {
+ public:
+  /// The ok status.
+  Status() = default;
+
+  static Status error(std::string message) {
+    Status s;
+    s.failed_ = true;
+    s.message_ = std::move(message);
+    return s;
+  }
+
+  bool ok() const { return !failed_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  bool failed_ = false;
+  std::string message_;
+};
+
+/// "<path>: <what>: <strerror(errnum)>", the shape of every file error.
+Status os_error(const std::string& path, const std::string& what, int errnum);
+
+}  // namespace fxr::host_sim
+
+#endif  // FXR_HOST_SIM_STATUS_HPP

@@ -1,0 +1,175 @@
+// The triangle list parser: exact snapping of every field and file:line errors.
+#include "triangle_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace fxr::tools {
+namespace {
+
+struct Parsed {
+  Status status;
+  std::vector<RasterVertex> vertices;
+};
+
+Parsed parse(const std::string& text, int subpixel_bits = 8) {
+  std::istringstream in(text);
+  Parsed p;
+  p.status = parse_triangle_list(in, "scene.tris", subpixel_bits, &p.vertices);
+  return p;
+}
+
+/// A line whose first vertex's `x` is `x` (the rest is a valid triangle).
+std::string line_with_x(const std::string& x) {
+  return x + " 0 0 0 0 0  1 0 0 0 0 0  0 1 0 0 0 0\n";
+}
+
+constexpr const char* kValidLine =
+    "1.5 2.25 0.5 255 128 0.5   10 0 1 0 0 0   0.001953125 0.005859375 0 1 2 3\n";
+
+TEST(TriangleList, ParsesAndSnapsEveryField) {
+  const Parsed p = parse(kValidLine);
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  ASSERT_EQ(p.vertices.size(), 3u);
+  const RasterVertex& a = p.vertices[0];
+  EXPECT_EQ(a.x, 384);
+  EXPECT_EQ(a.y, 576);
+  EXPECT_EQ(a.z.raw(), 1 << 29);
+  EXPECT_EQ(a.r, 65280);
+  EXPECT_EQ(a.g, 32768);
+  EXPECT_EQ(a.b, 128);
+  const RasterVertex& b = p.vertices[1];
+  EXPECT_EQ(b.x, 2560);
+  EXPECT_EQ(b.y, 0);
+  EXPECT_EQ(b.z.raw(), 1 << 30);
+  const RasterVertex& c = p.vertices[2];
+  EXPECT_EQ(c.x, 0);  // 0.5 subpixel, a tie, to even
+  EXPECT_EQ(c.y, 2);  // 1.5 subpixels, a tie, to even
+  EXPECT_EQ(c.r, 256);
+  EXPECT_EQ(c.g, 512);
+  EXPECT_EQ(c.b, 768);
+}
+
+TEST(TriangleList, NegativePositionsAndOtherSubpixelBits) {
+  Parsed p = parse(line_with_x("-0.005859375"));
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices[0].x, -2);
+  p = parse(line_with_x("-2048"));
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices[0].x, -2048 * 256);
+  p = parse(line_with_x("0.09375"), 4);  // 1.5 / 16 px -> 2
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices[0].x, 2);
+  EXPECT_EQ(p.vertices[1].x, 16);
+}
+
+TEST(TriangleList, CommentsBlankLinesTabsAndCrlf) {
+  const std::string text = "# a scene\n\n   \t\n" + std::string(kValidLine) +
+                           "# another comment\r\n"
+                           "0\t0\t0\t0 0 0 4 0 0 0 0 0 0 4 0 0 0 0  # trailing comment\r\n";
+  const Parsed p = parse(text);
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices.size(), 6u);
+  EXPECT_EQ(p.vertices[4].x, 1024);
+}
+
+TEST(TriangleList, EmptyListIsValid) {
+  const Parsed p = parse("# nothing to draw\n");
+  ASSERT_TRUE(p.status.ok());
+  EXPECT_TRUE(p.vertices.empty());
+}
+
+TEST(TriangleList, ExponentsAreAccepted) {
+  const Parsed p = parse("1e1 2.5E-1 5e-1 2.55e2 0 0  1 0 0 0 0 0  0 1 0 0 0 0\n");
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices[0].x, 2560);
+  EXPECT_EQ(p.vertices[0].y, 64);
+  EXPECT_EQ(p.vertices[0].z.raw(), 1 << 29);
+  EXPECT_EQ(p.vertices[0].r, 65280);
+}
+
+/// The message must start with "scene.tris:<line>: " and contain `what`.
+void expect_error(const std::string& text, int line, const std::string& what) {
+  const Parsed p = parse(text);
+  ASSERT_FALSE(p.status.ok()) << text;
+  const std::string prefix = "scene.tris:" + std::to_string(line) + ": ";
+  EXPECT_EQ(p.status.message().rfind(prefix, 0), 0u) << p.status.message();
+  EXPECT_NE(p.status.message().find(what), std::string::npos) << p.status.message();
+  EXPECT_TRUE(p.vertices.empty());
+}
+
+TEST(TriangleList, WrongCountOfNumbers) {
+  expect_error("# c\n\n1 2 3\n", 3, "expected 18 numbers (3 vertices of x y z r g b), found 3");
+  expect_error(std::string(kValidLine) + "0 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0 7\n", 2, "found 19");
+}
+
+TEST(TriangleList, NotANumberNamesTheField) {
+  expect_error("0 0 0 0 abc 0 1 0 0 0 0 0 0 1 0 0 0 0\n", 1, "v0.g = 'abc' is not a number");
+  expect_error("0 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0x1\n", 1, "v2.b = '0x1' is not a number");
+  expect_error("0 0 0 0 0 0 1 0 0 0 0 0 0 1,5 0 0 0 0\n", 1, "v2.y = '1,5' is not a number");
+}
+
+TEST(TriangleList, NanAndInfinity) {
+  expect_error("nan 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0\n", 1, "v0.x = 'nan'");
+  expect_error("0 0 0 0 0 0 1 0 -inf 0 0 0 0 1 0 0 0 0\n", 1, "NaN and infinity are not allowed");
+}
+
+TEST(TriangleList, DepthOutOfRange) {
+  expect_error("0 0 1.0000001 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0\n", 1,
+               "v0.z = '1.0000001': depth "
+               "must be in [0, 1]");
+  expect_error("0 0 0 0 0 0 1 0 -0.0001 0 0 0 0 1 0 0 0 0\n", 1, "v1.z");
+  expect_error("0 0 0 0 0 0 1 0 0 0 0 0 0 1 2e0 0 0 0\n", 1, "v2.z");
+  EXPECT_TRUE(parse("0 0 -0 0 0 0 1 0 1 0 0 0 0 1 1.000 0 0 0\n").status.ok());
+}
+
+TEST(TriangleList, ColourOutOfRange) {
+  expect_error("0 0 0 255.001 0 0 1 0 0 0 0 0 0 1 0 0 0 0\n", 1,
+               "v0.r = '255.001': colour channels must be in [0, 255]");
+  expect_error("0 0 0 0 0 0 1 0 0 0 -1 0 0 1 0 0 0 0\n", 1, "v1.g");
+  expect_error("0 0 0 0 0 0 1 0 0 0 0 1e3 0 1 0 0 0 0\n", 1, "v1.b");
+}
+
+TEST(TriangleList, GuardBand) {
+  expect_error(line_with_x("2048"), 1, "v0.x = '2048' is outside the guard band");
+  expect_error(line_with_x("-2048.01"), 1, "outside the guard band");
+  expect_error(line_with_x("1e300"), 1, "outside the guard band");
+  // 2047 + 511/512 px is a tie between 2047 + 255/256 and 2048: it rounds to even, 2048,
+  // which is outside; 2047 + 255/256 itself is inside.
+  expect_error(line_with_x("2047.998046875"), 1, "outside the guard band");
+  const Parsed p = parse(line_with_x("2047.99609375"));
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices[0].x, 2048 * 256 - 1);
+  expect_error("0 3000 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0\n", 1, "v0.y");
+}
+
+TEST(TriangleList, LoadReportsMissingFiles) {
+  std::vector<RasterVertex> v;
+  const Status s = load_triangle_list("/nonexistent/dir/scene.tris", 8, &v);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "/nonexistent/dir/scene.tris: cannot open: No such file or directory");
+}
+
+TEST(TriangleList, LoadUsesThePathInErrors) {
+  test::TempDir dir;
+  const std::string path = dir.file("bad.tris");
+  test::write_text(path, std::string(kValidLine) + "1 2\n");
+  std::vector<RasterVertex> v;
+  const Status s = load_triangle_list(path, 8, &v);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message().rfind(path + ":2: ", 0), 0u) << s.message();
+  EXPECT_TRUE(v.empty());
+}
+
+TEST(TriangleList, RejectsBadSubpixelBits) {
+  EXPECT_FALSE(parse(kValidLine, 3).status.ok());
+  EXPECT_FALSE(parse(kValidLine, 9).status.ok());
+}
+
+}  // namespace
+}  // namespace fxr::tools

@@ -1,0 +1,184 @@
+// Band buffers and frame assembly for frame_renderer.cpp.
+//
+// The core renders into band-sized colour and depth buffers (as on a microcontroller with
+// little RAM); an assembler collects each finished band into the whole frame's planes and
+// finally decodes the frame to RGB888 for viewing.
+#ifndef FXR_TOOLS_FRAME_ASSEMBLY_HPP
+#define FXR_TOOLS_FRAME_ASSEMBLY_HPP
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "format_dispatch.hpp"
+#include "frame_renderer.hpp"
+#include "fxr/depth_buffer.hpp"
+#include "fxr/render_target.hpp"
+#include "fxr/ycgco420.hpp"
+
+namespace fxr::tools {
+
+/// Colour planes and a D16 buffer for `rows` rows of a `width`-pixel frame.
+template <class Format>
+class BandBuffers {
+ public:
+  BandBuffers(int32_t width, int32_t rows) : depth_(static_cast<std::size_t>(width) * rows) {
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      stride_[p] = Format::row_bytes(width, p);
+      plane_[p].assign(static_cast<std::size_t>(stride_[p]) * static_cast<std::size_t>(rows), 0);
+    }
+  }
+
+  /// The render target for frame rows [y0, y0 + rows) (rows <= the buffers' rows).
+  RenderTarget<Format, DepthD16> target(int32_t width, int32_t height, int32_t y0, int32_t rows) {
+    RenderTarget<Format, DepthD16> t;
+    t.frame_width = width;
+    t.frame_height = height;
+    t.band_y0 = y0;
+    t.band_rows = rows;
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      t.plane[p] = plane_[p].data();
+      t.plane_stride[p] = stride_[p];
+    }
+    t.depth = depth_.data();
+    return t;
+  }
+
+ private:
+  std::vector<uint8_t> plane_[3];
+  uint32_t stride_[3] = {0, 0, 0};
+  std::vector<uint16_t> depth_;
+};
+
+/// The frame of a format the core stores directly: whole-frame planes.
+template <class Format>
+class PlanarAssembler {
+ public:
+  PlanarAssembler(int32_t width, int32_t height) : width_(width), height_(height) {
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      stride_[p] = Format::row_bytes(width, p);
+      plane_[p].assign(static_cast<std::size_t>(stride_[p]) * static_cast<std::size_t>(height), 0);
+    }
+  }
+
+  void take_band(const RenderTarget<Format, DepthD16>& band) {
+    for (int32_t row = 0; row < band.band_rows; ++row) {
+      const PlaneRows src = band.rows_at(row);
+      const PlaneRows dst = frame_rows(band.band_y0 + row);
+      for (int p = 0; p < Format::kPlanes; ++p) {
+        std::memcpy(dst.row[p], src.row[p], stride_[p]);
+      }
+    }
+  }
+
+  void finish(RenderedFrame* out) {
+    out->raw.clear();
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      out->raw.insert(out->raw.end(), plane_[p].begin(), plane_[p].end());
+    }
+    out->rgb = host_sim::Image::make(width_, height_, 3, 8);
+    for (int32_t y = 0; y < height_; ++y) {
+      const PlaneRows rows = frame_rows(y);
+      for (int32_t x = 0; x < width_; ++x) {
+        const Rgb8 c = Format::load(rows, x);
+        out->rgb.set_sample(x, y, 0, c.r);
+        out->rgb.set_sample(x, y, 1, c.g);
+        out->rgb.set_sample(x, y, 2, c.b);
+      }
+    }
+  }
+
+ private:
+  PlaneRows frame_rows(int32_t y) {
+    PlaneRows r{{nullptr, nullptr, nullptr}};
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      r.row[p] = plane_[p].data() + static_cast<std::size_t>(y) * stride_[p];
+    }
+    return r;
+  }
+
+  int32_t width_;
+  int32_t height_;
+  std::vector<uint8_t> plane_[3];
+  uint32_t stride_[3] = {0, 0, 0};
+};
+
+/// YCgCo 4:2:0: RGB888 bands streamed row by row through the core's encoder.
+class Ycgco420Assembler {
+ public:
+  Ycgco420Assembler(int32_t width, int32_t height)
+      : width_(width),
+        height_(height),
+        chroma_width_((width + 1) / 2),
+        chroma_height_((height + 1) / 2),
+        y_(static_cast<std::size_t>(width) * height),
+        cg_(static_cast<std::size_t>(chroma_width_) * chroma_height_),
+        co_(cg_.size()),
+        pending_(3 * static_cast<std::size_t>(width)),
+        encoder_(Ycgco420Planes{y_.data(), cg_.data(), co_.data(), static_cast<uint32_t>(width),
+                                static_cast<uint32_t>(chroma_width_)},
+                 width, height, pending_.data()) {}
+  // The encoder points into the vectors: the object must stay where it was built.
+  Ycgco420Assembler(const Ycgco420Assembler&) = delete;
+  Ycgco420Assembler& operator=(const Ycgco420Assembler&) = delete;
+  Ycgco420Assembler(Ycgco420Assembler&&) = delete;
+  Ycgco420Assembler& operator=(Ycgco420Assembler&&) = delete;
+  ~Ycgco420Assembler() = default;
+
+  void take_band(const RenderTarget<FormatRgb888, DepthD16>& band) {
+    for (int32_t row = 0; row < band.band_rows; ++row) {
+      // Rows arrive in frame order because bands do, so push_row cannot fail here.
+      static_cast<void>(encoder_.push_row(band.band_y0 + row, band.rows_at(row).row[0]));
+    }
+  }
+
+  /// The view upsamples chroma by nearest neighbour: pixel (x, y) uses sample (x/2, y/2).
+  void finish(RenderedFrame* out) {
+    out->raw.clear();
+    out->raw.insert(out->raw.end(), y_.begin(), y_.end());
+    out->raw.insert(out->raw.end(), cg_.begin(), cg_.end());
+    out->raw.insert(out->raw.end(), co_.begin(), co_.end());
+    out->rgb = host_sim::Image::make(width_, height_, 3, 8);
+    for (int32_t y = 0; y < height_; ++y) {
+      for (int32_t x = 0; x < width_; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y / 2) * chroma_width_ + x / 2;
+        const Rgb8 rgb =
+            ycgco_to_rgb(Ycgco8{y_[static_cast<std::size_t>(y) * width_ + x], cg_[c], co_[c]});
+        out->rgb.set_sample(x, y, 0, rgb.r);
+        out->rgb.set_sample(x, y, 1, rgb.g);
+        out->rgb.set_sample(x, y, 2, rgb.b);
+      }
+    }
+  }
+
+ private:
+  int32_t width_;
+  int32_t height_;
+  int32_t chroma_width_;
+  int32_t chroma_height_;
+  std::vector<uint8_t> y_;
+  std::vector<uint8_t> cg_;
+  std::vector<uint8_t> co_;
+  std::vector<uint8_t> pending_;
+  Ycgco420Encoder encoder_;
+};
+
+/// What the core renders into and which assembler collects it, per dispatch tag.
+template <class Tag>
+struct OutputTraits;
+
+template <class F>
+struct OutputTraits<CoreFormat<F>> {
+  using RasterFormat = F;
+  using Assembler = PlanarAssembler<F>;
+};
+
+template <>
+struct OutputTraits<Ycgco420Output> {
+  using RasterFormat = FormatRgb888;
+  using Assembler = Ycgco420Assembler;
+};
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_FRAME_ASSEMBLY_HPP

@@ -1,0 +1,45 @@
+// Renders a list of snapped triangles into a whole frame, band by band, in any of the
+// output formats: the host side of what a panel's firmware does, kept as plain data so the
+// commands can write it to files.
+#ifndef FXR_TOOLS_FRAME_RENDERER_HPP
+#define FXR_TOOLS_FRAME_RENDERER_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "format_dispatch.hpp"
+#include "fxr/host_sim/image.hpp"
+#include "fxr/host_sim/status.hpp"
+#include "fxr/raster_types.hpp"
+#include "fxr/scan_conversion.hpp"
+
+namespace fxr::tools {
+
+using host_sim::Status;
+
+/// Black background, depth cleared to 1.0 (D16), test LESS, no culling, Gouraud.
+struct RenderRequest {
+  const RasterVertex* vertices = nullptr;  ///< consecutive triples, snapped to subpixel_bits
+  std::size_t vertex_count = 0;  ///< a multiple of 3 (a trailing partial triangle is ignored)
+  int32_t width = 0;             ///< 1..2048
+  int32_t height = 0;            ///< 1..2048
+  FormatId format = FormatId::kRgb565;
+  bool dither = false;
+  int32_t band_height = 0;  ///< rows per band; <= 0 or >= height renders the frame whole
+  int subpixel_bits = 8;    ///< 4..8
+};
+
+struct RenderedFrame {
+  std::vector<uint8_t> raw;  ///< the format's bytes, planes concatenated, rows unpadded
+  host_sim::Image rgb;       ///< RGB888 decoded through the format (what the panel shows)
+  host_sim::Image depth;     ///< the D16 buffer as a 16-bit grey image
+  RasterStats stats;         ///< per frame: each triangle counted once, fragments of all bands
+};
+
+/// Render the request into `out`; fails only on an invalid request.
+Status render_frame(const RenderRequest& request, RenderedFrame* out);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_FRAME_RENDERER_HPP

@@ -1,0 +1,96 @@
+#include "raster_command.hpp"
+
+#include <vector>
+
+#include "frame_renderer.hpp"
+#include "fxr/host_sim/atomic_file.hpp"
+#include "fxr/host_sim/image_file.hpp"
+#include "triangle_list.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// The image outputs must have an extension whose file type holds the image (RGB for the
+/// frame, grey for depth); checked before rendering so a typo writes nothing.
+Status check_image_output(const std::string& path, int channels, const char* what) {
+  host_sim::ImageFileType type{};
+  Status s = host_sim::image_file_type(path, &type);
+  if (!s.ok()) {
+    return s;
+  }
+  if (!host_sim::file_type_holds(type, channels)) {
+    return Status::error(path + ": the " + std::string(what) + " must be " +
+                         (channels == 3 ? ".ppm or .png" : ".pgm or .png"));
+  }
+  return Status();
+}
+
+Status check_options(const RasterOptions& o) {
+  if (o.subpixel_bits < 4 || o.subpixel_bits > 8) {
+    return Status::error("--subpixel-bits must be 4..8");
+  }
+  if (o.band_height < 0) {
+    return Status::error("--band-height must be positive");
+  }
+  Status s = check_image_output(o.output, 3, "frame output");
+  if (s.ok() && !o.depth_output.empty()) {
+    s = check_image_output(o.depth_output, 1, "depth output");
+  }
+  return s;
+}
+
+Status write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
+  Status s = host_sim::write_image(o.output, frame.rgb);
+  if (s.ok() && !o.depth_output.empty()) {
+    s = host_sim::write_image(o.depth_output, frame.depth);
+  }
+  if (s.ok() && !o.raw_output.empty()) {
+    s = host_sim::write_file_atomic(o.raw_output, frame.raw);
+  }
+  return s;
+}
+
+void print_summary(const RasterOptions& o, std::size_t triangles, const RasterStats& st,
+                   std::ostream& err) {
+  err << "fxr raster: " << o.input << ": " << triangles << " triangles: " << st.drawn << " drawn, "
+      << st.culled << " culled, " << st.degenerate << " degenerate, " << st.outside_guard_band
+      << " outside the guard band; " << st.fragments << " fragments, " << st.written
+      << " passed the depth test (" << o.size.width << "x" << o.size.height << " "
+      << format_info(o.format).name << ")\n";
+}
+
+}  // namespace
+
+int run_raster(const RasterOptions& options, std::ostream& err) {
+  Status s = check_options(options);
+  std::vector<RasterVertex> vertices;
+  if (s.ok()) {
+    s = load_triangle_list(options.input, options.subpixel_bits, &vertices);
+  }
+  RenderedFrame frame;
+  if (s.ok()) {
+    RenderRequest request;
+    request.vertices = vertices.data();
+    request.vertex_count = vertices.size();
+    request.width = options.size.width;
+    request.height = options.size.height;
+    request.format = options.format;
+    request.dither = options.dither;
+    request.band_height = options.band_height;
+    request.subpixel_bits = options.subpixel_bits;
+    s = render_frame(request, &frame);
+  }
+  if (s.ok()) {
+    s = write_outputs(options, frame);
+  }
+  if (!s.ok()) {
+    err << s.message() << "\n";
+    return 1;
+  }
+  if (options.verbose) {
+    print_summary(options, vertices.size() / 3, frame.stats, err);
+  }
+  return 0;
+}
+
+}  // namespace fxr::tools

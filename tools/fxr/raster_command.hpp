@@ -1,0 +1,33 @@
+// `fxr raster`: render a screen-space triangle list (triangle_list.hpp) into image files.
+#ifndef FXR_TOOLS_RASTER_COMMAND_HPP
+#define FXR_TOOLS_RASTER_COMMAND_HPP
+
+#include <ostream>
+#include <string>
+
+#include "format_dispatch.hpp"
+#include "frame_size.hpp"
+
+namespace fxr::tools {
+
+struct RasterOptions {
+  std::string input;         ///< the triangle list
+  FrameSize size;            ///< 1..2048 each side
+  std::string output;        ///< .ppm or .png: the frame decoded to RGB888
+  std::string depth_output;  ///< optional .pgm or .png: D16 as 16-bit grey
+  std::string raw_output;    ///< optional: the format's bytes, planes concatenated
+  FormatId format = FormatId::kRgb565;
+  bool dither = false;    ///< no effect on formats with 8 or more bits per channel
+  int band_height = 0;    ///< rows per band; 0 (or >= height) renders the frame whole
+  int subpixel_bits = 8;  ///< 4..8
+  bool verbose = false;   ///< one-line summary on `err`
+};
+
+/// Run the command; errors go to `err` as one line naming the file (and line) at fault.
+/// Nothing is written unless the input parses and every output name is acceptable.
+/// Returns the process exit status: 0 on success, 1 on any error.
+int run_raster(const RasterOptions& options, std::ostream& err);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_RASTER_COMMAND_HPP

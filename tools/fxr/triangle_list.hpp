@@ -1,0 +1,36 @@
+// The screen-space triangle list read by `fxr raster`.
+//
+// Text, one triangle per line: 18 numbers, three vertices of `x y z r g b`, separated by
+// blanks (spaces, tabs). x, y are pixels (y down, origin at the frame's top-left corner),
+// z is window depth in [0, 1], r g b are 0..255; decimals and exponents ("1.5", "2e1") are
+// allowed. '#' starts a comment that runs to the end of the line; blank lines are skipped.
+//
+// Conversion is exact (see exact_decimal.hpp): x, y snap to S subpixel bits and z to Q1.30,
+// r, g, b to Q8.8, all rounding half to even of the decimal value. x and y must snap into
+// the guard band [-2048, 2048) px, the range the core rasterizes exactly.
+#ifndef FXR_TOOLS_TRIANGLE_LIST_HPP
+#define FXR_TOOLS_TRIANGLE_LIST_HPP
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "fxr/host_sim/status.hpp"
+#include "fxr/raster_types.hpp"
+
+namespace fxr::tools {
+
+using host_sim::Status;
+
+/// Parse a whole list. `name` is the file name used in errors, which read
+/// "<name>:<line>: <what was wrong>". On error `out` is left empty.
+Status parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
+                           std::vector<RasterVertex>* out);
+
+/// Open `path` and parse it.
+Status load_triangle_list(const std::string& path, int subpixel_bits,
+                          std::vector<RasterVertex>* out);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_TRIANGLE_LIST_HPP
