@@ -1,1 +1,23 @@
-# owned by the core test suite
+# The core's GoogleTest suites, one executable per area of the core. Every test is registered
+# with CTest under the prefix "core." (ctest -R '^core\.' runs them all); the target
+# fxr_core_tests builds them all.
+set(FXR_CORE_TESTS
+    fixed_math
+    pixel_formats
+    ycgco
+    fill_rule
+    watertight
+    interpolation
+    depth
+    bands)
+
+add_custom_target(fxr_core_tests)
+
+foreach(suite IN LISTS FXR_CORE_TESTS)
+  set(target fxr_core_${suite}_test)
+  add_executable(${target} ${suite}_test.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE fxr_core GTest::gtest_main)
+  gtest_discover_tests(${target} TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+  add_dependencies(fxr_core_tests ${target})
+endforeach()

@@ -40,9 +40,17 @@ constexpr Int saturate_to(int64_t v) {
 }
 
 /// v / 2^shift rounded to nearest, ties toward +infinity (floor(v / 2^shift + 1/2)).
-/// For shift <= 0 this is an exact left shift. Requires |v| < 2^62 for shift > 0.
+/// For shift <= 0 (down to -63) this is an exact left shift, saturated to the int64 range
+/// when v * 2^-shift does not fit (callers saturate further to their type). Requires
+/// |v| < 2^62 for shift > 0.
 constexpr int64_t shift_round(int64_t v, int shift) {
   if (shift <= 0) {
+    if (v > (INT64_MAX >> -shift)) {
+      return INT64_MAX;
+    }
+    if (v < (INT64_MIN >> -shift)) {
+      return INT64_MIN;
+    }
     return static_cast<int64_t>(static_cast<uint64_t>(v) << -shift);
   }
   // Arithmetic right shift of (v + half): floor division by 2^shift (GCC/Clang on every
@@ -72,10 +80,10 @@ class Fixed {
                                      : i < (FixedLimits<Int>::min >> F)    ? FixedLimits<Int>::min
                                                                            : i * (int64_t{1} << F)));
   }
-  /// The exact ratio num / den rounded to this format (ties away from zero).
+  /// The exact ratio num / den rounded to this format (ties away from zero); den == 0
+  /// saturates toward the sign of num (0 for 0 / 0).
   static constexpr Fixed from_ratio(int64_t num, int64_t den) {
-    return from_raw(saturate_to<Int>(den < 0 ? mul_div_round(-num, int64_t{1} << F, -den)
-                                             : mul_div_round(num, int64_t{1} << F, den)));
+    return from_raw(saturate_to<Int>(mul_div_round(num, int64_t{1} << F, den)));
   }
   constexpr Int raw() const { return raw_; }
 
@@ -130,9 +138,8 @@ constexpr Out fixed_div(Fixed<IA, FA> a, Fixed<IB, FB> b) {
   constexpr int shift = Out::kFracBits - FA + FB;
   static_assert(Out::kFracBits - FA + FB >= 0 && Out::kFracBits - FA + FB < 63,
                 "fixed_div: output format too coarse for these operands");
-  const int64_t num = b.raw() < 0 ? -int64_t{a.raw()} : int64_t{a.raw()};
-  const int64_t den = b.raw() < 0 ? -int64_t{b.raw()} : int64_t{b.raw()};
-  return Out::from_raw(saturate_to<R>(mul_div_round(num, int64_t{1} << shift, den)));
+  return Out::from_raw(
+      saturate_to<R>(mul_div_round(int64_t{a.raw()}, int64_t{1} << shift, int64_t{b.raw()})));
 }
 
 /// 1 / a in the format of Out. Nearest, ties away from zero; 1 / 0 saturates to max.

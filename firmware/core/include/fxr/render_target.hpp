@@ -71,6 +71,12 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
     for (int32_t x = 0; x < t.frame_width; ++x) {
       Format::store(rows, x, wy, colour.r, colour.g, colour.b);
     }
+    // Formats that pack several pixels a byte (Gray4) share the row's last byte with a
+    // padding pixel when the width is odd: clear it too, so the bytes never depend on what
+    // the buffer held before.
+    if (Format::row_bytes(t.frame_width + 1, 0) == Format::row_bytes(t.frame_width, 0)) {
+      Format::store(rows, t.frame_width, wy, colour.r, colour.g, colour.b);
+    }
     if constexpr (Depth::kEnabled) {
       typename Depth::value_type* d = t.depth + static_cast<uint32_t>(row) * static_cast<uint32_t>(t.frame_width);
       for (int32_t x = 0; x < t.frame_width; ++x) {

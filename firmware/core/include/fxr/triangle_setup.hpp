@@ -3,9 +3,9 @@
 // struct between them.
 //
 // Guard band and overflow bounds (S = subpixel bits, 4 <= S <= 8):
-//   vertex coordinates      |x|, |y| <= 2^(11+S)            (the guard band, +-2048 px)
-//   edge coefficients a, b  |a|, |b| <  2^(12+S) <= 2^20    (differences of two coordinates)
-//   twice the area          |area2|  <  2 * 2^(24+2S) <= 2^41
+//   vertex coordinates      |x|, |y| <= 2^(11+S)            (the guard band [-2048, 2048) px)
+//   edge coefficients a, b  |a|, |b| <= 2^(12+S) <= 2^20    (differences of two coordinates)
+//   twice the area          |area2|  <= 2 * 2^(24+2S) <= 2^41
 //   edge value at a pixel   |E|      <  2^(25+2S) + 2 <= 2^42 for pixel centres in the frame
 //                                                         (frame side <= 2048 px)
 //   edge step per pixel     |A| = |a| * 2^S < 2^(12+2S) <= 2^28
@@ -14,8 +14,10 @@
 // Attributes are carried in Q.16 of their output unit (8-bit colour LSB, depth LSB):
 //   value       colour <= 2^24, D24 depth <= 2^40
 //   gradient    round((d1 * a1 + d2 * a2) * 2^S / area2) per pixel: the numerator < 2^61;
-//               the quotient saturates at +-2^63, which only happens when no two adjacent
-//               pixel centres can both be inside (their values differ by at most the range).
+//               the quotient is clamped to +-2^62, which only happens when no two adjacent
+//               pixel centres can both be inside (their values differ by at most the range),
+//               so the one step the scan takes past a span's last pixel (value < 2^41, plus
+//               the gradient) cannot overflow int64.
 #ifndef FXR_TRIANGLE_SETUP_HPP
 #define FXR_TRIANGLE_SETUP_HPP
 
@@ -103,9 +105,15 @@ inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2, const EdgeF
   p.at_v0 = a0;
   p.d1 = a1 - a0;
   p.d2 = a2 - a0;
-  // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file).
-  p.ddx = mul_div_round(p.d1 * e1.a + p.d2 * e2.a, int64_t{1} << S, area2);
-  p.ddy = mul_div_round(p.d1 * e1.b + p.d2 * e2.b, int64_t{1} << S, area2);
+  // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file). A gradient
+  // beyond +-2^62 (a sliver of tiny area) is clamped there: such a plane has at most one
+  // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
+  constexpr int64_t kGradientLimit = int64_t{1} << 62;
+  auto clamp_gradient = [](int64_t g) {
+    return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
+  };
+  p.ddx = clamp_gradient(mul_div_round(p.d1 * e1.a + p.d2 * e2.a, int64_t{1} << S, area2));
+  p.ddy = clamp_gradient(mul_div_round(p.d1 * e1.b + p.d2 * e2.b, int64_t{1} << S, area2));
   // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
   // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
   constexpr int64_t kDirectLimit = int64_t{1} << 40;

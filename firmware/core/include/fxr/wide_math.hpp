@@ -43,9 +43,9 @@ constexpr U128 mul_u64_wide(uint64_t a, uint64_t b) {
   return r;
 }
 
-/// Quotient and remainder of a 128-bit value by a 64-bit divisor d > 0, quotient saturated
-/// to UINT64_MAX when it does not fit (callers saturate further). Shift-subtract, 128 steps
-/// at most; only reached when the operands do not fit the 64-bit fast path.
+/// Quotient (all 128 bits) and remainder of a 128-bit value by a 64-bit divisor d > 0.
+/// Shift-subtract, 128 steps at most; only reached when the operands do not fit the 64-bit
+/// fast path. Callers saturate when the quotient's high half is not zero.
 constexpr U128 divmod_u128_u64(U128 n, uint64_t d, uint64_t* rem) {
   if (n.hi == 0) {
     *rem = n.lo % d;
@@ -80,20 +80,14 @@ constexpr int64_t saturate_signed(uint64_t magnitude, bool negative) {
   return magnitude > kMax ? INT64_MAX : static_cast<int64_t>(magnitude);
 }
 
-/// round(a * b / d) for d > 0, ties away from zero, saturated to the int64 range.
-/// Exact for every int64 input (the product is formed in 128 bits when it does not fit
-/// in 63). Cost: one 64-bit divide on the fast path.
-constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
-  const bool negative = (a < 0) != (b < 0);
-  const uint64_t ua = abs_u64(a);
-  const uint64_t ub = abs_u64(b);
-  const uint64_t ud = static_cast<uint64_t>(d);
+/// round(ua * ub / ud) with the given sign, ties away from zero, saturated to int64; ud > 0.
+constexpr int64_t mul_div_round_magnitude(uint64_t ua, uint64_t ub, uint64_t ud, bool negative) {
   // Fast path: the product and the rounding addend fit in 63 bits.
   if (bit_width_u64(ua) + bit_width_u64(ub) <= 62) {
     const uint64_t p = ua * ub;
     const uint64_t q = p / ud;
     const uint64_t r = p % ud;
-    // Round half away from zero: up when 2r >= d (r < d < 2^63, so 2r does not overflow).
+    // Round half away from zero: up when 2r >= d, compared as r >= d - r (no overflow).
     const uint64_t mag = q + (r >= ud - r ? 1u : 0u);
     return saturate_signed(mag, negative);
   }
@@ -110,10 +104,20 @@ constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
   return saturate_signed(mag, negative);
 }
 
-/// round(n / d) for d != 0, ties away from zero.
-constexpr int64_t div_round(int64_t n, int64_t d) {
-  return d < 0 ? mul_div_round(-n, 1, -d) : mul_div_round(n, 1, d);
+/// round(a * b / d), ties away from zero, saturated to the int64 range. Exact for every
+/// int64 input (the product is formed in 128 bits when it does not fit in 63); d == 0 gives
+/// 0 when a * b == 0 and the int64 limit of the product's sign otherwise. Cost: one 64-bit
+/// divide on the fast path.
+constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
+  const bool negative = ((a < 0) != (b < 0)) != (d < 0);
+  if (d == 0) {
+    return a == 0 || b == 0 ? 0 : saturate_signed(UINT64_MAX, (a < 0) != (b < 0));
+  }
+  return mul_div_round_magnitude(abs_u64(a), abs_u64(b), abs_u64(d), negative);
 }
+
+/// round(n / d), ties away from zero, saturated; d == 0 as in mul_div_round.
+constexpr int64_t div_round(int64_t n, int64_t d) { return mul_div_round(n, 1, d); }
 
 /// round(n / d) for d > 0, ties to even (the snapping rule). Requires |n| < 2^63.
 constexpr int64_t div_round_half_even(int64_t n, int64_t d) {

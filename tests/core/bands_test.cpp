@@ -1,0 +1,191 @@
+// Band rendering (contract rule 8): a scene of many overlapping random triangles with LESS on
+// D16, rendered whole and band by band at band heights 1, 2, 3, 5, 7, 13, 16, 240 and the whole
+// height, gives byte-identical colour planes and depth buffers in every output format —
+// including the dithered ones, whose pattern is keyed to window coordinates — and identical
+// YCgCo 4:2:0 planes when the Ycgco420Encoder is fed RGB888 rows band by band.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "raster_test_support.hpp"
+
+namespace fxr_test {
+namespace {
+
+using fxr::ByteOrder;
+using fxr::DepthD16;
+
+constexpr int32_t kWidth = 67;  // odd: Gray4's last byte holds one pixel, 4:2:0 an odd column
+constexpr int32_t kHeight = 250;
+constexpr int32_t kBandHeights[] = {1, 2, 3, 5, 7, 13, 16, 240, kHeight};
+const fxr::Rgb8 kClear{20, 40, 60};
+
+/// The scene as consecutive vertex triples (the layout draw_triangles takes).
+const std::vector<RasterVertex>& scene() {
+  static const std::vector<RasterVertex> vertices = [] {
+    Rng rng(501);
+    const Shape shapes[] = {Shape::kTiny,      Shape::kMedium,     Shape::kMedium,
+                            Shape::kLarge,     Shape::kHuge,       Shape::kSliver,
+                            Shape::kOnCentres, Shape::kRightAngle, Shape::kLongSliver};
+    std::vector<RasterVertex> v;
+    for (int i = 0; i < 150; ++i) {
+      const Tri t = random_triangle<8>(rng, shapes[i % 9], kWidth, kHeight);
+      v.insert(v.end(), t.v, t.v + 3);
+    }
+    return v;
+  }();
+  return vertices;
+}
+
+uint32_t scene_triangles() { return static_cast<uint32_t>(scene().size() / 3); }
+
+/// Planes and depth of a whole frame, assembled from bands when needed.
+struct FrameBytes {
+  std::vector<uint8_t> plane[3];
+  std::vector<uint16_t> depth;
+  fxr::RasterStats stats;
+};
+
+template <class Format>
+FrameBytes render_whole() {
+  Surface<Format, DepthD16> s(kWidth, kHeight);
+  fxr::clear_target(s.target(), kClear);
+  FrameBytes f;
+  fxr::draw_triangles<8>(s.target(), fxr::RasterState{}, scene().data(), scene_triangles(),
+                         &f.stats);
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    f.plane[p] = s.plane(p);
+  }
+  f.depth = s.depth();
+  return f;
+}
+
+template <class Format>
+FrameBytes render_in_bands(int32_t band_height) {
+  FrameBytes f;
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    f.plane[p].reserve(static_cast<size_t>(Format::row_bytes(kWidth, p)) * kHeight);
+  }
+  for (int32_t y0 = 0; y0 < kHeight; y0 += band_height) {
+    const int32_t rows = std::min(band_height, kHeight - y0);
+    Surface<Format, DepthD16> band(kWidth, kHeight, y0, rows);
+    fxr::clear_target(band.target(), kClear);
+    fxr::draw_triangles<8>(band.target(), fxr::RasterState{}, scene().data(), scene_triangles(),
+                           &f.stats);
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      f.plane[p].insert(f.plane[p].end(), band.plane(p).begin(), band.plane(p).end());
+    }
+    f.depth.insert(f.depth.end(), band.depth().begin(), band.depth().end());
+  }
+  return f;
+}
+
+/// Byte-compares two buffers; on a difference names the first offset, its row and the bytes.
+template <class T>
+::testing::AssertionResult SameBytes(const std::vector<T>& whole, const std::vector<T>& banded,
+                                     size_t row_elems, const std::string& what) {
+  if (whole.size() != banded.size()) {
+    return ::testing::AssertionFailure()
+           << what << ": sizes " << whole.size() << " vs " << banded.size();
+  }
+  const auto diff = std::mismatch(whole.begin(), whole.end(), banded.begin());
+  if (diff.first == whole.end()) {
+    return ::testing::AssertionSuccess();
+  }
+  const size_t at = static_cast<size_t>(diff.first - whole.begin());
+  const size_t count = static_cast<size_t>(
+      std::inner_product(whole.begin(), whole.end(), banded.begin(), size_t{0}, std::plus<>(),
+                         [](T a, T b) { return a != b ? size_t{1} : size_t{0}; }));
+  return ::testing::AssertionFailure()
+         << what << ": first difference at element offset " << at << " (row " << at / row_elems
+         << ", element " << at % row_elems << " of the row): whole frame " << +*diff.first
+         << ", banded " << +*diff.second << "; " << count << " elements differ";
+}
+
+template <class Format>
+class Bands : public ::testing::Test {};
+
+using AllFormats = ::testing::Types<
+    fxr::FormatRgb565<ByteOrder::kNative, false>, fxr::FormatRgb565<ByteOrder::kNative, true>,
+    fxr::FormatRgb565<ByteOrder::kBigEndian, false>, fxr::FormatRgb565<ByteOrder::kBigEndian, true>,
+    fxr::FormatRgb666<false>, fxr::FormatRgb666<true>, fxr::FormatRgb888, fxr::FormatXrgb8888,
+    fxr::FormatGray8, fxr::FormatGray4<false>, fxr::FormatGray4<true>, fxr::FormatYcgco444,
+    fxr::FormatYcgcoRe444, fxr::FormatYcgcoRo444>;
+
+TYPED_TEST_SUITE(Bands, AllFormats);
+
+TYPED_TEST(Bands, EveryBandHeightGivesTheWholeFramesBytes) {
+  using Format = TypeParam;
+  const FrameBytes whole = render_whole<Format>();
+  ASSERT_GT(whole.stats.written, 5000u) << "the scene should draw a good number of pixels";
+  ASSERT_GT(whole.stats.fragments, whole.stats.written) << "and hide some behind others";
+  for (const int32_t bh : kBandHeights) {
+    const FrameBytes banded = render_in_bands<Format>(bh);
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      std::ostringstream what;
+      what << "band height " << bh << ", plane " << p;
+      EXPECT_TRUE(
+          SameBytes(whole.plane[p], banded.plane[p], Format::row_bytes(kWidth, p), what.str()));
+    }
+    EXPECT_TRUE(SameBytes(whole.depth, banded.depth, kWidth,
+                          "band height " + std::to_string(bh) + ", D16"));
+    EXPECT_EQ(banded.stats.fragments, whole.stats.fragments) << "band height " << bh;
+    EXPECT_EQ(banded.stats.written, whole.stats.written) << "band height " << bh;
+  }
+}
+
+struct Planes420 {
+  std::vector<uint8_t> y;
+  std::vector<uint8_t> cg;
+  std::vector<uint8_t> co;
+};
+
+/// RGB888 rows of the frame, rendered whole (band_height = kHeight) or in bands, fed to the
+/// 4:2:0 encoder as each band completes.
+Planes420 encode_420(int32_t band_height) {
+  const int32_t cw = (kWidth + 1) / 2;
+  const int32_t ch = (kHeight + 1) / 2;
+  Planes420 out{std::vector<uint8_t>(static_cast<size_t>(kWidth * kHeight)),
+                std::vector<uint8_t>(static_cast<size_t>(cw * ch)),
+                std::vector<uint8_t>(static_cast<size_t>(cw * ch))};
+  std::vector<uint8_t> pending(3 * kWidth);
+  fxr::Ycgco420Encoder enc(
+      fxr::Ycgco420Planes{out.y.data(), out.cg.data(), out.co.data(), static_cast<uint32_t>(kWidth),
+                          static_cast<uint32_t>(cw)},
+      kWidth, kHeight, pending.data());
+  for (int32_t y0 = 0; y0 < kHeight; y0 += band_height) {
+    const int32_t rows = std::min(band_height, kHeight - y0);
+    Surface<fxr::FormatRgb888, DepthD16> band(kWidth, kHeight, y0, rows);
+    fxr::clear_target(band.target(), kClear);
+    fxr::draw_triangles<8>(band.target(), fxr::RasterState{}, scene().data(), scene_triangles());
+    for (int32_t y = y0; y < y0 + rows; ++y) {
+      EXPECT_TRUE(enc.push_row(y, band.row(0, y))) << "row " << y;
+    }
+  }
+  return out;
+}
+
+TEST(Ycgco420Bands, EncoderFedFromRgb888BandsGivesTheWholeFramesPlanes) {
+  const Planes420 whole = encode_420(kHeight);
+  const int32_t cw = (kWidth + 1) / 2;
+  // The whole-frame planes follow the definition: Y is Gray8's value of each pixel.
+  const FrameBytes gray = render_whole<fxr::FormatGray8>();
+  EXPECT_TRUE(SameBytes(gray.plane[0], whole.y, kWidth, "4:2:0 Y vs Gray8"));
+  for (const int32_t bh : kBandHeights) {
+    const Planes420 banded = encode_420(bh);
+    const std::string tag = "band height " + std::to_string(bh);
+    EXPECT_TRUE(SameBytes(whole.y, banded.y, kWidth, tag + ", Y"));
+    EXPECT_TRUE(SameBytes(whole.cg, banded.cg, cw, tag + ", Cg"));
+    EXPECT_TRUE(SameBytes(whole.co, banded.co, cw, tag + ", Co"));
+  }
+}
+
+}  // namespace
+}  // namespace fxr_test
