@@ -1,0 +1,103 @@
+// A whole simulated display: the panel's driver talking over a simulated SPI link (and pins)
+// to the emulator of that panel, with a damage-tracking frame buffer in front. This is what
+// `fxr run --display <name>` renders into; after each frame it reports what the link carried.
+//
+//   std::unique_ptr<SimulatedDisplay> sim;
+//   Status s = SimulatedDisplay::create(config, &sim);   // unknown name -> error naming them
+//   s = sim->init();                                     // reset + init through the emulator
+//   sim->display().write_rect(...); s = sim->present();  // flush, check the protocol
+//   sim->glass()  -> what the glass shows;  sim->last_frame(), sim->summary()
+#ifndef FXR_HOST_SIM_PANELS_SIMULATED_DISPLAY_HPP
+#define FXR_HOST_SIM_PANELS_SIMULATED_DISPLAY_HPP
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fxr/hal/damage_tracking_display.hpp"
+#include "fxr/host_sim/image.hpp"
+#include "fxr/host_sim/panels/panel_catalog.hpp"
+#include "fxr/host_sim/panels/panel_emulator.hpp"
+#include "fxr/host_sim/panels/sim_clock.hpp"
+#include "fxr/host_sim/panels/sim_pins.hpp"
+#include "fxr/host_sim/panels/sim_spi_link.hpp"
+#include "fxr/host_sim/status.hpp"
+
+namespace fxr::host_sim {
+
+struct SimulatedDisplayConfig {
+  std::string panel = "st7789-240x240";
+  uint64_t sck_hz = 62'500'000;
+  size_t max_transfer_bytes = 4096;  ///< spidev's default bufsiz
+  hal::Rotation rotation = hal::Rotation::k0;
+  bool damage_tracking = true;  ///< false: every frame is sent whole
+  bool reset_pin = true;        ///< false: the driver resets in software
+};
+
+/// What one present() put on the link.
+struct FrameLink {
+  LinkCounters link;      ///< bytes, transfers, D/C changes, SCK time of this frame
+  hal::FlushStats flush;  ///< rectangles and pixels sent
+  double link_fps = 0;    ///< frames per second the link allows at this frame's size
+};
+
+/// Totals over every present() since init().
+struct LinkSummary {
+  uint64_t frames = 0;
+  uint64_t bytes = 0;
+  double bytes_per_frame = 0;
+  double link_fps = 0;            ///< f_SCK / (8 * bytes_per_frame)
+  uint64_t full_frame_bytes = 0;  ///< one frame without damage tracking
+  double full_frame_link_fps = 0;
+  double pixel_only_fps = 0;  ///< f_SCK / (W * H * bits per pixel), the textbook figure
+};
+
+class SimulatedDisplay {
+ public:
+  /// Errors: an unknown panel name (the message lists the known ones).
+  static Status create(const SimulatedDisplayConfig& config,
+                       std::unique_ptr<SimulatedDisplay>* out);
+
+  /// Reset and initialise the panel; fails on a driver error or any protocol error.
+  Status init();
+  /// What the renderer writes into (rotated size, the panel's wire format).
+  hal::Display& display() { return *display_; }
+  /// Flush the damage to the panel; fails on a driver error or any protocol error.
+  Status present();
+
+  Image glass() const { return emulator_->glass(); }
+  const PanelEmulator& emulator() const { return *emulator_; }
+  PanelEmulator& emulator() { return *emulator_; }
+  hal::Panel& panel() { return driver_->panel(); }
+  SimSpiLink& link() { return link_; }
+  SimClock& clock() { return clock_; }
+  const SimulatedDisplayConfig& config() const { return config_; }
+  const FrameLink& last_frame() const { return last_; }
+  LinkSummary summary() const;
+  /// "bytes/frame 12 345 (full frame 115 211), link-limited 632.9 fps (full frames 67.8 fps)"
+  std::string summary_text() const;
+
+ private:
+  explicit SimulatedDisplay(const SimulatedDisplayConfig& config);
+  Status check_protocol(const char* when) const;
+
+  SimulatedDisplayConfig config_;
+  SimClock clock_;
+  SimPins pins_;
+  SimSpiLink link_;
+  std::unique_ptr<PanelEmulator> emulator_;
+  std::unique_ptr<PanelDriver> driver_;
+  std::vector<uint8_t> framebuffer_;
+  std::unique_ptr<hal::DamageTrackingDisplay> display_;
+  FrameLink last_;
+  uint64_t frames_ = 0;
+  uint64_t frame_bytes_ = 0;
+};
+
+/// Message for a HAL status: "<what>: <code name> (detail N)".
+std::string describe(const hal::Status& status, const std::string& what);
+
+}  // namespace fxr::host_sim
+
+#endif  // FXR_HOST_SIM_PANELS_SIMULATED_DISPLAY_HPP

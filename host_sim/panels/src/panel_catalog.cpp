@@ -1,0 +1,111 @@
+#include "fxr/host_sim/panels/panel_catalog.hpp"
+
+#include <functional>
+#include <utility>
+
+#include "fxr/hal/panels/panel_gc9a01.hpp"
+#include "fxr/hal/panels/panel_ili9341.hpp"
+#include "fxr/hal/panels/panel_ili9488.hpp"
+#include "fxr/hal/panels/panel_ssd0323.hpp"
+#include "fxr/hal/panels/panel_ssd1351.hpp"
+#include "fxr/hal/panels/panel_st7735.hpp"
+#include "fxr/hal/panels/panel_st7789.hpp"
+
+namespace fxr::host_sim {
+
+namespace {
+
+template <class P>
+class Holder final : public PanelDriver {
+ public:
+  template <class... Args>
+  explicit Holder(Args&&... args) : panel_(std::forward<Args>(args)...) {}
+  hal::Panel& panel() override { return panel_; }
+  const hal::Panel& panel() const override { return panel_; }
+
+ private:
+  P panel_;
+};
+
+struct Entry {
+  const char* name;
+  hal::PanelOptions defaults;
+  std::function<std::unique_ptr<PanelDriver>(hal::PanelIo, const hal::PanelOptions&)> make;
+};
+
+template <class P, class... Extra>
+std::function<std::unique_ptr<PanelDriver>(hal::PanelIo, const hal::PanelOptions&)> maker(
+    Extra... extra) {
+  return [=](hal::PanelIo io, const hal::PanelOptions& o) -> std::unique_ptr<PanelDriver> {
+    return std::make_unique<Holder<P>>(io, extra..., o);
+  };
+}
+
+const std::vector<Entry>& entries() {
+  using hal::St7735Variant;
+  using hal::St7789Variant;
+  static const std::vector<Entry> list = {
+      {"st7789-240x240", hal::PanelSt7789::default_options(St7789Variant::k240x240),
+       maker<hal::PanelSt7789>(St7789Variant::k240x240)},
+      {"st7789-240x320", hal::PanelSt7789::default_options(St7789Variant::k240x320),
+       maker<hal::PanelSt7789>(St7789Variant::k240x320)},
+      {"st7789-135x240", hal::PanelSt7789::default_options(St7789Variant::k135x240),
+       maker<hal::PanelSt7789>(St7789Variant::k135x240)},
+      {"st7789-172x320", hal::PanelSt7789::default_options(St7789Variant::k172x320),
+       maker<hal::PanelSt7789>(St7789Variant::k172x320)},
+      {"st7789-240x280", hal::PanelSt7789::default_options(St7789Variant::k240x280),
+       maker<hal::PanelSt7789>(St7789Variant::k240x280)},
+      {"ili9341-240x320", hal::PanelIli9341::default_options(), maker<hal::PanelIli9341>()},
+      {"st7735r-128x160", hal::PanelSt7735::default_options(St7735Variant::k128x160),
+       maker<hal::PanelSt7735>(St7735Variant::k128x160)},
+      {"st7735r-128x160-greentab",
+       hal::PanelSt7735::default_options(St7735Variant::k128x160GreenTab),
+       maker<hal::PanelSt7735>(St7735Variant::k128x160GreenTab)},
+      {"st7735s-80x160", hal::PanelSt7735::default_options(St7735Variant::k80x160),
+       maker<hal::PanelSt7735>(St7735Variant::k80x160)},
+      {"gc9a01-240x240", hal::PanelGc9a01::default_options(), maker<hal::PanelGc9a01>()},
+      {"ili9488-320x480", hal::PanelIli9488::default_options(), maker<hal::PanelIli9488>()},
+      {"ssd1351-128x128", hal::PanelSsd1351::default_options(), maker<hal::PanelSsd1351>()},
+      {"ssd0323-128x64", hal::PanelOptions{}, maker<hal::PanelSsd0323>()},
+  };
+  return list;
+}
+
+const Entry* find(const std::string& name) {
+  for (const Entry& e : entries()) {
+    if (name == e.name) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string> panel_driver_names() {
+  std::vector<std::string> names;
+  for (const Entry& e : entries()) {
+    names.emplace_back(e.name);
+  }
+  return names;
+}
+
+bool default_panel_options(const std::string& name, hal::PanelOptions* options) {
+  const Entry* e = find(name);
+  if (e == nullptr) {
+    return false;
+  }
+  *options = e->defaults;
+  return true;
+}
+
+std::unique_ptr<PanelDriver> make_panel_driver(const std::string& name, hal::PanelIo io,
+                                               const hal::PanelOptions* options) {
+  const Entry* e = find(name);
+  if (e == nullptr) {
+    return nullptr;
+  }
+  return e->make(io, options != nullptr ? *options : e->defaults);
+}
+
+}  // namespace fxr::host_sim
