@@ -9,6 +9,7 @@ add_library(fxr_host_sim STATIC
   src/pnm_codec.cpp
   src/png_codec.cpp
   src/image_file.cpp
+  src/y4m.cpp
 )
 add_library(fxr::host_sim ALIAS fxr_host_sim)
 target_include_directories(fxr_host_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -22,9 +22,11 @@ add_library(fxr_cli STATIC
   fxr/frame_renderer.cpp
   fxr/raster_command.cpp
   fxr/run_command.cpp
+  fxr/render_command.cpp
+  fxr/scene_source.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
-target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim)
+target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display)
 
 add_executable(fxr fxr/main.cpp)
 target_include_directories(fxr PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

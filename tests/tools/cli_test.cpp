@@ -263,7 +263,9 @@ INSTANTIATE_TEST_SUITE_P(Formats, CliBands,
 TEST(Cli, RunWritesTheDemoFrames) {
   TempDir dir;
   const std::string out = dir.file("frames/nested");
-  const RunResult r = run_fxr({"run", "--frames", "3", "--out", out, "--size", "64x48"}, dir);
+  const RunResult r = run_fxr({"run", "--display", "file", "--scene", "pinwheel", "--frames", "3",
+                               "--out", out, "--size", "64x48", "--no-video"},
+                              dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(out + "/frame_000.png"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(out + "/frame_002.png"), std::string::npos) << r.out;
@@ -282,8 +284,11 @@ TEST(Cli, RunWritesTheDemoFrames) {
 
 TEST(Cli, RunDefaultsToEightFramesOf240) {
   TempDir dir;
-  const RunResult r = run_fxr({"run", "--out", dir.file("out"), "--format", "gray4"}, dir);
+  const RunResult r = run_fxr({"run", "--out", dir.file("out")}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("simulated st7789-240x240"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("link-limited"), std::string::npos) << r.out;
+  EXPECT_TRUE(file_exists(dir.file("out/video.y4m")));
   for (int i = 0; i < 8; ++i) {
     const std::string name = dir.file("out/frame_00" + std::to_string(i) + ".png");
     ASSERT_TRUE(file_exists(name)) << name;
@@ -292,6 +297,27 @@ TEST(Cli, RunDefaultsToEightFramesOf240) {
   const Image img = read_ok(dir.file("out/frame_007.png"));
   EXPECT_EQ(img.width, 240);
   EXPECT_EQ(img.height, 240);
+}
+
+TEST(Cli, RunOnAPanelRejectsFileOptionsAndUnknownPanels) {
+  TempDir dir;
+  RunResult r = run_fxr({"run", "--out", dir.file("out"), "--format", "gray4"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("apply to --display file"), std::string::npos) << r.err;
+  r = run_fxr({"run", "--out", dir.file("out"), "--display", "st9999"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("known displays: st7789-240x240"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir.file("out/frame_000.png")));
+}
+
+TEST(Cli, RunGlassOfASimulatedOledIsGrey) {
+  TempDir dir;
+  const RunResult r = run_fxr(
+      {"run", "--out", dir.file("oled"), "--display", "ssd0323-128x64", "--frames", "2"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image img = read_ok(dir.file("oled/frame_001.png"));
+  EXPECT_EQ(img.width, 128);
+  EXPECT_EQ(img.height, 64);
 }
 
 TEST(Cli, RunReportsAnUnusableDirectory) {

@@ -46,51 +46,86 @@ void copy_depth(const RenderTarget<Format, DepthD16>& band, host_sim::Image* dep
   }
 }
 
-/// Draw every triangle into one band; fragments add up over the bands.
-template <int S, class Format>
-void draw_band(const RenderTarget<Format, DepthD16>& target, const RenderRequest& request,
-               FrameOutcomes* outcomes, RasterStats* stats) {
-  const RasterState state{};  // LESS, depth writes on, no culling, Gouraud
-  const RasterVertex* v = request.vertices;
-  RasterStats band{};
-  for (std::size_t i = 0; i + 3 <= request.vertex_count; i += 3) {
-    outcomes->record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &band));
-  }
-  stats->fragments += band.fragments;
-  stats->written += band.written;
-}
+/// Draws a triangle list into each band; fragments add up over the bands.
+template <int S>
+class TriangleListDrawer {
+ public:
+  explicit TriangleListDrawer(const RenderRequest& request)
+      : request_(request), outcomes_(request.vertex_count / 3) {}
 
-template <int S, class Tag>
-void render_bands(const RenderRequest& request, RenderedFrame* out) {
+  template <class Format>
+  void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
+    clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
+    const RasterState state{};  // LESS, depth writes on, no culling, Gouraud
+    const RasterVertex* v = request_.vertices;
+    RasterStats band{};
+    for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
+      outcomes_.record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &band));
+    }
+    stats->fragments += band.fragments;
+    stats->written += band.written;
+  }
+
+  void finish(RasterStats* stats) const { outcomes_.count(stats); }
+
+ private:
+  const RenderRequest& request_;
+  FrameOutcomes outcomes_;
+};
+
+/// Draws a prepared scene frame into each band (the scene clears to its background).
+class SceneDrawer {
+ public:
+  explicit SceneDrawer(const scene::SceneRenderer& renderer) : renderer_(renderer) {}
+
+  template <class Format>
+  void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
+    renderer_.draw_band(target, stats);
+  }
+
+  void finish(RasterStats* /*stats*/) const {}
+
+ private:
+  const scene::SceneRenderer& renderer_;
+};
+
+/// The frame in bands of `band_height` rows (<= 0: whole), each drawn by `drawer`, then
+/// assembled and decoded.
+template <class Tag, class Drawer>
+void render_bands(int32_t width, int32_t height, int32_t band_height, Drawer& drawer,
+                  RenderedFrame* out) {
   using Traits = OutputTraits<Tag>;
   using Format = typename Traits::RasterFormat;
-  const int32_t band_rows =
-      request.band_height <= 0 ? request.height : std::min(request.band_height, request.height);
-  BandBuffers<Format> band(request.width, band_rows);
-  typename Traits::Assembler frame(request.width, request.height);
-  out->depth = host_sim::Image::make(request.width, request.height, 1, 16);
+  const int32_t band_rows = band_height <= 0 ? height : std::min(band_height, height);
+  BandBuffers<Format> band(width, band_rows);
+  typename Traits::Assembler frame(width, height);
+  out->depth = host_sim::Image::make(width, height, 1, 16);
   out->stats = RasterStats{};
-  FrameOutcomes outcomes(request.vertex_count / 3);
-  for (int32_t y0 = 0; y0 < request.height; y0 += band_rows) {
-    const int32_t rows = std::min(band_rows, request.height - y0);
-    const RenderTarget<Format, DepthD16> target =
-        band.target(request.width, request.height, y0, rows);
-    clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
-    draw_band<S>(target, request, &outcomes, &out->stats);
+  for (int32_t y0 = 0; y0 < height; y0 += band_rows) {
+    const int32_t rows = std::min(band_rows, height - y0);
+    const RenderTarget<Format, DepthD16> target = band.target(width, height, y0, rows);
+    drawer.draw(target, &out->stats);
     frame.take_band(target);
     copy_depth(target, &out->depth);
   }
-  outcomes.count(&out->stats);
+  drawer.finish(&out->stats);
   frame.finish(out);
+}
+
+Status check_size(int32_t width, int32_t height) {
+  if (width < 1 || width > kMaxFrameSide || height < 1 || height > kMaxFrameSide) {
+    return Status::error("frame size must be 1..2048 on each side, got " + std::to_string(width) +
+                         "x" + std::to_string(height));
+  }
+  return Status();
 }
 
 }  // namespace
 
 Status render_frame(const RenderRequest& request, RenderedFrame* out) {
-  if (request.width < 1 || request.width > kMaxFrameSide || request.height < 1 ||
-      request.height > kMaxFrameSide) {
-    return Status::error("frame size must be 1..2048 on each side, got " +
-                         std::to_string(request.width) + "x" + std::to_string(request.height));
+  Status size = check_size(request.width, request.height);
+  if (!size.ok()) {
+    return size;
   }
   if (request.subpixel_bits < 4 || request.subpixel_bits > 8) {
     return Status::error("subpixel bits must be 4..8");
@@ -100,8 +135,22 @@ Status render_frame(const RenderRequest& request, RenderedFrame* out) {
   }
   dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
     dispatch_format(request.format, request.dither, [&](auto tag) {
-      render_bands<decltype(s)::value, decltype(tag)>(request, out);
+      TriangleListDrawer<decltype(s)::value> drawer(request);
+      render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer,
+                                  out);
     });
+  });
+  return Status();
+}
+
+Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out) {
+  Status size = check_size(request.width, request.height);
+  if (!size.ok() || request.renderer == nullptr) {
+    return size.ok() ? Status::error("no scene") : size;
+  }
+  dispatch_format(request.format, request.dither, [&](auto tag) {
+    SceneDrawer drawer(*request.renderer);
+    render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
   });
   return Status();
 }

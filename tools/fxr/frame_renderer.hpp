@@ -13,6 +13,7 @@
 #include "fxr/host_sim/status.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/scan_conversion.hpp"
+#include "fxr/scene/scene_renderer.hpp"
 
 namespace fxr::tools {
 
@@ -39,6 +40,19 @@ struct RenderedFrame {
 
 /// Render the request into `out`; fails only on an invalid request.
 Status render_frame(const RenderRequest& request, RenderedFrame* out);
+
+/// A frame of a scene whose vertex stage has run (SceneRenderer::prepare), band by band.
+struct SceneRenderRequest {
+  const scene::SceneRenderer* renderer = nullptr;
+  int32_t width = 0;  ///< the scene's frame size
+  int32_t height = 0;
+  FormatId format = FormatId::kRgb565;
+  bool dither = false;
+  int32_t band_height = 0;  ///< rows per band; <= 0 or >= height renders the frame whole
+};
+
+/// Render the prepared scene frame into `out` (stats: fragments summed over the bands).
+Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out);
 
 }  // namespace fxr::tools
 

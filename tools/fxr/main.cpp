@@ -11,7 +11,10 @@
 #include "frame_size.hpp"
 #include "fxr_tools/version.hpp"
 #include "raster_command.hpp"
+#include "render_command.hpp"
 #include "run_command.hpp"
+
+#include <unistd.h>
 
 namespace {
 
@@ -94,22 +97,115 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
   return cmd;
 }
 
-CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RawOptions* raw) {
-  CLI::App* cmd = app.add_subcommand("run", "Render the demo animation into PNG files");
+struct RunRaw {
+  RawOptions base;
+  std::string size;
+};
+
+CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
+  CLI::App* cmd = app.add_subcommand(
+      "run", "The main job: render a scene to a display (default: simulated ST7789 240x240)");
+  cmd->add_option("--display", o->display,
+                  "A simulated panel (st7789-240x240, ili9341-240x320, ssd0323-128x64, ...) "
+                  "or 'file'")
+      ->capture_default_str();
+  cmd->add_option("--scene", o->scene,
+                  "Built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file")
+      ->capture_default_str();
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--out", o->out_dir, "Output directory (created if missing)")
+  cmd->add_option("--out", o->out_dir, "Output folder (created if missing)")
       ->type_name("DIR")
       ->capture_default_str();
-  cmd->add_option("--size", raw->size, "Frame size in pixels, each side 1..2048")
-      ->check(kFrameSizeCheck)
-      ->type_name("WxH")
+  cmd->add_option("--rotate", o->rotate, "Panel rotation: 0, 90, 180 or 270")
+      ->check(CLI::IsMember({0, 90, 180, 270}).description(""))
       ->capture_default_str();
-  add_format_options(cmd, raw, &o->dither);
+  cmd->add_option("--speed", o->speed_hz, "SPI clock in Hz")
+      ->check(CLI::Range(uint64_t{1000}, uint64_t{200'000'000}).description(""))
+      ->capture_default_str();
+  cmd->add_flag("--full-frames", o->full_frames, "No damage tracking: send every frame whole");
+  cmd->add_option("--band-height", o->band_height,
+                  "Render and send in bands of N rows (same picture; default: whole frame)")
+      ->check(CLI::Range(1, 2048).description(""))
+      ->type_name("N");
+  cmd->add_flag("--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
+  cmd->add_option("--size", raw->size, "Frame size for --display file (default 240x240)")
+      ->check(kFrameSizeCheck)
+      ->type_name("WxH");
+  add_format_options(cmd, &raw->base, &o->dither);
+  cmd->footer("--format applies to --display file (a panel has its own wire format).\n\n" +
+              format_list());
+  return cmd;
+}
+
+void convert_run(const RunRaw& raw, CLI::App* cmd, fxr::tools::RunOptions* o) {
+  if (!raw.size.empty()) {
+    FrameSize size;
+    static_cast<void>(fxr::tools::parse_frame_size(raw.size, &size));
+    o->size = size;
+  }
+  if (cmd->count("--format") > 0) {
+    FormatId format{};
+    static_cast<void>(fxr::tools::parse_format(raw.base.format, &format));
+    o->format = format;
+  }
+}
+
+struct RenderRaw {
+  RawOptions base;
+  std::string size;
+  std::string shading;
+  bool format_given = false;
+};
+
+CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw) {
+  CLI::App* cmd = app.add_subcommand("render", "Render a 3D scene (built-in or JSON file)");
+  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, shapes) or a .json file")
+      ->required();
+  cmd->add_option("-o,--output", o->output,
+                  ".png or .ppm (with --frames N: name_000.png ...), or a .y4m YCgCo video")
+      ->required()
+      ->type_name("OUT");
+  cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
+      ->check(CLI::Range(1, 100000).description(""))
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--first-frame", o->first_frame, "Animation frame to start at")->type_name("K");
+  cmd->add_option("--size", raw->size, "Override the scene's frame size")
+      ->check(kFrameSizeCheck)
+      ->type_name("WxH");
+  cmd->add_option("--shading", raw->shading, "Override the scene's shading model")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
+      ->type_name("flat|gouraud|phong");
+  add_format_options(cmd, &raw->base, &o->dither);
+  cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
+  cmd->add_option("--band-height", o->band_height,
+                  "Render in bands of N rows (same bytes; default: whole frame)")
+      ->check(CLI::Range(1, 2048).description(""))
+      ->type_name("N");
+  cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(format_list());
   return cmd;
+}
+
+void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptions* o) {
+  if (!raw.size.empty()) {
+    FrameSize size;
+    static_cast<void>(fxr::tools::parse_frame_size(raw.size, &size));
+    o->size = size;
+  }
+  if (!raw.shading.empty()) {
+    o->shading = raw.shading == "flat"    ? fxr::ShadeModel::kFlat
+                 : raw.shading == "phong" ? fxr::ShadeModel::kPhong
+                                          : fxr::ShadeModel::kGouraud;
+  }
+  if (cmd->count("--format") > 0) {
+    FormatId format{};
+    static_cast<void>(fxr::tools::parse_format(raw.base.format, &format));
+    o->format = format;
+  }
 }
 
 /// Both texts were validated by CLI11, so these conversions cannot fail.
@@ -125,9 +221,12 @@ int run_cli(int argc, char** argv) {
   fxr::tools::RasterOptions raster_options;
   fxr::tools::RunOptions run_options;
   RawOptions raster_raw;
-  RawOptions run_raw;
+  RunRaw run_raw;
   CLI::App* raster = add_raster(app, &raster_options, &raster_raw);
   CLI::App* run = add_run(app, &run_options, &run_raw);
+  fxr::tools::RenderOptions render_options;
+  RenderRaw render_raw;
+  CLI::App* render = add_render(app, &render_options, &render_raw);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -138,8 +237,12 @@ int run_cli(int argc, char** argv) {
     return fxr::tools::run_raster(raster_options, std::cerr);
   }
   if (run->parsed()) {
-    convert(run_raw, &run_options.size, &run_options.format);
-    return fxr::tools::run_demo(run_options, std::cout, std::cerr);
+    convert_run(run_raw, run, &run_options);
+    return fxr::tools::run_main_job(run_options, std::cout, std::cerr, isatty(2) != 0);
+  }
+  if (render->parsed()) {
+    convert_render(render_raw, render, &render_options);
+    return fxr::tools::run_render(render_options, std::cout, std::cerr, isatty(2) != 0);
   }
   return 2;  // unreachable: require_subcommand(1)
 }

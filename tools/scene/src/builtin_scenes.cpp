@@ -81,9 +81,40 @@ Scene shapes() {
   return s;
 }
 
+/// The main job's default: an animated lit mesh for a 240 x 240 panel. A torus tumbling
+/// under a white key light and a warm point light, Blinn highlights, Gouraud shading.
+Scene demo() {
+  Scene s;
+  s.name = "demo";
+  s.width = 240;
+  s.height = 240;
+  s.camera.eye = {0, 0, 3.4};
+  s.camera.fovy_degrees = 50;
+  LightDesc key;
+  key.direction = {-0.4, 0.8, 1};
+  key.intensity = {0.85, 0.85, 0.85};
+  s.lights.push_back(key);
+  LightDesc warm;
+  warm.type = LightType::kPoint;
+  warm.position = {2.5, -1.5, 2};
+  warm.intensity = {0.6, 0.35, 0.15};
+  s.lights.push_back(warm);
+  s.ambient_intensity = {0.3, 0.3, 0.35};
+  s.clear_colour = {12, 16, 32};
+  ObjectDesc torus;
+  torus.mesh = make_torus(0.9, 0.38, 40, 20);
+  torus.material.diffuse = {0.2, 0.6, 0.75};
+  torus.material.ambient = {0.2, 0.6, 0.75};
+  torus.material.specular = {0.6, 0.6, 0.6};
+  torus.material.shininess = 24;
+  torus.spin = SpinDesc{'y', 9, 'x', 4.5};
+  s.objects.push_back(std::move(torus));
+  return s;
+}
+
 }  // namespace
 
-std::vector<std::string> builtin_scene_names() { return {"torus-2304", "shapes"}; }
+std::vector<std::string> builtin_scene_names() { return {"demo", "torus-2304", "shapes"}; }
 
 std::optional<Scene> builtin_scene(const std::string& name) {
   if (name == "torus-2304") {
@@ -91,6 +122,9 @@ std::optional<Scene> builtin_scene(const std::string& name) {
   }
   if (name == "shapes") {
     return shapes();
+  }
+  if (name == "demo") {
+    return demo();
   }
   return std::nullopt;
 }

@@ -70,9 +70,13 @@ MeshData make_uv_sphere(double radius, int slices, int stacks) {
   MeshData m;
   for (int j = 0; j <= stacks; ++j) {
     const double theta = kPi * j / stacks;  // from +y down to -y
+    // The poles and the seam column (i = slices) repeat exact coordinates, so the surface is
+    // closed by position (sin(pi) and sin(2 pi) are not exactly 0 in double).
+    const double sin_theta = j == 0 || j == stacks ? 0.0 : std::sin(theta);
+    const double cos_theta = j == 0 ? 1.0 : j == stacks ? -1.0 : std::cos(theta);
     for (int i = 0; i <= slices; ++i) {
-      const double phi = 2 * kPi * i / slices;
-      const Vec3d n{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+      const double phi = 2 * kPi * (i % slices) / slices;
+      const Vec3d n{sin_theta * std::cos(phi), cos_theta, -sin_theta * std::sin(phi)};
       m.positions.push_back({radius * n[0], radius * n[1], radius * n[2]});
       m.normals.push_back(n);
     }

@@ -72,7 +72,7 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
                          const Unit3& n, ChannelQ8_8 out[3]) {
   int64_t sum[3];  // Q2.30
   for (int c = 0; c < 3; ++c) {
-    sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) << 14;
+    sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) * (int64_t{1} << 14);
   }
   const Unit3 v = model.viewer_at_infinity ? Unit3{0, 0, kOneQ30}
                                            : normalize_raw(-int64_t{p.x}, -int64_t{p.y},

@@ -73,7 +73,7 @@ constexpr Vec4 mat4_transform_point(const Mat4& m, const Vec3& p) {
   int32_t out[4] = {0, 0, 0, 0};
   for (int i = 0; i < 4; ++i) {
     const int64_t acc = int64_t{m.m[i][0]} * p.x + int64_t{m.m[i][1]} * p.y +
-                        int64_t{m.m[i][2]} * p.z + (int64_t{m.m[i][3]} << 16);
+                        int64_t{m.m[i][2]} * p.z + int64_t{m.m[i][3]} * kOneQ16;
     out[i] = saturate_to<int32_t>(shift_round(acc, 16));
   }
   return Vec4{out[0], out[1], out[2], out[3]};

@@ -1,0 +1,50 @@
+/* Sections shared by the Cortex-M boards. The board's script defines MEMORY (FLASH, RAM) and
+ * FXR_STACK_SIZE, then INCLUDEs this file. RAM use = .data + .bss + .stack, all visible in
+ * `size -A` and the map. */
+ENTRY(Reset_Handler)
+
+SECTIONS
+{
+  .text :
+  {
+    KEEP(*(.vectors))
+    *(.text .text.*)
+    *(.rodata .rodata.*)
+    . = ALIGN(4);
+  } > FLASH
+
+  .ARM.exidx :
+  {
+    *(.ARM.exidx* .gnu.linkonce.armexidx.*)
+  } > FLASH
+
+  /* Must stay empty: start-up runs no constructors. */
+  .init_array :
+  {
+    KEEP(*(.preinit_array*))
+    KEEP(*(.init_array*))
+  } > FLASH
+
+  .data : ALIGN(4)
+  {
+    __data_start = .;
+    *(.data .data.*)
+    . = ALIGN(4);
+    __data_end = .;
+  } > RAM AT > FLASH
+  __data_load = LOADADDR(.data);
+
+  .bss (NOLOAD) : ALIGN(4)
+  {
+    __bss_start = .;
+    *(.bss .bss.* COMMON)
+    . = ALIGN(4);
+    __bss_end = .;
+  } > RAM
+
+  .stack (NOLOAD) : ALIGN(8)
+  {
+    . += FXR_STACK_SIZE;
+    __stack_top = .;
+  } > RAM
+}

@@ -1,0 +1,64 @@
+/* Start-up shared by the Cortex-M boards: the vector table, copying .data from flash,
+ * zeroing .bss and calling main(). The linker scripts (cortex_m_sections.ld) define the
+ * symbols. No C++ static constructors are run: the firmware has none (.init_array must stay
+ * empty, the board CMake checks it). */
+#include <stdint.h>
+
+extern uint32_t __data_load[];
+extern uint32_t __data_start[];
+extern uint32_t __data_end[];
+extern uint32_t __bss_start[];
+extern uint32_t __bss_end[];
+extern uint32_t __stack_top[];
+
+int main(void);
+/* Each board says what a fault does (print and stop, or exit QEMU with a failure). */
+void fxr_board_fault(uint32_t exception);
+void SysTick_Handler(void);
+
+void Reset_Handler(void);
+void Fault_Handler(void);
+
+void Reset_Handler(void) {
+  const uint32_t* src = __data_load;
+  for (uint32_t* dst = __data_start; dst < __data_end;) {
+    *dst++ = *src++;
+  }
+  for (uint32_t* dst = __bss_start; dst < __bss_end;) {
+    *dst++ = 0;
+  }
+  (void)main();
+  for (;;) {
+    __asm__ volatile("wfi");
+  }
+}
+
+void Fault_Handler(void) {
+  uint32_t ipsr;
+  __asm__ volatile("mrs %0, ipsr" : "=r"(ipsr));
+  fxr_board_fault(ipsr & 0x1FFu);
+  for (;;) {
+  }
+}
+
+typedef void (*Vector)(void);
+
+/* Cortex-M system exceptions 0..15; external interrupts are not used. */
+__attribute__((section(".vectors"), used)) const Vector fxr_vectors[16] = {
+    (Vector)(uintptr_t)__stack_top,
+    Reset_Handler,
+    Fault_Handler, /* NMI */
+    Fault_Handler, /* HardFault */
+    Fault_Handler, /* MemManage */
+    Fault_Handler, /* BusFault */
+    Fault_Handler, /* UsageFault */
+    0,
+    0,
+    0,
+    0,
+    Fault_Handler, /* SVCall */
+    Fault_Handler, /* DebugMonitor */
+    0,
+    Fault_Handler, /* PendSV */
+    SysTick_Handler,
+};

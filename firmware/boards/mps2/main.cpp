@@ -1,0 +1,151 @@
+// Demo firmware for QEMU's Arm MPS2 boards (mps2-an385 Cortex-M3, mps2-an386 Cortex-M4,
+// mps2-an500 Cortex-M7): renders the demo frames band by band, with no panel, and prints
+// each frame's hash over semihosting; the host computes the same hashes
+// (fxr_board_frame_hashes) and tests/boards compares them. Two configurations:
+//   gray4-128x64   Gray4 + dithering, D16 (the SSD0323 OLED of the lm3s6965evb firmware)
+//   rgb565-240x240 RGB565 big-endian (wire order) + dithering, D16 (an ST7789 module)
+// Lines: "fxr: <config> frame <n> hash 0x<fnv1a> ticks <SysTick> triangles <t> fragments <f>"
+// then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
+//
+// SysTick counts the 25 MHz processor clock: under `qemu -icount shift=0` (1 ns per
+// instruction) a tick is 40 instructions, which is what tools/board_icount_report.py uses.
+// RAM: colour band_rows * 480 bytes + depth band_rows * 480 bytes (FXR_BAND_ROWS = 16:
+// 15 KiB; 240: 225 KiB), 8 KiB stack.
+#include <stdint.h>
+
+#include "fxr/app/demo_frame_loop.hpp"
+#include "fxr/boards/cortex_m.hpp"
+
+#ifndef FXR_BAND_ROWS
+#define FXR_BAND_ROWS 16
+#endif
+#ifndef FXR_FRAMES
+#define FXR_FRAMES 8
+#endif
+
+namespace {
+
+constexpr int32_t kMaxWidth = 240;
+constexpr int32_t kBandRows = FXR_BAND_ROWS;
+static_assert(kBandRows >= 1 && kBandRows <= 240, "FXR_BAND_ROWS: 1..240");
+constexpr uint32_t kMaxStride = kMaxWidth * 2;
+
+uint8_t g_colour[kBandRows * kMaxStride];
+fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
+
+fxr::boards::SysTickClock g_clock(25000000u);
+
+/// Semihosting call (BKPT 0xAB): QEMU with -semihosting-config enable=on,target=native.
+uint32_t semihost(uint32_t op, const void* arg) {
+  register uint32_t r0 __asm__("r0") = op;
+  register const void* r1 __asm__("r1") = arg;
+  __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+  return r0;
+}
+
+constexpr uint32_t kSysWrite0 = 0x04;
+constexpr uint32_t kSysExit = 0x18;
+constexpr uint32_t kAdpApplicationExit = 0x20026;  // exit status 0
+constexpr uint32_t kAdpRunTimeError = 0x20023;     // exit status 1
+
+/// Characters are collected into a line and written with SYS_WRITE0 at each newline.
+struct LineBuffer {
+  char text[160];
+  uint32_t n;
+};
+LineBuffer g_line{};
+
+struct SemihostPut {
+  void operator()(char c) const {
+    if (g_line.n < sizeof g_line.text - 1u) {
+      g_line.text[g_line.n++] = c;
+    }
+    if (c == '\n' || g_line.n == sizeof g_line.text - 1u) {
+      g_line.text[g_line.n] = '\0';
+      semihost(kSysWrite0, g_line.text);
+      g_line.n = 0;
+    }
+  }
+};
+fxr::boards::TextOut<SemihostPut> g_out{};
+
+[[noreturn]] void exit_qemu(bool ok) {
+  semihost(kSysExit, reinterpret_cast<const void*>(
+                         static_cast<uintptr_t>(ok ? kAdpApplicationExit : kAdpRunTimeError)));
+  for (;;) {
+  }
+}
+
+/// Hashes each band's rows (unpadded) as it is finished.
+struct HashSink {
+  uint32_t row_bytes;
+  fxr::app::FrameHash hash;
+  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
+    for (int32_t r = 0; r < rows; ++r) {
+      hash.add(colour + static_cast<uint32_t>(r) * stride, row_bytes);
+    }
+    return true;
+  }
+};
+
+template <class Format>
+bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* vertices) {
+  fxr::app::DemoBandBuffers<Format> buffers;
+  buffers.colour = g_colour;
+  buffers.stride = Format::row_bytes(width, 0);
+  buffers.depth = g_depth;
+  buffers.band_rows = kBandRows < height ? kBandRows : height;
+  buffers.vertices = vertices;
+  for (uint32_t frame = 0; frame < FXR_FRAMES; ++frame) {
+    HashSink sink{Format::row_bytes(width, 0), {}};
+    fxr::RasterStats stats;
+    const uint64_t t0 = g_clock.ticks();
+    const bool ok = fxr::app::render_demo_frame(frame, width, height, buffers, sink, &stats);
+    const uint64_t t1 = g_clock.ticks();
+    if (!ok) {
+      g_out.str("fxr: FAIL ");
+      g_out.str(name);
+      g_out.str("\n");
+      return false;
+    }
+    g_out.str("fxr: ");
+    g_out.str(name);
+    g_out.str(" frame ");
+    g_out.dec(frame);
+    g_out.str(" hash ");
+    g_out.hex32(sink.hash.value);
+    g_out.str(" ticks ");
+    g_out.dec(t1 - t0);
+    g_out.str(" triangles ");
+    g_out.dec(stats.drawn);
+    g_out.str(" fragments ");
+    g_out.dec(stats.fragments);
+    g_out.str("\n");
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" void SysTick_Handler(void) { g_clock.on_wrap(); }
+
+extern "C" void fxr_board_fault(uint32_t exception) {
+  g_out.str("fxr: FAULT exception ");
+  g_out.dec(exception);
+  g_out.str("\n");
+  exit_qemu(false);
+}
+
+int main() {
+  g_clock.start();
+  g_out.str("fxr: " FXR_BOARD_NAME " band_rows ");
+  g_out.dec(static_cast<uint32_t>(kBandRows));
+  g_out.str("\n");
+  // On the stack: RasterVertex has a non-constexpr constructor (no start-up constructors).
+  fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];
+  const bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
+                  run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240,
+                                                                           240, vertices);
+  g_out.str(ok ? "fxr: done\n" : "fxr: FAIL\n");
+  exit_qemu(ok);
+}

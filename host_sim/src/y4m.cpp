@@ -1,0 +1,38 @@
+#include "fxr/host_sim/y4m.hpp"
+
+#include "fxr/host_sim/atomic_file.hpp"
+
+namespace fxr::host_sim {
+
+Y4mVideo::Y4mVideo(int32_t width, int32_t height, Y4mChroma chroma, int32_t fps)
+    : width_(width), height_(height), chroma_(chroma) {
+  const std::string header = "YUV4MPEG2 W" + std::to_string(width) + " H" +
+                             std::to_string(height) + " F" + std::to_string(fps) +
+                             ":1 Ip A1:1 " +
+                             (chroma == Y4mChroma::k420 ? "C420jpeg XYSCSS=420JPEG" : "C444") +
+                             " XCOLORRANGE=FULL XFXR_MATRIX=YCgCo\n";
+  bytes_.assign(header.begin(), header.end());
+}
+
+std::size_t Y4mVideo::frame_bytes() const {
+  const auto w = static_cast<std::size_t>(width_);
+  const auto h = static_cast<std::size_t>(height_);
+  const std::size_t chroma = chroma_ == Y4mChroma::k444 ? w * h : ((w + 1) / 2) * ((h + 1) / 2);
+  return w * h + 2 * chroma;
+}
+
+Status Y4mVideo::add_frame(const std::vector<uint8_t>& planes) {
+  if (planes.size() != frame_bytes()) {
+    return Status::error("y4m: frame of " + std::to_string(planes.size()) + " bytes, expected " +
+                         std::to_string(frame_bytes()));
+  }
+  static constexpr char kFrame[] = "FRAME\n";
+  bytes_.insert(bytes_.end(), kFrame, kFrame + sizeof(kFrame) - 1);
+  bytes_.insert(bytes_.end(), planes.begin(), planes.end());
+  ++frames_;
+  return Status();
+}
+
+Status Y4mVideo::write(const std::string& path) const { return write_file_atomic(path, bytes_); }
+
+}  // namespace fxr::host_sim

@@ -1,0 +1,62 @@
+# Firmware on emulated Cortex-M boards (QEMU). The ELFs are built in firmware/boards; these
+# tests need qemu-system-arm (tools/apt-packages.txt) and fail, never skip, without it.
+# The test drivers are Python 3 scripts (QMP over a Unix socket). Not REQUIRED, so the rest of
+# the tree still configures without it; the tests then fail ("Could not find executable").
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(fxr_python ${Python3_EXECUTABLE})
+else()
+  set(fxr_python python3)
+endif()
+find_program(FXR_QEMU_SYSTEM_ARM qemu-system-arm)
+if(NOT FXR_QEMU_SYSTEM_ARM)
+  set(FXR_QEMU_SYSTEM_ARM qemu-system-arm)  # the test says what to install
+endif()
+
+# Host side of the comparison: the same frames through the same driver into the emulator.
+add_executable(fxr_board_oled_reference oled_reference.cpp)
+target_link_libraries(fxr_board_oled_reference PRIVATE fxr_app fxr_panels fxr_panel_emulators)
+
+set(fw_dir ${PROJECT_BINARY_DIR}/firmware/boards)
+foreach(kind banded fullframe)
+  add_test(NAME boards.lm3s6965evb.oled_${kind}
+           COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_oled_test.py
+                   --qemu ${FXR_QEMU_SYSTEM_ARM}
+                   --elf ${fw_dir}/fxr_fw_lm3s6965evb_${kind}.elf
+                   --reference $<TARGET_FILE:fxr_board_oled_reference>
+                   --frames 4 --timeout 40
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/lm3s6965evb_${kind})
+  set_tests_properties(boards.lm3s6965evb.oled_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
+endforeach()
+
+# MPS2 boards (M3, M4, M7): the demo frames' hashes over semihosting against the host's.
+add_executable(fxr_board_frame_hashes frame_hashes.cpp)
+target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
+foreach(image an385 an386 an500)
+  foreach(kind banded fullframe)
+    add_test(NAME boards.mps2-${image}.hashes_${kind}
+             COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
+                     --qemu ${FXR_QEMU_SYSTEM_ARM} --machine mps2-${image}
+                     --elf ${fw_dir}/fxr_fw_mps2_${image}_${kind}.elf
+                     --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40)
+    set_tests_properties(boards.mps2-${image}.hashes_${kind} PROPERTIES LABELS "boards;qemu"
+                         TIMEOUT 55)
+  endforeach()
+endforeach()
+
+# Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
+# instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
+add_custom_target(fxr_board_icount_report
+  COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/icount_report.py
+          --fw-dir ${fw_dir} --qemu ${FXR_QEMU_SYSTEM_ARM}
+  USES_TERMINAL VERBATIM)
+
+# Every firmware ELF: no soft float, heap, stdio or C++ runtime; no start-up constructors.
+set(all_elfs)
+foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
+             mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe)
+  list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
+endforeach()
+add_test(NAME boards.firmware_freestanding
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py ${all_elfs})
+set_tests_properties(boards.firmware_freestanding PROPERTIES LABELS "boards;freestanding")

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Benchmark (not a test): instructions per frame, per triangle and per covered pixel of the
+demo on QEMU's MPS2 boards (M3, M4, M7), and flash / RAM use of every firmware ELF.
+
+With `-icount shift=0` QEMU's virtual time advances one nanosecond per instruction, so the
+25 MHz SysTick the MPS2 firmware reads counts one tick per 40 instructions. The firmware
+prints SysTick ticks per frame; instructions = ticks * 40 (resolution 40 instructions).
+Per triangle divides by the triangles set up (a triangle spanning k bands is set up k
+times, so banded rendering shows the per-band setup cost); per pixel by the covered pixels.
+
+Sizes: `arm-none-eabi-size -A` per ELF: flash = .text + .ARM.exidx + .data (its load
+image), RAM = .data + .bss + .stack; flash split by input object from the linker map.
+
+  icount_report.py --fw-dir <build>/firmware/boards [--qemu qemu-system-arm]
+"""
+import argparse
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+TICK_INSNS = 40
+
+
+def run_board(qemu, machine, elf, timeout):
+    cmd = [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
+           "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
+           "-no-reboot", "-kernel", elf]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    out = r.stdout + r.stderr
+    if r.returncode != 0 or "fxr: done" not in out:
+        sys.exit("%s on %s failed (status %d):\n%s" % (elf, machine, r.returncode, out))
+    rows = {}
+    for line in out.splitlines():
+        m = re.match(r"fxr: (\S+) frame (\d+) hash \S+ ticks (\d+) triangles (\d+) "
+                     r"fragments (\d+)", line)
+        if m:
+            rows.setdefault(m.group(1), []).append(
+                (int(m.group(3)) * TICK_INSNS, int(m.group(4)), int(m.group(5))))
+    return rows
+
+
+def sizes(size_tool, elf):
+    sec = {}
+    for line in subprocess.run([size_tool, "-A", elf], capture_output=True, text=True,
+                               check=True).stdout.splitlines():
+        parts = line.split()
+        if len(parts) >= 2 and parts[0].startswith(".") and parts[1].isdigit():
+            sec[parts[0]] = int(parts[1])
+    flash = sec.get(".text", 0) + sec.get(".ARM.exidx", 0) + sec.get(".data", 0)
+    ram = sec.get(".data", 0) + sec.get(".bss", 0) + sec.get(".stack", 0)
+    return flash, ram, sec.get(".bss", 0), sec.get(".stack", 0)
+
+
+def flash_by_object(map_path):
+    """Bytes of the .text output section (code + constants) per input object, from the map."""
+    groups = {}
+    out_section = None
+    pending = False
+    for line in open(map_path, errors="replace"):
+        if re.match(r"^\.[A-Za-z_.]+", line):
+            out_section = line.split()[0]
+        if out_section != ".text":
+            continue
+        m = re.match(r"^ (\.(?:text|rodata)\S*)(?:\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+))?\s*$", line)
+        if m and m.group(2) is None:
+            pending = True
+            continue
+        m2 = re.match(r"^\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)\s*$", line)
+        if m:
+            size, obj = int(m.group(2), 16), m.group(3)
+        elif pending and m2:
+            size, obj = int(m2.group(1), 16), m2.group(2)
+        else:
+            pending = False
+            continue
+        pending = False
+        name = os.path.basename(obj)
+        if "libgcc" in name:
+            key = "libgcc"
+        elif re.search(r"_(main)\.o$", name):
+            key = "main"
+        elif re.search(r"_(startup_cortex_m|runtime)\.o$", name):
+            key = "startup"
+        else:
+            key = "hal"
+        groups[key] = groups.get(key, 0) + size
+    return groups
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fw-dir", required=True)
+    ap.add_argument("--qemu", default="qemu-system-arm")
+    ap.add_argument("--timeout", type=float, default=120)
+    a = ap.parse_args()
+    qemu = shutil.which(a.qemu)
+    if qemu is None:
+        sys.exit("%s not found: install qemu-system-arm (tools/apt-packages.txt)" % a.qemu)
+    size_tool = shutil.which("arm-none-eabi-size")
+
+    print("== instructions (QEMU -icount shift=0; SysTick ticks x 40), mean over 8 demo frames")
+    print("%-10s %-9s %-15s %12s %10s %10s %9s %8s" % (
+        "board", "bands", "config", "insn/frame", "min", "max", "insn/tri", "insn/px"))
+    for image, cpu in (("an385", "M3"), ("an386", "M4"), ("an500", "M7")):
+        for kind in ("banded", "fullframe"):
+            elf = os.path.join(a.fw_dir, "fxr_fw_mps2_%s_%s.elf" % (image, kind))
+            if not os.path.isfile(elf):
+                sys.exit("missing %s (build the fxr_fw_mps2_* targets)" % elf)
+            for config, frames in run_board(qemu, "mps2-" + image, elf, a.timeout).items():
+                insns = [f[0] for f in frames]
+                tris = sum(f[1] for f in frames)
+                px = sum(f[2] for f in frames)
+                print("%-10s %-9s %-15s %12d %10d %10d %9d %8.1f" % (
+                    "%s/%s" % (image, cpu), kind, config, sum(insns) // len(insns), min(insns),
+                    max(insns), sum(insns) // max(tris, 1), sum(insns) / max(px, 1)))
+    print()
+    print("== sizes (bytes): flash = .text+.ARM.exidx+.data, RAM = .data+.bss+.stack")
+    print("flash split (.text by object, from the map): main = core + demo + board glue (the")
+    print("core and the demo are header-only and inlined there), hal = HAL + SSD0323 driver,")
+    print("startup = vectors + start-up + mem*, libgcc = its helpers")
+    print("%-34s %7s %7s %7s %6s | %6s %6s %7s %6s" % (
+        "firmware", "flash", "RAM", ".bss", "stack", "main", "hal", "startup", "libgcc"))
+    for elf in sorted(glob.glob(os.path.join(a.fw_dir, "*.elf"))):
+        f, r, bss, stack = sizes(size_tool, elf)
+        g = flash_by_object(elf[:-4] + ".map")
+        print("%-34s %7d %7d %7d %6d | %6d %6d %7d %6d" % (
+            os.path.basename(elf), f, r, bss, stack, g.get("main", 0), g.get("hal", 0),
+            g.get("startup", 0), g.get("libgcc", 0)))
+
+
+if __name__ == "__main__":
+    main()

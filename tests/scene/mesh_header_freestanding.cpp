@@ -1,0 +1,25 @@
+// Compile-only check (built with -ffreestanding -fno-exceptions -fno-rtti -nostdinc++ and,
+// where the compiler can, -mgeneral-regs-only): generated mesh headers need nothing but the
+// core. A function with external linkage keeps the arrays referenced.
+#include "ico_flat_mesh.hpp"
+#include "torus_2304_mesh.hpp"
+
+extern "C" const void* fxr_mesh_header_freestanding_probe(uint32_t which) {
+  constexpr fxr::MeshView torus = torus_2304_view();
+  constexpr fxr::MeshView ico = fxr_test::meshes::ico_flat_view();
+  static_assert(torus.triangle_count == 2304 && ico.triangle_count == 80);
+  switch (which) {
+    case 0:
+      return torus.positions;
+    case 1:
+      return torus.normals;
+    case 2:
+      return torus.indices;
+    case 3:
+      return ico.positions;
+    case 4:
+      return ico.normals;
+    default:
+      return ico.indices;
+  }
+}

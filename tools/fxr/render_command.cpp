@@ -1,0 +1,125 @@
+#include "render_command.hpp"
+
+#include <filesystem>
+#include <vector>
+
+#include "frame_renderer.hpp"
+#include "progress_bar.hpp"
+#include "scene_source.hpp"
+#include "fxr/host_sim/image_file.hpp"
+#include "fxr/host_sim/y4m.hpp"
+
+namespace fxr::tools {
+namespace {
+
+void apply_overrides(const RenderOptions& o, scene::Scene* scene) {
+  if (o.size) {
+    scene->width = o.size->width;
+    scene->height = o.size->height;
+  }
+  if (o.shading) {
+    scene->shading = *o.shading;
+  }
+  scene->perspective_correct = scene->perspective_correct || o.perspective_correct;
+}
+
+}  // namespace
+
+std::string numbered_file_name(const std::string& path, uint32_t frame) {
+  std::string number = std::to_string(frame);
+  if (number.size() < 3) {
+    number.insert(0, 3 - number.size(), '0');
+  }
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_" + number + p.extension().string())).string();
+}
+
+int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, bool progress) {
+  auto fail = [&err](const Status& s) {
+    err << s.message() << "\n";
+    return 1;
+  };
+  const bool video = ends_with(o.output, ".y4m");
+  const FormatId format = o.format.value_or(video ? FormatId::kYcgco420 : FormatId::kRgb565);
+  if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
+    return fail(Status::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
+                                         "or ycgco444"));
+  }
+  if (!video) {
+    host_sim::ImageFileType type{};
+    Status s = host_sim::image_file_type(o.output, &type);
+    if (!s.ok()) {
+      return fail(s);
+    }
+  }
+  if (o.frames == 0) {
+    return fail(Status::error("--frames must be at least 1"));
+  }
+  scene::Scene desc;
+  Status s = load_scene_by_name(o.scene, &desc);
+  if (!s.ok()) {
+    return fail(s);
+  }
+  apply_overrides(o, &desc);
+  scene::FixedScene fixed;
+  std::string error;
+  if (!fixed.load(desc, &error)) {
+    return fail(Status::error(o.scene + ": " + error));
+  }
+  scene::SceneRenderer renderer(fixed);
+  host_sim::Y4mVideo y4m(desc.width, desc.height,
+                         format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444
+                                                       : host_sim::Y4mChroma::k420,
+                         25);
+  // Images are rendered first and written at the end, so an error leaves no partial set.
+  std::vector<host_sim::Image> images;
+  RasterStats total{};
+  for (uint32_t i = 0; i < o.frames; ++i) {
+    renderer.prepare(o.first_frame + i);
+    SceneRenderRequest request;
+    request.renderer = &renderer;
+    request.width = desc.width;
+    request.height = desc.height;
+    request.format = format;
+    request.dither = o.dither;
+    request.band_height = o.band_height;
+    RenderedFrame frame;
+    s = render_scene_frame(request, &frame);
+    if (!s.ok()) {
+      return fail(s);
+    }
+    total.fragments += frame.stats.fragments;
+    total.written += frame.stats.written;
+    if (video) {
+      s = y4m.add_frame(frame.raw);
+      if (!s.ok()) {
+        return fail(s);
+      }
+    } else {
+      images.push_back(std::move(frame.rgb));
+    }
+    if (progress && o.frames > 1) {
+      print_progress(err, "rendering", i + 1, o.frames);
+    }
+  }
+  if (video) {
+    s = y4m.write(o.output);
+  }
+  for (uint32_t i = 0; s.ok() && i < images.size(); ++i) {
+    s = host_sim::write_image(o.frames == 1 ? o.output : numbered_file_name(o.output, i),
+                              images[i]);
+  }
+  if (!s.ok()) {
+    return fail(s);
+  }
+  if (o.verbose) {
+    err << "fxr render: " << desc.name << ", " << o.frames << " frame(s), " << total.fragments
+        << " fragments, " << total.written << " written\n";
+  }
+  out << "fxr render: wrote " << (video || o.frames == 1 ? o.output : numbered_file_name(o.output, 0))
+      << (o.frames > 1 && !video ? " ... " + numbered_file_name(o.output, o.frames - 1) : "")
+      << "\n";
+  return 0;
+}
+
+}  // namespace fxr::tools

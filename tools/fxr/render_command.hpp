@@ -1,0 +1,41 @@
+// `fxr render`: a 3D scene (built-in or a JSON scene file) through the fixed-point pipeline
+// into image files or a Y4M video.
+#ifndef FXR_TOOLS_RENDER_COMMAND_HPP
+#define FXR_TOOLS_RENDER_COMMAND_HPP
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "format_dispatch.hpp"
+#include "frame_size.hpp"
+#include "fxr/raster_types.hpp"
+
+namespace fxr::tools {
+
+struct RenderOptions {
+  std::string scene;   ///< a built-in scene's name or a scene file (.json)
+  std::string output;  ///< .png / .ppm (frame k of N > 1 goes to name_<k>.ext) or .y4m
+  uint32_t frames = 1;
+  uint32_t first_frame = 0;
+  std::optional<FrameSize> size;       ///< overrides the scene's
+  std::optional<ShadeModel> shading;   ///< overrides the scene's
+  std::optional<FormatId> format;      ///< default rgb565 (ycgco420 for .y4m)
+  bool dither = false;
+  bool perspective_correct = false;
+  int band_height = 0;
+  bool verbose = false;
+};
+
+/// Returns the process exit status: 0 on success, 1 on any error (one line on `err`).
+/// Progress goes to `err` when it is a terminal and more than one frame is rendered.
+int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err,
+               bool progress);
+
+/// "name.png" -> "name_007.png" for frame 7 (at least three digits).
+std::string numbered_file_name(const std::string& path, uint32_t frame);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_RENDER_COMMAND_HPP

@@ -1,0 +1,39 @@
+// Scene files: a JSON description of a Scene (scene.hpp) — frame size, camera, lights,
+// lighting and raster options, and objects whose meshes are procedural or imported from
+// OBJ / STL / PLY files. The format is documented in tools/scene/SCENE_FORMAT.md, with
+// examples in tools/scene/examples/.
+//
+// Parsing is strict: an unknown or duplicate key, a wrong type or a value out of range is an
+// error that names the file and the JSON path of the value, e.g.
+//   scene.json: objects[1].material.diffuse: expected an array of 3 numbers
+#ifndef FXR_SCENE_SCENE_FILE_HPP
+#define FXR_SCENE_SCENE_FILE_HPP
+
+#include <string>
+
+#include "fxr/scene/mesh_import.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace fxr::scene {
+
+struct SceneFileOptions {
+  /// Budgets for imported meshes; the crease angle comes from the scene file (per object).
+  uint32_t max_vertices = 65535;
+  uint32_t max_triangles = 1000000;
+};
+
+/// Read and parse the scene file at `path`; mesh files are found relative to its folder.
+/// The scene's name defaults to the file's stem. On failure returns false, leaves `scene`
+/// untouched and sets `error` to one line starting with "<path>: ".
+bool load_scene_file(const std::string& path, Scene* scene, std::string* error,
+                     const SceneFileOptions& options = {});
+
+/// Parse scene JSON `text`. `source_name` starts every message (and is the default scene
+/// name's source: its stem); relative mesh paths are resolved against `base_dir`.
+bool parse_scene_text(const std::string& text, const std::string& source_name,
+                      const std::string& base_dir, Scene* scene, std::string* error,
+                      const SceneFileOptions& options = {});
+
+}  // namespace fxr::scene
+
+#endif  // FXR_SCENE_SCENE_FILE_HPP

@@ -1,0 +1,216 @@
+#include "fxr/scene/mesh_import.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+namespace fxr::scene {
+namespace {
+
+using Mat4d = std::array<std::array<double, 4>, 4>;
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+Mat4d to_mat4d(const aiMatrix4x4& m) {
+  return Mat4d{{{m.a1, m.a2, m.a3, m.a4},
+                {m.b1, m.b2, m.b3, m.b4},
+                {m.c1, m.c2, m.c3, m.c4},
+                {m.d1, m.d2, m.d3, m.d4}}};
+}
+
+Mat4d mul(const Mat4d& a, const Mat4d& b) {
+  Mat4d r{};
+  for (size_t i = 0; i < 4; ++i) {
+    for (size_t j = 0; j < 4; ++j) {
+      for (size_t k = 0; k < 4; ++k) {
+        r[i][j] += a[i][k] * b[k][j];
+      }
+    }
+  }
+  return r;
+}
+
+bool is_identity(const Mat4d& m) {
+  for (size_t i = 0; i < 4; ++i) {
+    for (size_t j = 0; j < 4; ++j) {
+      if (m[i][j] != (i == j ? 1.0 : 0.0)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// Point transform with the perspective divide (a node transform is affine in practice).
+Vec3d transform_point(const Mat4d& m, const Vec3d& p) {
+  Vec3d r{};
+  for (size_t i = 0; i < 3; ++i) {
+    r[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3];
+  }
+  const double w = m[3][0] * p[0] + m[3][1] * p[1] + m[3][2] * p[2] + m[3][3];
+  if (w != 1.0) {
+    for (double& c : r) {
+      c /= w;
+    }
+  }
+  return r;
+}
+
+std::string format_point(const Vec3d& p) {
+  std::ostringstream s;
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return s.str();
+}
+
+struct MeshUse {
+  unsigned mesh;
+  Mat4d transform;
+};
+
+void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<MeshUse>* uses,
+                       int depth) {
+  if (node == nullptr || depth > 256) {
+    return;  // assimp validates the graph; the depth bound only guards the recursion
+  }
+  const Mat4d transform = mul(parent, to_mat4d(node->mTransformation));
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    uses->push_back(MeshUse{node->mMeshes[i], transform});
+  }
+  for (unsigned i = 0; i < node->mNumChildren; ++i) {
+    collect_mesh_uses(node->mChildren[i], transform, uses, depth + 1);
+  }
+}
+
+}  // namespace
+
+bool is_importable_mesh_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".stl" || ext == ".ply";
+}
+
+bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
+                 std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = path + ": " + message;
+    return false;
+  };
+  if (!is_importable_mesh_path(path)) {
+    return fail("unsupported mesh format (expected a .obj, .stl or .ply file)");
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    return fail("no such file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return fail("not a regular file");
+  }
+  if (!std::ifstream(path, std::ios::binary).is_open()) {
+    return fail("cannot be opened for reading");
+  }
+
+  Assimp::Importer importer;
+  // Keep positions only, so JoinIdenticalVertices joins by position.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
+                         aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene == nullptr) {
+    std::string why = importer.GetErrorString();
+    std::replace(why.begin(), why.end(), '\n', ' ');  // one line
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back())) != 0) {
+      why.pop_back();
+    }
+    if (why.find("contains no faces") != std::string::npos) {
+      return fail("no triangles");  // assimp's validation of a file with only points
+    }
+    return fail(why.empty() ? "cannot be read as a mesh" : why);
+  }
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+    return fail("incomplete scene (no complete mesh in the file)");
+  }
+
+  std::vector<MeshUse> uses;
+  collect_mesh_uses(scene->mRootNode, to_mat4d(aiMatrix4x4()), &uses, 0);
+  uint64_t triangle_count = 0;
+  for (const MeshUse& use : uses) {
+    if (use.mesh >= scene->mNumMeshes || scene->mMeshes[use.mesh] == nullptr) {
+      return fail("a node refers to a missing mesh");
+    }
+    const aiMesh* m = scene->mMeshes[use.mesh];
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      triangle_count += m->mFaces[f].mNumIndices == 3 ? 1 : 0;
+    }
+  }
+  if (triangle_count == 0) {
+    return fail("no triangles");
+  }
+  if (triangle_count > options.max_triangles) {
+    return fail(std::to_string(triangle_count) + " triangles exceed the triangle budget of " +
+                std::to_string(options.max_triangles));
+  }
+
+  MeshData raw;
+  raw.indices.reserve(3 * triangle_count);
+  for (const MeshUse& use : uses) {
+    const aiMesh* m = scene->mMeshes[use.mesh];
+    const auto base = static_cast<uint64_t>(raw.positions.size());
+    const bool identity = is_identity(use.transform);
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const aiVector3D& p = m->mVertices[v];
+      const Vec3d file_point{p.x, p.y, p.z};
+      const Vec3d point = identity ? file_point : transform_point(use.transform, file_point);
+      if (!std::isfinite(point[0]) || !std::isfinite(point[1]) || !std::isfinite(point[2])) {
+        return fail("vertex " + format_point(file_point) + " has a NaN or infinite coordinate");
+      }
+      raw.positions.push_back(point);
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) {
+        continue;  // points and lines
+      }
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= m->mNumVertices) {
+          return fail("vertex index " + std::to_string(face.mIndices[k]) +
+                      " is out of range (the mesh has " + std::to_string(m->mNumVertices) +
+                      " vertices)");
+        }
+        raw.indices.push_back(static_cast<uint32_t>(base + face.mIndices[k]));
+      }
+    }
+    if (raw.positions.size() > UINT32_MAX) {
+      return fail("more than 2^32 vertices");
+    }
+  }
+
+  MeshData result = compute_vertex_normals(raw, options.crease_angle_degrees, options.weighting);
+  if (result.positions.size() > options.max_vertices) {
+    std::ostringstream s;
+    s << result.positions.size() << " vertices (after splitting at creases of "
+      << options.crease_angle_degrees << " degrees) exceed the vertex budget of "
+      << options.max_vertices;
+    return fail(s.str());
+  }
+  *mesh = std::move(result);
+  return true;
+}
+
+}  // namespace fxr::scene

@@ -1,0 +1,677 @@
+#include "fxr/scene/scene_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+namespace fxr::scene {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kMaxCoordinate = 16384;  // FixedScene's bound on positions (Q16.16)
+constexpr double kMaxCoefficient = 16;    // the core's bound on intensities and k_a, k_d, k_s
+constexpr uint64_t kMaxMeshVertices = 65535;
+
+/// Thrown inside the parser, caught by parse_scene_text: `path` is the JSON path of the value.
+struct FormatError {
+  std::string path;
+  std::string message;
+};
+
+[[noreturn]] void fail_at(const std::string& path, const std::string& message) {
+  throw FormatError{path, message};
+}
+
+std::string member_path(const std::string& parent, const std::string& key) {
+  // A key that is not a plain name is quoted as JSON, so messages stay on one line.
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '_' || c == '-';
+  });
+  const std::string shown = plain ? key : json(key).dump();
+  return parent.empty() ? shown : parent + "." + shown;
+}
+
+std::string element_path(const std::string& parent, size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// An interval for a number, written as the message shows it: "(0, 180)", "[0, 16]".
+struct Range {
+  double low;
+  double high;
+  bool low_open;
+  bool high_open;
+  bool contains(double v) const {
+    return (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+  }
+  std::string text() const {
+    return std::string(low_open ? "(" : "[") + format_number(low) + ", " + format_number(high) +
+           (high_open ? ")" : "]");
+  }
+};
+
+constexpr Range kAnyCoordinate{-kMaxCoordinate, kMaxCoordinate, true, true};
+constexpr Range kCoefficient{0, kMaxCoefficient, false, false};
+constexpr Range kPositiveSize{0, kMaxCoordinate, true, false};
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+double number_value(const json& j, const std::string& path, const Range& range) {
+  if (!j.is_number()) {
+    fail_at(path, "expected a number");
+  }
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || !range.contains(v)) {
+    fail_at(path, "expected a number in " + range.text() + ", got " + j.dump());
+  }
+  return v;
+}
+
+int64_t integer_value(const json& j, const std::string& path, int64_t low, int64_t high) {
+  const std::string expected =
+      "expected an integer in " + std::to_string(low) + ".." + std::to_string(high);
+  if (!j.is_number()) {
+    fail_at(path, expected);
+  }
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<uint64_t>();
+    if (u > static_cast<uint64_t>(high) || static_cast<int64_t>(u) < low) {
+      fail_at(path, expected + ", got " + j.dump());
+    }
+    return static_cast<int64_t>(u);
+  }
+  if (j.is_number_float()) {
+    const double d = j.get<double>();
+    // 3.0 is the integer 3 (JSON does not tell them apart); 3.5 is not an integer.
+    if (!(d >= static_cast<double>(low) && d <= static_cast<double>(high)) || d != std::floor(d)) {
+      fail_at(path, expected + ", got " + j.dump());
+    }
+    return static_cast<int64_t>(d);
+  }
+  const auto v = j.get<int64_t>();
+  if (v < low || v > high) {
+    fail_at(path, expected + ", got " + j.dump());
+  }
+  return v;
+}
+
+bool bool_value(const json& j, const std::string& path) {
+  if (!j.is_boolean()) {
+    fail_at(path, "expected true or false");
+  }
+  return j.get<bool>();
+}
+
+std::string string_value(const json& j, const std::string& path) {
+  if (!j.is_string()) {
+    fail_at(path, "expected a string");
+  }
+  return j.get<std::string>();
+}
+
+/// One of `choices`, by name; the index into the list.
+size_t choice_value(const json& j, const std::string& path,
+                    std::initializer_list<const char*> choices) {
+  std::string list;
+  for (const char* c : choices) {
+    list += (list.empty() ? "\"" : ", \"") + std::string(c) + "\"";
+  }
+  if (!j.is_string()) {
+    fail_at(path, "expected one of " + list);
+  }
+  const std::string s = j.get<std::string>();
+  size_t i = 0;
+  for (const char* c : choices) {
+    if (s == c) {
+      return i;
+    }
+    ++i;
+  }
+  fail_at(path, "expected one of " + list + ", got " + j.dump());
+}
+
+Vec3d vec3_value(const json& j, const std::string& path, const Range& range) {
+  const std::string expected = "expected an array of 3 numbers";
+  if (!j.is_array() || j.size() != 3) {
+    fail_at(path, expected);
+  }
+  Vec3d v{};
+  for (size_t i = 0; i < 3; ++i) {
+    if (!j[i].is_number()) {
+      fail_at(path, expected);
+    }
+    v[i] = j[i].get<double>();
+    if (!std::isfinite(v[i]) || !range.contains(v[i])) {
+      fail_at(element_path(path, i),
+              "expected a number in " + range.text() + ", got " + j[i].dump());
+    }
+  }
+  return v;
+}
+
+Vec3d direction_value(const json& j, const std::string& path) {
+  const Vec3d v = vec3_value(j, path, kAnyCoordinate);
+  if (v[0] == 0 && v[1] == 0 && v[2] == 0) {
+    fail_at(path, "expected a non-zero direction");
+  }
+  return v;
+}
+
+/// An object's members, checked against the keys it may have.
+class ObjectReader {
+ public:
+  ObjectReader(const json& j, std::string path, std::initializer_list<const char*> allowed)
+      : j_(j), path_(std::move(path)) {
+    if (!j.is_object()) {
+      fail_at(path_, "expected an object");
+    }
+    for (const auto& item : j.items()) {
+      if (std::find_if(allowed.begin(), allowed.end(),
+                       [&](const char* k) { return item.key() == k; }) != allowed.end()) {
+        continue;
+      }
+      std::string hint;
+      std::string list;
+      for (const char* k : allowed) {
+        list += (list.empty() ? "" : ", ") + std::string(k);
+        if (hint.empty() && edit_distance(item.key(), k) <= 2) {
+          hint = std::string(" (did you mean \"") + k + "\"?)";
+        }
+      }
+      fail_at(member_path(path_, item.key()),
+              "unknown key" + (hint.empty() ? "; expected one of: " + list : hint));
+    }
+  }
+
+  const json* find(const char* key) const {
+    const auto it = j_.find(key);
+    return it == j_.end() ? nullptr : &*it;
+  }
+  const json& require(const char* key) const {
+    const json* v = find(key);
+    if (v == nullptr) {
+      fail_at(path_, std::string("missing key \"") + key + "\"");
+    }
+    return *v;
+  }
+  std::string path(const char* key) const { return member_path(path_, key); }
+  const std::string& path() const { return path_; }
+
+  void number(const char* key, const Range& range, double* out) const {
+    if (const json* v = find(key)) {
+      *out = number_value(*v, path(key), range);
+    }
+  }
+  template <class Int>
+  void integer(const char* key, int64_t low, int64_t high, Int* out) const {
+    if (const json* v = find(key)) {
+      *out = static_cast<Int>(integer_value(*v, path(key), low, high));
+    }
+  }
+  void boolean(const char* key, bool* out) const {
+    if (const json* v = find(key)) {
+      *out = bool_value(*v, path(key));
+    }
+  }
+  void vec3(const char* key, const Range& range, Vec3d* out) const {
+    if (const json* v = find(key)) {
+      *out = vec3_value(*v, path(key), range);
+    }
+  }
+  void direction(const char* key, Vec3d* out) const {
+    if (const json* v = find(key)) {
+      *out = direction_value(*v, path(key));
+    }
+  }
+  void rgb(const char* key, Rgbd* out) const {
+    if (const json* v = find(key)) {
+      *out = vec3_value(*v, path(key), kCoefficient);
+    }
+  }
+
+ private:
+  const json& j_;
+  std::string path_;
+};
+
+const json& array_value(const json& j, const std::string& path) {
+  if (!j.is_array()) {
+    fail_at(path, "expected an array");
+  }
+  return j;
+}
+
+CameraDesc parse_camera(const json& j, const std::string& path) {
+  const ObjectReader r(j, path, {"eye", "target", "up", "fovy", "near", "far"});
+  CameraDesc c;
+  r.vec3("eye", kAnyCoordinate, &c.eye);
+  r.vec3("target", kAnyCoordinate, &c.target);
+  r.direction("up", &c.up);
+  r.number("fovy", Range{0, 180, true, true}, &c.fovy_degrees);
+  r.number("near", Range{0, kMaxCoordinate, true, false}, &c.near_plane);
+  r.number("far", Range{0, kMaxCoordinate, true, false}, &c.far_plane);
+  if (!(c.far_plane > c.near_plane)) {
+    fail_at(r.find("far") != nullptr ? r.path("far") : r.path("near"),
+            "far (" + format_number(c.far_plane) + ") must be greater than near (" +
+                format_number(c.near_plane) + ")");
+  }
+  const Vec3d d{c.target[0] - c.eye[0], c.target[1] - c.eye[1], c.target[2] - c.eye[2]};
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0) {
+    fail_at(path, "eye and target must differ");
+  }
+  const Vec3d& u = c.up;
+  const Vec3d cross{d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+                    d[0] * u[1] - d[1] * u[0]};
+  if (cross[0] == 0 && cross[1] == 0 && cross[2] == 0) {
+    fail_at(r.find("up") != nullptr ? r.path("up") : path,
+            "up must not be parallel to the view direction (target - eye)");
+  }
+  return c;
+}
+
+LightDesc parse_light(const json& j, const std::string& path) {
+  if (!j.is_object()) {
+    fail_at(path, "expected an object");
+  }
+  const auto type_it = j.find("type");
+  if (type_it == j.end()) {
+    fail_at(path, "missing key \"type\"");
+  }
+  LightDesc l;
+  switch (choice_value(*type_it, member_path(path, "type"), {"directional", "point", "spot"})) {
+    case 0: {
+      l.type = LightType::kDirectional;
+      const ObjectReader r(j, path, {"type", "direction", "intensity"});
+      r.direction("direction", &l.direction);
+      r.rgb("intensity", &l.intensity);
+      break;
+    }
+    case 1: {
+      l.type = LightType::kPoint;
+      const ObjectReader r(j, path, {"type", "position", "intensity"});
+      r.vec3("position", kAnyCoordinate, &l.position);
+      r.rgb("intensity", &l.intensity);
+      break;
+    }
+    default: {
+      l.type = LightType::kSpot;
+      const ObjectReader r(j, path,
+                           {"type", "position", "direction", "cutoff", "falloff", "intensity"});
+      r.vec3("position", kAnyCoordinate, &l.position);
+      r.direction("direction", &l.direction);
+      r.number("cutoff", Range{0, 180, true, false}, &l.spot_cutoff_degrees);
+      r.integer("falloff", 0, 65535, &l.spot_falloff);
+      r.rgb("intensity", &l.intensity);
+      break;
+    }
+  }
+  return l;
+}
+
+MaterialDesc parse_material(const json& j, const std::string& path) {
+  const ObjectReader r(j, path, {"ambient", "diffuse", "specular", "shininess"});
+  MaterialDesc m;
+  r.rgb("ambient", &m.ambient);
+  r.rgb("diffuse", &m.diffuse);
+  r.rgb("specular", &m.specular);
+  r.integer("shininess", 0, 65535, &m.shininess);
+  return m;
+}
+
+SpinDesc parse_spin(const json& j, const std::string& path) {
+  const json& rotations = array_value(j, path);
+  if (rotations.size() > 2) {
+    fail_at(path, "at most 2 rotations (the first about one axis, then one about another)");
+  }
+  SpinDesc s;
+  for (size_t i = 0; i < rotations.size(); ++i) {
+    const std::string p = element_path(path, i);
+    const ObjectReader r(rotations[i], p, {"axis", "degrees_per_frame"});
+    const char axis = "xyz"[choice_value(r.require("axis"), r.path("axis"), {"x", "y", "z"})];
+    double degrees = 0;
+    r.number("degrees_per_frame", Range{-360, 360, false, false}, &degrees);
+    if (r.find("degrees_per_frame") == nullptr) {
+      fail_at(p, "missing key \"degrees_per_frame\"");
+    }
+    if (i == 0) {
+      s.axis_first = axis;
+      s.degrees_per_frame_first = degrees;
+    } else {
+      s.axis_second = axis;
+      s.degrees_per_frame_second = degrees;
+    }
+  }
+  return s;
+}
+
+/// "segments": [a, b] with a in low_a..65535 and b in low_b..65535.
+std::pair<int, int> segment_pair(const ObjectReader& r, std::pair<int, int> fallback, int low_a,
+                                 int low_b) {
+  const json* v = r.find("segments");
+  if (v == nullptr) {
+    return fallback;
+  }
+  const std::string p = r.path("segments");
+  if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number()) {
+    fail_at(p, "expected an array of 2 integers");
+  }
+  return {static_cast<int>(integer_value((*v)[0], element_path(p, 0), low_a, 65535)),
+          static_cast<int>(integer_value((*v)[1], element_path(p, 1), low_b, 65535))};
+}
+
+void check_vertex_count(uint64_t count, const std::string& path) {
+  if (count > kMaxMeshVertices) {
+    fail_at(path, "the mesh would have " + std::to_string(count) +
+                      " vertices, more than the 65535 16-bit indices can address");
+  }
+}
+
+MeshData parse_procedural_mesh(const json& j, const std::string& path) {
+  if (!j.is_object()) {
+    fail_at(path, "expected a mesh file name or an object with a \"type\"");
+  }
+  const auto type_it = j.find("type");
+  if (type_it == j.end()) {
+    fail_at(path, "missing key \"type\"");
+  }
+  const std::string type_path = member_path(path, "type");
+  switch (choice_value(*type_it, type_path, {"cube", "plane", "sphere", "icosphere", "torus"})) {
+    case 0: {
+      const ObjectReader r(j, path, {"type", "size"});
+      double size = 1;
+      r.number("size", kPositiveSize, &size);
+      return make_cube(size);
+    }
+    case 1: {
+      const ObjectReader r(j, path, {"type", "width", "depth", "segments"});
+      double width = 1;
+      double depth = 1;
+      r.number("width", kPositiveSize, &width);
+      r.number("depth", kPositiveSize, &depth);
+      const auto [nx, nz] = segment_pair(r, {1, 1}, 1, 1);
+      check_vertex_count(static_cast<uint64_t>(nx + 1) * static_cast<uint64_t>(nz + 1),
+                         r.path("segments"));
+      return make_plane(width, depth, nx, nz);
+    }
+    case 2: {
+      const ObjectReader r(j, path, {"type", "radius", "segments"});
+      double radius = 1;
+      r.number("radius", kPositiveSize, &radius);
+      const auto [slices, stacks] = segment_pair(r, {32, 16}, 3, 2);
+      check_vertex_count(static_cast<uint64_t>(slices + 1) * static_cast<uint64_t>(stacks + 1),
+                         r.path("segments"));
+      return make_uv_sphere(radius, slices, stacks);
+    }
+    case 3: {
+      const ObjectReader r(j, path, {"type", "radius", "subdivisions"});
+      double radius = 1;
+      int subdivisions = 2;
+      r.number("radius", kPositiveSize, &radius);
+      r.integer("subdivisions", 0, 6, &subdivisions);  // 6: 40962 vertices, 7 would be 163842
+      return make_icosphere(radius, subdivisions);
+    }
+    default: {
+      const ObjectReader r(j, path, {"type", "major", "minor", "segments"});
+      double major = 1;
+      double minor = 0.4;
+      r.number("major", kPositiveSize, &major);
+      r.number("minor", kPositiveSize, &minor);
+      const auto [major_segments, minor_segments] = segment_pair(r, {48, 24}, 3, 3);
+      check_vertex_count(
+          static_cast<uint64_t>(major_segments) * static_cast<uint64_t>(minor_segments),
+          r.path("segments"));
+      return make_torus(major, minor, major_segments, minor_segments);
+    }
+  }
+}
+
+struct Context {
+  std::string base_dir;
+  SceneFileOptions options;
+};
+
+ObjectDesc parse_object(const json& j, const std::string& path, const Context& ctx) {
+  const ObjectReader r(j, path,
+                       {"mesh", "crease_angle", "material", "translation", "scale", "spin"});
+  ObjectDesc o;
+  const json& mesh = r.require("mesh");
+  const json* crease = r.find("crease_angle");
+  if (mesh.is_string()) {
+    ImportOptions import;
+    import.max_vertices = ctx.options.max_vertices;
+    import.max_triangles = ctx.options.max_triangles;
+    r.number("crease_angle", Range{0, 180, false, false}, &import.crease_angle_degrees);
+    std::filesystem::path file(mesh.get<std::string>());
+    if (file.empty()) {
+      fail_at(r.path("mesh"), "expected a mesh file name, got an empty string");
+    }
+    if (file.is_relative() && !ctx.base_dir.empty()) {
+      file = std::filesystem::path(ctx.base_dir) / file;
+    }
+    std::string error;
+    if (!import_mesh(file.lexically_normal().string(), import, &o.mesh, &error)) {
+      fail_at(r.path("mesh"), error);
+    }
+  } else {
+    if (crease != nullptr) {
+      fail_at(r.path("crease_angle"),
+              "applies to meshes read from files only (procedural meshes have exact normals)");
+    }
+    o.mesh = parse_procedural_mesh(mesh, r.path("mesh"));
+  }
+  if (const json* m = r.find("material")) {
+    o.material = parse_material(*m, r.path("material"));
+  }
+  r.vec3("translation", kAnyCoordinate, &o.translation);
+  r.number("scale", Range{0, 256, true, true}, &o.scale);
+  if (const json* s = r.find("spin")) {
+    o.spin = parse_spin(*s, r.path("spin"));
+  }
+  return o;
+}
+
+Scene parse_scene(const json& root, const std::string& default_name, const Context& ctx) {
+  if (!root.is_object()) {
+    fail_at("", "expected a JSON object at the top level");
+  }
+  const ObjectReader r(root, "",
+                       {"version", "name", "width", "height", "camera", "lights",
+                        "ambient_intensity", "specular_model", "viewer_at_infinity", "shading",
+                        "cull_back_faces", "perspective_correct", "clear_colour", "objects"});
+  Scene s;
+  int version = 1;
+  r.integer("version", 1, 1, &version);
+  s.name = default_name;
+  if (const json* name = r.find("name")) {
+    s.name = string_value(*name, r.path("name"));
+  }
+  r.integer("width", 1, kMaxFrameSide, &s.width);
+  r.integer("height", 1, kMaxFrameSide, &s.height);
+  if (const json* c = r.find("camera")) {
+    s.camera = parse_camera(*c, r.path("camera"));
+  }
+  if (const json* lights = r.find("lights")) {
+    const json& a = array_value(*lights, r.path("lights"));
+    for (size_t i = 0; i < a.size(); ++i) {
+      s.lights.push_back(parse_light(a[i], element_path(r.path("lights"), i)));
+    }
+  }
+  r.rgb("ambient_intensity", &s.ambient_intensity);
+  if (const json* m = r.find("specular_model")) {
+    s.specular = choice_value(*m, r.path("specular_model"), {"phong", "blinn"}) == 0
+                     ? SpecularModel::kPhong
+                     : SpecularModel::kBlinn;
+  }
+  r.boolean("viewer_at_infinity", &s.viewer_at_infinity);
+  if (const json* m = r.find("shading")) {
+    const int model = choice_value(*m, r.path("shading"), {"flat", "gouraud", "phong"});
+    s.shading = model == 0 ? ShadeModel::kFlat : model == 1 ? ShadeModel::kGouraud
+                                                            : ShadeModel::kPhong;
+  }
+  r.boolean("perspective_correct", &s.perspective_correct);
+  r.boolean("cull_back_faces", &s.cull_back_faces);
+  if (const json* c = r.find("clear_colour")) {
+    const std::string p = r.path("clear_colour");
+    if (!c->is_array() || c->size() != 3) {
+      fail_at(p, "expected an array of 3 integers in 0..255");
+    }
+    for (size_t i = 0; i < 3; ++i) {
+      s.clear_colour[i] = static_cast<uint8_t>(integer_value((*c)[i], element_path(p, i), 0, 255));
+    }
+  }
+  if (const json* objects = r.find("objects")) {
+    const json& a = array_value(*objects, r.path("objects"));
+    for (size_t i = 0; i < a.size(); ++i) {
+      s.objects.push_back(parse_object(a[i], element_path(r.path("objects"), i), ctx));
+    }
+  }
+  return s;
+}
+
+/// Tracks where the parser is, to report a key that appears twice in one object (nlohmann
+/// would silently keep the last one).
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        frames_.push_back(Frame{false, 0, {}, {}});
+        break;
+      case json::parse_event_t::array_start:
+        frames_.push_back(Frame{true, 0, {}, {}});
+        break;
+      case json::parse_event_t::key: {
+        Frame& top = frames_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second && first_duplicate_.empty()) {
+          first_duplicate_ = current_path();
+        }
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        next_element();
+        break;
+      case json::parse_event_t::value:
+        next_element();
+        break;
+    }
+    return true;
+  }
+  /// Path of the first duplicate key, or empty.
+  const std::string& first_duplicate() const { return first_duplicate_; }
+
+ private:
+  struct Frame {
+    bool is_array;
+    size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void next_element() {
+    if (!frames_.empty() && frames_.back().is_array) {
+      ++frames_.back().index;
+    }
+  }
+  std::string current_path() const {
+    std::string path;
+    for (const Frame& f : frames_) {
+      path = f.is_array ? element_path(path, f.index) : member_path(path, f.key);
+    }
+    return path;
+  }
+  std::vector<Frame> frames_;
+  std::string first_duplicate_;
+};
+
+}  // namespace
+
+bool parse_scene_text(const std::string& text, const std::string& source_name,
+                      const std::string& base_dir, Scene* scene, std::string* error,
+                      const SceneFileOptions& options) {
+  json root;
+  DuplicateKeyCheck duplicates;
+  try {
+    root = json::parse(text, std::ref(duplicates));
+  } catch (const json::exception& e) {
+    // what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..." or
+    // "[json.exception.out_of_range.406] number overflow parsing '1e400'".
+    std::string what = e.what();
+    const size_t tag_end = what.find("] ");
+    *error = source_name + ": " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2));
+    return false;
+  }
+  if (!duplicates.first_duplicate().empty()) {
+    *error = source_name + ": " + duplicates.first_duplicate() + ": duplicate key";
+    return false;
+  }
+  try {
+    const Context ctx{base_dir, options};
+    Scene parsed = parse_scene(root, std::filesystem::path(source_name).stem().string(), ctx);
+    *scene = std::move(parsed);
+    return true;
+  } catch (const FormatError& e) {
+    *error = source_name + ": " + (e.path.empty() ? "" : e.path + ": ") + e.message;
+    return false;
+  } catch (const json::exception& e) {
+    *error = source_name + ": " + e.what();  // a check above missed a case: still an error
+    return false;
+  }
+}
+
+bool load_scene_file(const std::string& path, Scene* scene, std::string* error,
+                     const SceneFileOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *error = path + (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file");
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in.is_open()) {
+    *error = path + ": cannot be opened for reading";
+    return false;
+  }
+  std::ostringstream text;
+  if (in.peek() != std::ifstream::traits_type::eof()) {
+    text << in.rdbuf();
+  }
+  if (in.bad()) {
+    *error = path + ": cannot be read";
+    return false;
+  }
+  return parse_scene_text(text.str(), path, std::filesystem::path(path).parent_path().string(),
+                          scene, error, options);
+}
+
+}  // namespace fxr::scene
