@@ -320,6 +320,26 @@ TEST(Cli, RunGlassOfASimulatedOledIsGrey) {
   EXPECT_EQ(img.height, 64);
 }
 
+TEST(Cli, ConvertWritesAMeshHeader) {
+  TempDir dir;
+  const RunResult r =
+      run_fxr({"convert", "torus-2304", "--header", dir.file("torus.hpp"), "--namespace", "m"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1152 vertices, 2304 triangles"), std::string::npos) << r.out;
+  const std::string text = read_text(dir.file("torus.hpp"));
+  EXPECT_NE(text.find("torus_2304_vertex_count"), std::string::npos);
+  EXPECT_NE(text.find("namespace m"), std::string::npos);
+}
+
+TEST(Cli, ConvertReportsAMissingMeshAndWritesNothing) {
+  TempDir dir;
+  const RunResult r =
+      run_fxr({"convert", dir.file("nope.obj"), "--header", dir.file("nope.hpp")}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir.file("nope.obj")), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir.file("nope.hpp")));
+}
+
 TEST(Cli, RunReportsAnUnusableDirectory) {
   TempDir dir;
   write_text(dir.file("file"), "");

@@ -10,6 +10,7 @@
 #include "format_dispatch.hpp"
 #include "frame_size.hpp"
 #include "fxr_tools/version.hpp"
+#include "convert_command.hpp"
 #include "raster_command.hpp"
 #include "render_command.hpp"
 #include "run_command.hpp"
@@ -208,6 +209,20 @@ void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptio
   }
 }
 
+CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
+  CLI::App* cmd =
+      app.add_subcommand("convert", "Write a mesh as a C++ header of fixed-point arrays");
+  cmd->add_option("MESH", o->mesh, "A .obj, .stl or .ply file, or torus-2304")->required();
+  cmd->add_option("--header", o->header, "The header to write (.hpp)")->required();
+  cmd->add_option("--name", o->name, "Identifier prefix (default: the file's stem)");
+  cmd->add_option("--namespace", o->name_space, "C++ namespace for the arrays");
+  cmd->add_option("--crease-angle", o->crease_angle_degrees,
+                  "Degrees: sharper edges keep one normal per face (0 flat, 180 smooth)")
+      ->check(CLI::Range(0.0, 180.0).description(""))
+      ->capture_default_str();
+  return cmd;
+}
+
 /// Both texts were validated by CLI11, so these conversions cannot fail.
 void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_frame_size(raw.size, size));
@@ -227,6 +242,8 @@ int run_cli(int argc, char** argv) {
   fxr::tools::RenderOptions render_options;
   RenderRaw render_raw;
   CLI::App* render = add_render(app, &render_options, &render_raw);
+  fxr::tools::ConvertOptions convert_options;
+  CLI::App* convert_cmd = add_convert(app, &convert_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -243,6 +260,9 @@ int run_cli(int argc, char** argv) {
   if (render->parsed()) {
     convert_render(render_raw, render, &render_options);
     return fxr::tools::run_render(render_options, std::cout, std::cerr, isatty(2) != 0);
+  }
+  if (convert_cmd->parsed()) {
+    return fxr::tools::run_convert(convert_options, std::cout, std::cerr);
   }
   return 2;  // unreachable: require_subcommand(1)
 }

@@ -1,0 +1,80 @@
+// An SpiTransport on a Linux spidev node (/dev/spidevB.C): mode, bits per word and the
+// default speed are set at open(); every transfer() is one SPI_IOC_MESSAGE(1) ioctl of at
+// most bufsiz bytes (the spidev module parameter, /sys/module/spidev/parameters/bufsiz,
+// 4096 by default), so it never meets the kernel's EMSGSIZE rule. DcPinBus cuts pixel data
+// into such transfers. Pixel bytes go out exactly as given: the HAL's RGB565 is already in
+// wire (big-endian) order, so nothing is swapped here (8 bits per word, as BCM2835 needs).
+//
+// Why not several transfers per ioctl: spidev sums the transfers of one message against the
+// same bufsiz (each rounded up to ARCH_DMA_MINALIGN on newer kernels), so batching pixel
+// chunks saves nothing, and the command/parameter writes that could be batched are separated
+// by D/C changes, which are GPIO ioctls between them.
+//
+// Errors are Status{kIoError|kBusy|kNotSupported|kInvalidArgument, errno}; last_error() says
+// what failed on which device and how to fix it (enable SPI, join the spi group, ...).
+#ifndef FXR_HAL_LINUX_SPIDEV_TRANSPORT_HPP
+#define FXR_HAL_LINUX_SPIDEV_TRANSPORT_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fxr/hal/dc_pin_bus.hpp"
+
+namespace fxr::hal::linux_backend {
+
+inline constexpr const char* kSpidevBufsizPath = "/sys/module/spidev/parameters/bufsiz";
+inline constexpr size_t kSpidevDefaultBufsiz = 4096;
+
+struct SpidevConfig {
+  std::string path = "/dev/spidev0.0";
+  uint8_t mode = 0;           ///< SPI_MODE_0..3 (CPHA 0x01, CPOL 0x02); ST7789 boards often want 3
+  uint8_t bits_per_word = 8;  ///< 8: RGB565 bytes go out high byte first
+  uint32_t speed_hz = 32'000'000;  ///< default speed of every transfer; must be > 0
+  size_t bufsiz = 0;  ///< largest transfer; 0 = read kSpidevBufsizPath (4096 if absent)
+};
+
+/// spidev's bufsiz from `sysfs_path`; kSpidevDefaultBufsiz when the file is missing or bad.
+size_t read_spidev_bufsiz(const char* sysfs_path = kSpidevBufsizPath);
+
+/// "spidev /dev/spidev0.0: <what>: <strerror> (ENAME). <fix>" for errno `err`.
+std::string describe_spidev_error(const std::string& path, const std::string& what, int err);
+
+class SpidevTransport final : public SpiTransport {
+ public:
+  SpidevTransport() = default;
+  SpidevTransport(const SpidevTransport&) = delete;
+  SpidevTransport& operator=(const SpidevTransport&) = delete;
+  SpidevTransport(SpidevTransport&&) = delete;
+  SpidevTransport& operator=(SpidevTransport&&) = delete;
+  ~SpidevTransport() { close(); }
+
+  /// Open the node and set mode, bits per word and speed. On failure nothing stays open.
+  Status open(const SpidevConfig& config);
+  void close();
+  bool is_open() const { return fd_ >= 0; }
+
+  Status transfer(const uint8_t* bytes, size_t count) override;
+  size_t max_transfer_bytes() const override { return bufsiz_; }
+
+  /// The message of the last failure ("" if none yet).
+  const std::string& last_error() const { return last_error_; }
+  const SpidevConfig& config() const { return config_; }
+  /// SPI_IOC_MESSAGE ioctls issued (successful or not).
+  uint64_t transfers() const { return transfers_; }
+  uint64_t bytes_sent() const { return bytes_sent_; }
+
+ private:
+  Status fail(const std::string& what, int err);
+
+  int fd_ = -1;
+  SpidevConfig config_;
+  size_t bufsiz_ = kSpidevDefaultBufsiz;
+  std::string last_error_;
+  uint64_t transfers_ = 0;
+  uint64_t bytes_sent_ = 0;
+};
+
+}  // namespace fxr::hal::linux_backend
+
+#endif  // FXR_HAL_LINUX_SPIDEV_TRANSPORT_HPP

@@ -1,0 +1,39 @@
+# The Linux SPI backends (hal/linux: spidev, libgpiod 1.6/2.x, LinuxClock) running their real
+# system calls against kernel emulations: umockdev provides /dev/spidev0.0, /dev/gpiochip0
+# (and the line-handle nodes it hands out) with ioctl handlers written in the test, which feed
+# the host simulator's ST7789 emulator. The test re-executes itself with
+# LD_PRELOAD=libumockdev-preload.so.0 (libasan first under FXR_SANITIZE) and a scratch TMPDIR.
+#
+#   linux.*   fxr_linux_tests (skipped, with a message, when umockdev or libgpiod is missing);
+#             with fxr_gud_client also the GUD client against an emulated USB GUD display
+if(NOT TARGET fxr_hal_linux)
+  return()
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FXR_UMOCKDEV IMPORTED_TARGET umockdev-1.0 gobject-2.0)
+if(NOT FXR_UMOCKDEV_FOUND)
+  message(STATUS "fxr: umockdev not found (apt-get install umockdev libumockdev-dev): "
+                 "no linux.* tests")
+  return()
+endif()
+
+add_executable(fxr_linux_tests
+  spidev_gpio_test.cpp
+  umockdev_main.cpp
+  ${PROJECT_SOURCE_DIR}/tests/hal/hal_test_support.cpp
+)
+target_include_directories(fxr_linux_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+target_link_libraries(fxr_linux_tests PRIVATE fxr_hal_linux fxr_simulated_display
+                                              fxr_panel_emulators fxr_panels fxr_hal fxr_core
+                                              PkgConfig::FXR_UMOCKDEV GTest::gtest)
+if(TARGET fxr_gud_client)
+  target_sources(fxr_linux_tests PRIVATE gud_usb_test.cpp)
+  target_link_libraries(fxr_linux_tests PRIVATE fxr_gud_client)
+endif()
+if(FXR_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE fxr_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  target_compile_definitions(fxr_linux_tests PRIVATE FXR_LIBASAN="${fxr_libasan}")
+endif()
+gtest_discover_tests(fxr_linux_tests TEST_PREFIX "linux." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS linux TIMEOUT 30)

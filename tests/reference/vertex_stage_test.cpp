@@ -1,0 +1,115 @@
+// The fixed-point vertex stage against double precision (DESIGN.md: its measured error is
+// documented and reported stage by stage). Over frames 0..99 of every built-in scene, the
+// core's snapped screen positions and lit colours are compared with the reference's
+// unsnapped double values; the bounds below sit just above the measured maxima (printed by
+// the test), so a change that makes the vertex stage less precise fails here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "fxr/compare/stage_compare.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace {
+
+// Measured (see the test's output): keep these just above the figures it prints.
+// Measured on x86-64 over every built-in scene, frames 0..99 (the core is bit-exact on every
+// target; the double side may differ by ulps): position 1.678 subpixels (shapes, a floor
+// vertex off the screen; 1.432 for vertices on the screen, torus-2304), lit colour 0.0160 LSB
+// (demo, its point light), window depth 0.271 D16 LSB (torus-2304).
+constexpr double kMaxPositionErrorSubpixels = 1.75;
+constexpr double kMaxPositionErrorOnScreenSubpixels = 1.5;
+constexpr double kMaxColourErrorLsb = 0.0175;
+constexpr double kMaxDepthErrorLsb = 0.3;
+constexpr uint32_t kFrames = 100;
+
+struct Sweep {
+  const char* scene;
+  uint32_t frames;
+};
+
+TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
+  double max_pos = 0;
+  double max_pos_on_screen = 0;
+  uint64_t on_screen = 0;
+  double max_colour = 0;
+  double max_depth = 0;
+  double sum_pos = 0;
+  double sum_colour = 0;
+  uint64_t compared = 0;
+  uint64_t snapped_differently = 0;
+  fxr::compare::VertexSample worst_pos;
+  fxr::compare::VertexSample worst_colour;
+  std::string worst_pos_where;
+  std::string worst_colour_where;
+  for (const std::string& name : fxr::scene::builtin_scene_names()) {
+    const Sweep s{name.c_str(), kFrames};
+    const auto scene = fxr::scene::builtin_scene(name);
+    ASSERT_TRUE(scene.has_value());
+    fxr::scene::FixedScene fixed;
+    std::string error;
+    ASSERT_TRUE(fixed.load(*scene, &error)) << error;
+    double scene_pos = 0;
+    double scene_colour = 0;
+    for (uint32_t k = 0; k < s.frames; ++k) {
+      const auto r = fxr::compare::compare_vertex_stage(*scene, fixed, k);
+      scene_pos = std::max(scene_pos, r.max_position_error);
+      scene_colour = std::max(scene_colour, r.max_colour_error);
+      ASSERT_GT(r.compared, 0u);
+      compared += r.compared;
+      snapped_differently += r.snapped_differently;
+      sum_pos += r.mean_position_error * static_cast<double>(r.compared);
+      sum_colour += r.mean_colour_error * static_cast<double>(r.compared);
+      max_depth = std::max(max_depth, r.max_depth_error);
+      max_pos_on_screen = std::max(max_pos_on_screen, r.max_position_error_on_screen);
+      on_screen += r.on_screen;
+      const std::string where = std::string(s.scene) + " frame " + std::to_string(k);
+      if (r.max_position_error > max_pos) {
+        max_pos = r.max_position_error;
+        worst_pos = r.worst_position;
+        worst_pos_where = where;
+      }
+      if (r.max_colour_error > max_colour) {
+        max_colour = r.max_colour_error;
+        worst_colour = r.worst_colour;
+        worst_colour_where = where;
+      }
+    }
+    std::cout << "[reference] " << s.scene << " frames 0.." << s.frames - 1
+              << ": max position error " << scene_pos << " subpixels, max colour error "
+              << scene_colour << " LSB\n";
+  }
+  std::cout << "[reference] vertex stage over " << compared << " vertices:\n"
+            << "[reference]   screen position: max " << max_pos << " subpixels (mean "
+            << sum_pos / static_cast<double>(compared) << "), at " << worst_pos_where << " object "
+            << worst_pos.object << " vertex " << worst_pos.vertex << "; " << snapped_differently
+            << " vertices snap differently from double\n"
+            << "[reference]   on screen (" << on_screen << " vertices): max " << max_pos_on_screen
+            << " subpixels\n"
+            << "[reference]   lit colour: max " << max_colour << " LSB (mean "
+            << sum_colour / static_cast<double>(compared) << "), at " << worst_colour_where
+            << " object " << worst_colour.object << " vertex " << worst_colour.vertex << "\n"
+            << "[reference]   window depth: max " << max_depth << " D16 LSB\n";
+  EXPECT_LE(max_pos, kMaxPositionErrorSubpixels);
+  EXPECT_LE(max_pos_on_screen, kMaxPositionErrorOnScreenSubpixels);
+  EXPECT_LE(max_colour, kMaxColourErrorLsb);
+  EXPECT_LE(max_depth, kMaxDepthErrorLsb);
+  // Snapping alone puts a vertex up to half a subpixel from its exact position.
+  EXPECT_GE(max_pos, 0.25);
+}
+
+// Regression: mat4_transform_point formed its translation term as `int64_t{m[i][3]} << 16`,
+// a left shift of a negative value (undefined in C++17) for every negative translation, so
+// every scene whose camera is not at the origin (torus-2304's eye at z = 3.2 gives m[2][3] =
+// -209715) aborted under the debug preset's UBSan. Fixed in the core (9c5b7e5, a multiply);
+// this is the smallest input that showed it.
+TEST(CoreVertexStage, TransformPointWithNegativeTranslationIsDefined) {
+  const fxr::Mat4 m = fxr::mat4_translate(fxr::Vec3{-3 * fxr::kOneQ16, 0, 0});
+  const fxr::Vec4 p = fxr::mat4_transform_point(m, fxr::Vec3{fxr::kOneQ16, 0, 0});
+  EXPECT_EQ(p.x, -2 * fxr::kOneQ16);
+  EXPECT_EQ(p.w, fxr::kOneQ16);
+}
+
+}  // namespace

@@ -1,0 +1,13 @@
+# fxr_reference: the floating-point (double) reference of the whole pipeline, written
+# independently of the fixed-point core (it shares the scene description and the enums of
+# raster_types.hpp, not the arithmetic): vertex stage, clipping, culling, the contract's
+# exact coverage and attribute rule, the lighting model and the output formats.
+# Host-only C++17; needs fxr_scene (tools/scene) for the Scene description.
+add_library(fxr_reference STATIC
+  src/raster.cpp
+  src/pipeline.cpp
+  src/formats.cpp)
+add_library(fxr::reference ALIAS fxr_reference)
+target_include_directories(fxr_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(fxr_reference PUBLIC cxx_std_17)
+target_link_libraries(fxr_reference PUBLIC fxr_scene)
