@@ -340,6 +340,34 @@ TEST(Cli, ConvertReportsAMissingMeshAndWritesNothing) {
   EXPECT_FALSE(file_exists(dir.file("nope.hpp")));
 }
 
+TEST(Cli, CompareExitsByThresholdAndWritesTheHeatMap) {
+  TempDir dir;
+  ASSERT_EQ(run_fxr({"render", "torus-2304", "-o", dir.file("a.png")}, dir).exit_code, 0);
+  ASSERT_EQ(run_fxr({"render", "torus-2304", "-o", dir.file("b.png"), "--dither"}, dir).exit_code,
+            0);
+  RunResult r = run_fxr({"compare", dir.file("a.png"), dir.file("a.png"), "--bit-exact"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+  r = run_fxr({"compare", dir.file("a.png"), dir.file("b.png"), "--heatmap", dir.file("heat.png"),
+               "--json", dir.file("report.json")},
+              dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("max channel error"), std::string::npos) << r.out;
+  const Image heat = read_ok(dir.file("heat.png"));
+  EXPECT_EQ(heat.width, 320);
+  EXPECT_NE(read_text(dir.file("report.json")).find("\"pass\""), std::string::npos);
+  r = run_fxr({"compare", dir.file("a.png"), dir.file("missing.png")}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.png"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CompareSceneAgainstTheReferenceHoldsTheContract) {
+  TempDir dir;
+  const RunResult r = run_fxr({"compare", "--scene", "torus-2304", "--frame", "7"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("coverage mismatches: 0"), std::string::npos) << r.out;
+}
+
 TEST(Cli, RunReportsAnUnusableDirectory) {
   TempDir dir;
   write_text(dir.file("file"), "");

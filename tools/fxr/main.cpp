@@ -10,6 +10,7 @@
 #include "format_dispatch.hpp"
 #include "frame_size.hpp"
 #include "fxr_tools/version.hpp"
+#include "compare_command.hpp"
 #include "convert_command.hpp"
 #include "raster_command.hpp"
 #include "render_command.hpp"
@@ -223,6 +224,35 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   return cmd;
 }
 
+CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Compare two images, or the core against the reference on a scene");
+  cmd->add_option("A", o->a, "First image (.png, .ppm, .pgm)");
+  cmd->add_option("B", o->b, "Second image");
+  cmd->add_option("--scene", o->scene,
+                  "Core vs floating-point reference, stage by stage, on a scene");
+  cmd->add_option("--frame", o->frame, "Animation frame of --scene")->capture_default_str();
+  cmd->add_option("--json", o->json, "Also write the report as JSON");
+  cmd->add_option("--heatmap", o->heatmap, "Write a diff heat map (images)");
+  cmd->add_option("--max-channel-error", o->thresholds.max_channel_error,
+                  "Largest allowed channel error, LSB (negative: unchecked)")
+      ->capture_default_str();
+  cmd->add_option("--max-coverage-mismatch", o->thresholds.max_coverage_mismatches,
+                  "Largest allowed count of coverage mismatches")
+      ->capture_default_str();
+  cmd->add_option("--max-depth-error", o->thresholds.max_depth_error,
+                  "Largest allowed D16 depth error, LSB")
+      ->capture_default_str();
+  cmd->add_option("--max-differing-pixels", o->thresholds.max_differing_pixels,
+                  "Largest allowed count of differing pixels (negative: unchecked)");
+  cmd->add_option("--min-psnr", o->thresholds.min_psnr_db, "Smallest allowed PSNR in dB");
+  cmd->add_option("--max-position-error", o->max_position_error,
+                  "Scene mode: largest vertex position error, subpixels");
+  cmd->add_flag("--bit-exact", o->thresholds.bit_exact, "Any difference fails");
+  cmd->footer("Exit status: 0 within the thresholds, 1 beyond them, 2 on an error.");
+  return cmd;
+}
+
 /// Both texts were validated by CLI11, so these conversions cannot fail.
 void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_frame_size(raw.size, size));
@@ -244,6 +274,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* render = add_render(app, &render_options, &render_raw);
   fxr::tools::ConvertOptions convert_options;
   CLI::App* convert_cmd = add_convert(app, &convert_options);
+  fxr::tools::CompareOptions compare_options;
+  CLI::App* compare_cmd = add_compare(app, &compare_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -260,6 +292,9 @@ int run_cli(int argc, char** argv) {
   if (render->parsed()) {
     convert_render(render_raw, render, &render_options);
     return fxr::tools::run_render(render_options, std::cout, std::cerr, isatty(2) != 0);
+  }
+  if (compare_cmd->parsed()) {
+    return fxr::tools::run_compare(compare_options, std::cout, std::cerr);
   }
   if (convert_cmd->parsed()) {
     return fxr::tools::run_convert(convert_options, std::cout, std::cerr);

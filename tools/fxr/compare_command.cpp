@@ -1,0 +1,118 @@
+#include "compare_command.hpp"
+
+#include "fxr/compare/stage_compare.hpp"
+#include "fxr/host_sim/atomic_file.hpp"
+#include "fxr/host_sim/image_file.hpp"
+#include "scene_source.hpp"
+
+namespace fxr::tools {
+namespace {
+
+using host_sim::Status;
+
+constexpr int kDiffers = 1;
+constexpr int kTrouble = 2;
+
+Status write_text(const std::string& path, const std::string& text) {
+  return host_sim::write_file_atomic(path, reinterpret_cast<const uint8_t*>(text.data()),
+                                     text.size());
+}
+
+/// 8-bit view of an image file (16-bit samples keep their high byte).
+compare::ImageView view_of(const host_sim::Image& img, std::vector<uint8_t>* bytes) {
+  bytes->resize(static_cast<size_t>(img.width) * img.height * img.channels);
+  for (int32_t y = 0; y < img.height; ++y) {
+    for (int32_t x = 0; x < img.width; ++x) {
+      for (int c = 0; c < img.channels; ++c) {
+        const uint32_t v = img.sample(x, y, c);
+        (*bytes)[(static_cast<size_t>(y) * img.width + x) * img.channels + c] =
+            static_cast<uint8_t>(img.bit_depth == 16 ? v >> 8 : v);
+      }
+    }
+  }
+  return compare::ImageView{img.width, img.height, img.channels, bytes->data()};
+}
+
+int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  host_sim::Image a;
+  host_sim::Image b;
+  Status s = host_sim::read_image(o.a, &a);
+  if (s.ok()) {
+    s = host_sim::read_image(o.b, &b);
+  }
+  if (!s.ok()) {
+    err << s.message() << "\n";
+    return kTrouble;
+  }
+  std::vector<uint8_t> bytes_a;
+  std::vector<uint8_t> bytes_b;
+  const compare::ImageView va = view_of(a, &bytes_a);
+  const compare::ImageView vb = view_of(b, &bytes_b);
+  compare::Report report;
+  report.title = o.a + " vs " + o.b;
+  report.has_image = true;
+  report.image = compare::compare_images(va, vb);
+  if (!report.image.valid) {
+    err << "fxr compare: " << report.image.problem << "\n";
+    return kTrouble;
+  }
+  const compare::Verdict verdict = compare::evaluate(report, o.thresholds);
+  out << compare::to_text(report, &verdict);
+  if (!o.json.empty()) {
+    s = write_text(o.json, compare::to_json(report, &verdict));
+  }
+  if (s.ok() && !o.heatmap.empty()) {
+    const compare::RgbImage heat = compare::diff_heat_map(va, vb);
+    host_sim::Image img = host_sim::Image::make(heat.width, heat.height, 3, 8);
+    img.data = heat.rgb;
+    s = host_sim::write_image(o.heatmap, img);
+  }
+  if (!s.ok()) {
+    err << s.message() << "\n";
+    return kTrouble;
+  }
+  return verdict.pass ? 0 : kDiffers;
+}
+
+int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  scene::Scene desc;
+  Status s = load_scene_by_name(o.scene, &desc);
+  if (!s.ok()) {
+    err << s.message() << "\n";
+    return kTrouble;
+  }
+  compare::SceneStageReport report;
+  std::string error;
+  if (!compare::compare_scene_stages(desc, o.frame, compare::StageOptions{}, &report, &error)) {
+    err << o.scene << ": " << error << "\n";
+    return kTrouble;
+  }
+  compare::StageThresholds limits;
+  limits.raster = o.thresholds;
+  limits.max_position_error = o.max_position_error;
+  const compare::Verdict verdict = compare::evaluate(report, limits);
+  out << compare::to_text(report, &verdict);
+  if (!o.json.empty()) {
+    s = write_text(o.json, compare::to_json(report, &verdict));
+    if (!s.ok()) {
+      err << s.message() << "\n";
+      return kTrouble;
+    }
+  }
+  return verdict.pass ? 0 : kDiffers;
+}
+
+}  // namespace
+
+int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.scene.empty()) {
+    return compare_scene(o, out, err);
+  }
+  if (o.a.empty() || o.b.empty()) {
+    err << "fxr compare: give two images, or --scene NAME\n";
+    return kTrouble;
+  }
+  return compare_image_files(o, out, err);
+}
+
+}  // namespace fxr::tools

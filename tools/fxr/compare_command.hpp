@@ -1,0 +1,32 @@
+// `fxr compare`: two images (PNG/PPM/PGM), or the fixed-point core against the
+// floating-point reference on a scene, stage by stage; a report in text (and JSON), a
+// diff heat map, and a non-zero exit when a threshold is exceeded.
+#ifndef FXR_TOOLS_COMPARE_COMMAND_HPP
+#define FXR_TOOLS_COMPARE_COMMAND_HPP
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "fxr/compare/image_compare.hpp"
+
+namespace fxr::tools {
+
+struct CompareOptions {
+  std::string a;      ///< first image (image mode)
+  std::string b;      ///< second image (image mode)
+  std::string scene;  ///< scene mode: a built-in scene or .json file, core vs reference
+  uint32_t frame = 0;
+  std::string json;     ///< optional JSON report
+  std::string heatmap;  ///< optional diff heat map (.png / .ppm)
+  compare::Thresholds thresholds;
+  double max_position_error = -1;  ///< scene mode, subpixels
+};
+
+/// Exit status: 0 when every threshold holds, 1 when one is exceeded, 2 on an error
+/// (unreadable file, sizes differ, bad scene), like cmp(1).
+int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_COMPARE_COMMAND_HPP
