@@ -6,9 +6,8 @@ namespace fxr::host_sim {
 
 Y4mVideo::Y4mVideo(int32_t width, int32_t height, Y4mChroma chroma, int32_t fps)
     : width_(width), height_(height), chroma_(chroma) {
-  const std::string header = "YUV4MPEG2 W" + std::to_string(width) + " H" +
-                             std::to_string(height) + " F" + std::to_string(fps) +
-                             ":1 Ip A1:1 " +
+  const std::string header = "YUV4MPEG2 W" + std::to_string(width) + " H" + std::to_string(height) +
+                             " F" + std::to_string(fps) + ":1 Ip A1:1 " +
                              (chroma == Y4mChroma::k420 ? "C420jpeg XYSCSS=420JPEG" : "C444") +
                              " XCOLORRANGE=FULL XFXR_MATRIX=YCgCo\n";
   bytes_.assign(header.begin(), header.end());

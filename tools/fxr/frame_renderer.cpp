@@ -56,7 +56,7 @@ class TriangleListDrawer {
   template <class Format>
   void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
     clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
-    const RasterState state{};  // LESS, depth writes on, no culling, Gouraud
+    const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
     const RasterVertex* v = request_.vertices;
     RasterStats band{};
     for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
@@ -136,8 +136,7 @@ Status render_frame(const RenderRequest& request, RenderedFrame* out) {
   dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
     dispatch_format(request.format, request.dither, [&](auto tag) {
       TriangleListDrawer<decltype(s)::value> drawer(request);
-      render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer,
-                                  out);
+      render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
     });
   });
   return Status();

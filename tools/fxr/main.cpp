@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "compare_command.hpp"
+#include "convert_command.hpp"
 #include "format_dispatch.hpp"
 #include "frame_size.hpp"
 #include "fxr_tools/version.hpp"
-#include "compare_command.hpp"
-#include "convert_command.hpp"
 #include "raster_command.hpp"
 #include "render_command.hpp"
 #include "run_command.hpp"
@@ -132,7 +132,8 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
                   "Render and send in bands of N rows (same picture; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
       ->type_name("N");
-  cmd->add_flag("--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
+  cmd->add_flag(
+      "--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
   cmd->add_option("--size", raw->size, "Frame size for --display file (default 240x240)")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "frame_renderer.hpp"
-#include "progress_bar.hpp"
-#include "scene_source.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
+#include "progress_bar.hpp"
+#include "scene_source.hpp"
 
 namespace fxr::tools {
 namespace {
@@ -67,10 +67,9 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return fail(Status::error(o.scene + ": " + error));
   }
   scene::SceneRenderer renderer(fixed);
-  host_sim::Y4mVideo y4m(desc.width, desc.height,
-                         format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444
-                                                       : host_sim::Y4mChroma::k420,
-                         25);
+  host_sim::Y4mVideo y4m(
+      desc.width, desc.height,
+      format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444 : host_sim::Y4mChroma::k420, 25);
   // Images are rendered first and written at the end, so an error leaves no partial set.
   std::vector<host_sim::Image> images;
   RasterStats total{};
@@ -116,7 +115,8 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     err << "fxr render: " << desc.name << ", " << o.frames << " frame(s), " << total.fragments
         << " fragments, " << total.written << " written\n";
   }
-  out << "fxr render: wrote " << (video || o.frames == 1 ? o.output : numbered_file_name(o.output, 0))
+  out << "fxr render: wrote "
+      << (video || o.frames == 1 ? o.output : numbered_file_name(o.output, 0))
       << (o.frames > 1 && !video ? " ... " + numbered_file_name(o.output, o.frames - 1) : "")
       << "\n";
   return 0;

@@ -19,9 +19,9 @@ struct RenderOptions {
   std::string output;  ///< .png / .ppm (frame k of N > 1 goes to name_<k>.ext) or .y4m
   uint32_t frames = 1;
   uint32_t first_frame = 0;
-  std::optional<FrameSize> size;       ///< overrides the scene's
-  std::optional<ShadeModel> shading;   ///< overrides the scene's
-  std::optional<FormatId> format;      ///< default rgb565 (ycgco420 for .y4m)
+  std::optional<FrameSize> size;      ///< overrides the scene's
+  std::optional<ShadeModel> shading;  ///< overrides the scene's
+  std::optional<FormatId> format;     ///< default rgb565 (ycgco420 for .y4m)
   bool dither = false;
   bool perspective_correct = false;
   int band_height = 0;
@@ -30,8 +30,7 @@ struct RenderOptions {
 
 /// Returns the process exit status: 0 on success, 1 on any error (one line on `err`).
 /// Progress goes to `err` when it is a terminal and more than one frame is rendered.
-int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err,
-               bool progress);
+int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err, bool progress);
 
 /// "name.png" -> "name_007.png" for frame 7 (at least three digits).
 std::string numbered_file_name(const std::string& path, uint32_t frame);

@@ -13,6 +13,7 @@
 #include "fxr/host_sim/panels/simulated_display.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "progress_bar.hpp"
+#include "render_command.hpp"
 #include "scene_source.hpp"
 
 namespace fxr::tools {
@@ -117,8 +118,9 @@ std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
   uint8_t* y = planes.data();
   uint8_t* cg = y + static_cast<size_t>(w) * h;
   uint8_t* co = cg + static_cast<size_t>(cw) * ch;
-  Ycgco420Encoder enc(Ycgco420Planes{y, cg, co, static_cast<uint32_t>(w), static_cast<uint32_t>(cw)},
-                      w, h, pending.data());
+  Ycgco420Encoder enc(
+      Ycgco420Planes{y, cg, co, static_cast<uint32_t>(w), static_cast<uint32_t>(cw)}, w, h,
+      pending.data());
   for (int32_t j = 0; j < h; ++j) {
     for (int32_t i = 0; i < w; ++i) {
       for (int c = 0; c < 3; ++c) {
@@ -180,9 +182,10 @@ Status render_to_display(const FrameSource& source, host_sim::SimulatedDisplay& 
 }
 
 hal::Rotation rotation_of(int degrees) {
-  return degrees == 90 ? hal::Rotation::k90 : degrees == 180 ? hal::Rotation::k180
-                                            : degrees == 270 ? hal::Rotation::k270
-                                                             : hal::Rotation::k0;
+  return degrees == 90    ? hal::Rotation::k90
+         : degrees == 180 ? hal::Rotation::k180
+         : degrees == 270 ? hal::Rotation::k270
+                          : hal::Rotation::k0;
 }
 
 std::string fps_text(double fps) {
@@ -193,13 +196,7 @@ std::string fps_text(double fps) {
 
 }  // namespace
 
-std::string demo_frame_file_name(uint32_t frame) {
-  std::string number = std::to_string(frame);
-  if (number.size() < 3) {
-    number.insert(0, 3 - number.size(), '0');
-  }
-  return "frame_" + number + ".png";
-}
+std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("frame.png", frame); }
 
 int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool progress) {
   auto fail = [&err](const Status& s) {
@@ -211,8 +208,9 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     return fail(Status::error("fxr run: --frames must be at least 1 and --out must name a folder"));
   }
   if (!to_file && (o.size || o.format)) {
-    return fail(Status::error("fxr run: --size and --format apply to --display file; a panel "
-                              "has its own size and pixel format"));
+    return fail(
+        Status::error("fxr run: --size and --format apply to --display file; a panel "
+                      "has its own size and pixel format"));
   }
   if (o.rotate % 90 != 0 || o.rotate < 0 || o.rotate > 270) {
     return fail(Status::error("fxr run: --rotate must be 0, 90, 180 or 270"));

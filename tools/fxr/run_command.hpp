@@ -21,14 +21,14 @@ struct RunOptions {
   std::string scene = "demo";              ///< built-in name, .json file, or "pinwheel"
   uint32_t frames = 8;
   std::string out_dir = "fxr-out";
-  int rotate = 0;                    ///< 0, 90, 180, 270 (simulated panels)
-  uint64_t speed_hz = 62'500'000;    ///< SPI clock (simulated panels)
-  bool full_frames = false;          ///< no damage tracking: every frame sent whole
-  int band_height = 0;               ///< render and send in bands of N rows (0: whole)
-  std::optional<FrameSize> size;     ///< `file` display only (default 240x240)
-  std::optional<FormatId> format;    ///< `file` display only (default rgb565)
+  int rotate = 0;                  ///< 0, 90, 180, 270 (simulated panels)
+  uint64_t speed_hz = 62'500'000;  ///< SPI clock (simulated panels)
+  bool full_frames = false;        ///< no damage tracking: every frame sent whole
+  int band_height = 0;             ///< render and send in bands of N rows (0: whole)
+  std::optional<FrameSize> size;   ///< `file` display only (default 240x240)
+  std::optional<FormatId> format;  ///< `file` display only (default rgb565)
   bool dither = false;
-  bool video = true;                 ///< also write video.y4m
+  bool video = true;  ///< also write video.y4m
 };
 
 /// Returns the process exit status: 0 on success, 1 on any error (reported on `err`).

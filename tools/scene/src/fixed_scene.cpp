@@ -36,9 +36,12 @@ Mat4 rotation(char axis, double degrees) {
   }
   const Angle a = angle_from_degrees(Q16_16::from_raw(to_q16(d)));
   switch (axis) {
-    case 'x': return mat4_rotate_x(a);
-    case 'z': return mat4_rotate_z(a);
-    default: return mat4_rotate_y(a);
+    case 'x':
+      return mat4_rotate_x(a);
+    case 'z':
+      return mat4_rotate_z(a);
+    default:
+      return mat4_rotate_y(a);
   }
 }
 
@@ -124,10 +127,9 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
   }
   desc_ = scene;
   view_ = mat4_look_at(to_vec3_q16(cam.eye), to_vec3_q16(cam.target), to_vec3_q16(cam.up));
-  projection_ = mat4_perspective(angle_from_degrees(Q16_16::from_raw(to_q16(cam.fovy_degrees))),
-                                 scene.width, scene.height,
-                                 Q16_16::from_raw(to_q16(cam.near_plane)),
-                                 Q16_16::from_raw(to_q16(cam.far_plane)));
+  projection_ = mat4_perspective(
+      angle_from_degrees(Q16_16::from_raw(to_q16(cam.fovy_degrees))), scene.width, scene.height,
+      Q16_16::from_raw(to_q16(cam.near_plane)), Q16_16::from_raw(to_q16(cam.far_plane)));
   return true;
 }
 

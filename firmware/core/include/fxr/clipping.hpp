@@ -41,7 +41,7 @@ enum ClipPlaneBit : uint16_t {
   kClipGuardRight = 1u << 3,
   kClipGuardBottom = 1u << 4,
   kClipGuardTop = 1u << 5,
-  kClipMustClip = 0x3Fu,  ///< the planes a triangle must be cut against
+  kClipMustClip = 0x3Fu,   ///< the planes a triangle must be cut against
   kOutsideLeft = 1u << 6,  ///< outside the view frustum's side planes: for trivial rejects
   kOutsideRight = 1u << 7,
   kOutsideBottom = 1u << 8,
@@ -60,8 +60,7 @@ struct Viewport {
 };
 
 constexpr Viewport make_viewport(int32_t width, int32_t height) {
-  return Viewport{width, height,
-                  static_cast<int32_t>(((int64_t{4080} - width) << 16) / width),
+  return Viewport{width, height, static_cast<int32_t>(((int64_t{4080} - width) << 16) / width),
                   static_cast<int32_t>(((int64_t{4080} - height) << 16) / height)};
 }
 
@@ -70,12 +69,18 @@ constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p)
   const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
   const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
   switch (p) {
-    case 0: return int64_t{v.z} + v.w;
-    case 1: return int64_t{v.w} - v.z;
-    case 2: return int64_t{v.x} + gxw;
-    case 3: return gxw - v.x;
-    case 4: return int64_t{v.y} + gyw;
-    default: return gyw - v.y;
+    case 0:
+      return int64_t{v.z} + v.w;
+    case 1:
+      return int64_t{v.w} - v.z;
+    case 2:
+      return int64_t{v.x} + gxw;
+    case 3:
+      return gxw - v.x;
+    case 4:
+      return int64_t{v.y} + gyw;
+    default:
+      return gyw - v.y;
   }
 }
 
@@ -85,10 +90,9 @@ constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
   for (int p = 0; p < kClipPlaneCount; ++p) {
     code = static_cast<uint16_t>(code | (plane_distance(v, vp, p) < 0 ? 1u << p : 0u));
   }
-  const uint32_t outside = (v.x < -v.w ? uint32_t{kOutsideLeft} : 0u) |
-                           (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
-                           (v.y < -v.w ? uint32_t{kOutsideBottom} : 0u) |
-                           (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
+  const uint32_t outside =
+      (v.x < -v.w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
+      (v.y < -v.w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
   code = static_cast<uint16_t>(code | outside);
   return code;
 }
@@ -104,18 +108,18 @@ constexpr ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, int6
                                int64_t d_out) {
   // t = d_in / (d_in - d_out) in [0, 1], Q1.30; d_in >= 0 > d_out.
   const int64_t t = mul_div_round(d_in, int64_t{1} << 30, d_in - d_out);
-  return ClipVertex{lerp_q30(in.x, out.x, t),
-                    lerp_q30(in.y, out.y, t),
-                    lerp_q30(in.z, out.z, t),
-                    lerp_q30(in.w, out.w, t),
-                    lerp_q30(in.r, out.r, t),
-                    lerp_q30(in.g, out.g, t),
-                    lerp_q30(in.b, out.b, t),
-                    Unit3{lerp_q30(in.normal.x, out.normal.x, t),
-                          lerp_q30(in.normal.y, out.normal.y, t),
-                          lerp_q30(in.normal.z, out.normal.z, t)},
-                    Vec3{lerp_q30(in.view.x, out.view.x, t), lerp_q30(in.view.y, out.view.y, t),
-                         lerp_q30(in.view.z, out.view.z, t)}};
+  return ClipVertex{
+      lerp_q30(in.x, out.x, t),
+      lerp_q30(in.y, out.y, t),
+      lerp_q30(in.z, out.z, t),
+      lerp_q30(in.w, out.w, t),
+      lerp_q30(in.r, out.r, t),
+      lerp_q30(in.g, out.g, t),
+      lerp_q30(in.b, out.b, t),
+      Unit3{lerp_q30(in.normal.x, out.normal.x, t), lerp_q30(in.normal.y, out.normal.y, t),
+            lerp_q30(in.normal.z, out.normal.z, t)},
+      Vec3{lerp_q30(in.view.x, out.view.x, t), lerp_q30(in.view.y, out.view.y, t),
+           lerp_q30(in.view.z, out.view.z, t)}};
 }
 
 }  // namespace detail
@@ -162,8 +166,8 @@ constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp
       div_round_half_even((int64_t{v.x} + w) * (int64_t{vp.width} << (S - 1)), w));
   out.y = static_cast<int32_t>(
       div_round_half_even((w - int64_t{v.y}) * (int64_t{vp.height} << (S - 1)), w));
-  out.z = WindowDepth::from_raw(static_cast<int32_t>(
-      div_round_half_even((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
+  out.z = WindowDepth::from_raw(
+      static_cast<int32_t>(div_round_half_even((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
   auto channel = [](int32_t c) {
     return static_cast<ChannelQ8_8>(c < 0 ? 0 : c > 0xFFFF ? 0xFFFF : c);
   };

@@ -76,9 +76,9 @@ class Fixed {
   }
   /// Exact conversion of an integer (saturates when it does not fit).
   static constexpr Fixed from_int(int64_t i) {
-    return from_raw(saturate_to<Int>(i > (FixedLimits<Int>::max >> F)      ? FixedLimits<Int>::max
-                                     : i < (FixedLimits<Int>::min >> F)    ? FixedLimits<Int>::min
-                                                                           : i * (int64_t{1} << F)));
+    return from_raw(saturate_to<Int>(i > (FixedLimits<Int>::max >> F)   ? FixedLimits<Int>::max
+                                     : i < (FixedLimits<Int>::min >> F) ? FixedLimits<Int>::min
+                                                                        : i * (int64_t{1} << F)));
   }
   /// The exact ratio num / den rounded to this format (ties away from zero); den == 0
   /// saturates toward the sign of num (0 for 0 / 0).
@@ -131,8 +131,9 @@ template <typename Out, typename IA, int FA, typename IB, int FB>
 constexpr Out fixed_div(Fixed<IA, FA> a, Fixed<IB, FB> b) {
   using R = typename Out::raw_type;
   if (b.raw() == 0) {
-    return Out::from_raw(a.raw() == 0 ? R{0} : a.raw() > 0 ? static_cast<R>(FixedLimits<R>::max)
-                                                            : static_cast<R>(FixedLimits<R>::min));
+    return Out::from_raw(a.raw() == 0  ? R{0}
+                         : a.raw() > 0 ? static_cast<R>(FixedLimits<R>::max)
+                                       : static_cast<R>(FixedLimits<R>::min));
   }
   // value = (a_raw / 2^FA) / (b_raw / 2^FB) * 2^FO = a_raw * 2^(FO - FA + FB) / b_raw.
   constexpr int shift = Out::kFracBits - FA + FB;

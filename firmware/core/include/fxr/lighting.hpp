@@ -24,8 +24,8 @@ enum class SpecularModel : uint8_t { kPhong, kBlinn };
 
 struct Light {
   LightType type = LightType::kDirectional;
-  Unit3 to_light{0, 0, kOneQ30};  ///< directional: unit vector towards the light
-  Vec3 position{0, 0, 0};         ///< point and spot: position, Q16.16
+  Unit3 to_light{0, 0, kOneQ30};         ///< directional: unit vector towards the light
+  Vec3 position{0, 0, 0};                ///< point and spot: position, Q16.16
   Unit3 spot_direction{0, 0, -kOneQ30};  ///< spot: the direction the cone points
   int32_t spot_cos_cutoff = 0;           ///< spot: cos of the cone's half angle, Q1.30
   uint16_t spot_falloff = 0;             ///< spot: exponent of -L.D inside the cone
@@ -74,22 +74,22 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
   for (int c = 0; c < 3; ++c) {
     sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) * (int64_t{1} << 14);
   }
-  const Unit3 v = model.viewer_at_infinity ? Unit3{0, 0, kOneQ30}
-                                           : normalize_raw(-int64_t{p.x}, -int64_t{p.y},
-                                                           -int64_t{p.z});
+  const Unit3 v = model.viewer_at_infinity
+                      ? Unit3{0, 0, kOneQ30}
+                      : normalize_raw(-int64_t{p.x}, -int64_t{p.y}, -int64_t{p.z});
   for (uint32_t i = 0; i < model.light_count; ++i) {
     const Light& light = model.lights[i];
-    const Unit3 l = light.type == LightType::kDirectional
-                        ? light.to_light
-                        : normalize_raw(int64_t{light.position.x} - p.x,
-                                        int64_t{light.position.y} - p.y,
-                                        int64_t{light.position.z} - p.z);
+    const Unit3 l =
+        light.type == LightType::kDirectional
+            ? light.to_light
+            : normalize_raw(int64_t{light.position.x} - p.x, int64_t{light.position.y} - p.y,
+                            int64_t{light.position.z} - p.z);
     int64_t spot = kOneQ30;
     if (light.type == LightType::kSpot) {
       const int64_t cos_angle = -int64_t{dot_unit(l, light.spot_direction)};
-      spot = cos_angle < light.spot_cos_cutoff ? 0
-                                               : pow_unit(cos_angle < 0 ? 0 : cos_angle,
-                                                          light.spot_falloff);
+      spot = cos_angle < light.spot_cos_cutoff
+                 ? 0
+                 : pow_unit(cos_angle < 0 ? 0 : cos_angle, light.spot_falloff);
     }
     const int64_t ndotl = dot_unit(n, l);
     if (ndotl <= 0 || spot == 0) {
@@ -111,8 +111,8 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
     for (int c = 0; c < 3; ++c) {
       // k (Q16, <= 2^20) * dot (Q30) -> Q30 term < 2^35; to Q16 (< 2^21) times I_i
       // (< 2^20) -> Q16 < 2^25; times the spot factor (Q30) -> Q30 < 2^55.
-      const int64_t term = shift_round(mat.diffuse[c] * ndotl, 16) +
-                           shift_round(mat.specular[c] * spec, 16);
+      const int64_t term =
+          shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
       const int64_t lit = shift_round(shift_round(term, 14) * light.intensity[c], 16);
       sum[c] += shift_round(lit * spot, 16);
     }

@@ -122,7 +122,8 @@ struct PhongShader {
       }
     }
     const Unit3 n = normalize_raw(a[0], a[1], a[2]);
-    const Vec3 p{saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]), saturate_to<int32_t>(a[5])};
+    const Vec3 p{saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]),
+                 saturate_to<int32_t>(a[5])};
     ChannelQ8_8 out[3];
     light_vertex(model, material, p, n, out);
     for (int c = 0; c < 3; ++c) {
@@ -170,8 +171,8 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
       VertexVaryings<6> vv[3];
       for (int i = 0; i < 3; ++i) {
         const ClipVertex& c = *clip[i];
-        vv[i] = VertexVaryings<6>{
-            {c.normal.x, c.normal.y, c.normal.z, c.view.x, c.view.y, c.view.z}};
+        vv[i] =
+            VertexVaryings<6>{{c.normal.x, c.normal.y, c.normal.z, c.view.x, c.view.y, c.view.z}};
       }
       draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
                                vv[2], PhongShader<false>{*draw.lighting, *draw.material}, stats);
@@ -187,8 +188,8 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
       vv[i] = VertexVaryings<4>{
           {weigh(c.r, q[i]), weigh(c.g, q[i]), weigh(c.b, q[i]), static_cast<int32_t>(q[i])}};
     }
-    draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
-                             vv[2], PerspectiveGouraudShader{}, stats);
+    draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1], vv[2],
+                             PerspectiveGouraudShader{}, stats);
     return;
   }
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);

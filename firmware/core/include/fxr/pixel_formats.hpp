@@ -61,8 +61,7 @@ constexpr uint32_t threshold_at(int32_t x, int32_t wy) {
 template <ByteOrder kOrder = ByteOrder::kNative, bool kDither = false>
 struct FormatRgb565 {
   static constexpr int kPlanes = 1;
-  static constexpr bool kBigEndian =
-      kOrder == ByteOrder::kBigEndian || !detail::kHostLittleEndian;
+  static constexpr bool kBigEndian = kOrder == ByteOrder::kBigEndian || !detail::kHostLittleEndian;
   static constexpr uint32_t row_bytes(int32_t width, int /*plane*/) {
     return 2u * static_cast<uint32_t>(width);
   }

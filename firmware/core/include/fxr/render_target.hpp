@@ -27,7 +27,7 @@ struct RenderTarget {
   int32_t band_y0 = 0;
   int32_t band_rows = 0;
   uint8_t* plane[3] = {nullptr, nullptr, nullptr};
-  uint32_t plane_stride[3] = {0, 0, 0};        ///< bytes from one row to the next
+  uint32_t plane_stride[3] = {0, 0, 0};         ///< bytes from one row to the next
   typename Depth::value_type* depth = nullptr;  ///< band_rows * frame_width values
   int32_t band_end() const { return band_y0 + band_rows; }
 
@@ -35,7 +35,8 @@ struct RenderTarget {
   PlaneRows rows_at(int32_t row) const {
     PlaneRows r{};
     for (int p = 0; p < 3; ++p) {
-      r.row[p] = plane[p] == nullptr ? nullptr : plane[p] + static_cast<uint32_t>(row) * plane_stride[p];
+      r.row[p] =
+          plane[p] == nullptr ? nullptr : plane[p] + static_cast<uint32_t>(row) * plane_stride[p];
     }
     return r;
   }
@@ -78,7 +79,8 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
       Format::store(rows, t.frame_width, wy, colour.r, colour.g, colour.b);
     }
     if constexpr (Depth::kEnabled) {
-      typename Depth::value_type* d = t.depth + static_cast<uint32_t>(row) * static_cast<uint32_t>(t.frame_width);
+      typename Depth::value_type* d =
+          t.depth + static_cast<uint32_t>(row) * static_cast<uint32_t>(t.frame_width);
       for (int32_t x = 0; x < t.frame_width; ++x) {
         d[x] = static_cast<typename Depth::value_type>(depth_clear);
       }

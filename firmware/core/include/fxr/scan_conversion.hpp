@@ -26,8 +26,8 @@ struct RasterStats {
   uint32_t degenerate = 0;
   uint32_t outside_guard_band = 0;
   uint32_t outside_target = 0;  ///< no pixel centre of the target in the box
-  uint32_t fragments = 0;  ///< covered pixel centres scanned (before the depth test)
-  uint32_t written = 0;    ///< fragments that passed the depth test
+  uint32_t fragments = 0;       ///< covered pixel centres scanned (before the depth test)
+  uint32_t written = 0;         ///< fragments that passed the depth test
 };
 
 /// Extra fraction bits varyings carry while they are interpolated.
@@ -195,10 +195,9 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
 
 /// Setup shared by the draw calls: bounds of the target, the counters.
 template <int S, class Format, class Depth>
-TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target,
-                                const RasterState& state, const RasterVertex& v0,
-                                const RasterVertex& v1, const RasterVertex& v2,
-                                TriangleSetup* setup, RasterStats* stats) {
+TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                                const RasterVertex& v0, const RasterVertex& v1,
+                                const RasterVertex& v2, TriangleSetup* setup, RasterStats* stats) {
   if (!target.valid()) {
     return TriangleResult::kOutsideTarget;
   }
@@ -221,8 +220,8 @@ TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target,
 /// start, then per covered pixel one depth test and one format store.
 template <int S = kDefaultSubpixelBits, class Format, class Depth>
 TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
-                             const RasterVertex& v0, const RasterVertex& v1,
-                             const RasterVertex& v2, RasterStats* stats = nullptr) {
+                             const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                             RasterStats* stats = nullptr) {
   TriangleSetup setup{};
   const TriangleResult result =
       detail::setup_for_target<S>(target, state, v0, v1, v2, &setup, stats);

@@ -140,10 +140,10 @@ constexpr Mat4 mat4_normal_matrix(const Mat4& m) {
     }
   }
   // det = row 0 . cofactor row 0 (Q48; its sign is all we need).
-  const int64_t det_sign_probe = shift_round(at(0, 0) * shift_round(cof[0][0], 16) +
-                                                 at(0, 1) * shift_round(cof[0][1], 16) +
-                                                 at(0, 2) * shift_round(cof[0][2], 16),
-                                             16);
+  const int64_t det_sign_probe =
+      shift_round(at(0, 0) * shift_round(cof[0][0], 16) + at(0, 1) * shift_round(cof[0][1], 16) +
+                      at(0, 2) * shift_round(cof[0][2], 16),
+                  16);
   const int64_t sign = det_sign_probe < 0 ? -1 : 1;
   Mat4 n = mat4_identity();
   for (int r = 0; r < 3; ++r) {

@@ -199,7 +199,6 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   t.edge[1] = detail::make_edge(v2.x, v2.y, v0.x, v0.y);
   t.edge[2] = detail::make_edge(v0.x, v0.y, v1.x, v1.y);
 
-
   // Depth in Q.16 of depth LSB: round(z * kMax * 2^16); z_raw <= 2^30, kMax < 2^24.
   auto depth_q16 = [](WindowDepth z) -> int64_t {
     const int64_t raw = z.raw() < 0 ? 0 : z.raw() > (1 << 30) ? (1 << 30) : z.raw();

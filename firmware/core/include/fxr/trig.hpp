@@ -49,10 +49,18 @@ constexpr Q1_30 fixed_sin(Angle a) {
   const int64_t one = int64_t{1} << 30;
   int32_t s = 0;
   switch (quadrant) {
-    case 0: s = detail::sin_quarter(t); break;
-    case 1: s = detail::sin_quarter(one - t); break;
-    case 2: s = -detail::sin_quarter(t); break;
-    default: s = -detail::sin_quarter(one - t); break;
+    case 0:
+      s = detail::sin_quarter(t);
+      break;
+    case 1:
+      s = detail::sin_quarter(one - t);
+      break;
+    case 2:
+      s = -detail::sin_quarter(t);
+      break;
+    default:
+      s = -detail::sin_quarter(one - t);
+      break;
   }
   return Q1_30::from_raw(s);
 }

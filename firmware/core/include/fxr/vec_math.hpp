@@ -128,7 +128,8 @@ constexpr Unit3 normalize(const Vec3& v) { return normalize_raw(v.x, v.y, v.z); 
 
 /// Q16.16 vector from a Q1.30 unit vector (rounded).
 constexpr Vec3 to_vec3(const Unit3& u) {
-  return Vec3{static_cast<int32_t>(shift_round(u.x, 14)), static_cast<int32_t>(shift_round(u.y, 14)),
+  return Vec3{static_cast<int32_t>(shift_round(u.x, 14)),
+              static_cast<int32_t>(shift_round(u.y, 14)),
               static_cast<int32_t>(shift_round(u.z, 14))};
 }
 
