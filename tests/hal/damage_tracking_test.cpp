@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <vector>
 
 #include "fxr/hal/damage_tracker.hpp"
@@ -81,6 +82,11 @@ struct Sequence {
   const char* panel;
   hal::Rotation rotation;
 };
+
+// Names the sequence in test output instead of gtest's default byte dump of the struct.
+void PrintTo(const Sequence& s, std::ostream* os) {
+  *os << s.panel << " rotation " << hal::rotation_degrees(s.rotation);
+}
 
 class DamageSequences : public testing::TestWithParam<Sequence> {};
 

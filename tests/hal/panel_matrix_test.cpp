@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ struct MatrixCase {
   hal::ColourOrder order;
   bool reset_pin;
 };
+
+// Names the case in test output instead of gtest's default byte dump of the struct.
+void PrintTo(const MatrixCase& c, std::ostream* os) {
+  *os << c.module << " rotation " << hal::rotation_degrees(c.rotation)
+      << (c.order == hal::ColourOrder::kBgr ? " BGR" : " RGB")
+      << (c.reset_pin ? " reset pin" : " software reset");
+}
 
 std::string case_name(const testing::TestParamInfo<MatrixCase>& info) {
   std::string name = info.param.module + "_r" +
