@@ -22,7 +22,24 @@ foreach(variant IN ITEMS banded:16 fullframe:64)
     DEFINES FXR_BAND_ROWS=${rows})
 endforeach()
 
-# MPS2 boards: the demo frames' hashes over semihosting, 16-row bands and the whole frame.
+# MPS2 boards: the demo frames' and the golden set's hashes over semihosting, 16-row bands and
+# the whole frame. The golden set (tests/golden) is compiled in: `fxr_golden firmware-source`
+# (a host tool of the test build) writes it as constexpr tables.
+if(NOT FXR_BUILD_TESTS OR NOT FXR_ARM_NONE_EABI_GXX)
+  message(STATUS "firmware/boards: no MPS2 firmware (needs FXR_BUILD_TESTS and arm-none-eabi)")
+  return()
+endif()
+set(golden_source ${CMAKE_CURRENT_BINARY_DIR}/golden/golden_frames.cpp)
+file(GLOB golden_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/golden/scenes/*.json)
+add_custom_command(
+  OUTPUT ${golden_source}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/golden
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_golden> firmware-source
+          ${golden_source}
+  DEPENDS fxr_golden ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt ${golden_scenes}
+  COMMENT "Generating the golden set's tables for the MPS2 firmware"
+  VERBATIM)
+add_custom_target(fxr_fw_golden_source DEPENDS ${golden_source})
 foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
   string(REPLACE ":" ";" parts ${board})
   list(GET parts 0 image)
@@ -34,7 +51,9 @@ foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
     fxr_add_firmware(fxr_fw_mps2_${image}_${kind}
       CPU ${cpu}
       LINKER_SCRIPT ${boards}/mps2/mps2.ld
-      SOURCES ${common_sources} ${boards}/mps2/main.cpp
-      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\"")
+      SOURCES ${common_sources} ${boards}/mps2/main.cpp ${golden_source}
+      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\""
+      INCLUDES ${boards}/mps2)
+    add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)
   endforeach()
 endforeach()

@@ -1,20 +1,29 @@
-// Demo firmware for QEMU's Arm MPS2 boards (mps2-an385 Cortex-M3, mps2-an386 Cortex-M4,
-// mps2-an500 Cortex-M7): renders the demo frames band by band, with no panel, and prints
-// each frame's hash over semihosting; the host computes the same hashes
-// (fxr_board_frame_hashes) and tests/boards compares them. Two configurations:
-//   gray4-128x64   Gray4 + dithering, D16 (the SSD0323 OLED of the lm3s6965evb firmware)
-//   rgb565-240x240 RGB565 big-endian (wire order) + dithering, D16 (an ST7789 module)
-// Lines: "fxr: <config> frame <n> hash 0x<fnv1a> ticks <SysTick> triangles <t> fragments <f>"
+// Firmware for QEMU's Arm MPS2 boards (mps2-an385 Cortex-M3, mps2-an386 Cortex-M4,
+// mps2-an500 Cortex-M7), with no panel, printing over semihosting:
+//
+// 1. The demo frames (fxr/app/demo_frame_loop.hpp) band by band in two configurations; the
+//    host computes the same hashes (fxr_board_frame_hashes):
+//      gray4-128x64   Gray4 + dithering, D16 (the SSD0323 OLED of the lm3s6965evb firmware)
+//      rgb565-240x240 RGB565 big-endian (wire order) + dithering, D16 (an ST7789 module)
+//    "fxr: <config> frame <n> hash 0x<fnv1a32> ticks <SysTick> triangles <t> fragments <f>"
+// 2. The golden-frame set of tests/golden (compiled in: golden_frames.hpp, generated from the
+//    manifest), each frame through the 3D pipeline (fxr/app/compiled_scene.hpp) in RGB888 +
+//    D16; its FNV-1a 64 must equal the manifest's:
+//    "fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ticks <t> hash_ticks <h> triangles <n>
+//     fragments <f>" (ticks: vertex stage + bands without the hashing; hash_ticks: hashing)
 // then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
 //
 // SysTick counts the 25 MHz processor clock: under `qemu -icount shift=0` (1 ns per
-// instruction) a tick is 40 instructions, which is what tools/board_icount_report.py uses.
-// RAM: colour band_rows * 480 bytes + depth band_rows * 480 bytes (FXR_BAND_ROWS = 16:
-// 15 KiB; 240: 225 KiB), 8 KiB stack.
+// instruction) a tick is 40 instructions, which is what tests/boards/icount_report.py uses.
+// RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
+// band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack.
 #include <stdint.h>
 
+#include "fxr/app/compiled_scene.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
+#include "fxr/app/frame_hash64.hpp"
 #include "fxr/boards/cortex_m.hpp"
+#include "golden_frames.hpp"
 
 #ifndef FXR_BAND_ROWS
 #define FXR_BAND_ROWS 16
@@ -25,13 +34,15 @@
 
 namespace {
 
-constexpr int32_t kMaxWidth = 240;
+constexpr int32_t kMaxWidth = 320;
 constexpr int32_t kBandRows = FXR_BAND_ROWS;
 static_assert(kBandRows >= 1 && kBandRows <= 240, "FXR_BAND_ROWS: 1..240");
-constexpr uint32_t kMaxStride = kMaxWidth * 2;
+constexpr uint32_t kMaxStride = kMaxWidth * 3;  // RGB888; the demo needs 240 * 2
+constexpr uint32_t kMaxSceneVertices = 2048;    // fxr::golden::kFirmwareMaxVertices
 
 uint8_t g_colour[kBandRows * kMaxStride];
 fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
+fxr::ShadedVertex g_shaded[kMaxSceneVertices];  // constant-initialized: no start-up code
 
 fxr::boards::SysTickClock g_clock(25000000u);
 
@@ -125,6 +136,76 @@ bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* ver
   return true;
 }
 
+void hex64(uint64_t v) {
+  g_out.str("0x");
+  for (int shift = 60; shift >= 0; shift -= 4) {
+    const char digit[2] = {"0123456789abcdef"[(v >> shift) & 0xFu], '\0'};
+    g_out.str(digit);
+  }
+}
+
+/// Hashes each band as it is finished and keeps the ticks spent hashing, so the frame's
+/// ticks can be reported without them.
+struct TimedHashSink {
+  uint32_t row_bytes;
+  fxr::app::FrameHash64 hash;
+  uint64_t ticks;
+  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
+    const uint64_t t0 = g_clock.ticks();
+    for (int32_t r = 0; r < rows; ++r) {
+      hash.add(colour + static_cast<uint32_t>(r) * stride, row_bytes);
+    }
+    ticks += g_clock.ticks() - t0;
+    return true;
+  }
+};
+
+bool run_golden() {
+  uint32_t count = 0;
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
+  using Format = fxr::FormatRgb888;
+  for (uint32_t i = 0; i < count; ++i) {
+    const fxr::app::CompiledFrame& f = frames[i];
+    fxr::app::CompiledBandBuffers<Format, fxr::DepthD16> buffers;
+    buffers.colour = g_colour;
+    buffers.stride = Format::row_bytes(f.width, 0);
+    buffers.depth = g_depth;
+    buffers.band_rows = kBandRows < f.height ? kBandRows : f.height;
+    buffers.shaded = g_shaded;
+    buffers.shaded_capacity = kMaxSceneVertices;
+    TimedHashSink sink{Format::row_bytes(f.width, 0), {}, 0};
+    fxr::RasterStats stats;
+    const uint64_t t0 = g_clock.ticks();
+    const bool ok =
+        f.width <= kMaxWidth && fxr::app::render_compiled_frame(f, buffers, sink, &stats);
+    const uint64_t t1 = g_clock.ticks();
+    if (!ok) {
+      g_out.str("fxr: FAIL golden ");
+      g_out.str(f.name);
+      g_out.str("\n");
+      return false;
+    }
+    g_out.str("fxr: golden ");
+    g_out.str(f.name);
+    g_out.str(" ");
+    g_out.dec(static_cast<uint32_t>(f.width));
+    g_out.str("x");
+    g_out.dec(static_cast<uint32_t>(f.height));
+    g_out.str(" hash ");
+    hex64(sink.hash.value);
+    g_out.str(" ticks ");
+    g_out.dec(t1 - t0 - sink.ticks);
+    g_out.str(" hash_ticks ");
+    g_out.dec(sink.ticks);
+    g_out.str(" triangles ");
+    g_out.dec(stats.drawn);
+    g_out.str(" fragments ");
+    g_out.dec(stats.fragments);
+    g_out.str("\n");
+  }
+  return true;
+}
+
 }  // namespace
 
 extern "C" void SysTick_Handler(void) { g_clock.on_wrap(); }
@@ -145,7 +226,8 @@ int main() {
   fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];
   const bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
                   run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240,
-                                                                           240, vertices);
+                                                                           240, vertices) &&
+                  run_golden();
   g_out.str(ok ? "fxr: done\n" : "fxr: FAIL\n");
   exit_qemu(ok);
 }

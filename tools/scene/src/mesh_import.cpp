@@ -129,9 +129,24 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-                         aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+  // Joining comes second: assimp's join compares positions, and a NaN compares equal to
+  // anything there, so a NaN vertex would be merged away before the finite check below.
+  const unsigned flags =
+      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene != nullptr) {
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+      const aiMesh* m = scene->mMeshes[i];
+      for (unsigned v = 0; m != nullptr && v < m->mNumVertices; ++v) {
+        const aiVector3D& p = m->mVertices[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+          return fail("vertex " + format_point(Vec3d{p.x, p.y, p.z}) +
+                      " has a NaN or infinite coordinate");
+        }
+      }
+    }
+    scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  }
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');  // one line

@@ -1,0 +1,62 @@
+// The golden set as the MPS2 firmware gets it: the generated constexpr tables
+// (`fxr_golden firmware-source`, firmware/boards/mps2/golden_frames.hpp) rendered on the host
+// by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the
+// banded firmware does. Every frame must hash to the manifest, so a board that prints other
+// hashes differs in its compiler or CPU, not in its data.
+#include <gtest/gtest.h>
+
+#include "fxr/app/compiled_scene.hpp"
+#include "fxr/app/frame_hash64.hpp"
+#include "golden_frames.hpp"
+#include "golden_set.hpp"
+
+namespace {
+
+struct HashSink {
+  uint32_t row_bytes;
+  fxr::app::FrameHash64 hash;
+  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
+    for (int32_t r = 0; r < rows; ++r) {
+      hash.add(colour + static_cast<size_t>(r) * stride, row_bytes);
+    }
+    return true;
+  }
+};
+
+TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
+  std::vector<fxr::golden::Entry> entries;
+  std::string error;
+  ASSERT_TRUE(
+      fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error))
+      << error;
+  uint32_t count = 0;
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
+  ASSERT_EQ(count, entries.size());
+  for (uint32_t i = 0; i < count; ++i) {
+    const fxr::app::CompiledFrame& f = frames[i];
+    EXPECT_EQ(std::string(f.name), entries[i].name);
+    EXPECT_EQ(f.width, entries[i].width);
+    EXPECT_EQ(f.height, entries[i].height);
+    const int32_t rows = 16;
+    const uint32_t stride = fxr::FormatRgb888::row_bytes(f.width, 0);
+    std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
+    std::vector<uint16_t> depth(static_cast<size_t>(f.width) * rows);
+    std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
+    fxr::app::CompiledBandBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
+    buffers.colour = colour.data();
+    buffers.stride = stride;
+    buffers.depth = depth.data();
+    buffers.band_rows = rows;
+    buffers.shaded = shaded.data();
+    buffers.shaded_capacity = f.vertex_count;
+    HashSink sink{stride, {}};
+    fxr::RasterStats stats;
+    ASSERT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
+    EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash)) << f.name;
+    // Too small a vertex buffer is refused, not overrun.
+    buffers.shaded_capacity = f.vertex_count - 1;
+    EXPECT_FALSE(fxr::app::render_compiled_frame(f, buffers, sink)) << f.name;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,61 @@
+// The golden-frame set (tests/golden/manifest.txt): which scene frames are golden, how the
+// host renders them (the fixed-point core through SceneRenderer into an RGB888 frame, D16
+// depth) and their FNV-1a 64 hash over the raw RGB888 bytes (fxr/app/frame_hash64.hpp).
+//
+// Manifest lines: `name scene frame WxH hash`, '#' starts a comment. `scene` is a built-in
+// scene's name or a path relative to tests/golden (scenes/*.json); the PNG of an entry is
+// frames/<name>.png.
+#ifndef FXR_TESTS_GOLDEN_GOLDEN_SET_HPP
+#define FXR_TESTS_GOLDEN_GOLDEN_SET_HPP
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fxr/core.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace fxr::golden {
+
+struct Entry {
+  std::string name;
+  std::string scene;  ///< built-in name or path relative to the golden folder
+  uint32_t frame = 0;
+  int32_t width = 0;  ///< as recorded; must equal the scene's
+  int32_t height = 0;
+  uint64_t hash = 0;
+};
+
+/// Parse the manifest file; false with `error` ("<path>:<line>: what") on a malformed line
+/// or a duplicate name.
+bool read_manifest(const std::string& path, std::vector<Entry>* entries, std::string* error);
+
+/// The manifest's text for `entries` (a fixed header comment, aligned columns).
+std::string manifest_text(const std::vector<Entry>& entries);
+
+/// Load the scene of an entry (built-in, or JSON relative to `golden_dir`).
+bool load_entry_scene(const std::string& golden_dir, const Entry& entry, scene::Scene* scene,
+                      std::string* error);
+
+struct Frame {
+  int32_t width = 0;
+  int32_t height = 0;
+  std::vector<uint8_t> rgb;  ///< RGB888, rows top to bottom, unpadded
+  RasterStats stats;         ///< summed over the bands
+};
+
+/// Render frame `frame` of `scene` with the core in bands of `band_rows` rows (<= 0: whole).
+bool render_golden(const scene::Scene& scene, uint32_t frame, int32_t band_rows, Frame* out,
+                   std::string* error);
+
+uint64_t hash_rgb(const std::vector<uint8_t>& rgb);
+
+/// "0x" and 16 lower-case hex digits.
+std::string hex64(uint64_t value);
+
+/// The source folder of the golden set (compiled in).
+std::string golden_dir();
+
+}  // namespace fxr::golden
+
+#endif  // FXR_TESTS_GOLDEN_GOLDEN_SET_HPP
