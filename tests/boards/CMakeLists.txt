@@ -29,7 +29,8 @@ foreach(kind banded fullframe)
   set_tests_properties(boards.lm3s6965evb.oled_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
 endforeach()
 
-# MPS2 boards (M3, M4, M7): the demo frames' hashes over semihosting against the host's.
+# MPS2 boards (M3, M4, M7): the demo frames' hashes over semihosting against the host's, and
+# the golden set's (tests/golden) against the manifest.
 add_executable(fxr_board_frame_hashes frame_hashes.cpp)
 target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
 foreach(image an385 an386 an500)
@@ -38,7 +39,8 @@ foreach(image an385 an386 an500)
              COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
                      --qemu ${FXR_QEMU_SYSTEM_ARM} --machine mps2-${image}
                      --elf ${fw_dir}/fxr_fw_mps2_${image}_${kind}.elf
-                     --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40)
+                     --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
+                     --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt)
     set_tests_properties(boards.mps2-${image}.hashes_${kind} PROPERTIES LABELS "boards;qemu"
                          TIMEOUT 55)
   endforeach()

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """boards.mps2-*: run an MPS2 firmware ELF in QEMU with semihosting, and check that the
-frame hashes it prints equal the host's (fxr_board_frame_hashes) and that it exits 0.
+demo frame hashes it prints equal the host's (fxr_board_frame_hashes), that with --manifest
+the golden frames it prints ("fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ...") are exactly
+the entries of tests/golden/manifest.txt with their sizes and hashes, and that it exits 0.
 Timeout on the whole run; QEMU is killed on timeout. A missing qemu-system-arm fails.
 """
 import argparse
@@ -25,6 +27,28 @@ def hashes(text):
     return out
 
 
+def golden_lines(text):
+    """(name, size, hash) of the firmware's golden lines, in order."""
+    out = []
+    for line in text.splitlines():
+        words = line.split()
+        if len(words) >= 6 and words[:2] == ["fxr:", "golden"] and words[4] == "hash":
+            out.append((words[2], words[3], words[5]))
+    return out
+
+
+def manifest_entries(path):
+    """(name, size, hash) of the manifest's entries, in order."""
+    out = []
+    for line in open(path):
+        words = line.split("#", 1)[0].split()
+        if words:
+            if len(words) != 5:
+                fail("%s: malformed line: %s" % (path, line.rstrip()))
+            out.append((words[0], words[3], words[4]))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--qemu", default="qemu-system-arm")
@@ -33,6 +57,7 @@ def main():
     ap.add_argument("--host", required=True, help="fxr_board_frame_hashes")
     ap.add_argument("--frames", type=int, default=8)
     ap.add_argument("--timeout", type=float, default=40.0)
+    ap.add_argument("--manifest", help="tests/golden/manifest.txt: check the golden frames")
     a = ap.parse_args()
     qemu = shutil.which(a.qemu)
     if qemu is None:
@@ -67,7 +92,16 @@ def main():
         diff = difflib.unified_diff(ref, fw, "host", "firmware", lineterm="")
         fail("frame hashes differ (%d firmware lines, %d host lines):\n%s" % (
             len(fw), len(ref), "\n".join(diff)))
-    print("PASS: %d frame hashes equal the host's" % len(fw))
+    print("PASS: %d demo frame hashes equal the host's" % len(fw))
+    if a.manifest:
+        got, want = golden_lines(output), manifest_entries(a.manifest)
+        if got != want:
+            diff = difflib.unified_diff(["%s %s %s" % w for w in want],
+                                        ["%s %s %s" % g for g in got],
+                                        "manifest", "firmware", lineterm="")
+            fail("golden frames differ from %s (%d firmware lines, %d entries):\n%s" % (
+                a.manifest, len(got), len(want), "\n".join(diff)))
+        print("PASS: %d golden frames hash as %s records" % (len(got), a.manifest))
 
 
 if __name__ == "__main__":

@@ -42,7 +42,7 @@ constexpr uint32_t kMaxSceneVertices = 2048;    // fxr::golden::kFirmwareMaxVert
 
 uint8_t g_colour[kBandRows * kMaxStride];
 fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
-fxr::ShadedVertex g_shaded[kMaxSceneVertices];  // constant-initialized: no start-up code
+fxr::ShadedVertex g_shaded[kMaxSceneVertices] = {};  // aggregate-initialized: no start-up code
 
 fxr::boards::SysTickClock g_clock(25000000u);
 
