@@ -51,7 +51,8 @@ foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
     fxr_add_firmware(fxr_fw_mps2_${image}_${kind}
       CPU ${cpu}
       LINKER_SCRIPT ${boards}/mps2/mps2.ld
-      SOURCES ${common_sources} ${boards}/mps2/main.cpp ${golden_source}
+      SOURCES ${common_sources} ${boards}/mps2/main.cpp ${boards}/mps2/golden_render.cpp
+              ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\""
       INCLUDES ${boards}/mps2)
     add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)

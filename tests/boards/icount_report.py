@@ -1,17 +1,24 @@
 #!/usr/bin/env python3
-"""Benchmark (not a test): instructions per frame, per triangle and per covered pixel of the
-demo on QEMU's MPS2 boards (M3, M4, M7), and flash / RAM use of every firmware ELF.
+"""Benchmark (not a test): instructions per frame, per triangle and per covered pixel on QEMU's
+MPS2 boards (M3, M4, M7) -- the golden frames of tests/golden (torus-2304 and the 3D demo
+scene first; --all for every entry) and the firmware's 2D demo -- and flash / RAM use of
+every firmware ELF, with the core's share.
 
 With `-icount shift=0` QEMU's virtual time advances one nanosecond per instruction, so the
 25 MHz SysTick the MPS2 firmware reads counts one tick per 40 instructions. The firmware
-prints SysTick ticks per frame; instructions = ticks * 40 (resolution 40 instructions).
-Per triangle divides by the triangles set up (a triangle spanning k bands is set up k
-times, so banded rendering shows the per-band setup cost); per pixel by the covered pixels.
+prints SysTick ticks per frame; instructions = ticks * 40 (resolution 40 instructions). A golden
+frame's count is the vertex stage plus every band (clear, trivial rejects, clipping, setup,
+scan), without the hashing (reported apart). Per triangle divides by the triangles set up
+(a triangle spanning k bands is set up k times, so banded rendering shows the per-band
+setup cost); per pixel by the covered pixels (fragments, before the depth test).
 
 Sizes: `arm-none-eabi-size -A` per ELF: flash = .text + .ARM.exidx + .data (its load
-image), RAM = .data + .bss + .stack; flash split by input object from the linker map.
+image), RAM = .data + .bss + .stack; flash split by input object from the linker map:
+core = golden_render.o (the core's 3D pipeline for RGB888 + D16, alone in its translation
+unit), scenes = the golden set's tables; core RAM = the band, depth and vertex buffers the
+core renders into (nm sizes of g_colour, g_depth, g_shaded).
 
-  icount_report.py --fw-dir <build>/firmware/boards [--qemu qemu-system-arm]
+  icount_report.py --fw-dir <build>/firmware/boards [--qemu qemu-system-arm] [--all]
 """
 import argparse
 import glob
@@ -33,13 +40,19 @@ def run_board(qemu, machine, elf, timeout):
     if r.returncode != 0 or "fxr: done" not in out:
         sys.exit("%s on %s failed (status %d):\n%s" % (elf, machine, r.returncode, out))
     rows = {}
+    golden = []
     for line in out.splitlines():
         m = re.match(r"fxr: (\S+) frame (\d+) hash \S+ ticks (\d+) triangles (\d+) "
                      r"fragments (\d+)", line)
         if m:
             rows.setdefault(m.group(1), []).append(
                 (int(m.group(3)) * TICK_INSNS, int(m.group(4)), int(m.group(5))))
-    return rows
+        g = re.match(r"fxr: golden (\S+) (\S+) hash \S+ ticks (\d+) hash_ticks (\d+) "
+                     r"triangles (\d+) fragments (\d+)", line)
+        if g:
+            golden.append((g.group(1), g.group(2), int(g.group(3)) * TICK_INSNS,
+                           int(g.group(4)) * TICK_INSNS, int(g.group(5)), int(g.group(6))))
+    return rows, golden
 
 
 def sizes(size_tool, elf):
@@ -80,6 +93,10 @@ def flash_by_object(map_path):
         name = os.path.basename(obj)
         if "libgcc" in name:
             key = "libgcc"
+        elif re.search(r"_golden_render\.o$", name):
+            key = "core"
+        elif re.search(r"_golden_frames\.o$", name):
+            key = "scenes"
         elif re.search(r"_(main)\.o$", name):
             key = "main"
         elif re.search(r"_(startup_cortex_m|runtime)\.o$", name):
@@ -90,45 +107,82 @@ def flash_by_object(map_path):
     return groups
 
 
+def core_ram(nm_tool, elf):
+    """Bytes of the buffers the core renders into (band colour, depth, vertex stage)."""
+    total = 0
+    out = subprocess.run([nm_tool, "-S", "-C", elf], capture_output=True, text=True,
+                         check=True).stdout
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) >= 4 and re.search(r"g_(colour|depth|shaded)\b", line):
+            total += int(parts[1], 16)
+    return total
+
+
+KEY_FRAMES = ("torus-2304-f0", "torus-2304-f10", "demo-f0", "demo-f5")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fw-dir", required=True)
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--all", action="store_true", help="every golden frame, not only the key ones")
     a = ap.parse_args()
     qemu = shutil.which(a.qemu)
     if qemu is None:
         sys.exit("%s not found: install qemu-system-arm (tools/apt-packages.txt)" % a.qemu)
     size_tool = shutil.which("arm-none-eabi-size")
+    nm_tool = shutil.which("arm-none-eabi-nm")
 
-    print("== instructions (QEMU -icount shift=0; SysTick ticks x 40), mean over 8 demo frames")
-    print("%-10s %-9s %-15s %12s %10s %10s %9s %8s" % (
-        "board", "bands", "config", "insn/frame", "min", "max", "insn/tri", "insn/px"))
+    results = {}
     for image, cpu in (("an385", "M3"), ("an386", "M4"), ("an500", "M7")):
         for kind in ("banded", "fullframe"):
             elf = os.path.join(a.fw_dir, "fxr_fw_mps2_%s_%s.elf" % (image, kind))
             if not os.path.isfile(elf):
                 sys.exit("missing %s (build the fxr_fw_mps2_* targets)" % elf)
-            for config, frames in run_board(qemu, "mps2-" + image, elf, a.timeout).items():
-                insns = [f[0] for f in frames]
-                tris = sum(f[1] for f in frames)
-                px = sum(f[2] for f in frames)
-                print("%-10s %-9s %-15s %12d %10d %10d %9d %8.1f" % (
-                    "%s/%s" % (image, cpu), kind, config, sum(insns) // len(insns), min(insns),
-                    max(insns), sum(insns) // max(tris, 1), sum(insns) / max(px, 1)))
+            results[(image, cpu, kind)] = run_board(qemu, "mps2-" + image, elf, a.timeout)
+
+    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40)")
+    print("banded = 16-row bands, fullframe = one band of the whole frame")
+    print("%-10s %-9s %-20s %-8s %11s %9s %8s %6s %6s %10s" % (
+        "board", "bands", "frame", "size", "insn/frame", "insn/tri", "insn/px", "tris",
+        "px", "hash insn"))
+    for (image, cpu, kind), (_, golden) in results.items():
+        for name, size, insns, hash_insns, tris, px in golden:
+            if a.all or name in KEY_FRAMES:
+                print("%-10s %-9s %-20s %-8s %11d %9d %8.1f %6d %6d %10d" % (
+                    "%s/%s" % (image, cpu), kind, name, size, insns, insns // max(tris, 1),
+                    insns / max(px, 1), tris, px, hash_insns))
+    print()
+    print("== firmware 2D demo (screen-space triangles), mean over its 8 frames")
+    print("%-10s %-9s %-15s %12s %10s %10s %9s %8s" % (
+        "board", "bands", "config", "insn/frame", "min", "max", "insn/tri", "insn/px"))
+    for (image, cpu, kind), (rows, _) in results.items():
+        for config, frames in rows.items():
+            insns = [f[0] for f in frames]
+            tris = sum(f[1] for f in frames)
+            px = sum(f[2] for f in frames)
+            print("%-10s %-9s %-15s %12d %10d %10d %9d %8.1f" % (
+                "%s/%s" % (image, cpu), kind, config, sum(insns) // len(insns), min(insns),
+                max(insns), sum(insns) // max(tris, 1), sum(insns) / max(px, 1)))
     print()
     print("== sizes (bytes): flash = .text+.ARM.exidx+.data, RAM = .data+.bss+.stack")
-    print("flash split (.text by object, from the map): main = core + demo + board glue (the")
-    print("core and the demo are header-only and inlined there), hal = HAL + SSD0323 driver,")
-    print("startup = vectors + start-up + mem*, libgcc = its helpers")
-    print("%-34s %7s %7s %7s %6s | %6s %6s %7s %6s" % (
-        "firmware", "flash", "RAM", ".bss", "stack", "main", "hal", "startup", "libgcc"))
+    print("flash split (.text by object, from the map): core = the 3D pipeline (golden_render.o),")
+    print("scenes = the golden set's tables, main = board glue + 2D demo + its core use, hal =")
+    print("HAL + SSD0323 driver, startup = vectors + start-up + mem*, libgcc = its helpers;")
+    print("core RAM = colour band + depth band + vertex-stage buffer (inline functions shared by")
+    print("two objects count where the linker keeps them)")
+    print("%-34s %7s %7s %7s %6s | %6s %6s %6s %6s %7s %6s | %8s" % (
+        "firmware", "flash", "RAM", ".bss", "stack", "core", "scenes", "main", "hal",
+        "startup", "libgcc", "core RAM"))
     for elf in sorted(glob.glob(os.path.join(a.fw_dir, "*.elf"))):
         f, r, bss, stack = sizes(size_tool, elf)
         g = flash_by_object(elf[:-4] + ".map")
-        print("%-34s %7d %7d %7d %6d | %6d %6d %7d %6d" % (
-            os.path.basename(elf), f, r, bss, stack, g.get("main", 0), g.get("hal", 0),
-            g.get("startup", 0), g.get("libgcc", 0)))
+        print("%-34s %7d %7d %7d %6d | %6d %6d %6d %6d %7d %6d | %8d" % (
+            os.path.basename(elf), f, r, bss, stack, g.get("core", 0), g.get("scenes", 0),
+            g.get("main", 0), g.get("hal", 0), g.get("startup", 0), g.get("libgcc", 0),
+            core_ram(nm_tool, elf)))
 
 
 if __name__ == "__main__":

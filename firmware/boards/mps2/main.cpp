@@ -24,6 +24,7 @@
 #include "fxr/app/frame_hash64.hpp"
 #include "fxr/boards/cortex_m.hpp"
 #include "golden_frames.hpp"
+#include "golden_render.hpp"
 
 #ifndef FXR_BAND_ROWS
 #define FXR_BAND_ROWS 16
@@ -146,16 +147,18 @@ void hex64(uint64_t v) {
 
 /// Hashes each band as it is finished and keeps the ticks spent hashing, so the frame's
 /// ticks can be reported without them.
-struct TimedHashSink {
+struct TimedHash {
   uint32_t row_bytes;
   fxr::app::FrameHash64 hash;
   uint64_t ticks;
-  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
+  static bool band(void* context, int32_t /*y0*/, int32_t rows, const uint8_t* colour,
+                   uint32_t stride) {
+    TimedHash& self = *static_cast<TimedHash*>(context);
     const uint64_t t0 = g_clock.ticks();
     for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<uint32_t>(r) * stride, row_bytes);
+      self.hash.add(colour + static_cast<uint32_t>(r) * stride, self.row_bytes);
     }
-    ticks += g_clock.ticks() - t0;
+    self.ticks += g_clock.ticks() - t0;
     return true;
   }
 };
@@ -166,18 +169,19 @@ bool run_golden() {
   using Format = fxr::FormatRgb888;
   for (uint32_t i = 0; i < count; ++i) {
     const fxr::app::CompiledFrame& f = frames[i];
-    fxr::app::CompiledBandBuffers<Format, fxr::DepthD16> buffers;
+    fxr::boards::GoldenBuffers buffers;
     buffers.colour = g_colour;
     buffers.stride = Format::row_bytes(f.width, 0);
     buffers.depth = g_depth;
     buffers.band_rows = kBandRows < f.height ? kBandRows : f.height;
     buffers.shaded = g_shaded;
     buffers.shaded_capacity = kMaxSceneVertices;
-    TimedHashSink sink{Format::row_bytes(f.width, 0), {}, 0};
+    TimedHash timed{Format::row_bytes(f.width, 0), {}, 0};
+    const fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
     const bool ok =
-        f.width <= kMaxWidth && fxr::app::render_compiled_frame(f, buffers, sink, &stats);
+        f.width <= kMaxWidth && fxr::boards::render_golden_frame(f, buffers, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
     if (!ok) {
       g_out.str("fxr: FAIL golden ");
@@ -192,11 +196,11 @@ bool run_golden() {
     g_out.str("x");
     g_out.dec(static_cast<uint32_t>(f.height));
     g_out.str(" hash ");
-    hex64(sink.hash.value);
+    hex64(timed.hash.value);
     g_out.str(" ticks ");
-    g_out.dec(t1 - t0 - sink.ticks);
+    g_out.dec(t1 - t0 - timed.ticks);
     g_out.str(" hash_ticks ");
-    g_out.dec(sink.ticks);
+    g_out.dec(timed.ticks);
     g_out.str(" triangles ");
     g_out.dec(stats.drawn);
     g_out.str(" fragments ");

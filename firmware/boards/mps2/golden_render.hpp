@@ -1,0 +1,30 @@
+// The golden frames' render path (fxr/app/compiled_scene.hpp in RGB888 + D16) in a
+// translation unit of its own, golden_render.cpp, so that the linker map shows the flash
+// the core's 3D pipeline takes apart from the board code and the scene tables.
+#ifndef FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
+#define FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
+
+#include <stdint.h>
+
+#include "fxr/app/compiled_scene.hpp"
+
+namespace fxr::boards {
+
+using GoldenBuffers = app::CompiledBandBuffers<FormatRgb888, DepthD16>;
+
+/// Called after each band: return false to stop.
+struct GoldenBandSink {
+  bool (*band)(void* context, int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride);
+  void* context;
+  bool operator()(int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride) const {
+    return band(context, y0, rows, colour, stride);
+  }
+};
+
+/// render_compiled_frame() for RGB888 + D16.
+bool render_golden_frame(const app::CompiledFrame& frame, const GoldenBuffers& buffers,
+                         const GoldenBandSink& sink, RasterStats* stats);
+
+}  // namespace fxr::boards
+
+#endif  // FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
