@@ -29,6 +29,7 @@ namespace {
 constexpr int kS = fxr::kDefaultSubpixelBits;
 constexpr int32_t kWidth = 128;
 constexpr int32_t kHeight = 96;
+constexpr size_t kPixels = size_t{kWidth} * kHeight;
 
 /// One byte per pixel counting the core's stores.
 struct CountFormat {
@@ -52,7 +53,7 @@ using CountTarget = fxr::RenderTarget<CountFormat, fxr::DepthNone>;
 struct Counts {
   std::vector<uint8_t> front;
   std::vector<uint8_t> all;
-  Counts() : front(kWidth * kHeight, 0), all(kWidth * kHeight, 0) {}
+  Counts() : front(kPixels, 0), all(kPixels, 0) {}
 };
 
 CountTarget target(std::vector<uint8_t>* buffer) {
@@ -112,9 +113,9 @@ struct ClipCensus {
 ClipCensus census(const PipelineSetup& s) {
   ClipCensus c;
   for (uint32_t t = 0; t < s.mesh.triangle_count; ++t) {
-    const uint16_t a = s.shaded[s.mesh.indices[3 * t]].outcode;
-    const uint16_t b = s.shaded[s.mesh.indices[3 * t + 1]].outcode;
-    const uint16_t d = s.shaded[s.mesh.indices[3 * t + 2]].outcode;
+    const uint16_t a = s.shaded[s.mesh.indices[size_t{3} * t]].outcode;
+    const uint16_t b = s.shaded[s.mesh.indices[size_t{3} * t + 1]].outcode;
+    const uint16_t d = s.shaded[s.mesh.indices[size_t{3} * t + 2]].outcode;
     if ((a & b & d) != 0) {
       continue;
     }
@@ -152,9 +153,9 @@ bool same_vertex(const fxr::ClipVertex& a, const fxr::ClipVertex& b) {
 uint32_t draw_near_cap(const PipelineSetup& s, Counts* counts, std::string* problem) {
   std::vector<std::pair<fxr::RasterVertex, fxr::RasterVertex>> edges;
   for (uint32_t t = 0; t < s.mesh.triangle_count; ++t) {
-    const fxr::ShadedVertex* v[3] = {&s.shaded[s.mesh.indices[3 * t]],
-                                     &s.shaded[s.mesh.indices[3 * t + 1]],
-                                     &s.shaded[s.mesh.indices[3 * t + 2]]};
+    const fxr::ShadedVertex* v[3] = {&s.shaded[s.mesh.indices[size_t{3} * t]],
+                                     &s.shaded[s.mesh.indices[size_t{3} * t + 1]],
+                                     &s.shaded[s.mesh.indices[size_t{3} * t + 2]]};
     const uint16_t all = v[0]->outcode & v[1]->outcode & v[2]->outcode;
     const uint16_t any = v[0]->outcode | v[1]->outcode | v[2]->outcode;
     const uint16_t planes = any & fxr::kClipMustClip;
@@ -273,9 +274,9 @@ struct MeshCase {
 /// the triangle and its neighbours fill the view, their far corners way off to the sides.
 void face_camera(const fxr::scene::MeshData& m, uint32_t t, double distance, fxr::scene::Vec3d* eye,
                  fxr::scene::Vec3d* target_point) {
-  const auto& a = m.positions[m.indices[3 * t]];
-  const auto& b = m.positions[m.indices[3 * t + 1]];
-  const auto& c = m.positions[m.indices[3 * t + 2]];
+  const auto& a = m.positions[m.indices[size_t{3} * t]];
+  const auto& b = m.positions[m.indices[size_t{3} * t + 1]];
+  const auto& c = m.positions[m.indices[size_t{3} * t + 2]];
   fxr::scene::Vec3d centroid{};
   for (int i = 0; i < 3; ++i) {
     centroid[i] = (a[i] + b[i] + c[i]) / 3;

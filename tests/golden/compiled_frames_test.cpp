@@ -13,7 +13,7 @@
 namespace {
 
 struct HashSink {
-  uint32_t row_bytes;
+  uint32_t row_bytes = 0;
   fxr::app::FrameHash64 hash;
   bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
     for (int32_t r = 0; r < rows; ++r) {

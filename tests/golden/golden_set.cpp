@@ -1,6 +1,5 @@
 #include "golden_set.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <set>
@@ -174,8 +173,10 @@ uint64_t hash_rgb(const std::vector<uint8_t>& rgb) {
 }
 
 std::string hex64(uint64_t value) {
-  char text[19];
-  std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(value));
+  std::string text = "0x";
+  for (int shift = 60; shift >= 0; shift -= 4) {
+    text += "0123456789abcdef"[(value >> shift) & 0xFu];
+  }
   return text;
 }
 

@@ -33,8 +33,8 @@ bool read_manifest(const std::string& path, std::vector<Entry>* entries, std::st
 /// The manifest's text for `entries` (a fixed header comment, aligned columns).
 std::string manifest_text(const std::vector<Entry>& entries);
 
-/// Load the scene of an entry (built-in, or JSON relative to `golden_dir`).
-bool load_entry_scene(const std::string& golden_dir, const Entry& entry, scene::Scene* scene,
+/// Load the scene of an entry (built-in, or JSON relative to `dir`).
+bool load_entry_scene(const std::string& dir, const Entry& entry, scene::Scene* out,
                       std::string* error);
 
 struct Frame {
@@ -44,8 +44,8 @@ struct Frame {
   RasterStats stats;         ///< summed over the bands
 };
 
-/// Render frame `frame` of `scene` with the core in bands of `band_rows` rows (<= 0: whole).
-bool render_golden(const scene::Scene& scene, uint32_t frame, int32_t band_rows, Frame* out,
+/// Render frame `frame` of `desc` with the core in bands of `band_rows` rows (<= 0: whole).
+bool render_golden(const scene::Scene& desc, uint32_t frame, int32_t band_rows, Frame* out,
                    std::string* error);
 
 uint64_t hash_rgb(const std::vector<uint8_t>& rgb);

@@ -143,7 +143,7 @@ TEST(VertexLighting, ExactCasesOfEachTerm) {
 }
 
 TEST(VertexLighting, RandomVerticesAgainstDoubleWithinTheBound) {
-  std::mt19937_64 rng(20261214);
+  std::mt19937_64 rng(20261214);  // NOLINT(cert-msc32-c,cert-msc51-cpp): reproducible
   std::uniform_real_distribution<double> u(-1, 1);
   std::uniform_real_distribution<double> unit01(0, 1);
   auto direction = [&] {
