@@ -22,6 +22,8 @@ add_library(fxr_cli STATIC
   fxr/frame_renderer.cpp
   fxr/raster_command.cpp
   fxr/run_command.cpp
+  fxr/run_config.cpp
+  fxr/run_display.cpp
   fxr/render_command.cpp
   fxr/scene_source.cpp
   fxr/convert_command.cpp
@@ -29,6 +31,17 @@ add_library(fxr_cli STATIC
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
 target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)
+# Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb).
+if(TARGET fxr_hal_linux)
+  target_sources(fxr_cli PRIVATE fxr/spi_run_display.cpp)
+  target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_SPI_PANELS=1)
+  target_link_libraries(fxr_cli PUBLIC fxr_hal_linux)
+endif()
+if(TARGET fxr_gud_client)
+  target_sources(fxr_cli PRIVATE fxr/gud_run_display.cpp)
+  target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_GUD=1)
+  target_link_libraries(fxr_cli PUBLIC fxr_gud_client)
+endif()
 
 add_executable(fxr fxr/main.cpp)
 target_include_directories(fxr PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

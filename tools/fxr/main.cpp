@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -102,15 +103,58 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
 struct RunRaw {
   RawOptions base;
   std::string size;
+  std::map<std::string, std::string> display;  ///< run_config keys given on the command line
+  bool backlight_active_low = false;
 };
+
+/// Checks a display setting with the same validator the config file uses.
+CLI::Validator display_setting_check(const std::string& key) {
+  return CLI::Validator(
+      [key](std::string& text) {
+        fxr::tools::DisplaySettings scratch;
+        std::string error;
+        return fxr::tools::set_display_setting(key, text, &scratch, &error) ? std::string() : error;
+      },
+      "", key);
+}
+
+void add_display_options(CLI::App* cmd, RunRaw* raw) {
+  struct Opt {
+    const char* key;
+    const char* type;
+    const char* help;
+  };
+  const Opt opts[] = {
+      {"display", "NAME",
+       "Panel (st7789, st7789-240x240, ili9341, st7735r, st7735s-80x160, gc9a01, ssd1351, "
+       "ili9488, ssd0323, ...), gud, or file. Default: simulated st7789-240x240"},
+      {"spi", "DEV", "A real panel on this spidev node (/dev/spidev0.0); without it: simulated"},
+      {"dc", "CHIP:LINE", "D/C line of a real panel (gpiochip0:24)"},
+      {"reset", "CHIP:LINE", "Reset line (gpiochip0:25); none: software reset"},
+      {"backlight", "CHIP:LINE", "Backlight line (gpiochip0:18)"},
+      {"cs", "CHIP:LINE", "Chip select as a GPIO (only if the SPI controller does not drive it)"},
+      {"spi-mode", "0..3", "SPI mode (default 0; CS-less ST7789 modules need 3)"},
+      {"speed", "HZ", "SPI clock in Hz (default 32000000 real, 62500000 simulated)"},
+      {"rotate", "DEG", "Panel rotation: 0, 90, 180 or 270"},
+      {"usb", "VID:PID|BUS/ADDR", "Which GUD display (--display gud): 1d50:614d or 1/5"},
+  };
+  for (const Opt& o : opts) {
+    cmd->add_option(std::string("--") + o.key, raw->display[o.key], o.help)
+        ->type_name(o.type)
+        ->check(display_setting_check(o.key));
+  }
+  cmd->add_flag("--backlight-active-low", raw->backlight_active_low,
+                "The backlight is on when its line is low");
+}
 
 CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
   CLI::App* cmd = app.add_subcommand(
       "run", "The main job: render a scene to a display (default: simulated ST7789 240x240)");
-  cmd->add_option("--display", o->display,
-                  "A simulated panel (st7789-240x240, ili9341-240x320, ssd0323-128x64, ...) "
-                  "or 'file'")
-      ->capture_default_str();
+  add_display_options(cmd, raw);
+  cmd->add_option("--config", o->config_file,
+                  "Display settings file: 'key = value' lines with the option names above "
+                  "(command-line options win)")
+      ->type_name("FILE");
   cmd->add_option("--scene", o->scene,
                   "Built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file")
       ->capture_default_str();
@@ -118,14 +162,9 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--out", o->out_dir, "Output folder (created if missing)")
+  cmd->add_option("--out", o->out_dir,
+                  "Output folder for simulated panels and files (created if missing)")
       ->type_name("DIR")
-      ->capture_default_str();
-  cmd->add_option("--rotate", o->rotate, "Panel rotation: 0, 90, 180 or 270")
-      ->check(CLI::IsMember({0, 90, 180, 270}).description(""))
-      ->capture_default_str();
-  cmd->add_option("--speed", o->speed_hz, "SPI clock in Hz")
-      ->check(CLI::Range(uint64_t{1000}, uint64_t{200'000'000}).description(""))
       ->capture_default_str();
   cmd->add_flag("--full-frames", o->full_frames, "No damage tracking: send every frame whole");
   cmd->add_option("--band-height", o->band_height,
@@ -138,8 +177,12 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
   add_format_options(cmd, &raw->base, &o->dither);
-  cmd->footer("--format applies to --display file (a panel has its own wire format).\n\n" +
-              format_list());
+  cmd->footer(
+      "--format applies to --display file (a panel has its own wire format).\n"
+      "Real SPI panel: fxr run --display st7789 --spi /dev/spidev0.0 --dc gpiochip0:24 \\\n"
+      "  --reset gpiochip0:25 --backlight gpiochip0:18 --speed 62500000 --rotate 90\n"
+      "GUD USB display: fxr run --display gud [--usb 1d50:614d]\n\n" +
+      format_list());
   return cmd;
 }
 
@@ -153,6 +196,15 @@ void convert_run(const RunRaw& raw, CLI::App* cmd, fxr::tools::RunOptions* o) {
     FormatId format{};
     static_cast<void>(fxr::tools::parse_format(raw.base.format, &format));
     o->format = format;
+  }
+  for (const auto& [key, value] : raw.display) {
+    if (cmd->count("--" + key) > 0) {
+      std::string error;  // validated by display_setting_check
+      static_cast<void>(fxr::tools::set_display_setting(key, value, &o->display, &error));
+    }
+  }
+  if (raw.backlight_active_low) {
+    o->display.backlight_active_low = true;
   }
 }
 

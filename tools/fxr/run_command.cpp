@@ -14,6 +14,7 @@
 #include "fxr/host_sim/y4m.hpp"
 #include "progress_bar.hpp"
 #include "render_command.hpp"
+#include "run_display.hpp"
 #include "scene_source.hpp"
 
 namespace fxr::tools {
@@ -133,11 +134,10 @@ std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
   return planes;
 }
 
-/// Render into the simulated panel's display, band by band in its wire format.
+/// Render into the display's frame buffer, band by band in its wire format (present() sends).
 template <class Format>
-Status render_to_display(const FrameSource& source, host_sim::SimulatedDisplay& sim,
-                         int32_t band_height, RasterStats* stats) {
-  hal::Display& display = sim.display();
+Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
+                         RasterStats* stats) {
   const int32_t w = display.width();
   const int32_t h = display.height();
   const int32_t rows = band_height <= 0 ? h : std::min(band_height, h);
@@ -160,32 +160,71 @@ Status render_to_display(const FrameSource& source, host_sim::SimulatedDisplay& 
       return Status::error(host_sim::describe(s, "write_rect"));
     }
   }
-  return sim.present();
+  return Status();
 }
 
-Status render_to_display(const FrameSource& source, host_sim::SimulatedDisplay& sim,
-                         int32_t band_height, bool dither, RasterStats* stats) {
-  switch (sim.display().pixel_format()) {
+Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
+                         bool dither, RasterStats* stats) {
+  switch (display.pixel_format()) {
     case hal::PixelFormat::kRgb565:
       return dither ? render_to_display<FormatRgb565<ByteOrder::kBigEndian, true>>(
-                          source, sim, band_height, stats)
+                          source, display, band_height, stats)
                     : render_to_display<FormatRgb565<ByteOrder::kBigEndian, false>>(
-                          source, sim, band_height, stats);
+                          source, display, band_height, stats);
     case hal::PixelFormat::kRgb666:
-      return dither ? render_to_display<FormatRgb666<true>>(source, sim, band_height, stats)
-                    : render_to_display<FormatRgb666<false>>(source, sim, band_height, stats);
+      return dither ? render_to_display<FormatRgb666<true>>(source, display, band_height, stats)
+                    : render_to_display<FormatRgb666<false>>(source, display, band_height, stats);
     case hal::PixelFormat::kGray4:
     default:
-      return dither ? render_to_display<FormatGray4<true>>(source, sim, band_height, stats)
-                    : render_to_display<FormatGray4<false>>(source, sim, band_height, stats);
+      return dither ? render_to_display<FormatGray4<true>>(source, display, band_height, stats)
+                    : render_to_display<FormatGray4<false>>(source, display, band_height, stats);
   }
 }
 
-hal::Rotation rotation_of(int degrees) {
-  return degrees == 90    ? hal::Rotation::k90
-         : degrees == 180 ? hal::Rotation::k180
-         : degrees == 270 ? hal::Rotation::k270
-                          : hal::Rotation::k0;
+constexpr uint32_t kMaxFailuresInARow = 3;
+
+/// present(); on failure report it, recover() and send the same frame again (whole).
+Status present_with_recovery(RunDisplay& display, std::ostream& err, uint32_t* failures) {
+  for (;;) {
+    Status s = display.present();
+    if (s.ok()) {
+      *failures = 0;
+      return s;
+    }
+    err << s.message() << "\n";
+    if (++*failures >= kMaxFailuresInARow) {
+      return Status::error("fxr run: " + display.name() + ": " +
+                           std::to_string(kMaxFailuresInARow) +
+                           " failed frames in a row; giving up");
+    }
+    s = display.recover(err);
+    if (!s.ok()) {
+      return s;
+    }
+  }
+}
+
+/// The display the settings name (`file` is handled by the caller).
+Status make_display(const std::string& name, const RunOptions& o, const DisplaySettings& settings,
+                    std::unique_ptr<RunDisplay>* out) {
+  if (name == "gud") {
+    if (settings.spi) {
+      return Status::error("fxr run: --spi is for SPI panels, not --display gud");
+    }
+    return make_gud_display(settings, o.tuning, out);
+  }
+  if (settings.usb) {
+    return Status::error("fxr run: --usb selects a GUD display: use it with --display gud");
+  }
+  if (settings.spi) {
+    return make_spi_panel_display(name, settings, o.full_frames, out);
+  }
+  if (settings.dc || settings.reset || settings.backlight || settings.cs || settings.spi_mode) {
+    return Status::error(
+        "fxr run: --dc, --reset, --backlight, --cs and --spi-mode drive a real panel: add "
+        "--spi /dev/spidevB.C (without it the panel is simulated)");
+  }
+  return make_simulated_display(name, settings, o.full_frames, out);
 }
 
 std::string fps_text(double fps) {
@@ -203,7 +242,16 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     err << s.message() << "\n";
     return 1;
   };
-  const bool to_file = o.display == "file";
+  DisplaySettings settings;
+  if (!o.config_file.empty()) {
+    std::string error;
+    if (!load_display_settings(o.config_file, &settings, &error)) {
+      return fail(Status::error("fxr run: --config " + error));
+    }
+  }
+  overlay(o.display, &settings);
+  const std::string display_name = settings.display.value_or(kDefaultRunDisplay);
+  const bool to_file = display_name == "file";
   if (o.frames == 0 || o.out_dir.empty()) {
     return fail(Status::error("fxr run: --frames must be at least 1 and --out must name a folder"));
   }
@@ -212,43 +260,40 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
         Status::error("fxr run: --size and --format apply to --display file; a panel "
                       "has its own size and pixel format"));
   }
-  if (o.rotate % 90 != 0 || o.rotate < 0 || o.rotate > 270) {
-    return fail(Status::error("fxr run: --rotate must be 0, 90, 180 or 270"));
+  if (to_file && (settings.spi || settings.usb)) {
+    return fail(Status::error("fxr run: --display file renders into images: no --spi or --usb"));
   }
-  std::unique_ptr<host_sim::SimulatedDisplay> sim;
+  std::unique_ptr<RunDisplay> device;
   int32_t width = o.size ? o.size->width : 240;
   int32_t height = o.size ? o.size->height : 240;
   if (!to_file) {
-    host_sim::SimulatedDisplayConfig config;
-    config.panel = o.display;
-    config.sck_hz = o.speed_hz;
-    config.rotation = rotation_of(o.rotate);
-    config.damage_tracking = !o.full_frames;
-    Status s = host_sim::SimulatedDisplay::create(config, &sim);
-    if (!s.ok()) {
-      return fail(Status::error("fxr run: " + s.message() + "; or --display file"));
-    }
-    s = sim->init();
+    Status s = make_display(display_name, o, settings, &device);
     if (!s.ok()) {
       return fail(s);
     }
-    width = sim->display().width();
-    height = sim->display().height();
+    width = device->display().width();
+    height = device->display().height();
   }
+  // Images come from files and simulated glass; a real display's glass is out of reach.
+  const bool images = to_file || device->glass().has_value();
   FrameSource source;
   Status s = source.load(o.scene, width, height);
   if (!s.ok()) {
     return fail(s);
   }
-  s = make_directory(o.out_dir);
-  if (!s.ok()) {
-    return fail(s);
+  if (images) {
+    s = make_directory(o.out_dir);
+    if (!s.ok()) {
+      return fail(s);
+    }
   }
   const std::string prefix = o.out_dir.back() == '/' ? o.out_dir : o.out_dir + "/";
   std::unique_ptr<host_sim::Y4mVideo> video;
   std::vector<host_sim::Image> frames;
   RasterStats stats{};
   double render_seconds = 0;
+  double present_seconds = 0;
+  uint32_t failures = 0;
   for (uint32_t i = 0; s.ok() && i < o.frames; ++i) {
     const Clock::time_point start = Clock::now();
     source.prepare(i);
@@ -259,22 +304,32 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
                                    &frame);
       stats.fragments += frame.stats.fragments;
       shown = std::move(frame.rgb);
+      render_seconds += std::chrono::duration<double>(Clock::now() - start).count();
     } else {
-      s = render_to_display(source, *sim, o.band_height, o.dither, &stats);
-      shown = sim->glass();
+      s = render_to_display(source, device->display(), o.band_height, o.dither, &stats);
+      const Clock::time_point sent = Clock::now();
+      render_seconds += std::chrono::duration<double>(sent - start).count();
+      if (s.ok()) {
+        s = present_with_recovery(*device, err, &failures);
+      }
+      present_seconds += std::chrono::duration<double>(Clock::now() - sent).count();
+      if (s.ok() && images) {
+        shown = *device->glass();
+      }
     }
-    render_seconds += std::chrono::duration<double>(Clock::now() - start).count();
     if (!s.ok()) {
       break;
     }
-    if (o.video) {
+    if (images && o.video) {
       if (!video) {
         video = std::make_unique<host_sim::Y4mVideo>(shown.width, shown.height,
                                                      host_sim::Y4mChroma::k420, 25);
       }
       s = video->add_frame(ycgco420_planes(shown));
     }
-    frames.push_back(std::move(shown));
+    if (images) {
+      frames.push_back(std::move(shown));
+    }
     if (progress && o.frames > 1) {
       print_progress(err, "fxr run", i + 1, o.frames);
     }
@@ -289,16 +344,24 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     return fail(s);
   }
   out << "fxr run: " << o.frames << (o.frames == 1 ? " frame" : " frames") << " of '" << o.scene
-      << "' on " << (to_file ? "files" : "simulated " + o.display) << " (" << width << "x" << height
-      << ") -> " << prefix << demo_frame_file_name(0);
-  if (o.frames > 1) {
-    out << " ... " << prefix << demo_frame_file_name(o.frames - 1);
+      << "' on " << (to_file ? std::string("files") : device->name()) << " (" << width << "x"
+      << height << ")";
+  if (images) {
+    out << " -> " << prefix << demo_frame_file_name(0);
+    if (o.frames > 1) {
+      out << " ... " << prefix << demo_frame_file_name(o.frames - 1);
+    }
+    out << (video ? ", " + prefix + "video.y4m" : "");
   }
-  out << (video ? ", " + prefix + "video.y4m" : "") << "\n";
+  out << "\n";
   out << "  rendered " << fps_text(render_seconds > 0 ? o.frames / render_seconds : 0)
-      << " fps on this host, " << stats.fragments / o.frames << " fragments/frame\n";
-  if (sim) {
-    out << "  link " << sim->summary_text() << "\n";
+      << " fps on this host, " << stats.fragments / o.frames << " fragments/frame";
+  if (device && !images) {
+    out << "; sent " << fps_text(present_seconds > 0 ? o.frames / present_seconds : 0) << " fps";
+  }
+  out << "\n";
+  if (device) {
+    out << "  " << device->summary_text() << "\n";
   }
   return 0;
 }

@@ -1,8 +1,15 @@
 // `fxr run`: the main job. Renders a scene (default: the built-in demo, an animated lit mesh)
-// frame after frame to a display: by default the simulated ST7789 240x240 — the real panel
-// driver talking over a simulated SPI link to an emulation of the controller — or `file`,
-// which renders straight into images. Writes what the glass shows as PNG frames and a Y4M
-// video into the output folder and prints the frame rates and link figures.
+// frame after frame to a display (run_display.hpp): by default the simulated ST7789 240x240 -
+// the real panel driver talking over a simulated SPI link to an emulation of the controller -,
+// `file`, which renders straight into images, a real SPI panel (`--spi /dev/spidevB.C` with
+// the D/C, reset and backlight lines), or a GUD USB display (`gud`). For simulated panels and
+// files it writes what the glass shows as PNG frames and a Y4M video into the output folder;
+// it prints the frame rates and link figures. Display settings may come from a config file
+// (run_config.hpp); the command line overrides it.
+//
+// A frame whose flush fails (EIO on the SPI bus, a GUD display unplugged) is reported, the
+// display recovers (GUD: waits for the device to come back) and the same frame goes out again,
+// whole; three failures in a row end the run with exit status 1.
 #ifndef FXR_TOOLS_RUN_COMMAND_HPP
 #define FXR_TOOLS_RUN_COMMAND_HPP
 
@@ -13,23 +20,28 @@
 
 #include "format_dispatch.hpp"
 #include "frame_size.hpp"
+#include "run_config.hpp"
+#include "run_display.hpp"
 
 namespace fxr::tools {
 
 struct RunOptions {
-  std::string display = "st7789-240x240";  ///< a simulated panel's name, or "file"
-  std::string scene = "demo";              ///< built-in name, .json file, or "pinwheel"
+  DisplaySettings display;     ///< given on the command line: override config_file
+  std::string config_file;     ///< display settings (run_config.hpp); empty: none
+  std::string scene = "demo";  ///< built-in name, .json file, or "pinwheel"
   uint32_t frames = 8;
   std::string out_dir = "fxr-out";
-  int rotate = 0;                  ///< 0, 90, 180, 270 (simulated panels)
-  uint64_t speed_hz = 62'500'000;  ///< SPI clock (simulated panels)
   bool full_frames = false;        ///< no damage tracking: every frame sent whole
   int band_height = 0;             ///< render and send in bands of N rows (0: whole)
   std::optional<FrameSize> size;   ///< `file` display only (default 240x240)
   std::optional<FormatId> format;  ///< `file` display only (default rgb565)
   bool dither = false;
   bool video = true;  ///< also write video.y4m
+  RunDisplayTuning tuning;
 };
+
+/// The display name used when neither the command line nor the config file gives one.
+inline constexpr const char* kDefaultRunDisplay = "st7789-240x240";
 
 /// Returns the process exit status: 0 on success, 1 on any error (reported on `err`).
 int run_main_job(const RunOptions& options, std::ostream& out, std::ostream& err, bool progress);

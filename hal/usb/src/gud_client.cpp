@@ -4,6 +4,8 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <ctime>
+#include <string>
 
 #include "fxr/hal/usb/gud_flush.hpp"
 
@@ -131,7 +133,84 @@ Status GudClient::control_out(uint8_t request, uint16_t value, const uint8_t* da
   return kOkStatus;
 }
 
-Status GudClient::open() {
+std::string describe_selector(const GudSelector& selector) {
+  char text[64];
+  if (selector.by_ids && selector.by_address) {
+    std::snprintf(text, sizeof text, "%04x:%04x at bus %u address %u", selector.vendor,
+                  selector.product, selector.bus, selector.address);
+  } else if (selector.by_ids) {
+    std::snprintf(text, sizeof text, "%04x:%04x", selector.vendor, selector.product);
+  } else if (selector.by_address) {
+    std::snprintf(text, sizeof text, "bus %u address %u", selector.bus, selector.address);
+  } else {
+    return "a GUD display (1d50:614d or 16d0:10a9)";
+  }
+  return text;
+}
+
+bool GudClient::hotplug_supported() { return libusb_has_capability(LIBUSB_CAP_HAS_HOTPLUG) != 0; }
+
+namespace {
+
+int LIBUSB_CALL note_arrival(libusb_context*, libusb_device*, libusb_hotplug_event, void* arrived) {
+  *static_cast<bool*>(arrived) = true;
+  return 0;  // stay registered
+}
+
+uint64_t now_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000u + static_cast<uint64_t>(ts.tv_nsec) / 1000000u;
+}
+
+}  // namespace
+
+Status GudClient::wait_and_open(const GudSelector& selector, uint32_t timeout_ms,
+                                uint32_t poll_ms) {
+  // A context of its own for the arrival events: open() makes (and close() ends) its own.
+  libusb_context* events = nullptr;
+  bool arrived = false;
+  libusb_hotplug_callback_handle callback = 0;
+  bool registered = false;
+  if (hotplug_supported() && libusb_init(&events) == 0) {
+    registered = libusb_hotplug_register_callback(
+                     events, LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED, LIBUSB_HOTPLUG_NO_FLAGS,
+                     LIBUSB_HOTPLUG_MATCH_ANY, LIBUSB_HOTPLUG_MATCH_ANY, LIBUSB_HOTPLUG_MATCH_ANY,
+                     note_arrival, &arrived, &callback) == LIBUSB_SUCCESS;
+  }
+  const uint64_t deadline = now_ms() + timeout_ms;
+  Status s = open(selector);
+  while (!s.ok() && s.code == StatusCode::kNotSupported && s.detail == ENODEV &&
+         now_ms() < deadline) {
+    const uint64_t left = deadline - now_ms();
+    const uint32_t wait = static_cast<uint32_t>(left < poll_ms ? left : poll_ms);
+    if (registered) {
+      arrived = false;
+      timeval tv{static_cast<time_t>(wait / 1000u), static_cast<suseconds_t>(wait % 1000u) * 1000};
+      libusb_handle_events_timeout_completed(events, &tv, nullptr);  // returns early on arrival
+    } else {
+      timespec ts{static_cast<time_t>(wait / 1000u), static_cast<long>(wait % 1000u) * 1000000L};
+      nanosleep(&ts, nullptr);
+    }
+    s = open(selector);
+  }
+  if (events != nullptr) {
+    if (registered) {
+      libusb_hotplug_deregister_callback(events, callback);
+    }
+    libusb_exit(events);
+  }
+  if (!s.ok() && s.code == StatusCode::kNotSupported && s.detail == ENODEV) {
+    last_error_ = "no " + describe_selector(selector) + " came back within " +
+                  std::to_string(timeout_ms / 1000u) + " s (" +
+                  (registered ? "hotplug events and polling" : "polling") +
+                  "): check the cable and lsusb";
+    return Status::error(StatusCode::kTimeout, ETIMEDOUT);
+  }
+  return s;
+}
+
+Status GudClient::open(const GudSelector& selector) {
   close();
   device_ = GudDevice{};
   if (libusb_init(&ctx_) != 0) {
@@ -142,7 +221,15 @@ Status GudClient::open() {
   const ssize_t count = libusb_get_device_list(ctx_, &list);
   for (ssize_t i = 0; i < count && handle_ == nullptr; ++i) {
     libusb_device_descriptor dd;
-    if (libusb_get_device_descriptor(list[i], &dd) != 0 || !known_ids(dd.idVendor, dd.idProduct)) {
+    if (libusb_get_device_descriptor(list[i], &dd) != 0) {
+      continue;
+    }
+    const bool ids_match = selector.by_ids
+                               ? dd.idVendor == selector.vendor && dd.idProduct == selector.product
+                               : selector.by_address || known_ids(dd.idVendor, dd.idProduct);
+    if (!ids_match ||
+        (selector.by_address && (libusb_get_bus_number(list[i]) != selector.bus ||
+                                 libusb_get_device_address(list[i]) != selector.address))) {
       continue;
     }
     libusb_config_descriptor* config = nullptr;
@@ -171,6 +258,8 @@ Status GudClient::open() {
       }
       device_.vendor = dd.idVendor;
       device_.product = dd.idProduct;
+      device_.bus = libusb_get_bus_number(list[i]);
+      device_.address = libusb_get_device_address(list[i]);
       device_.interface = alt.bInterfaceNumber;
       device_.endpoint = static_cast<uint8_t>(bulk_out);
       const int r = libusb_open(list[i], &handle_);
@@ -188,9 +277,9 @@ Status GudClient::open() {
   }
   if (handle_ == nullptr) {
     close();
-    last_error_ =
-        "no GUD display found (USB 1d50:614d or 16d0:10a9 with a vendor-class interface and a "
-        "bulk OUT endpoint): check the cable and lsusb";
+    last_error_ = "no GUD display found: " + describe_selector(selector) +
+                  " with a vendor-class interface and a bulk OUT endpoint; check the cable and "
+                  "lsusb";
     return Status::error(StatusCode::kNotSupported, ENODEV);
   }
   libusb_set_auto_detach_kernel_driver(handle_, 1);  // the kernel's gud driver lets go

@@ -64,6 +64,8 @@ class GpiodPins final : public Pins {
   Status set(Pin pin, Level level) override;
 
   const std::string& last_error() const { return last_error_; }
+  /// Forget the last failure, so a caller can tell whether the next call failed here.
+  void clear_error() { last_error_.clear(); }
   /// Successful set() calls so far, per pin.
   uint32_t sets(Pin pin) const { return sets_[static_cast<int>(pin)]; }
 

@@ -59,6 +59,8 @@ class SpidevTransport final : public SpiTransport {
 
   /// The message of the last failure ("" if none yet).
   const std::string& last_error() const { return last_error_; }
+  /// Forget the last failure, so a caller can tell whether the next call failed here.
+  void clear_error() { last_error_.clear(); }
   const SpidevConfig& config() const { return config_; }
   /// SPI_IOC_MESSAGE ioctls issued (successful or not).
   uint64_t transfers() const { return transfers_; }

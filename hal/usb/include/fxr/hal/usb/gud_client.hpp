@@ -22,8 +22,20 @@ struct libusb_device_handle;
 
 namespace fxr::hal::gud {
 
+/// Which device open() takes. Default: the first with a known GUD VID:PID.
+struct GudSelector {
+  bool by_ids = false;  ///< match vendor:product (any ids, not only the known GUD ones)
+  uint16_t vendor = 0, product = 0;
+  bool by_address = false;  ///< match the USB bus number and device address
+  uint8_t bus = 0, address = 0;
+};
+
+/// "1d50:614d", "bus 1 address 2", or "a GUD display" for messages.
+std::string describe_selector(const GudSelector& selector);
+
 struct GudDevice {
   uint16_t vendor = 0, product = 0;
+  uint8_t bus = 0, address = 0;
   uint8_t interface = 0;
   uint8_t endpoint = 0;  ///< bulk OUT
   DisplayDescriptor descriptor;
@@ -44,8 +56,15 @@ class GudClient {
   GudClient& operator=(const GudClient&) = delete;
   ~GudClient() { close(); }
 
-  /// Find, claim and probe the first GUD display. kNotSupported when none is attached.
-  Status open();
+  /// Find, claim and probe the first GUD display `selector` matches. kNotSupported (detail
+  /// ENODEV) when none is attached.
+  Status open(const GudSelector& selector = GudSelector{});
+  /// open() until it finds the device or `timeout_ms` pass: retried every `poll_ms`, and at
+  /// once when libusb reports a USB arrival (hotplug, where libusb supports it). kTimeout
+  /// when the device did not come; other open() errors (a bad descriptor) end the wait.
+  Status wait_and_open(const GudSelector& selector, uint32_t timeout_ms, uint32_t poll_ms);
+  /// Whether this libusb delivers hotplug events (else wait_and_open() only polls).
+  static bool hotplug_supported();
   /// Set the chosen mode and format and switch the display on.
   Status enable();
   /// Send `rect` of an RGB565 (big-endian) frame; row r at `pixels + r * stride`.

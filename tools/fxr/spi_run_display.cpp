@@ -1,0 +1,195 @@
+// `fxr run --display <panel> --spi /dev/spidevB.C --dc CHIP:LINE ...`: the panel driver on
+// the real spidev + libgpiod backends (hal/linux), with damage tracking and a whole frame
+// after any failed flush (ResyncDisplay).
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "fxr/hal/damage_tracking_display.hpp"
+#include "fxr/hal/dc_pin_bus.hpp"
+#include "fxr/hal/linux/gpiod_pins.hpp"
+#include "fxr/hal/linux/linux_clock.hpp"
+#include "fxr/hal/linux/resync_display.hpp"
+#include "fxr/hal/linux/spidev_transport.hpp"
+#include "fxr/host_sim/panels/link_budget.hpp"
+#include "fxr/host_sim/panels/panel_catalog.hpp"
+#include "fxr/host_sim/panels/simulated_display.hpp"
+#include "run_display.hpp"
+
+namespace fxr::tools {
+namespace {
+
+namespace lb = hal::linux_backend;
+
+constexpr uint32_t kDefaultSpeedHz = 32'000'000;  // what most wirings manage; --speed for more
+
+hal::Rotation rotation_of(uint32_t degrees) {
+  return static_cast<hal::Rotation>((degrees / 90u) & 3u);
+}
+
+class SpiPanelRunDisplay final : public RunDisplay {
+ public:
+  Status open(const std::string& panel, const DisplaySettings& s, bool full_frames) {
+    panel_ = panel;
+    lb::GpiodPinsConfig lines;
+    lines.consumer = "fxr";
+    struct Wanted {
+      const std::optional<std::string>* text;
+      lb::GpioLine* line;
+      const char* option;
+    };
+    const Wanted wanted[] = {{&s.dc, &lines.dc, "--dc"},
+                             {&s.reset, &lines.reset, "--reset"},
+                             {&s.backlight, &lines.backlight, "--backlight"},
+                             {&s.cs, &lines.cs, "--cs"}};
+    for (const Wanted& w : wanted) {
+      std::string error;
+      if (*w.text && !lb::parse_gpio_line(**w.text, w.line, &error)) {
+        return Status::error(std::string("fxr run: ") + w.option + ": " + error);
+      }
+    }
+    if (!lines.dc.wired()) {
+      return Status::error("fxr run: " + panel + " on " + *s.spi +
+                           " needs its D/C line: --dc CHIP:LINE (e.g. "
+                           "gpiochip0:24), or dc = ... in the config file");
+    }
+    lb::SpidevConfig spi;
+    spi.path = *s.spi;
+    spi.mode = static_cast<uint8_t>(s.spi_mode.value_or(0));
+    spi.speed_hz = s.speed_hz.value_or(kDefaultSpeedHz);
+    if (!spi_.open(spi).ok()) {
+      return Status::error("fxr run: " + spi_.last_error());
+    }
+    if (!pins_.open(lines).ok()) {
+      return Status::error("fxr run: " + pins_.last_error());
+    }
+    bus_ = std::make_unique<hal::DcPinBus>(spi_, pins_);
+    hal::PanelOptions options;
+    static_cast<void>(host_sim::default_panel_options(panel, &options));
+    options.rotation = rotation_of(s.rotate.value_or(0));
+    options.backlight_active_low = s.backlight_active_low.value_or(false);
+    driver_ =
+        host_sim::make_panel_driver(panel, hal::PanelIo{bus_.get(), &pins_, &clock_}, &options);
+    if (driver_ == nullptr) {
+      return Status::error("fxr run: no driver for '" + panel + "'");
+    }
+    const hal::Status init = driver_->panel().init();
+    if (!init.ok()) {
+      return Status::error(backend_message(init, "panel init"));
+    }
+    hal::Panel& p = driver_->panel();
+    framebuffer_.assign(hal::DamageTrackingDisplay::required_bytes(p), 0);
+    hal::DamageOptions damage;
+    damage.full_updates = full_frames;
+    tracking_ = std::make_unique<hal::DamageTrackingDisplay>(
+        p, framebuffer_.data(), static_cast<uint32_t>(framebuffer_.size()), damage);
+    display_ = std::make_unique<lb::ResyncDisplay>(*tracking_);
+    init_ioctls_ = spi_.transfers();
+    init_bytes_ = spi_.bytes_sent();
+    return Status();
+  }
+
+  hal::Display& display() override { return *display_; }
+
+  Status present() override {
+    spi_.clear_error();
+    pins_.clear_error();
+    const uint64_t ioctls = spi_.transfers();
+    const uint64_t bytes = spi_.bytes_sent();
+    const uint32_t dc = bus_->dc_changes();
+    const hal::Status s = display_->flush();
+    const uint64_t frame_ioctls = spi_.transfers() - ioctls;
+    if (!s.ok()) {
+      ++failed_;
+      return Status::error(backend_message(s, "frame"));
+    }
+    ++frames_;
+    frame_bytes_ += spi_.bytes_sent() - bytes;
+    frame_ioctls_ += frame_ioctls;
+    frame_dc_changes_ += bus_->dc_changes() - dc;
+    full_frames_ += tracking_->last_flush().full_frame ? 1u : 0u;
+    return Status();
+  }
+
+  // The next flush is already a whole frame (ResyncDisplay); nothing else to repair.
+  Status recover(std::ostream&) override { return Status(); }
+
+  std::string name() const override { return panel_ + " on " + spi_.config().path; }
+
+  std::string summary_text() const override {
+    const hal::Panel& p = driver_->panel();
+    const double n = frames_ == 0 ? 1.0 : static_cast<double>(frames_);
+    const double bytes = static_cast<double>(frame_bytes_) / n;
+    const uint64_t full = host_sim::full_frame_bytes(p.width(), p.height(), p.pixel_format(),
+                                                     p.window_overhead_bytes());
+    char buf[512];
+    std::snprintf(
+        buf, sizeof buf,
+        "spidev %s: %llu frames (%llu whole, %u failed), %.0f bytes/frame (whole frame %llu), "
+        "%.1f SPI_IOC_MESSAGE ioctls/frame of <= %zu bytes, %.1f D/C changes/frame, "
+        "link-limited %.1f fps at %.2f MHz; init %llu ioctls, %llu bytes",
+        spi_.config().path.c_str(), static_cast<unsigned long long>(frames_),
+        static_cast<unsigned long long>(full_frames_), failed_, bytes,
+        static_cast<unsigned long long>(full), static_cast<double>(frame_ioctls_) / n,
+        spi_.max_transfer_bytes(), static_cast<double>(frame_dc_changes_) / n,
+        bytes > 0 ? static_cast<double>(spi_.config().speed_hz) / (8.0 * bytes) : 0.0,
+        static_cast<double>(spi_.config().speed_hz) / 1e6,
+        static_cast<unsigned long long>(init_ioctls_),
+        static_cast<unsigned long long>(init_bytes_));
+    return buf;
+  }
+
+ private:
+  // The backend that failed says what and how to fix it; the HAL status is the fallback.
+  std::string backend_message(const hal::Status& s, const std::string& when) const {
+    std::string msg = "fxr run: " + name() + ": " + when + " failed: ";
+    if (!spi_.last_error().empty()) {
+      return msg + spi_.last_error();
+    }
+    if (!pins_.last_error().empty()) {
+      return msg + pins_.last_error();
+    }
+    return msg + host_sim::describe(s, panel_);
+  }
+
+  std::string panel_;
+  lb::SpidevTransport spi_;
+  lb::GpiodPins pins_;
+  lb::LinuxClock clock_;
+  std::unique_ptr<hal::DcPinBus> bus_;
+  std::unique_ptr<host_sim::PanelDriver> driver_;
+  std::vector<uint8_t> framebuffer_;
+  std::unique_ptr<hal::DamageTrackingDisplay> tracking_;
+  std::unique_ptr<lb::ResyncDisplay> display_;
+  uint64_t frames_ = 0;
+  uint64_t full_frames_ = 0;
+  uint32_t failed_ = 0;
+  uint64_t frame_bytes_ = 0;
+  uint64_t frame_ioctls_ = 0;
+  uint64_t frame_dc_changes_ = 0;
+  uint64_t init_ioctls_ = 0;
+  uint64_t init_bytes_ = 0;
+};
+
+}  // namespace
+
+Status make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
+                              bool full_frames, std::unique_ptr<RunDisplay>* out) {
+  const std::string resolved = resolve_panel_name(panel);
+  if (resolved.empty()) {
+    std::string known;
+    for (const std::string& n : host_sim::panel_driver_names()) {
+      known += (known.empty() ? "" : ", ") + n;
+    }
+    return Status::error("fxr run: unknown display '" + panel + "'; known displays: " + known);
+  }
+  auto display = std::make_unique<SpiPanelRunDisplay>();
+  Status s = display->open(resolved, settings, full_frames);
+  if (!s.ok()) {
+    return s;
+  }
+  *out = std::move(display);
+  return Status();
+}
+
+}  // namespace fxr::tools
