@@ -1,7 +1,8 @@
 # The Linux SPI backends (hal/linux: spidev, libgpiod 1.6/2.x, LinuxClock) running their real
 # system calls against kernel emulations: umockdev provides /dev/spidev0.0, /dev/gpiochip0
-# (and the line-handle nodes it hands out) with ioctl handlers written in the test, which feed
-# the host simulator's ST7789 emulator. The test re-executes itself with
+# (and the line-handle nodes it hands out) with ioctl handlers written in the test
+# (spidev_rig.hpp), which feed the host simulator's panel emulators; `fxr run` on those
+# (run_spi_test.cpp) and on an emulated GUD display (gud_usb_test.cpp). The test re-executes itself with
 # LD_PRELOAD=libumockdev-preload.so.0 (libasan first under FXR_SANITIZE) and a scratch TMPDIR.
 #
 #   linux.*   fxr_linux_tests (skipped, with a message, when umockdev or libgpiod is missing);
@@ -19,13 +20,18 @@ endif()
 
 add_executable(fxr_linux_tests
   spidev_gpio_test.cpp
+  run_spi_test.cpp
+  run_config_test.cpp
   umockdev_main.cpp
   ${PROJECT_SOURCE_DIR}/tests/hal/hal_test_support.cpp
 )
 target_include_directories(fxr_linux_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
 target_link_libraries(fxr_linux_tests PRIVATE fxr_hal_linux fxr_simulated_display
                                               fxr_panel_emulators fxr_panels fxr_hal fxr_core
-                                              PkgConfig::FXR_UMOCKDEV GTest::gtest)
+                                              fxr_cli PkgConfig::FXR_UMOCKDEV GTest::gtest)
+# run_spi_test.cpp also runs the fxr binary itself against the emulation.
+add_dependencies(fxr_linux_tests fxr)
+target_compile_definitions(fxr_linux_tests PRIVATE FXR_CLI_PATH="$<TARGET_FILE:fxr>")
 if(TARGET fxr_gud_client)
   target_sources(fxr_linux_tests PRIVATE gud_usb_test.cpp)
   target_link_libraries(fxr_linux_tests PRIVATE fxr_gud_client)

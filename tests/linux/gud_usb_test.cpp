@@ -11,15 +11,25 @@
 #include <umockdev.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "frame_renderer.hpp"
 #include "fxr/hal/usb/gud_client.hpp"
 #include "fxr/hal/usb/gud_flush.hpp"
 #include "fxr/hal/usb/gud_protocol.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/scene_renderer.hpp"
+#include "fxr_binary.hpp"
+#include "run_command.hpp"
+#include "scene_source.hpp"
+#include "shared_testbed.hpp"
 
 namespace fxr::hal::gud {
 namespace {
@@ -35,6 +45,10 @@ struct GudDeviceEmulation {
   int connectors_len = 5;
   int stall_set_buffer = 0;  // stall this many SET_BUFFER requests
   bool unplugged = false;
+  int unplug_at_set_buffer = 0;  // unplug right after accepting this SET_BUFFER (1-based)
+  int replug_after_ms = -1;      // then come back, fresh, after this long (< 0: never)
+  std::chrono::steady_clock::time_point replug_at;
+  int replugs = 0;
   // State.
   uint8_t status = kStatusOk;
   bool controller_on = false, display_on = false, committed = false;
@@ -54,6 +68,13 @@ struct GudDeviceEmulation {
     connectors_len = 5;
     stall_set_buffer = 0;
     unplugged = false;
+    unplug_at_set_buffer = 0;
+    replug_after_ms = -1;
+    replugs = 0;
+    power_on();
+  }
+  // A device just plugged in: nothing enabled, RAM cleared.
+  void power_on() {
     status = kStatusOk;
     controller_on = display_on = committed = false;
     format = 0;
@@ -61,6 +82,16 @@ struct GudDeviceEmulation {
     fb.assign(fb.size(), 0);
     bulk_bands = compressed_bands = set_buffers = 0;
     error.clear();
+  }
+  void check_replug() {
+    if (unplugged && replug_after_ms >= 0 && std::chrono::steady_clock::now() >= replug_at) {
+      unplugged = false;
+      replug_after_ms = -1;
+      ++replugs;
+      const int bands = bulk_bands;
+      power_on();
+      bulk_bands = bands;
+    }
   }
   void protocol_error(const std::string& e) {
     if (error.empty()) {
@@ -179,6 +210,11 @@ struct GudDeviceEmulation {
         }
         have_buffer = true;
         status = kStatusOk;
+        if (set_buffers == unplug_at_set_buffer) {  // pulled out before the bulk data
+          unplugged = true;
+          unplug_at_set_buffer = 0;
+          replug_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(replug_after_ms);
+        }
         return 0;
       }
       default:
@@ -217,6 +253,7 @@ gboolean handle_usb(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer) {
   const unsigned long request = umockdev_ioctl_client_get_request(client);
   UMockdevIoctlData* arg = umockdev_ioctl_client_get_arg(client);
   std::lock_guard<std::mutex> lock(d.mutex);
+  d.check_replug();
   switch (request) {
     case USBDEVFS_GET_CAPABILITIES: {
       g_autoptr(UMockdevIoctlData) c = umockdev_ioctl_data_resolve(arg, 0, 4, nullptr);
@@ -315,7 +352,7 @@ class UsbTestbed {
 
  private:
   UsbTestbed() {
-    tb_ = umockdev_testbed_new();
+    tb_ = fxr::linux_test::shared_testbed();
     handler_ = umockdev_ioctl_base_new();
     g_signal_connect(handler_, "handle-ioctl", G_CALLBACK(handle_usb), nullptr);
     GError* error = nullptr;
@@ -490,6 +527,135 @@ TEST_F(GudUsb, UnplugInMidFrameIsAnErrorThenAFullFrameAfterReplug) {
   ASSERT_TRUE(client.enable().ok()) << client.last_error();
   ASSERT_TRUE(client.flush(Rect{0, 0, kW, kH}, f.data(), kW * 2).ok()) << client.last_error();
   EXPECT_TRUE(arrived_intact(f));
+}
+
+// --- fxr run --display gud -------------------------------------------------------------
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliRun run_gud(const tools::RunOptions& o) {
+  std::ostringstream out, err;
+  CliRun r;
+  r.exit_code = tools::run_main_job(o, out, err, false);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+tools::RunOptions gud_options(uint32_t frames) {
+  tools::RunOptions o;
+  o.display.display = "gud";
+  o.frames = frames;
+  o.video = false;
+  o.tuning.reconnect_timeout_ms = 5000;
+  o.tuning.reconnect_poll_ms = 50;
+  return o;
+}
+
+/// Frame `frame` of the demo scene at 240x240 in wire-order RGB565, rendered on its own.
+std::vector<uint8_t> demo_frame(uint32_t frame) {
+  scene::Scene desc;
+  EXPECT_TRUE(tools::load_scene_by_name("demo", &desc).ok());
+  desc.width = kW;
+  desc.height = kH;
+  scene::FixedScene fixed;
+  std::string error;
+  EXPECT_TRUE(fixed.load(desc, &error)) << error;
+  scene::SceneRenderer renderer(fixed);
+  renderer.prepare(frame);
+  tools::RenderedFrame out;
+  tools::SceneRenderRequest req{&renderer, kW, kH, tools::FormatId::kRgb565Be, false, 0};
+  EXPECT_TRUE(tools::render_scene_frame(req, &out).ok());
+  return out.raw;
+}
+
+TEST_F(GudUsb, FxrRunDrivesTheGudDisplay) {
+  const CliRun r = run_gud(gud_options(3));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("on GUD display 1d50:614d (240x240)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 frames (1 whole, 0 failed, 0 reconnects)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("LZ4"), std::string::npos) << r.out;
+  EXPECT_TRUE(arrived_intact(demo_frame(2))) << "the device does not show frame 2";
+  std::lock_guard<std::mutex> lock(gud().mutex);
+  EXPECT_TRUE(gud().error.empty()) << gud().error;
+  EXPECT_EQ(gud().bulk_bands, 3);
+  std::printf("[ figures  ] %s", r.out.substr(r.out.find("  usb")).c_str());
+}
+
+TEST_F(GudUsb, FxrRunSelectsTheDeviceByIdsOrAddress) {
+  for (const char* usb : {"1d50:614d", "1/2"}) {
+    gud().reset();
+    tools::RunOptions o = gud_options(1);
+    o.display.usb = usb;
+    const CliRun r = run_gud(o);
+    EXPECT_EQ(r.exit_code, 0) << usb << ": " << r.err;
+    EXPECT_TRUE(arrived_intact(demo_frame(0))) << usb;
+  }
+  for (const char* usb : {"dead:beef", "1/3"}) {
+    tools::RunOptions o = gud_options(1);
+    o.display.usb = usb;
+    const CliRun r = run_gud(o);
+    EXPECT_EQ(r.exit_code, 1) << usb;
+    EXPECT_NE(r.err.find("no GUD display found: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string(usb) == "1/3" ? "bus 1 address 3" : "dead:beef"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
+TEST_F(GudUsb, FxrRunWaitsForAnUnpluggedDisplayAndSendsAWholeFrame) {
+  {
+    std::lock_guard<std::mutex> lock(gud().mutex);
+    gud().unplug_at_set_buffer = 3;  // frame 3, between its SET_BUFFER and its pixels
+    gud().replug_after_ms = 300;
+  }
+  const CliRun r = run_gud(gud_options(4));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("GUD display 1d50:614d: bulk OUT: LIBUSB_ERROR_NO_DEVICE"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("unplugged"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("waiting up to 5 s for 1d50:614d to come back"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is back; sending a whole frame"), std::string::npos) << r.err;
+  // Frames 1 and 3 (the resend after the replug) whole, 2 and 4 damage only.
+  EXPECT_NE(r.out.find("4 frames (2 whole, 1 failed, 1 reconnects)"), std::string::npos) << r.out;
+  // The device lost its RAM on the replug: only a whole resend makes this true.
+  EXPECT_TRUE(arrived_intact(demo_frame(3)));
+  std::lock_guard<std::mutex> lock(gud().mutex);
+  EXPECT_EQ(gud().replugs, 1);
+  EXPECT_TRUE(gud().error.empty()) << gud().error;
+}
+
+TEST_F(GudUsb, FxrRunGivesUpWhenTheDisplayStaysAway) {
+  {
+    std::lock_guard<std::mutex> lock(gud().mutex);
+    gud().unplug_at_set_buffer = 2;
+    gud().replug_after_ms = -1;
+  }
+  tools::RunOptions o = gud_options(3);
+  o.tuning.reconnect_timeout_ms = 400;
+  const CliRun r = run_gud(o);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("came back within 400 ms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("check the cable"), std::string::npos) << r.err;
+}
+
+// The fxr binary: its libusb talks to this process's emulated device (usbfs URBs cross the
+// process boundary through umockdev).
+TEST_F(GudUsb, TheFxrCommandDrivesTheGudDisplay) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fxr-gud-cli";
+  std::filesystem::create_directories(dir);
+  const fxr::linux_test::CommandResult r = fxr::linux_test::run_fxr_binary(
+      {"run", "--display", "gud", "--usb", "1d50:614d", "--frames", "2"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 frames of 'demo' on GUD display 1d50:614d (240x240)"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(arrived_intact(demo_frame(1)));
+  std::lock_guard<std::mutex> lock(gud().mutex);
+  EXPECT_TRUE(gud().error.empty()) << gud().error;
 }
 
 }  // namespace

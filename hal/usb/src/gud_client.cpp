@@ -179,13 +179,16 @@ Status GudClient::wait_and_open(const GudSelector& selector, uint32_t timeout_ms
                      note_arrival, &arrived, &callback) == LIBUSB_SUCCESS;
   }
   const uint64_t deadline = now_ms() + timeout_ms;
+  // Not there yet: absent (ENODEV), or present but still settling - gone again in mid-probe
+  // (ENODEV from a claim or a transfer) or its node not yet given its permissions by udev.
+  auto absent = [](const Status& st) {
+    return !st.ok() && (st.detail == ENODEV || st.detail == EACCES);
+  };
   Status s = open(selector);
-  while (!s.ok() && s.code == StatusCode::kNotSupported && s.detail == ENODEV &&
-         now_ms() < deadline) {
+  while (absent(s) && now_ms() < deadline) {
     const uint64_t left = deadline - now_ms();
     const uint32_t wait = static_cast<uint32_t>(left < poll_ms ? left : poll_ms);
     if (registered) {
-      arrived = false;
       timeval tv{static_cast<time_t>(wait / 1000u), static_cast<suseconds_t>(wait % 1000u) * 1000};
       libusb_handle_events_timeout_completed(events, &tv, nullptr);  // returns early on arrival
     } else {
@@ -200,11 +203,11 @@ Status GudClient::wait_and_open(const GudSelector& selector, uint32_t timeout_ms
     }
     libusb_exit(events);
   }
-  if (!s.ok() && s.code == StatusCode::kNotSupported && s.detail == ENODEV) {
+  if (absent(s)) {
     last_error_ = "no " + describe_selector(selector) + " came back within " +
-                  std::to_string(timeout_ms / 1000u) + " s (" +
+                  std::to_string(timeout_ms) + " ms (" +
                   (registered ? "hotplug events and polling" : "polling") +
-                  "): check the cable and lsusb";
+                  "): check the cable and lsusb; last attempt: " + last_error_;
     return Status::error(StatusCode::kTimeout, ETIMEDOUT);
   }
   return s;

@@ -1,0 +1,348 @@
+// `fxr run` on a real SPI panel, against the emulated spidev and GPIO chardev of
+// spidev_rig.hpp: the command (the fxr binary itself, and run_main_job for every panel driver)
+// opens /dev/spidev0.0 and /dev/gpiochip0 through the real hal/linux code, and what it sends
+// must leave the panel emulator's glass exactly as the simulated run of the same options
+// leaves the simulated panel's glass. Also: the config file, and every error the command
+// explains (missing spidev, permission, busy line, EMSGSIZE, EIO in mid-frame).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fxr/hal/linux/spidev_transport.hpp"
+#include "fxr/host_sim/image_file.hpp"
+#include "fxr/host_sim/panels/emulator_catalog.hpp"
+#include "fxr/host_sim/panels/panel_catalog.hpp"
+#include "fxr_binary.hpp"
+#include "run_command.hpp"
+#include "spidev_rig.hpp"
+
+namespace fxr {
+namespace {
+
+using namespace linux_test;  // NOLINT(google-build-using-namespace): the rig's names
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fxr-run-" + name);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir, ec);
+  return dir;
+}
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+RunResult run(const tools::RunOptions& o) {
+  std::ostringstream out;
+  std::ostringstream err;
+  RunResult r;
+  r.exit_code = tools::run_main_job(o, out, err, false);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+/// The options of the README's example, for `panel`.
+tools::RunOptions real_panel(const std::string& panel, uint32_t frames) {
+  tools::RunOptions o;
+  o.display.display = panel;
+  o.display.spi = "/dev/spidev0.0";
+  o.display.dc = "gpiochip0:" + std::to_string(kDcLine);
+  o.display.reset = "gpiochip0:" + std::to_string(kResetLine);
+  o.display.backlight = "gpiochip0:" + std::to_string(kBacklightLine);
+  o.display.speed_hz = 62'500'000;
+  o.display.rotate = 90;
+  o.frames = frames;
+  o.video = false;
+  o.out_dir = scratch("unused").string();
+  return o;
+}
+
+/// The glass after a simulated run of `frames` frames of `panel` at 90 degrees.
+host_sim::Image simulated_glass(const std::string& panel, uint32_t frames) {
+  tools::RunOptions o;
+  o.display.display = panel;
+  o.display.rotate = 90;
+  o.frames = frames;
+  o.video = false;
+  o.out_dir = scratch("sim-" + panel).string();
+  const RunResult r = run(o);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  host_sim::Image img;
+  const auto s =
+      host_sim::read_image(o.out_dir + "/" + tools::demo_frame_file_name(frames - 1), &img);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return img;
+}
+
+/// Pixels differing between two glass images (all of them when the shapes differ).
+size_t differing(const host_sim::Image& a, const host_sim::Image& b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels ||
+      a.data.size() != b.data.size()) {
+    return static_cast<size_t>(a.width) * static_cast<size_t>(a.height) + 1;
+  }
+  size_t n = 0;
+  for (size_t i = 0; i < a.data.size(); ++i) {
+    n += a.data[i] != b.data[i] ? 1 : 0;
+  }
+  return n;
+}
+
+class RunSpi : public LinuxSpi {
+ protected:
+  // A fresh emulator of `panel` behind the emulated spidev, backlight wired to its line.
+  host_sim::PanelEmulator* attach(const std::string& panel) {
+    const host_sim::EmulatorModule* module = host_sim::find_emulator_module(panel);
+    EXPECT_NE(module, nullptr) << panel;
+    if (module == nullptr) {
+      return nullptr;
+    }
+    emulator_ = host_sim::make_emulator(*module);
+    emulator_->set_backlight_wired(true);
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    rig().emulator = emulator_.get();
+    return emulator_.get();
+  }
+  // Every message within the kernel's bufsiz, every byte the emulator got.
+  void expect_clean_link(const char* label) {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    uint64_t bytes = 0;
+    for (const SpiMessage& m : rig().messages) {
+      for (const uint32_t len : m.lengths) {
+        EXPECT_LE(len, kBufsiz) << label;
+        bytes += len;
+      }
+    }
+    EXPECT_EQ(bytes, emulator_->bytes_received()) << label;
+    EXPECT_EQ(emulator_->error_count(), 0u) << label << ": " << emulator_->error_report();
+    EXPECT_TRUE(emulator_->backlight_on()) << label;
+  }
+  host_sim::Image glass() {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    return emulator_->glass();
+  }
+
+  std::unique_ptr<host_sim::PanelEmulator> emulator_;
+};
+
+class RunSpiPanel : public RunSpi, public testing::WithParamInterface<std::string> {};
+
+// Every panel driver, through run_main_job: the glass equals the simulated run's.
+TEST_P(RunSpiPanel, FramesArriveAsTheSimulatedRunShowsThem) {
+  const std::string panel = GetParam();
+  const host_sim::Image expected = simulated_glass(panel, 3);
+  ASSERT_GT(expected.width, 0);
+  ASSERT_NE(attach(panel), nullptr);
+  const RunResult r = run(real_panel(panel, 3));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(panel + " on /dev/spidev0.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 frames (1 whole, 0 failed)"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const size_t diff = differing(glass(), expected);
+  EXPECT_EQ(diff, 0u) << panel << ": " << diff << " samples differ from the simulated glass";
+  expect_clean_link(panel.c_str());
+  std::printf("[ figures  ] %s: %s", panel.c_str(), r.out.substr(r.out.find("  spidev")).c_str());
+}
+
+std::string test_name(const testing::TestParamInfo<std::string>& param) {
+  std::string name = param.param;
+  for (char& c : name) {
+    c = (c == '-') ? '_' : c;
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryDriver, RunSpiPanel,
+                         testing::ValuesIn(host_sim::panel_driver_names()), test_name);
+
+// The fxr binary itself with the README's command line: main.cpp's parsing down to the
+// devices. The child reaches this process's spidev and GPIO chip handlers, but a line handle
+// is an fd the handler opens here, useless in another process; so the first line requested
+// (reset) is held by another consumer, and the run stops there, after the SPI setup.
+TEST_F(RunSpi, TheFxrCommandParsesTheExampleLineDownToTheDevices) {
+  {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    rig().held_by_others[kResetLine] = "other-app";
+  }
+  const fs::path dir = scratch("cli");
+  const CommandResult r =
+      run_fxr_binary({"run", "--display", "st7789", "--spi", "/dev/spidev0.0", "--dc",
+                      "gpiochip0:24", "--reset", "gpiochip0:25", "--backlight", "gpiochip0:18",
+                      "--speed", "48000000", "--spi-mode", "3", "--rotate", "90", "--frames", "2"},
+                     dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("GPIO gpiochip0:25 (reset): request as output"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("in use by 'other-app'"), std::string::npos) << r.err;
+  std::lock_guard<std::mutex> lock(rig().mutex);
+  EXPECT_EQ(rig().mode, 3);
+  EXPECT_EQ(rig().speed_hz, 48'000'000u);
+}
+
+TEST_F(RunSpi, TheFxrCommandRejectsBadSettings) {
+  const fs::path dir = scratch("cli-bad");
+  const std::string conf = (dir / "bad.conf").string();
+  std::ofstream(conf) << "display = st7789\ncolour = bgr\n";
+  CommandResult r = run_fxr_binary({"run", "--config", conf}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(conf + ":2: unknown key 'colour'"), std::string::npos) << r.err;
+  r = run_fxr_binary({"run", "--rotate", "45"}, dir);
+  EXPECT_EQ(r.exit_code, 2);  // a usage error
+  EXPECT_NE(r.err.find("rotate: '45' is not 0, 90, 180 or 270"), std::string::npos) << r.err;
+  r = run_fxr_binary({"run", "--display", "st7789", "--dc", "gpiochip0:24"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("add --spi /dev/spidevB.C"), std::string::npos) << r.err;
+  r = run_fxr_binary({"run", "--display", "st7789", "--spi", "/dev/spidev0.0"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("needs its D/C line: --dc CHIP:LINE"), std::string::npos) << r.err;
+}
+
+TEST_F(RunSpi, ConfigFileHoldsTheSettingsAndTheCommandLineWins) {
+  const fs::path dir = scratch("config");
+  const std::string conf = (dir / "pi.conf").string();
+  std::ofstream(conf) << "# fxr run on a Pi\n"
+                         "display = st7789\n"
+                         "spi = /dev/spidev0.0\n"
+                         "dc = gpiochip0:24\n"
+                         "reset = gpiochip0:25\n"
+                         "backlight = gpiochip0:18\n"
+                         "speed = 40000000\n"
+                         "spi-mode = 3\n"
+                         "rotate = 0\n";
+  const host_sim::Image expected = simulated_glass("st7789-240x240", 1);  // at 90 degrees
+  ASSERT_NE(attach("st7789-240x240"), nullptr);
+  tools::RunOptions o;
+  o.config_file = conf;
+  o.display.rotate = 90;  // overrides the file's 0
+  o.frames = 1;
+  o.video = false;
+  const RunResult r = run(o);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(differing(glass(), expected), 0u) << "the command line's rotation was not used";
+  std::lock_guard<std::mutex> lock(rig().mutex);
+  EXPECT_EQ(rig().mode, 3);
+  EXPECT_EQ(rig().speed_hz, 40'000'000u);
+}
+
+TEST_F(RunSpi, MissingSpidevSaysHowToEnableSpi) {
+  tools::RunOptions o = real_panel("st7789", 1);
+  o.display.spi = "/dev/spidev3.1";
+  const RunResult r = run(o);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("spidev /dev/spidev3.1: open"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ENOENT"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dtparam=spi=on"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("raspi-config"), std::string::npos) << r.err;
+}
+
+TEST_F(RunSpi, BusyLineNamesItsConsumer) {
+  {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    rig().held_by_others[kResetLine] = "spi0 CS overlay";
+  }
+  const RunResult r = run(real_panel("ili9341", 1));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("GPIO gpiochip0:25 (reset)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("in use by 'spi0 CS overlay'"), std::string::npos) << r.err;
+}
+
+TEST_F(RunSpi, KernelBufsizBelowTheParameterIsExplained) {
+  ASSERT_NE(attach("st7789-240x240"), nullptr);
+  {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    rig().kernel_bufsiz = 1024;  // e.g. a bufsiz changed since boot: sysfs says 2048
+  }
+  const RunResult r = run(real_panel("st7789", 2));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("EMSGSIZE"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/sys/module/spidev/parameters/bufsiz"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3 failed frames in a row; giving up"), std::string::npos) << r.err;
+}
+
+TEST_F(RunSpi, EioInMidFrameIsReportedAndTheFrameGoesOutWhole) {
+  const host_sim::Image expected = simulated_glass("st7789-240x240", 3);
+  ASSERT_NE(attach("st7789-240x240"), nullptr);
+  // Fail message 120: inside the second frame's pixels (init ~30 messages, a whole frame
+  // ~66).
+  {
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    rig().fail_message = 120;
+    rig().fail_errno = EIO;
+  }
+  const RunResult r = run(real_panel("st7789", 3));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("spidev /dev/spidev0.0: SPI transfer of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("EIO"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the next frame is sent whole"), std::string::npos) << r.err;
+  // Frame 1 (whole), the failed frame's resend (whole), frame 3 (damage): 2 whole, 1 failed.
+  EXPECT_NE(r.out.find("3 frames (2 whole, 1 failed)"), std::string::npos) << r.out;
+  EXPECT_EQ(differing(glass(), expected), 0u);
+  std::lock_guard<std::mutex> lock(rig().mutex);
+  EXPECT_EQ(rig().messages[120].error, EIO) << "the fault was not injected mid-frame";
+}
+
+TEST_F(RunSpi, PermissionDeniedNamesTheGroup) {
+  if (geteuid() != 0) {
+    GTEST_SKIP() << "needs root to drop to another user";
+  }
+  // The node as the kernel makes it without a udev rule: root only. A child that is not root
+  // runs the command.
+  gchar* root = nullptr;
+  {
+    const char* dir = std::getenv("UMOCKDEV_DIR");
+    ASSERT_NE(dir, nullptr);
+    root = g_strdup(dir);
+  }
+  const std::string node = std::string(root) + "/dev/spidev0.0";
+  g_free(root);
+  struct stat st {};
+  ASSERT_EQ(lstat(node.c_str(), &st), 0) << node;
+  ASSERT_EQ(chmod(node.c_str(), 0600), 0);
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    close(pipefd[0]);
+    if (setgid(65534) != 0 || setuid(65534) != 0) {
+      _exit(126);
+    }
+    hal::linux_backend::SpidevTransport spi;
+    const hal::Status s = spi.open(default_spi());
+    const std::string& msg = spi.last_error();
+    const ssize_t n = write(pipefd[1], msg.data(), msg.size());
+    _exit(n == static_cast<ssize_t>(msg.size()) && !s.ok() ? 0 : 1);
+  }
+  close(pipefd[1]);
+  std::string msg;
+  char buf[512];
+  for (ssize_t n; (n = read(pipefd[0], buf, sizeof buf)) > 0;) {
+    msg.append(buf, static_cast<size_t>(n));
+  }
+  close(pipefd[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  chmod(node.c_str(), st.st_mode & 07777);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << ": " << msg;
+  EXPECT_NE(msg.find("EACCES"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("usermod -aG spi"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace fxr
