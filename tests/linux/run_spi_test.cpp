@@ -212,6 +212,28 @@ TEST_F(RunSpi, TheFxrCommandRejectsBadSettings) {
   EXPECT_NE(r.err.find("needs its D/C line: --dc CHIP:LINE"), std::string::npos) << r.err;
 }
 
+// Coalescing: a damage rectangle's rows (one bus write each) share SPI_IOC_MESSAGEs of up
+// to bufsiz bytes; the glass is the same, the ioctls far fewer.
+TEST_F(RunSpi, CoalescingJoinsRowWritesIntoFewerMessages) {
+  const host_sim::Image expected = simulated_glass("st7789-240x240", 3);
+  size_t messages[2] = {};
+  for (const bool coalesce : {false, true}) {
+    rig().reset_state();
+    ASSERT_NE(attach("st7789-240x240"), nullptr);
+    tools::RunOptions o = real_panel("st7789", 3);
+    o.tuning.coalesce_spi = coalesce;
+    const RunResult r = run(o);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(differing(glass(), expected), 0u) << "coalesce " << coalesce;
+    expect_clean_link(coalesce ? "coalesced" : "one ioctl per write");
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    messages[coalesce ? 1 : 0] = rig().messages.size();
+    std::printf("[ figures  ] coalesce %d: %zu SPI messages in all;%s", coalesce ? 1 : 0,
+                rig().messages.size(), r.out.substr(r.out.find("  spidev") + 1).c_str());
+  }
+  EXPECT_LT(2 * messages[1], messages[0]) << messages[1] << " vs " << messages[0];
+}
+
 TEST_F(RunSpi, ConfigFileHoldsTheSettingsAndTheCommandLineWins) {
   const fs::path dir = scratch("config");
   const std::string conf = (dir / "pi.conf").string();

@@ -217,7 +217,7 @@ Status make_display(const std::string& name, const RunOptions& o, const DisplayS
     return Status::error("fxr run: --usb selects a GUD display: use it with --display gud");
   }
   if (settings.spi) {
-    return make_spi_panel_display(name, settings, o.full_frames, out);
+    return make_spi_panel_display(name, settings, o.full_frames, o.tuning, out);
   }
   if (settings.dc || settings.reset || settings.backlight || settings.cs || settings.spi_mode) {
     return Status::error(

@@ -70,7 +70,7 @@ Status make_simulated_display(const std::string& panel, const DisplaySettings& s
 
 #ifndef FXR_HAVE_SPI_PANELS
 Status make_spi_panel_display(const std::string&, const DisplaySettings& settings, bool,
-                              std::unique_ptr<RunDisplay>*) {
+                              const RunDisplayTuning&, std::unique_ptr<RunDisplay>*) {
   return Status::error("fxr run: --spi " + settings.spi.value_or("") +
                        ": this fxr was built without libgpiod (apt-get install libgpiod-dev "
                        "and rebuild) - no real SPI panels");

@@ -45,6 +45,7 @@ class RunDisplay {
 struct RunDisplayTuning {
   uint32_t reconnect_timeout_ms = 60'000;  ///< GUD: how long to wait for a replug
   uint32_t reconnect_poll_ms = 250;
+  bool coalesce_spi = true;  ///< SPI: join small transfers into bufsiz messages
 };
 
 /// The full module name for `name`: "st7789" -> "st7789-240x240" (the first module of that
@@ -58,7 +59,8 @@ Status make_simulated_display(const std::string& panel, const DisplaySettings& s
 /// A real panel on settings.spi (+ dc, reset, backlight lines). Errors name the device, line
 /// and fix. Unavailable (an error saying so) when built without libgpiod.
 Status make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
-                              bool full_frames, std::unique_ptr<RunDisplay>* out);
+                              bool full_frames, const RunDisplayTuning& tuning,
+                              std::unique_ptr<RunDisplay>* out);
 
 /// The first GUD USB display (or the one settings.usb selects). Unavailable (an error saying
 /// so) when built without libusb/liblz4.

@@ -10,6 +10,7 @@
 #include "fxr/hal/linux/gpiod_pins.hpp"
 #include "fxr/hal/linux/linux_clock.hpp"
 #include "fxr/hal/linux/resync_display.hpp"
+#include "fxr/hal/linux/spidev_ordering.hpp"
 #include "fxr/hal/linux/spidev_transport.hpp"
 #include "fxr/host_sim/panels/link_budget.hpp"
 #include "fxr/host_sim/panels/panel_catalog.hpp"
@@ -29,7 +30,7 @@ hal::Rotation rotation_of(uint32_t degrees) {
 
 class SpiPanelRunDisplay final : public RunDisplay {
  public:
-  Status open(const std::string& panel, const DisplaySettings& s, bool full_frames) {
+  Status open(const std::string& panel, const DisplaySettings& s, bool full_frames, bool coalesce) {
     panel_ = panel;
     lb::GpiodPinsConfig lines;
     lines.consumer = "fxr";
@@ -63,13 +64,18 @@ class SpiPanelRunDisplay final : public RunDisplay {
     if (!pins_.open(lines).ok()) {
       return Status::error("fxr run: " + pins_.last_error());
     }
-    bus_ = std::make_unique<hal::DcPinBus>(spi_, pins_);
+    if (coalesce) {
+      static_cast<void>(spi_.set_coalescing(true));  // cannot fail when switching on
+    }
+    ordered_pins_ = std::make_unique<lb::SpidevOrderedPins>(pins_, spi_);
+    ordered_clock_ = std::make_unique<lb::SpidevOrderedClock>(clock_, spi_);
+    bus_ = std::make_unique<hal::DcPinBus>(spi_, *ordered_pins_);
     hal::PanelOptions options;
     static_cast<void>(host_sim::default_panel_options(panel, &options));
     options.rotation = rotation_of(s.rotate.value_or(0));
     options.backlight_active_low = s.backlight_active_low.value_or(false);
-    driver_ =
-        host_sim::make_panel_driver(panel, hal::PanelIo{bus_.get(), &pins_, &clock_}, &options);
+    driver_ = host_sim::make_panel_driver(
+        panel, hal::PanelIo{bus_.get(), ordered_pins_.get(), ordered_clock_.get()}, &options);
     if (driver_ == nullptr) {
       return Status::error("fxr run: no driver for '" + panel + "'");
     }
@@ -84,6 +90,10 @@ class SpiPanelRunDisplay final : public RunDisplay {
     tracking_ = std::make_unique<hal::DamageTrackingDisplay>(
         p, framebuffer_.data(), static_cast<uint32_t>(framebuffer_.size()), damage);
     display_ = std::make_unique<lb::ResyncDisplay>(*tracking_);
+    if (!spi_.flush_pending().ok()) {
+      return Status::error(
+          backend_message(hal::Status::error(hal::StatusCode::kIoError), "panel init"));
+    }
     init_ioctls_ = spi_.transfers();
     init_bytes_ = spi_.bytes_sent();
     return Status();
@@ -95,9 +105,16 @@ class SpiPanelRunDisplay final : public RunDisplay {
     spi_.clear_error();
     pins_.clear_error();
     const uint64_t ioctls = spi_.transfers();
+    const uint64_t writes = spi_.writes();
     const uint64_t bytes = spi_.bytes_sent();
     const uint32_t dc = bus_->dc_changes();
-    const hal::Status s = display_->flush();
+    hal::Status s = display_->flush();
+    if (s.ok()) {
+      s = spi_.flush_pending();  // the frame's last bytes
+      if (!s.ok()) {
+        tracking_->invalidate();  // they are lost: the next frame goes out whole
+      }
+    }
     const uint64_t frame_ioctls = spi_.transfers() - ioctls;
     if (!s.ok()) {
       ++failed_;
@@ -106,6 +123,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
     ++frames_;
     frame_bytes_ += spi_.bytes_sent() - bytes;
     frame_ioctls_ += frame_ioctls;
+    frame_writes_ += spi_.writes() - writes;
     frame_dc_changes_ += bus_->dc_changes() - dc;
     full_frames_ += tracking_->last_flush().full_frame ? 1u : 0u;
     return Status();
@@ -126,12 +144,14 @@ class SpiPanelRunDisplay final : public RunDisplay {
     std::snprintf(
         buf, sizeof buf,
         "spidev %s: %llu frames (%llu whole, %u failed), %.0f bytes/frame (whole frame %llu), "
-        "%.1f SPI_IOC_MESSAGE ioctls/frame of <= %zu bytes, %.1f D/C changes/frame, "
+        "%.1f SPI_IOC_MESSAGE ioctls/frame of <= %zu bytes (%.1f bus writes), %.1f D/C "
+        "changes/frame, "
         "link-limited %.1f fps at %.2f MHz; init %llu ioctls, %llu bytes",
         spi_.config().path.c_str(), static_cast<unsigned long long>(frames_),
         static_cast<unsigned long long>(full_frames_), failed_, bytes,
         static_cast<unsigned long long>(full), static_cast<double>(frame_ioctls_) / n,
-        spi_.max_transfer_bytes(), static_cast<double>(frame_dc_changes_) / n,
+        spi_.max_transfer_bytes(), static_cast<double>(frame_writes_) / n,
+        static_cast<double>(frame_dc_changes_) / n,
         bytes > 0 ? static_cast<double>(spi_.config().speed_hz) / (8.0 * bytes) : 0.0,
         static_cast<double>(spi_.config().speed_hz) / 1e6,
         static_cast<unsigned long long>(init_ioctls_),
@@ -156,6 +176,8 @@ class SpiPanelRunDisplay final : public RunDisplay {
   lb::SpidevTransport spi_;
   lb::GpiodPins pins_;
   lb::LinuxClock clock_;
+  std::unique_ptr<lb::SpidevOrderedPins> ordered_pins_;
+  std::unique_ptr<lb::SpidevOrderedClock> ordered_clock_;
   std::unique_ptr<hal::DcPinBus> bus_;
   std::unique_ptr<host_sim::PanelDriver> driver_;
   std::vector<uint8_t> framebuffer_;
@@ -166,6 +188,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
   uint32_t failed_ = 0;
   uint64_t frame_bytes_ = 0;
   uint64_t frame_ioctls_ = 0;
+  uint64_t frame_writes_ = 0;
   uint64_t frame_dc_changes_ = 0;
   uint64_t init_ioctls_ = 0;
   uint64_t init_bytes_ = 0;
@@ -174,7 +197,8 @@ class SpiPanelRunDisplay final : public RunDisplay {
 }  // namespace
 
 Status make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
-                              bool full_frames, std::unique_ptr<RunDisplay>* out) {
+                              bool full_frames, const RunDisplayTuning& tuning,
+                              std::unique_ptr<RunDisplay>* out) {
   const std::string resolved = resolve_panel_name(panel);
   if (resolved.empty()) {
     std::string known;
@@ -184,7 +208,7 @@ Status make_spi_panel_display(const std::string& panel, const DisplaySettings& s
     return Status::error("fxr run: unknown display '" + panel + "'; known displays: " + known);
   }
   auto display = std::make_unique<SpiPanelRunDisplay>();
-  Status s = display->open(resolved, settings, full_frames);
+  Status s = display->open(resolved, settings, full_frames, tuning.coalesce_spi);
   if (!s.ok()) {
     return s;
   }

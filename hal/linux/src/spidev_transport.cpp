@@ -125,6 +125,8 @@ Status SpidevTransport::open(const SpidevConfig& config) {
 }
 
 void SpidevTransport::close() {
+  pending_ = 0;
+  coalescing_ = false;
   if (fd_ >= 0) {
     ::close(fd_);
     fd_ = -1;
@@ -140,6 +142,46 @@ Status SpidevTransport::transfer(const uint8_t* bytes, size_t count) {
     last_error_ = "spidev " + config_.path + ": transfer of " + std::to_string(count) +
                   " bytes outside 1.." + std::to_string(bufsiz_);
     return Status::error(StatusCode::kInvalidArgument);
+  }
+  ++writes_;
+  if (!coalescing_) {
+    return send(bytes, count);
+  }
+  if (pending_ + count > bufsiz_) {  // pending_ <= bufsiz_ and count <= bufsiz_: no overflow
+    FXR_HAL_TRY(flush_pending());
+  }
+  if (pending_ == 0 && count > bufsiz_ / 2) {
+    return send(bytes, count);  // a big chunk alone: no copy, nothing to join it
+  }
+  std::memcpy(stage_.data() + pending_, bytes, count);
+  pending_ += count;
+  return kOkStatus;
+}
+
+Status SpidevTransport::set_coalescing(bool on) {
+  if (!on) {
+    const Status s = flush_pending();
+    coalescing_ = false;
+    return s;
+  }
+  stage_.resize(bufsiz_);
+  coalescing_ = true;
+  return kOkStatus;
+}
+
+Status SpidevTransport::flush_pending() {
+  if (pending_ == 0) {
+    return kOkStatus;
+  }
+  const size_t count = pending_;
+  pending_ = 0;  // sent or lost: a failed frame is resent whole by the caller
+  return send(stage_.data(), count);
+}
+
+Status SpidevTransport::send(const uint8_t* bytes, size_t count) {
+  if (fd_ < 0) {
+    last_error_ = "spidev " + config_.path + ": not open";
+    return Status::error(StatusCode::kNotInitialized);
   }
   spi_ioc_transfer xfer;
   std::memset(&xfer, 0, sizeof xfer);  // the kernel rejects non-zero padding and unknown fields

@@ -5,10 +5,18 @@
 // into such transfers. Pixel bytes go out exactly as given: the HAL's RGB565 is already in
 // wire (big-endian) order, so nothing is swapped here (8 bits per word, as BCM2835 needs).
 //
-// Why not several transfers per ioctl: spidev sums the transfers of one message against the
-// same bufsiz (each rounded up to ARCH_DMA_MINALIGN on newer kernels), so batching pixel
-// chunks saves nothing, and the command/parameter writes that could be batched are separated
-// by D/C changes, which are GPIO ioctls between them.
+// Coalescing (set_coalescing(true)): consecutive transfers are copied into one bufsiz buffer
+// and go out as one SPI_IOC_MESSAGE when it is full or at flush_pending(). A panel driver
+// writes a narrow damage rectangle row by row - one transfer per row - and this turns those
+// rows into a few bufsiz-sized messages. The bytes held back must reach the wire before
+// anything else the panel sees: a D/C or reset change, a delay, the end of the frame; wrap
+// the pins and the clock in SpidevOrderedPins / SpidevOrderedClock (spidev_ordering.hpp) and
+// call flush_pending() after the display's flush.
+//
+// Why copies into one transfer rather than several transfers per SPI_IOC_MESSAGE: spidev sums
+// a message's transfers against the same bufsiz, each rounded up to ARCH_DMA_MINALIGN on newer
+// kernels, and copies every TX byte into its bounce buffer anyway; one contiguous transfer
+// carries the most bytes per ioctl, and the caller's buffers need not outlive the call.
 //
 // Errors are Status{kIoError|kBusy|kNotSupported|kInvalidArgument, errno}; last_error() says
 // what failed on which device and how to fix it (enable SPI, join the spi group, ...).
@@ -18,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fxr/hal/dc_pin_bus.hpp"
 
@@ -57,6 +66,13 @@ class SpidevTransport final : public SpiTransport {
   Status transfer(const uint8_t* bytes, size_t count) override;
   size_t max_transfer_bytes() const override { return bufsiz_; }
 
+  /// Hold transfers back and send them together (see above). Off: every transfer() is sent
+  /// before it returns. Switching off sends what is held.
+  Status set_coalescing(bool on);
+  /// Send the bytes held back (nothing to do when none are).
+  Status flush_pending();
+  size_t pending_bytes() const { return pending_; }
+
   /// The message of the last failure ("" if none yet).
   const std::string& last_error() const { return last_error_; }
   /// Forget the last failure, so a caller can tell whether the next call failed here.
@@ -64,17 +80,24 @@ class SpidevTransport final : public SpiTransport {
   const SpidevConfig& config() const { return config_; }
   /// SPI_IOC_MESSAGE ioctls issued (successful or not).
   uint64_t transfers() const { return transfers_; }
+  /// transfer() calls so far (with coalescing, more than the ioctls).
+  uint64_t writes() const { return writes_; }
   uint64_t bytes_sent() const { return bytes_sent_; }
 
  private:
   Status fail(const std::string& what, int err);
+  Status send(const uint8_t* bytes, size_t count);
 
   int fd_ = -1;
   SpidevConfig config_;
   size_t bufsiz_ = kSpidevDefaultBufsiz;
   std::string last_error_;
   uint64_t transfers_ = 0;
+  uint64_t writes_ = 0;
   uint64_t bytes_sent_ = 0;
+  bool coalescing_ = false;
+  std::vector<uint8_t> stage_;  ///< bufsiz bytes while coalescing
+  size_t pending_ = 0;
 };
 
 }  // namespace fxr::hal::linux_backend
