@@ -299,8 +299,8 @@ TEST_F(RunSpi, KernelBufsizBelowTheParameterIsExplained) {
 TEST_F(RunSpi, EioInMidFrameIsReportedAndTheFrameGoesOutWhole) {
   const host_sim::Image expected = simulated_glass("st7789-240x240", 3);
   ASSERT_NE(attach("st7789-240x240"), nullptr);
-  // Fail message 120: inside the second frame's pixels (init ~30 messages, a whole frame
-  // ~66).
+  // Fail message 120: inside the second frame (init ~6 messages, the first, whole frame ~65,
+  // a damage frame ~100; checked below).
   {
     std::lock_guard<std::mutex> lock(rig().mutex);
     rig().fail_message = 120;

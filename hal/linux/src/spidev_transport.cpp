@@ -183,14 +183,14 @@ Status SpidevTransport::send(const uint8_t* bytes, size_t count) {
     last_error_ = "spidev " + config_.path + ": not open";
     return Status::error(StatusCode::kNotInitialized);
   }
-  spi_ioc_transfer xfer;
+  spi_ioc_transfer xfer{};
   std::memset(&xfer, 0, sizeof xfer);  // the kernel rejects non-zero padding and unknown fields
   xfer.tx_buf = reinterpret_cast<uintptr_t>(bytes);
   xfer.len = static_cast<uint32_t>(count);
   xfer.speed_hz = config_.speed_hz;
   xfer.bits_per_word = config_.bits_per_word;
   ++transfers_;
-  int r;
+  int r = 0;
   do {
     r = ::ioctl(fd_, SPI_IOC_MESSAGE(1), &xfer);
   } while (r < 0 && errno == EINTR);

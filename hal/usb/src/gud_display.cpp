@@ -28,20 +28,24 @@ Status GudDisplay::write_rect(const Rect& rect, const uint8_t* pixels, uint32_t 
   int32_t y1 = rect.y;
   for (int32_t r = 0; r < rect.height; ++r) {
     const uint8_t* src = pixels + static_cast<size_t>(r) * stride;
-    uint8_t* dst = fb_.data() + static_cast<size_t>(rect.y + r) * stride_ + 2u * rect.x;
+    uint8_t* dst =
+        fb_.data() + static_cast<size_t>(rect.y + r) * stride_ + 2 * static_cast<size_t>(rect.x);
     if (std::memcmp(src, dst, row_bytes) == 0) {
       continue;
     }
-    int32_t first = 0;
+    // The row differs somewhere, so both scans stop inside it.
+    size_t first = 0;
     while (src[2 * first] == dst[2 * first] && src[2 * first + 1] == dst[2 * first + 1]) {
       ++first;
     }
-    int32_t last = rect.width - 1;
+    size_t last = static_cast<size_t>(rect.width) - 1;
     while (src[2 * last] == dst[2 * last] && src[2 * last + 1] == dst[2 * last + 1]) {
       --last;
     }
-    x0 = rect.x + first < x0 ? rect.x + first : x0;
-    x1 = rect.x + last + 1 > x1 ? rect.x + last + 1 : x1;
+    const int32_t run0 = rect.x + static_cast<int32_t>(first);  // < 16384: no overflow
+    const int32_t run1 = rect.x + static_cast<int32_t>(last) + 1;
+    x0 = run0 < x0 ? run0 : x0;
+    x1 = run1 > x1 ? run1 : x1;
     y0 = rect.y + r < y0 ? rect.y + r : y0;
     y1 = rect.y + r + 1;
     std::memcpy(dst, src, row_bytes);
@@ -59,7 +63,8 @@ Status GudDisplay::flush() {
     return kOkStatus;
   }
   const Status s = client_->flush(
-      rect, fb_.data() + static_cast<size_t>(rect.y) * stride_ + 2u * rect.x, stride_);
+      rect, fb_.data() + static_cast<size_t>(rect.y) * stride_ + 2 * static_cast<size_t>(rect.x),
+      stride_);
   if (!s.ok()) {
     whole_ = true;  // part of the rectangle may have landed: resend everything
     return s;
