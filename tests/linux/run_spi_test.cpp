@@ -322,48 +322,75 @@ TEST_F(RunSpi, PermissionDeniedNamesTheGroup) {
   if (geteuid() != 0) {
     GTEST_SKIP() << "needs root to drop to another user";
   }
-  // The node as the kernel makes it without a udev rule: root only. A child that is not root
-  // runs the command.
-  gchar* root = nullptr;
-  {
-    const char* dir = std::getenv("UMOCKDEV_DIR");
-    ASSERT_NE(dir, nullptr);
-    root = g_strdup(dir);
-  }
-  const std::string node = std::string(root) + "/dev/spidev0.0";
-  g_free(root);
-  struct stat st {};
-  ASSERT_EQ(lstat(node.c_str(), &st), 0) << node;
-  ASSERT_EQ(chmod(node.c_str(), 0600), 0);
-  int pipefd[2];
-  ASSERT_EQ(pipe(pipefd), 0);
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    close(pipefd[0]);
-    if (setgid(65534) != 0 || setuid(65534) != 0) {
-      _exit(126);
+  const char* dir = std::getenv("UMOCKDEV_DIR");
+  ASSERT_NE(dir, nullptr);
+  struct Case {
+    const char* node;
+    const char* device;  // what the message names
+    const char* fix;
+  };
+  const Case cases[] = {{"spidev0.0", "spidev /dev/spidev0.0: open", "usermod -aG spi"},
+                        {"gpiochip0", "GPIO gpiochip0:25 (reset): open", "usermod -aG gpio"}};
+  for (const Case& c : cases) {
+    // The node as the kernel makes it without a udev rule: root only. A child that is not
+    // root runs the command and sends its error text back.
+    // The testbed as a udev rule would leave it: folders searchable, nodes (umockdev: links
+    // to ptys, chmod follows them) and ioctl sockets open to all - except this node, root
+    // only (mkdtemp made the folders 0700).
+    std::vector<std::pair<std::string, mode_t>> modes;
+    auto open_up = [&modes](const fs::path& p, mode_t mode) {
+      struct stat st {};
+      if (stat(p.c_str(), &st) != 0) {
+        return;
+      }
+      modes.emplace_back(p.string(), st.st_mode & 07777);
+      chmod(p.c_str(), S_ISDIR(st.st_mode) ? ((st.st_mode & 07777) | 0111) : mode);
+    };
+    for (fs::path p = fs::path(dir); p.has_relative_path() && p != p.parent_path();
+         p = p.parent_path()) {
+      open_up(p, 0);
     }
-    hal::linux_backend::SpidevTransport spi;
-    const hal::Status s = spi.open(default_spi());
-    const std::string& msg = spi.last_error();
-    const ssize_t n = write(pipefd[1], msg.data(), msg.size());
-    _exit(n == static_cast<ssize_t>(msg.size()) && !s.ok() ? 0 : 1);
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+      const bool node = e.path().parent_path() == fs::path(dir) / "dev" && e.is_symlink();
+      if ((e.is_directory() && !e.is_symlink()) || e.is_socket() || node) {
+        open_up(e.path(),
+                e.path().filename() == c.node && e.path().parent_path() == fs::path(dir) / "dev"
+                    ? 0600
+                    : 0666);
+      }
+    }
+    int pipefd[2];
+    ASSERT_EQ(pipe(pipefd), 0);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      close(pipefd[0]);
+      if (setgid(65534) != 0 || setuid(65534) != 0) {
+        _exit(126);
+      }
+      const RunResult r = run(real_panel("st7789", 1));
+      const ssize_t n = write(pipefd[1], r.err.data(), r.err.size());
+      _exit(n == static_cast<ssize_t>(r.err.size()) && r.exit_code == 1 ? 0 : 1);
+    }
+    close(pipefd[1]);
+    std::string msg;
+    char buf[512];
+    for (ssize_t n; (n = read(pipefd[0], buf, sizeof buf)) > 0;) {
+      msg.append(buf, static_cast<size_t>(n));
+    }
+    close(pipefd[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    for (const auto& [path, mode] : modes) {
+      chmod(path.c_str(), mode);
+    }
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << c.node << ": status " << status << ": " << msg;
+    EXPECT_NE(msg.find(c.device), std::string::npos) << msg;
+    EXPECT_NE(msg.find("EACCES"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.fix), std::string::npos) << msg;
   }
-  close(pipefd[1]);
-  std::string msg;
-  char buf[512];
-  for (ssize_t n; (n = read(pipefd[0], buf, sizeof buf)) > 0;) {
-    msg.append(buf, static_cast<size_t>(n));
-  }
-  close(pipefd[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  chmod(node.c_str(), st.st_mode & 07777);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << ": " << msg;
-  EXPECT_NE(msg.find("EACCES"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("usermod -aG spi"), std::string::npos) << msg;
 }
 
 }  // namespace
