@@ -14,11 +14,18 @@ option(FXR_BARE_METAL "Build only the freestanding core (set by the Cortex-M too
 option(FXR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FXR_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(FXR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz, clang only): every target gets coverage instrumentation.
+option(FXR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 include(cmake/FxrWarnings.cmake)
 
 if(FXR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FXR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -7,10 +7,24 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+
+// Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), whose
+// handler calls abort(): a malformed file (e.g. a PLY face list that TriangulateProcess
+// miscounts) would kill the whole fxr process. libassimp calls this function through its
+// PLT, so this definition takes its place and turns the assertion into an exception;
+// import_mesh() catches it and refuses the file with the message.
+namespace Assimp {
+void aiAssertViolation(const char* expression, const char* file, int line);
+void aiAssertViolation(const char* expression, const char* file, int line) {
+  throw std::runtime_error(std::string("assimp internal check failed: ") + expression + " (" +
+                           file + ":" + std::to_string(line) + ")");
+}
+}  // namespace Assimp
 
 namespace fxr::scene {
 namespace {
@@ -94,44 +108,22 @@ void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<Mesh
   }
 }
 
-}  // namespace
+constexpr unsigned kImportFlags = aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
 
-bool is_importable_mesh_path(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  return ext == ".obj" || ext == ".stl" || ext == ".ply";
+/// Keep positions only, so JoinIdenticalVertices joins by position.
+void configure_importer(Assimp::Importer* importer) {
+  importer->SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
 }
 
-bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
-                 std::string* error) {
-  auto fail = [&](const std::string& message) {
-    *error = path + ": " + message;
-    return false;
-  };
-  if (!is_importable_mesh_path(path)) {
-    return fail("unsupported mesh format (expected a .obj, .stl or .ply file)");
-  }
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    return fail("no such file");
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return fail("not a regular file");
-  }
-  if (!std::ifstream(path, std::ios::binary).is_open()) {
-    return fail("cannot be opened for reading");
-  }
-
-  Assimp::Importer importer;
-  // Keep positions only, so JoinIdenticalVertices joins by position.
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-                         aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
+/// The checks and the conversion after assimp has read a file (or memory).
+template <class Fail>
+bool convert_scene(const Assimp::Importer& importer, const aiScene* scene,
+                   const ImportOptions& options, MeshData* mesh, const Fail& fail) {
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');  // one line
@@ -211,6 +203,69 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
   }
   *mesh = std::move(result);
   return true;
+}
+
+}  // namespace
+
+bool is_importable_mesh_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".stl" || ext == ".ply";
+}
+
+bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
+                 std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = path + ": " + message;
+    return false;
+  };
+  if (!is_importable_mesh_path(path)) {
+    return fail("unsupported mesh format (expected a .obj, .stl or .ply file)");
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    return fail("no such file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return fail("not a regular file");
+  }
+  if (!std::ifstream(path, std::ios::binary).is_open()) {
+    return fail("cannot be opened for reading");
+  }
+
+  Assimp::Importer importer;
+  configure_importer(&importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, kImportFlags);
+  } catch (const std::exception& e) {
+    return fail(std::string("cannot be read as a mesh: ") + e.what());
+  }
+  return convert_scene(importer, scene, options, mesh, fail);
+}
+
+bool import_mesh_from_memory(const void* data, size_t size, const std::string& format,
+                             const std::string& name, const ImportOptions& options, MeshData* mesh,
+                             std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = name + ": " + message;
+    return false;
+  };
+  if (format != "obj" && format != "stl" && format != "ply") {
+    return fail("unsupported mesh format '" + format + "' (expected obj, stl or ply)");
+  }
+  if (data == nullptr || size == 0) {
+    return fail("empty mesh data");
+  }
+  Assimp::Importer importer;
+  configure_importer(&importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFileFromMemory(data, size, kImportFlags, format.c_str());
+  } catch (const std::exception& e) {
+    return fail(std::string("cannot be read as a mesh: ") + e.what());
+  }
+  return convert_scene(importer, scene, options, mesh, fail);
 }
 
 }  // namespace fxr::scene

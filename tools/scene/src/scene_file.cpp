@@ -389,14 +389,19 @@ std::pair<int, int> segment_pair(const ObjectReader& r, std::pair<int, int> fall
           static_cast<int>(integer_value((*v)[1], element_path(p, 1), low_b, 65535))};
 }
 
-void check_vertex_count(uint64_t count, const std::string& path) {
+/// Checked before the mesh is generated, so a huge request allocates nothing.
+void check_vertex_count(uint64_t count, const std::string& path, uint32_t budget) {
   if (count > kMaxMeshVertices) {
     fail_at(path, "the mesh would have " + std::to_string(count) +
                       " vertices, more than the 65535 16-bit indices can address");
   }
+  if (count > budget) {
+    fail_at(path, "the mesh would have " + std::to_string(count) +
+                      " vertices, more than the vertex budget of " + std::to_string(budget));
+  }
 }
 
-MeshData parse_procedural_mesh(const json& j, const std::string& path) {
+MeshData parse_procedural_mesh(const json& j, const std::string& path, uint32_t max_vertices) {
   if (!j.is_object()) {
     fail_at(path, "expected a mesh file name or an object with a \"type\"");
   }
@@ -410,6 +415,7 @@ MeshData parse_procedural_mesh(const json& j, const std::string& path) {
       const ObjectReader r(j, path, {"type", "size"});
       double size = 1;
       r.number("size", kPositiveSize, &size);
+      check_vertex_count(24, path, max_vertices);
       return make_cube(size);
     }
     case 1: {
@@ -420,7 +426,7 @@ MeshData parse_procedural_mesh(const json& j, const std::string& path) {
       r.number("depth", kPositiveSize, &depth);
       const auto [nx, nz] = segment_pair(r, {1, 1}, 1, 1);
       check_vertex_count(static_cast<uint64_t>(nx + 1) * static_cast<uint64_t>(nz + 1),
-                         r.path("segments"));
+                         r.path("segments"), max_vertices);
       return make_plane(width, depth, nx, nz);
     }
     case 2: {
@@ -429,7 +435,7 @@ MeshData parse_procedural_mesh(const json& j, const std::string& path) {
       r.number("radius", kPositiveSize, &radius);
       const auto [slices, stacks] = segment_pair(r, {32, 16}, 3, 2);
       check_vertex_count(static_cast<uint64_t>(slices + 1) * static_cast<uint64_t>(stacks + 1),
-                         r.path("segments"));
+                         r.path("segments"), max_vertices);
       return make_uv_sphere(radius, slices, stacks);
     }
     case 3: {
@@ -438,6 +444,8 @@ MeshData parse_procedural_mesh(const json& j, const std::string& path) {
       int subdivisions = 2;
       r.number("radius", kPositiveSize, &radius);
       r.integer("subdivisions", 0, 6, &subdivisions);  // 6: 40962 vertices, 7 would be 163842
+      check_vertex_count(10 * (uint64_t{1} << (2 * subdivisions)) + 2, r.path("subdivisions"),
+                         max_vertices);
       return make_icosphere(radius, subdivisions);
     }
     default: {
@@ -449,7 +457,7 @@ MeshData parse_procedural_mesh(const json& j, const std::string& path) {
       const auto [major_segments, minor_segments] = segment_pair(r, {48, 24}, 3, 3);
       check_vertex_count(
           static_cast<uint64_t>(major_segments) * static_cast<uint64_t>(minor_segments),
-          r.path("segments"));
+          r.path("segments"), max_vertices);
       return make_torus(major, minor, major_segments, minor_segments);
     }
   }
@@ -487,7 +495,12 @@ ObjectDesc parse_object(const json& j, const std::string& path, const Context& c
       fail_at(r.path("crease_angle"),
               "applies to meshes read from files only (procedural meshes have exact normals)");
     }
-    o.mesh = parse_procedural_mesh(mesh, r.path("mesh"));
+    o.mesh = parse_procedural_mesh(mesh, r.path("mesh"), ctx.options.max_vertices);
+    if (o.mesh.triangle_count() > ctx.options.max_triangles) {
+      fail_at(r.path("mesh"), "the mesh has " + std::to_string(o.mesh.triangle_count()) +
+                                  " triangles, more than the triangle budget of " +
+                                  std::to_string(ctx.options.max_triangles));
+    }
   }
   if (const json* m = r.find("material")) {
     o.material = parse_material(*m, r.path("material"));
@@ -535,8 +548,9 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
   r.boolean("viewer_at_infinity", &s.viewer_at_infinity);
   if (const json* m = r.find("shading")) {
     const int model = choice_value(*m, r.path("shading"), {"flat", "gouraud", "phong"});
-    s.shading = model == 0 ? ShadeModel::kFlat : model == 1 ? ShadeModel::kGouraud
-                                                            : ShadeModel::kPhong;
+    s.shading = model == 0   ? ShadeModel::kFlat
+                : model == 1 ? ShadeModel::kGouraud
+                             : ShadeModel::kPhong;
   }
   r.boolean("perspective_correct", &s.perspective_correct);
   r.boolean("cull_back_faces", &s.cull_back_faces);
@@ -551,8 +565,25 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
   }
   if (const json* objects = r.find("objects")) {
     const json& a = array_value(*objects, r.path("objects"));
+    // The scene's budgets bound the whole frame's work and memory, whatever the number of
+    // objects; each object is already within the mesh budgets, so the overshoot is bounded.
+    uint64_t vertices = 0;
+    uint64_t triangles = 0;
     for (size_t i = 0; i < a.size(); ++i) {
-      s.objects.push_back(parse_object(a[i], element_path(r.path("objects"), i), ctx));
+      const std::string p = element_path(r.path("objects"), i);
+      s.objects.push_back(parse_object(a[i], p, ctx));
+      vertices += s.objects.back().mesh.positions.size();
+      triangles += s.objects.back().mesh.triangle_count();
+      if (vertices > ctx.options.max_scene_vertices) {
+        fail_at(p, "the objects so far have " + std::to_string(vertices) +
+                       " vertices, more than the scene vertex budget of " +
+                       std::to_string(ctx.options.max_scene_vertices));
+      }
+      if (triangles > ctx.options.max_scene_triangles) {
+        fail_at(p, "the objects so far have " + std::to_string(triangles) +
+                       " triangles, more than the scene triangle budget of " +
+                       std::to_string(ctx.options.max_scene_triangles));
+      }
     }
   }
   return s;

@@ -8,6 +8,7 @@
 #ifndef FXR_SCENE_MESH_IMPORT_HPP
 #define FXR_SCENE_MESH_IMPORT_HPP
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -32,6 +33,12 @@ struct ImportOptions {
 /// an index is out of range, or it exceeds a budget (the message names the budget).
 bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
                  std::string* error);
+
+/// The same from bytes in memory (for data that is not a file, and for fuzzing): `format` is
+/// "obj", "stl" or "ply"; `name` starts every message. An OBJ's material library is not read.
+bool import_mesh_from_memory(const void* data, size_t size, const std::string& format,
+                             const std::string& name, const ImportOptions& options, MeshData* mesh,
+                             std::string* error);
 
 /// True for the file name extensions import_mesh() reads.
 bool is_importable_mesh_path(const std::string& path);

@@ -17,9 +17,14 @@
 namespace fxr::scene {
 
 struct SceneFileOptions {
-  /// Budgets for imported meshes; the crease angle comes from the scene file (per object).
+  /// Budgets for each object's mesh (imported or procedural; procedural meshes are checked
+  /// before they are generated); the crease angle comes from the scene file (per object).
   uint32_t max_vertices = 65535;
   uint32_t max_triangles = 1000000;
+  /// Budgets for all objects together: what one frame's vertex stage and scan conversion
+  /// may cost. A scene beyond them is refused at the first object that crosses one.
+  uint64_t max_scene_vertices = 1u << 20;
+  uint64_t max_scene_triangles = 2000000;
 };
 
 /// Read and parse the scene file at `path`; mesh files are found relative to its folder.

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus (corpus/<target>/seed_*). Run from anywhere; rerun after changing
+an input layout. Findings saved by run_fuzzers.sh go next to the seeds as crash_* files
+once fixed, so every build replays them."""
+import os
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def write(target, name, data):
+    d = os.path.join(HERE, "corpus", target)
+    os.makedirs(d, exist_ok=True)
+    if isinstance(data, str):
+        data = data.encode()
+    with open(os.path.join(d, "seed_" + name), "wb") as f:
+        f.write(data)
+
+
+# triangle_list: byte 0 = subpixel bits selector (b % 5 + 4), then text
+write("triangle_list", "basic", b"\x04" + b"# one triangle\n0 0 0.5 255 0 0  10 0 0.5 0 255 0  0 10 0.5 0 0 255\n")
+write("triangle_list", "decimals", b"\x00" + b"1.5 2.25 0 0 0 0 1e1 -3.125 1 255 255 255 .5 7. 0.25 1 2 3\r\n\n# c\n")
+write("triangle_list", "bad_count", b"\x02" + b"1 2 3\n")
+write("triangle_list", "guard", b"\x03" + b"-2048 2047.99 0 0 0 0 2047 -2048 1 0 0 0 0 0 0 0 0 0\n")
+write("triangle_list", "bad_bits", b"\xff" + b"0 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0\n")
+
+# scene_file: byte 0 = band height selector, then JSON
+for name in ("house.json", "spotlight.json", "torus-2304.json"):
+    with open(os.path.join(ROOT, "tools", "scene", "examples", name), "rb") as f:
+        write("scene_file", name.replace(".json", ""), b"\x07" + f.read())
+write("scene_file", "small", b"\x02" + b'{"width": 32, "height": 24, "shading": "phong", "perspective_correct": true,'
+      b' "objects": [{"mesh": {"type": "icosphere", "subdivisions": 1}, "translation": [0, 0, -1]},'
+      b' {"mesh": {"type": "torus", "segments": [8, 6]}, "spin": {"axis": [0, 1, 0], "degrees_per_frame": 3}}]}')
+write("scene_file", "budget", b"\x00" + b'{"objects": [{"mesh": {"type": "plane", "segments": [200, 200]}}]}')
+write("scene_file", "mesh_file", b"\x00" + b'{"objects": [{"mesh": "missing.obj", "crease_angle": 30}]}')
+
+# mesh_import: byte 0 = format (0 obj, 1 stl, 2 ply), byte 1 = crease angle, then the file
+with open(os.path.join(ROOT, "tools", "scene", "examples", "meshes", "house.obj"), "rb") as f:
+    write("mesh_import", "house_obj", b"\x00\x1e" + f.read())
+write("mesh_import", "tetra_obj", b"\x00\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+write("mesh_import", "quad_obj", b"\x00\xb4v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nl 1 3\np 2\n")
+write("mesh_import", "ascii_stl", b"\x01\x3csolid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+      b"vertex 0 1 0\nendloop\nendfacet\nendsolid t\n")
+tri = struct.pack("<12f", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\x00\x00"
+write("mesh_import", "binary_stl", b"\x01\x00" + b"\x00" * 80 + struct.pack("<I", 2) + tri + tri)
+write("mesh_import", "ascii_ply", b"\x02\x2dply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+      b"property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      b"end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+write("mesh_import", "binary_ply", b"\x02\x00ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+      b"property float x\nproperty float y\nproperty float z\nelement face 1\n"
+      b"property list uchar int vertex_indices\nend_header\n"
+      + struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\x03" + struct.pack("<3i", 0, 1, 2))
+
+# mipi_dbi_firmware: 0xFF = header added by the target
+MAGIC = b"MIPI DBI" + b"\x00" * 7 + b"\x01"
+write("mipi_dbi_firmware", "st7789", MAGIC + b"\x01\x00\x00\x01\x96\x11\x00\x00\x01\x78\x3a\x01\x55\x36\x01\x00\x29\x00")
+write("mipi_dbi_firmware", "headerless", b"\xff\x11\x00\x00\x01\x05\x2a\x04\x00\x00\x00\xef")
+write("mipi_dbi_firmware", "truncated", MAGIC + b"\x2a\x04\x00")
+write("mipi_dbi_firmware", "bad_version", b"MIPI DBI" + b"\x00" * 7 + b"\x02\x11\x00")
+
+
+# panel_emulator: module byte, then ops (0 cmd, 1 data, 2 pin, 3 time)
+def cmd(c, *params):
+    out = bytes([0, 1, c])
+    if params:
+        out += bytes([1, len(params)]) + bytes(params)
+    return out
+
+
+def wait_ms(ms):  # op 3: (op >> 2) << shift ns
+    return bytes([3 | (63 << 2), 21]) * max(1, ms // 132)  # 63 << 21 ns ~ 132 ms
+
+
+def dcs_frame(w, h, pixel_bytes):
+    s = bytes([2 | 4, 0]) + wait_ms(1) + bytes([2 | 4 | 8, 0]) + wait_ms(130)  # reset pulse
+    s += cmd(0x11) + wait_ms(130) + cmd(0x3A, 0x55) + cmd(0x36, 0x00) + cmd(0x29)
+    s += cmd(0x2A, 0, 0, 0, w - 1) + cmd(0x2B, 0, 0, 0, h - 1) + cmd(0x2C)
+    s += bytes([1, len(pixel_bytes)]) + pixel_bytes
+    return s
+
+
+for module in range(13):
+    write("panel_emulator", "module%02d" % module, bytes([module]) + dcs_frame(4, 4, bytes(range(32))))
+write("panel_emulator", "backlight", bytes([0x80]) + bytes([2 | 8]) + dcs_frame(2, 2, b"\xf8\x00" * 4))
+write("panel_emulator", "garbage", bytes([5]) + bytes(range(256)))
+
+# gud_protocol: flags, descriptor (bit 0: built from 9 bytes), replies with 12-bit lengths
+def reply(b):
+    return struct.pack("<H", len(b)) + b
+
+
+mode = struct.pack("<I8HI", 6000, 64, 70, 72, 80, 48, 50, 52, 60, 1 << 10)
+desc = struct.pack("<IBIBIIIII", 0x1D50614D, 1, 0, 1, 0, 1, 320, 1, 240)
+props = struct.pack("<HQ", 1, 2)
+write("gud_protocol", "parsed", b"\x00" + desc + reply(b"\x40\x80\x99") + reply(props) +
+      reply(b"\x00\x01\x00\x00\x00") + reply(mode * 2) + b"\x00")
+write("gud_protocol", "built", b"\x01" + b"\x01" + struct.pack("<I", 1 << 20) + struct.pack("<HHBB", 320, 240, 0, 0)
+      + reply(b"\x50") + reply(b"") + reply(b"\x07\x00\x00\x00\x00") + reply(mode) + b"\x01")
+write("gud_protocol", "short", b"\x02" + desc[:28] + reply(b"\x01" * 40) + reply(props[:7]) + reply(b"") + reply(mode[:20]))
+
+
+# raster_core: case, subpixel flag, w, h, band, then the case's bytes
+def i32(v):
+    return struct.pack("<i", v)
+
+
+def near(v):  # coordinate(): selector byte != 0 mod 4, then a u32 offset
+    return b"\x01" + struct.pack("<I", v)
+
+
+def vertex(x, y, z, r, g, b):
+    return near(x) + near(y) + i32(z) + struct.pack("<3H", r, g, b)
+
+
+tris = vertex(8 << 8, 8 << 8, 1 << 29, 65280, 0, 0) + vertex(40 << 8, 12 << 8, 1 << 28, 0, 65280, 0) + \
+    vertex(20 << 8, 30 << 8, 1 << 27, 0, 0, 65280)
+far = b"\x00" + i32(-(1 << 31)) + b"\x00" + i32((1 << 31) - 1) + i32(0) + b"\x00" * 6
+write("raster_core", "screen", bytes([0, 1, 40, 30, 7, 0x03, 0]) + tris + tris[:20] + far * 2)
+write("raster_core", "screen_gray4", bytes([0, 0, 33, 21, 4, 0x47, 1]) + tris * 2)
+clip = b""
+for x, y, z, w in ((0, 0, 0, 1 << 16), (3 << 16, 0, 0, 1 << 16), (0, 3 << 16, -(2 << 16), 1 << 16),
+                   (-(1 << 31), 5, 7, -1), ((1 << 31) - 1, 1 << 20, 1 << 30, 1)):
+    clip += b"\x01" + i32(x) + i32(y) + i32(z) + i32(w) + struct.pack("<3H", 65280, 32768, 0)
+write("raster_core", "clipped", bytes([1, 1, 47, 39, 5, 0x04]) + clip + bytes([0, 1, 2, 0, 2, 3, 4, 1, 0, 2, 4, 3]))
+write("raster_core", "fan", bytes([2, 1, 40, 30, 3]) + struct.pack("<6I", 100, 200, 300, 400, 5000, 6000) +
+      bytes([6]) + struct.pack("<6I", 1000, 20000, 3, 77777, 123456, 999))
+write("raster_core", "fan_s4", bytes([2, 0, 17, 9, 1]) + struct.pack("<6I", 0, 0, 0, 0, 0, 0) + bytes([0]))
+write("raster_core", "grid", bytes([3, 1, 48, 40, 8]) + struct.pack("<4I", 30, 40, 50, 60) + bytes([5, 4]) +
+      struct.pack("<40I", *range(1, 41)) + bytes(range(20)))
