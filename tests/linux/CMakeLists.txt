@@ -37,3 +37,22 @@ if(FXR_SANITIZE)
 endif()
 gtest_discover_tests(fxr_linux_tests TEST_PREFIX "linux." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS linux TIMEOUT 30)
+
+# Fault injection (spi_fault_injection_test.cpp, usb_fault_injection_test.cpp): each its own
+# executable, since a process holds one umockdev testbed.
+#   linux_faults.*  EIO, short transfers and GPIO failures at every step of a frame; USB
+#                   unplug, stalls and timeouts; each followed by a complete next frame
+function(fxr_fault_test name)
+  add_executable(${name} ${ARGN} umockdev_main.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+  target_link_libraries(${name} PRIVATE PkgConfig::FXR_UMOCKDEV GTest::gtest)
+  if(FXR_SANITIZE)
+    target_compile_definitions(${name} PRIVATE FXR_LIBASAN="${fxr_libasan}")
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "linux_faults." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS linux TIMEOUT 60)
+endfunction()
+if(TARGET fxr_gud_client)
+  fxr_fault_test(fxr_usb_fault_tests usb_fault_injection_test.cpp)
+  target_link_libraries(fxr_usb_fault_tests PRIVATE fxr_gud_client)
+endif()
