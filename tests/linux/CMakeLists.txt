@@ -56,3 +56,7 @@ if(TARGET fxr_gud_client)
   fxr_fault_test(fxr_usb_fault_tests usb_fault_injection_test.cpp)
   target_link_libraries(fxr_usb_fault_tests PRIVATE fxr_gud_client)
 endif()
+fxr_fault_test(fxr_spi_fault_tests spi_fault_injection_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/hal/hal_test_support.cpp)
+target_link_libraries(fxr_spi_fault_tests PRIVATE fxr_hal_linux fxr_simulated_display
+                                                  fxr_panel_emulators fxr_panels fxr_hal fxr_core)
