@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -106,6 +108,56 @@ void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<Mesh
   for (unsigned i = 0; i < node->mNumChildren; ++i) {
     collect_mesh_uses(node->mChildren[i], transform, uses, depth + 1);
   }
+}
+
+constexpr size_t kMaxPlyHeaderBytes = 1u << 16;
+
+/// assimp 5.2's PLY reader can loop forever on a malformed header (e.g. one without
+/// "end_header"), so the header is checked here first, strictly: "ply", then only format,
+/// comment, obj_info, element NAME COUNT and property [list TYPE] TYPE NAME lines, then
+/// "end_header". Returns an empty string when it is well formed, else what is wrong.
+std::string ply_header_problem(const char* data, size_t size) {
+  static const std::set<std::string> kTypes = {
+      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  std::istringstream in(std::string(data, std::min<size_t>(size, kMaxPlyHeaderBytes)));
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) {
+      w.push_back(word);
+    }
+    const std::string where = "PLY header line " + std::to_string(n);
+    if (n == 1) {
+      if (line != "ply") {
+        return "not a PLY file (the first line must be \"ply\")";
+      }
+      continue;
+    }
+    if (w.empty()) {
+      return where + " is empty";
+    }
+    if (w[0] == "end_header" && w.size() == 1) {
+      return "";
+    }
+    const bool count_ok = w.size() == 3 && !w[2].empty() &&
+                          w[2].find_first_not_of("0123456789") == std::string::npos &&
+                          w[2].size() <= 9;
+    const bool ok = w[0] == "comment" || w[0] == "obj_info" ||
+                    (w[0] == "format" && w.size() == 3) || (w[0] == "element" && count_ok) ||
+                    (w[0] == "property" && w.size() == 3 && kTypes.count(w[1]) != 0) ||
+                    (w[0] == "property" && w.size() == 5 && w[1] == "list" &&
+                     kTypes.count(w[2]) != 0 && kTypes.count(w[3]) != 0);
+    if (!ok) {
+      return where + " is malformed: '" + line.substr(0, 60) + "'";
+    }
+  }
+  return "the PLY header has no end_header line in its first " +
+         std::to_string(kMaxPlyHeaderBytes) + " bytes";
 }
 
 constexpr unsigned kImportFlags = aiProcess_RemoveComponent | aiProcess_Triangulate |
@@ -233,6 +285,15 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
     return fail("cannot be opened for reading");
   }
 
+  if (lower_extension(path) == ".ply") {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> head(kMaxPlyHeaderBytes);
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    const std::string problem = ply_header_problem(head.data(), static_cast<size_t>(in.gcount()));
+    if (!problem.empty()) {
+      return fail(problem);
+    }
+  }
   Assimp::Importer importer;
   configure_importer(&importer);
   const aiScene* scene = nullptr;
@@ -256,6 +317,12 @@ bool import_mesh_from_memory(const void* data, size_t size, const std::string& f
   }
   if (data == nullptr || size == 0) {
     return fail("empty mesh data");
+  }
+  if (format == "ply") {
+    const std::string problem = ply_header_problem(static_cast<const char*>(data), size);
+    if (!problem.empty()) {
+      return fail(problem);
+    }
   }
   Assimp::Importer importer;
   configure_importer(&importer);
