@@ -3,6 +3,7 @@
 #include "fxr/compare/stage_compare.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "output_files.hpp"
 #include "scene_source.hpp"
 
 namespace fxr::tools {
@@ -34,9 +35,15 @@ compare::ImageView view_of(const host_sim::Image& img, std::vector<uint8_t>* byt
 }
 
 int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  OutputFiles outputs;
+  outputs.expect(o.json);
+  outputs.expect(o.heatmap);
   host_sim::Image a;
   host_sim::Image b;
-  Status s = host_sim::read_image(o.a, &a);
+  Status s = outputs.check_writable();
+  if (s.ok()) {
+    s = host_sim::read_image(o.a, &a);
+  }
   if (s.ok()) {
     s = host_sim::read_image(o.b, &b);
   }
@@ -68,6 +75,7 @@ int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream
     s = host_sim::write_image(o.heatmap, img);
   }
   if (!s.ok()) {
+    outputs.remove_created();  // the report and the heat map, both or neither
     err << s.message() << "\n";
     return kTrouble;
   }

@@ -5,6 +5,7 @@
 #include "frame_renderer.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "output_files.hpp"
 #include "triangle_list.hpp"
 
 namespace fxr::tools {
@@ -62,7 +63,14 @@ void print_summary(const RasterOptions& o, std::size_t triangles, const RasterSt
 }  // namespace
 
 int run_raster(const RasterOptions& options, std::ostream& err) {
+  OutputFiles outputs;
+  outputs.expect(options.output);
+  outputs.expect(options.depth_output);
+  outputs.expect(options.raw_output);
   Status s = check_options(options);
+  if (s.ok()) {
+    s = outputs.check_writable();
+  }
   std::vector<RasterVertex> vertices;
   if (s.ok()) {
     s = load_triangle_list(options.input, options.subpixel_bits, &vertices);
@@ -82,6 +90,9 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
   }
   if (s.ok()) {
     s = write_outputs(options, frame);
+    if (!s.ok()) {
+      outputs.remove_created();  // all outputs or none
+    }
   }
   if (!s.ok()) {
     err << s.message() << "\n";

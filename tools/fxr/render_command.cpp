@@ -6,6 +6,7 @@
 #include "frame_renderer.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
+#include "output_files.hpp"
 #include "progress_bar.hpp"
 #include "scene_source.hpp"
 
@@ -54,6 +55,13 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   }
   if (o.frames == 0) {
     return fail(Status::error("--frames must be at least 1"));
+  }
+  OutputFiles outputs;
+  for (uint32_t i = 0; i < (video ? 1u : o.frames); ++i) {
+    outputs.expect(video || o.frames == 1 ? o.output : numbered_file_name(o.output, i));
+  }
+  if (const Status writable = outputs.check_writable(); !writable.ok()) {
+    return fail(writable);
   }
   scene::Scene desc;
   Status s = load_scene_by_name(o.scene, &desc);
@@ -109,6 +117,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
                               images[i]);
   }
   if (!s.ok()) {
+    outputs.remove_created();  // all frames or none
     return fail(s);
   }
   if (o.verbose) {
