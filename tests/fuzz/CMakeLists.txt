@@ -33,3 +33,10 @@ foreach(name IN LISTS fxr_fuzz_targets)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE ${fxr_fuzz_libs_${name}})
 endforeach()
+
+# Core bugs found by fuzzing, as (disabled) failing tests: core_findings_test.cpp.
+if(NOT FXR_FUZZ)
+  add_executable(fxr_core_findings_tests core_findings_test.cpp)
+  target_link_libraries(fxr_core_findings_tests PRIVATE fxr_core GTest::gtest_main)
+  gtest_discover_tests(fxr_core_findings_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
+endif()
