@@ -6,11 +6,27 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+
+// Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), whose
+// handler calls abort(): a malformed file (e.g. a PLY face list that TriangulateProcess
+// miscounts) would kill the whole fxr process. libassimp calls this function through its
+// PLT, so this definition takes its place and turns the assertion into an exception;
+// import_mesh() catches it and refuses the file with the message.
+namespace Assimp {
+void aiAssertViolation(const char* expression, const char* file, int line);
+void aiAssertViolation(const char* expression, const char* file, int line) {
+  throw std::runtime_error(std::string("assimp internal check failed: ") + expression + " (" +
+                           file + ":" + std::to_string(line) + ")");
+}
+}  // namespace Assimp
 
 namespace fxr::scene {
 namespace {
@@ -94,61 +110,108 @@ void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<Mesh
   }
 }
 
-}  // namespace
+constexpr size_t kMaxPlyHeaderBytes = 1u << 16;
 
-bool is_importable_mesh_path(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  return ext == ".obj" || ext == ".stl" || ext == ".ply";
+/// assimp 5.2's PLY reader can loop forever on a malformed header (e.g. one without
+/// "end_header"), so the header is checked here first, strictly: "ply", then only format,
+/// comment, obj_info, element NAME COUNT and property [list TYPE] TYPE NAME lines, then
+/// "end_header". Returns an empty string when it is well formed, else what is wrong.
+std::string ply_header_problem(const char* data, size_t size) {
+  static const std::set<std::string> kTypes = {
+      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  std::istringstream in(std::string(data, std::min<size_t>(size, kMaxPlyHeaderBytes)));
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) {
+      w.push_back(word);
+    }
+    const std::string where = "PLY header line " + std::to_string(n);
+    if (n == 1) {
+      if (line != "ply") {
+        return "not a PLY file (the first line must be \"ply\")";
+      }
+      continue;
+    }
+    if (w.empty()) {
+      return where + " is empty";
+    }
+    if (w[0] == "end_header" && w.size() == 1) {
+      return "";
+    }
+    const bool count_ok = w.size() == 3 && !w[2].empty() &&
+                          w[2].find_first_not_of("0123456789") == std::string::npos &&
+                          w[2].size() <= 9;
+    const bool ok = w[0] == "comment" || w[0] == "obj_info" ||
+                    (w[0] == "format" && w.size() == 3) || (w[0] == "element" && count_ok) ||
+                    (w[0] == "property" && w.size() == 3 && kTypes.count(w[1]) != 0) ||
+                    (w[0] == "property" && w.size() == 5 && w[1] == "list" &&
+                     kTypes.count(w[2]) != 0 && kTypes.count(w[3]) != 0);
+    if (!ok) {
+      return where + " is malformed: '" + line.substr(0, 60) + "'";
+    }
+  }
+  return "the PLY header has no end_header line in its first " +
+         std::to_string(kMaxPlyHeaderBytes) + " bytes";
 }
 
-bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
-                 std::string* error) {
-  auto fail = [&](const std::string& message) {
-    *error = path + ": " + message;
-    return false;
-  };
-  if (!is_importable_mesh_path(path)) {
-    return fail("unsupported mesh format (expected a .obj, .stl or .ply file)");
-  }
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    return fail("no such file");
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return fail("not a regular file");
-  }
-  if (!std::ifstream(path, std::ios::binary).is_open()) {
-    return fail("cannot be opened for reading");
-  }
+// Joining identical vertices is not among the read flags: assimp's join compares positions,
+// and a NaN compares equal to anything there, so a NaN vertex would be merged away before the
+// finite check. join_vertices() runs it after that check.
+constexpr unsigned kImportFlags =
+    aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure;
 
-  Assimp::Importer importer;
-  // Keep positions only, so JoinIdenticalVertices joins by position.
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  // Joining comes second: assimp's join compares positions, and a NaN compares equal to
-  // anything there, so a NaN vertex would be merged away before the finite check below.
-  const unsigned flags =
-      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
-  if (scene != nullptr) {
-    for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
-      const aiMesh* m = scene->mMeshes[i];
-      for (unsigned v = 0; m != nullptr && v < m->mNumVertices; ++v) {
-        const aiVector3D& p = m->mVertices[v];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-          return fail("vertex " + format_point(Vec3d{p.x, p.y, p.z}) +
-                      " has a NaN or infinite coordinate");
-        }
+/// Keep positions only, so JoinIdenticalVertices joins by position.
+void configure_importer(Assimp::Importer* importer) {
+  importer->SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+}
+
+/// Refuses NaN and infinite positions, then joins identical vertices (see kImportFlags).
+/// Returns the joined scene, or nullptr with *problem set (or with assimp's error string).
+const aiScene* join_vertices(Assimp::Importer* importer, const aiScene* scene,
+                             std::string* problem) {
+  if (scene == nullptr) {
+    return nullptr;
+  }
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* m = scene->mMeshes[i];
+    for (unsigned v = 0; m != nullptr && v < m->mNumVertices; ++v) {
+      const aiVector3D& p = m->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        *problem =
+            "vertex " + format_point(Vec3d{p.x, p.y, p.z}) + " has a NaN or infinite coordinate";
+        return nullptr;
       }
     }
-    scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  }
+  try {
+    return importer->ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  } catch (const std::exception& e) {  // assimp's assertions throw (see aiAssertViolation)
+    *problem = std::string("cannot be read as a mesh: ") + e.what();
+    return nullptr;
+  }
+}
+
+/// The checks and the conversion after assimp has read a file (or memory).
+template <class Fail>
+bool convert_scene(Assimp::Importer* importer, const aiScene* read, const ImportOptions& options,
+                   MeshData* mesh, const Fail& fail) {
+  std::string problem;
+  const aiScene* scene = join_vertices(importer, read, &problem);
+  if (!problem.empty()) {
+    return fail(problem);
   }
   if (scene == nullptr) {
-    std::string why = importer.GetErrorString();
+    std::string why = importer->GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');  // one line
     while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back())) != 0) {
       why.pop_back();
@@ -226,6 +289,84 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
   }
   *mesh = std::move(result);
   return true;
+}
+
+}  // namespace
+
+bool is_importable_mesh_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".stl" || ext == ".ply";
+}
+
+bool import_mesh(const std::string& path, const ImportOptions& options, MeshData* mesh,
+                 std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = path + ": " + message;
+    return false;
+  };
+  if (!is_importable_mesh_path(path)) {
+    return fail("unsupported mesh format (expected a .obj, .stl or .ply file)");
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    return fail("no such file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return fail("not a regular file");
+  }
+  if (!std::ifstream(path, std::ios::binary).is_open()) {
+    return fail("cannot be opened for reading");
+  }
+
+  if (lower_extension(path) == ".ply") {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> head(kMaxPlyHeaderBytes);
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    const std::string problem = ply_header_problem(head.data(), static_cast<size_t>(in.gcount()));
+    if (!problem.empty()) {
+      return fail(problem);
+    }
+  }
+  Assimp::Importer importer;
+  configure_importer(&importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, kImportFlags);
+  } catch (const std::exception& e) {
+    return fail(std::string("cannot be read as a mesh: ") + e.what());
+  }
+  return convert_scene(&importer, scene, options, mesh, fail);
+}
+
+bool import_mesh_from_memory(const void* data, size_t size, const std::string& format,
+                             const std::string& name, const ImportOptions& options, MeshData* mesh,
+                             std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = name + ": " + message;
+    return false;
+  };
+  if (format != "obj" && format != "stl" && format != "ply") {
+    return fail("unsupported mesh format '" + format + "' (expected obj, stl or ply)");
+  }
+  if (data == nullptr || size == 0) {
+    return fail("empty mesh data");
+  }
+  if (format == "ply") {
+    const std::string problem = ply_header_problem(static_cast<const char*>(data), size);
+    if (!problem.empty()) {
+      return fail(problem);
+    }
+  }
+  Assimp::Importer importer;
+  configure_importer(&importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFileFromMemory(data, size, kImportFlags, format.c_str());
+  } catch (const std::exception& e) {
+    return fail(std::string("cannot be read as a mesh: ") + e.what());
+  }
+  return convert_scene(&importer, scene, options, mesh, fail);
 }
 
 }  // namespace fxr::scene
