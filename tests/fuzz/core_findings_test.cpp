@@ -1,7 +1,6 @@
-// Core bugs the fuzz targets found, as failing tests for whoever owns the core
-// (firmware/core/include/fxr). They are DISABLED_ so the suite stays green until the fix
-// lands; run them with --gtest_also_run_disabled_tests, and drop the prefix with the fix
-// (and set kAvoidKnownCoreFindings in raster_core_fuzz.cpp to false).
+// Core bugs the fuzz targets found, kept as regression tests after their fixes. A new finding
+// goes in as a DISABLED_ test until its fix lands, with kAvoidKnownCoreFindings in
+// raster_core_fuzz.cpp steering the fuzzer around it meanwhile.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -16,7 +15,7 @@ namespace {
 // vertices in the full 32-bit range). Mathematically -w = 2^31 > every int32 x, y, so the
 // vertex is outside the left, right, bottom and top planes; with the wrap-around the left and
 // bottom bits come out clear. The fix is to negate in 64 bits (x < -int64_t{w}).
-TEST(CoreFindings, DISABLED_ClipOutcodeOfTheMostNegativeW) {
+TEST(CoreFindings, ClipOutcodeOfTheMostNegativeW) {
   const fxr::Viewport vp = fxr::make_viewport(64, 48);
   fxr::ClipVertex v{};
   v.w = INT32_MIN;

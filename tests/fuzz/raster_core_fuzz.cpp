@@ -31,7 +31,7 @@ constexpr size_t kGuard = 32;  // canary bytes before and after every buffer
 
 /// Inputs that reach core bugs already reported (README.md, "Findings") are steered around
 /// them, so the search keeps looking for new ones; set to false to reproduce them.
-constexpr bool kAvoidKnownCoreFindings = true;
+constexpr bool kAvoidKnownCoreFindings = false;  // finding 1 is fixed
 
 /// One byte per pixel counting the core's stores: coverage counts for watertightness.
 struct CountFormat {

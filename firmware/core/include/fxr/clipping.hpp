@@ -90,9 +90,11 @@ constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
   for (int p = 0; p < kClipPlaneCount; ++p) {
     code = static_cast<uint16_t>(code | (plane_distance(v, vp, p) < 0 ? 1u << p : 0u));
   }
+  // -w in 64 bits: for w = INT32_MIN it is 2^31, which int32_t cannot hold.
+  const int64_t minus_w = -int64_t{v.w};
   const uint32_t outside =
-      (v.x < -v.w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
-      (v.y < -v.w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
+      (v.x < minus_w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
+      (v.y < minus_w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
   code = static_cast<uint16_t>(code | outside);
   return code;
 }
