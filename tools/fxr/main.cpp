@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_command.hpp"
 #include "compare_command.hpp"
 #include "convert_command.hpp"
 #include "format_dispatch.hpp"
@@ -254,6 +255,35 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   return cmd;
 }
 
+CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Render a scene N times into memory only and print counts (for callgrind)");
+  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, demo) or a .json file")
+      ->required();
+  cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
+      ->check(CLI::Range(1, 100000).description(""))
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--first-frame", o->first_frame, "Animation frame to start at")->type_name("K");
+  cmd->add_option("--size", o->size, "Override the scene's frame size")
+      ->check(kFrameSizeCheck)
+      ->type_name("WxH");
+  cmd->add_option("--shading", o->shading, "Override the scene's shading model")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
+      ->type_name("flat|gouraud|phong");
+  cmd->add_option("--format", o->format, "Pixel format of the band buffers")
+      ->check(CLI::IsMember(format_names()).description(""))
+      ->type_name("F")
+      ->capture_default_str();
+  cmd->add_flag("--dither", o->dither, "Ordered 8x8 Bayer dithering");
+  cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
+  cmd->add_option("--band-height", o->band_height, "Render in bands of N rows (default: whole)")
+      ->check(CLI::Range(1, 2048).description(""))
+      ->type_name("N");
+  cmd->add_flag("--hash", o->hash, "Print a hash of every band's bytes (costs instructions)");
+  return cmd;
+}
+
 /// Both texts were validated by CLI11, so these conversions cannot fail.
 void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_frame_size(raw.size, size));
@@ -277,6 +307,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* convert_cmd = add_convert(app, &convert_options);
   fxr::tools::CompareOptions compare_options;
   CLI::App* compare_cmd = add_compare(app, &compare_options);
+  fxr::tools::BenchOptions bench_options;
+  CLI::App* bench_cmd = add_bench(app, &bench_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -296,6 +328,9 @@ int run_cli(int argc, char** argv) {
   }
   if (compare_cmd->parsed()) {
     return fxr::tools::run_compare(compare_options, std::cout, std::cerr);
+  }
+  if (bench_cmd->parsed()) {
+    return fxr::tools::run_bench(bench_options, std::cout, std::cerr);
   }
   if (convert_cmd->parsed()) {
     return fxr::tools::run_convert(convert_options, std::cout, std::cerr);

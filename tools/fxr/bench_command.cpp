@@ -1,0 +1,161 @@
+#include "bench_command.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "format_dispatch.hpp"
+#include "frame_assembly.hpp"
+#include "frame_size.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/scene_renderer.hpp"
+#include "scene_source.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// FNV-1a over bytes, 64-bit: a frame fingerprint that needs no library.
+class Fnv1a {
+ public:
+  void add(const uint8_t* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      h_ = (h_ ^ p[i]) * 0x100000001B3ull;
+    }
+  }
+  uint64_t value() const { return h_; }
+
+ private:
+  uint64_t h_ = 0xCBF29CE484222325ull;
+};
+
+struct BenchCounts {
+  RasterStats stats;
+  uint64_t bands = 0;
+  std::size_t colour_bytes = 0;  ///< one band's colour planes
+  std::size_t depth_bytes = 0;   ///< one band's D16 buffer
+  Fnv1a hash;
+};
+
+/// N frames of the scene, each band rendered into the same band buffers (what a firmware
+/// with one band buffer does before it sends the band to the panel).
+template <class Format>
+void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t band_rows,
+                  scene::SceneRenderer* renderer, BenchCounts* counts) {
+  const int32_t width = fixed.desc().width;
+  const int32_t height = fixed.desc().height;
+  BandBuffers<Format> band(width, band_rows);
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    counts->colour_bytes += std::size_t{Format::row_bytes(width, p)} * band_rows;
+  }
+  counts->depth_bytes = sizeof(uint16_t) * static_cast<std::size_t>(width) * band_rows;
+  for (uint32_t i = 0; i < o.frames; ++i) {
+    renderer->prepare(o.first_frame + i);
+    for (int32_t y0 = 0; y0 < height; y0 += band_rows) {
+      const int32_t rows = std::min(band_rows, height - y0);
+      const RenderTarget<Format, DepthD16> target = band.target(width, height, y0, rows);
+      renderer->draw_band(target, &counts->stats);
+      ++counts->bands;
+      if (o.hash) {
+        for (int p = 0; p < Format::kPlanes; ++p) {
+          counts->hash.add(target.plane[p], std::size_t{target.plane_stride[p]} * rows);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
+  auto fail = [&err](const std::string& message) {
+    err << "fxr bench: " << message << "\n";
+    return 1;
+  };
+  if (o.frames == 0) {
+    return fail("--frames must be at least 1");
+  }
+  FormatId format{};
+  if (!parse_format(o.format, &format)) {
+    return fail("unknown format '" + o.format + "'");
+  }
+  scene::Scene desc;
+  const Status loaded = load_scene_by_name(o.scene, &desc);
+  if (!loaded.ok()) {
+    return fail(loaded.message());
+  }
+  if (!o.size.empty()) {
+    FrameSize size;
+    if (!parse_frame_size(o.size, &size)) {
+      return fail("expected --size WxH with each side 1..2048, got '" + o.size + "'");
+    }
+    desc.width = size.width;
+    desc.height = size.height;
+  }
+  if (!o.shading.empty()) {
+    if (o.shading != "flat" && o.shading != "gouraud" && o.shading != "phong") {
+      return fail("--shading must be flat, gouraud or phong, got '" + o.shading + "'");
+    }
+    desc.shading = o.shading == "flat"    ? ShadeModel::kFlat
+                   : o.shading == "phong" ? ShadeModel::kPhong
+                                          : ShadeModel::kGouraud;
+  }
+  desc.perspective_correct = desc.perspective_correct || o.perspective_correct;
+  if (o.band_height < 0) {
+    return fail("--band-height must be positive");
+  }
+  scene::FixedScene fixed;
+  std::string error;
+  if (!fixed.load(desc, &error)) {
+    return fail(o.scene + ": " + error);
+  }
+  const int32_t band_rows =
+      o.band_height <= 0 ? desc.height : std::min<int32_t>(o.band_height, desc.height);
+  scene::SceneRenderer renderer(fixed);
+  BenchCounts counts;
+  dispatch_format(format, o.dither, [&](auto tag) {
+    using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+    bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+  });
+
+  uint64_t submitted = 0;
+  std::size_t vertices = 0;
+  for (const scene::FixedObject& obj : fixed.objects()) {
+    submitted += obj.mesh.indices.size() / 3;
+    vertices += obj.mesh.positions.size();
+  }
+  // Working memory the caller owns: one band's colour and depth, the vertex stage's output.
+  const std::size_t scratch = vertices * sizeof(ShadedVertex);
+  const double frames = o.frames;
+  const RasterStats& s = counts.stats;
+  out << "scene " << desc.name << "\n"
+      << "size " << desc.width << "x" << desc.height << "\n"
+      << "format " << o.format << (o.dither ? " dithered" : "") << " depth D16\n"
+      << "band_rows " << band_rows << "\n"
+      << "frames " << o.frames << "\n"
+      << "bands_per_frame " << counts.bands / o.frames << "\n"
+      << "triangles_submitted_per_frame " << submitted
+      << "\n"
+      // Counted per band: a triangle that spans k bands is set up (and counted) k times.
+      << "triangles_drawn_per_frame " << s.drawn / frames << "\n"
+      << "triangles_culled_per_frame " << s.culled / frames << "\n"
+      << "triangles_degenerate_per_frame " << s.degenerate / frames << "\n"
+      << "triangles_off_target_per_frame " << s.outside_target / frames << "\n"
+      << "covered_px_per_frame " << s.fragments / frames << "\n"
+      << "written_px_per_frame " << s.written / frames << "\n"
+      << "memory_colour_band_bytes " << counts.colour_bytes << "\n"
+      << "memory_depth_band_bytes " << counts.depth_bytes << "\n"
+      << "memory_vertex_scratch_bytes " << scratch << "\n"
+      << "memory_working_bytes " << counts.colour_bytes + counts.depth_bytes + scratch << "\n";
+  if (o.hash) {
+    char text[17];
+    static const char kHex[] = "0123456789abcdef";
+    for (int i = 0; i < 16; ++i) {
+      text[i] = kHex[(counts.hash.value() >> (60 - 4 * i)) & 15u];
+    }
+    text[16] = '\0';
+    out << "hash " << text << "\n";
+  }
+  return 0;
+}
+
+}  // namespace fxr::tools
