@@ -66,10 +66,37 @@ constexpr int64_t pow_unit(int64_t x, uint32_t n) {
 /// Q16.16 * Q16.16 -> Q16.16.
 constexpr int64_t mul_q16(int64_t a, int64_t b) { return shift_round(a * b, 16); }
 
+/// What stays the same for every vertex of a draw: Blinn's half vector H of a directional
+/// light when the viewer is at infinity (L and V are then constants). Computed once by
+/// make_lighting_cache, used by light_vertex for the first kLights lights.
+struct LightingCache {
+  static constexpr uint32_t kLights = 8;
+  Unit3 half[kLights] = {};
+  bool has_half[kLights] = {};
+};
+
+constexpr LightingCache make_lighting_cache(const LightingModel& model) {
+  LightingCache cache;
+  if (model.specular != SpecularModel::kBlinn || !model.viewer_at_infinity) {
+    return cache;
+  }
+  for (uint32_t i = 0; i < model.light_count && i < LightingCache::kLights; ++i) {
+    const Light& light = model.lights[i];
+    if (light.type == LightType::kDirectional) {
+      const Unit3& l = light.to_light;
+      // The same expression light_vertex evaluates, with V = (0, 0, 1).
+      cache.half[i] = normalize_raw(int64_t{l.x}, int64_t{l.y}, int64_t{l.z} + kOneQ30);
+      cache.has_half[i] = true;
+    }
+  }
+  return cache;
+}
+
 /// The lit colour of a surface point P with unit normal N (view space), as Q8.8 channels
-/// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power.
+/// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power
+/// (one fewer with a cache from make_lighting_cache: the same values, computed once).
 inline void light_vertex(const LightingModel& model, const Material& mat, const Vec3& p,
-                         const Unit3& n, ChannelQ8_8 out[3]) {
+                         const Unit3& n, ChannelQ8_8 out[3], const LightingCache* cache = nullptr) {
   int64_t sum[3];  // Q2.30
   for (int c = 0; c < 3; ++c) {
     sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) * (int64_t{1} << 14);
@@ -97,7 +124,10 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
     }
     int64_t spec_base = 0;
     if (model.specular == SpecularModel::kBlinn) {
-      const Unit3 h = normalize_raw(int64_t{l.x} + v.x, int64_t{l.y} + v.y, int64_t{l.z} + v.z);
+      const Unit3 h =
+          cache != nullptr && i < LightingCache::kLights && cache->has_half[i]
+              ? cache->half[i]
+              : normalize_raw(int64_t{l.x} + v.x, int64_t{l.y} + v.y, int64_t{l.z} + v.z);
       spec_base = dot_unit(n, h);
     } else {
       // R = 2 (N.L) N - L, a unit vector when N and L are.

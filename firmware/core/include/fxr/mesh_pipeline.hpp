@@ -55,6 +55,9 @@ void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
                     ShadedVertex* out) {
   const Mat4 normal_matrix = mat4_normal_matrix(draw.model_view);
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
+  const LightingCache cache = lit && draw.shade == ShadeModel::kGouraud
+                                  ? make_lighting_cache(*draw.lighting)
+                                  : LightingCache{};
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     ShadedVertex& sv = out[i];
     const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
@@ -63,7 +66,7 @@ void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
     const Unit3 n = transform_normal(normal_matrix, mesh.normals[i]);
     ChannelQ8_8 colour[3] = {65280, 65280, 65280};
     if (lit && draw.shade == ShadeModel::kGouraud) {
-      light_vertex(*draw.lighting, *draw.material, view, n, colour);
+      light_vertex(*draw.lighting, *draw.material, view, n, colour, &cache);
     }
     sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2], n, view};
     sv.outcode = clip_outcode(sv.clip, vp);
@@ -209,6 +212,9 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   // screen (y down, shown top row first); back faces look clockwise.
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
   state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
+  if (!target.valid()) {
+    return;  // every triangle would be refused before setup, and counted nowhere
+  }
   for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
     const uint16_t i0 = mesh.indices[3 * t];
     const uint16_t i1 = mesh.indices[3 * t + 1];
@@ -222,6 +228,24 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     if ((a.outcode & b.outcode & c.outcode) != 0) {
       continue;  // all three outside the same plane
     }
+    const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
+    if (unclipped && detail::inside_guard_band(a.screen, S) &&
+        detail::inside_guard_band(b.screen, S) && detail::inside_guard_band(c.screen, S)) {
+      // Back faces and zero-area triangles end here, on the snapped positions, before any
+      // lighting or setup work: the same decision and count setup_triangle would make.
+      const int64_t area2 =
+          (int64_t{b.screen.x} - a.screen.x) * (int64_t{c.screen.y} - a.screen.y) -
+          (int64_t{c.screen.x} - a.screen.x) * (int64_t{b.screen.y} - a.screen.y);
+      const bool culled =
+          (state.cull == CullMode::kCw && area2 > 0) || (state.cull == CullMode::kCcw && area2 < 0);
+      if (area2 == 0 || culled) {
+        if (stats != nullptr) {
+          stats->degenerate += area2 == 0 ? 1u : 0u;
+          stats->culled += area2 == 0 ? 0u : 1u;
+        }
+        continue;
+      }
+    }
     ChannelQ8_8 face[3] = {0, 0, 0};
     if (draw.shade == ShadeModel::kFlat) {
       detail::light_face(draw, a.clip, b.clip, c.clip, face);
@@ -234,7 +258,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       }
       return v;
     };
-    if (((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0) {
+    if (unclipped) {
       const RasterVertex first = with_face_colour(a.screen);
       const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
       const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};

@@ -31,10 +31,10 @@ namespace detail {
 constexpr bool kHostLittleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
 
 inline void put_u16(uint8_t* p, uint32_t v, bool big_endian) {
-  const uint8_t hi = static_cast<uint8_t>(v >> 8);
-  const uint8_t lo = static_cast<uint8_t>(v);
-  p[0] = big_endian ? hi : lo;
-  p[1] = big_endian ? lo : hi;
+  // One 16-bit store (a byte pair where the target cannot store unaligned halfwords).
+  const uint16_t native = static_cast<uint16_t>(v);
+  const uint16_t word = big_endian == kHostLittleEndian ? __builtin_bswap16(native) : native;
+  __builtin_memcpy(p, &word, sizeof word);
 }
 
 inline uint32_t get_u16(const uint8_t* p, bool big_endian) {
@@ -52,6 +52,22 @@ template <bool kDither>
 constexpr uint32_t threshold_at(int32_t x, int32_t wy) {
   return kDither ? dither_threshold(x, wy) : kRoundThreshold;
 }
+
+/// RGB565's undithered fields of every 8-bit channel value, already shifted into place
+/// (field 0 red, 1 green, 2 blue): a pixel is three loads and two ORs (1.5 KB of flash).
+template <int kField>
+struct Rgb565FieldTable {
+  uint16_t v[256];
+  constexpr Rgb565FieldTable() : v{} {
+    for (uint32_t c = 0; c < 256; ++c) {
+      v[c] = static_cast<uint16_t>(kField == 0   ? quantize_channel<5>(c, kRoundThreshold) << 11
+                                   : kField == 1 ? quantize_channel<6>(c, kRoundThreshold) << 5
+                                                 : quantize_channel<5>(c, kRoundThreshold));
+    }
+  }
+};
+template <int kField>
+inline constexpr Rgb565FieldTable<kField> kRgb565Field{};
 
 }  // namespace detail
 
@@ -71,8 +87,15 @@ struct FormatRgb565 {
   }
   static void store(const PlaneRows& rows, int32_t x, int32_t wy, uint32_t r, uint32_t g,
                     uint32_t b) {
-    detail::put_u16(rows.row[0] + 2 * x, pack(r, g, b, detail::threshold_at<kDither>(x, wy)),
-                    kBigEndian);
+    uint32_t v = 0;
+    if constexpr (kDither) {
+      v = pack(r, g, b, dither_threshold(x, wy));
+    } else {
+      // Three loads of pre-shifted fields (1.5 KB of tables): pack(r, g, b, 127) exactly.
+      v = detail::kRgb565Field<0>.v[r & 255u] | detail::kRgb565Field<1>.v[g & 255u] |
+          detail::kRgb565Field<2>.v[b & 255u];
+    }
+    detail::put_u16(rows.row[0] + 2 * x, v, kBigEndian);
   }
   static Rgb8 load(const PlaneRows& rows, int32_t x) {
     const uint32_t v = detail::get_u16(rows.row[0] + 2 * x, kBigEndian);

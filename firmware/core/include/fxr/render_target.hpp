@@ -57,17 +57,79 @@ struct RenderTarget {
   }
 };
 
+namespace detail {
+
+/// Copy n bytes in 8-byte words (the compiler turns each fixed-size copy into loads and
+/// stores, or byte moves where unaligned words are not allowed; never a libc call at -O2
+/// on x86-64), then the tail.
+inline void copy_bytes_wordwise(uint8_t* dst, const uint8_t* src, uint32_t n) {
+  uint32_t i = 0;
+  for (; i + 32 <= n; i += 32) {  // four words per iteration: the loop overhead once
+    uint64_t w[4];
+    __builtin_memcpy(w, src + i, 32);
+    __builtin_memcpy(dst + i, w, 32);
+  }
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    __builtin_memcpy(&w, src + i, 8);
+    __builtin_memcpy(dst + i, &w, 8);
+  }
+  for (; i < n; ++i) {
+    dst[i] = src[i];
+  }
+}
+
+/// Set n values to v, four 16-bit or two 32-bit values per 8-byte store.
+template <typename T>
+void fill_values_wordwise(T* dst, uint32_t n, T v) {
+  static_assert(8 % sizeof(T) == 0, "value size must divide 8");
+  constexpr uint32_t kPerWord = 8 / sizeof(T);
+  T pattern[kPerWord];
+  for (uint32_t k = 0; k < kPerWord; ++k) {
+    pattern[k] = v;
+  }
+  uint64_t w;
+  __builtin_memcpy(&w, pattern, 8);
+  uint32_t i = 0;
+  for (; i + 4 * kPerWord <= n; i += 4 * kPerWord) {  // four words per iteration
+    __builtin_memcpy(dst + i, &w, 8);
+    __builtin_memcpy(dst + i + kPerWord, &w, 8);
+    __builtin_memcpy(dst + i + 2 * kPerWord, &w, 8);
+    __builtin_memcpy(dst + i + 3 * kPerWord, &w, 8);
+  }
+  for (; i + kPerWord <= n; i += kPerWord) {
+    __builtin_memcpy(dst + i, &w, 8);
+  }
+  for (; i < n; ++i) {
+    dst[i] = v;
+  }
+}
+
+}  // namespace detail
+
 /// Fill the band with one colour (through the format, so dithering applies by position)
 /// and set every depth value to `depth_clear` (the far value kMax by default).
-/// Cost: one store per pixel.
+/// How: a pixel's bytes depend on its window row only through the 8x8 dither matrix
+/// (wy & 7), so the band's first 8 rows are stored pixel by pixel through the format and
+/// every later row is a copy of the row 8 above it, in 8-byte words; depth is filled with
+/// 8-byte words holding 4 (D16) or 2 (D24) values. Cost: 8 rows of per-pixel stores, then
+/// about one load and one store per 8 bytes.
 template <class Format, class Depth>
 void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
                   uint32_t depth_clear = Depth::kMax) {
   if (!t.valid()) {
     return;
   }
+  constexpr int32_t kDitherPeriod = 8;
   for (int32_t row = 0; row < t.band_rows; ++row) {
     const PlaneRows rows = t.rows_at(row);
+    if (row >= kDitherPeriod) {
+      const PlaneRows above = t.rows_at(row - kDitherPeriod);
+      for (int p = 0; p < Format::kPlanes; ++p) {
+        detail::copy_bytes_wordwise(rows.row[p], above.row[p], Format::row_bytes(t.frame_width, p));
+      }
+      continue;
+    }
     const int32_t wy = t.band_y0 + row;
     for (int32_t x = 0; x < t.frame_width; ++x) {
       Format::store(rows, x, wy, colour.r, colour.g, colour.b);
@@ -78,13 +140,11 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
     if (Format::row_bytes(t.frame_width + 1, 0) == Format::row_bytes(t.frame_width, 0)) {
       Format::store(rows, t.frame_width, wy, colour.r, colour.g, colour.b);
     }
-    if constexpr (Depth::kEnabled) {
-      typename Depth::value_type* d =
-          t.depth + static_cast<uint32_t>(row) * static_cast<uint32_t>(t.frame_width);
-      for (int32_t x = 0; x < t.frame_width; ++x) {
-        d[x] = static_cast<typename Depth::value_type>(depth_clear);
-      }
-    }
+  }
+  if constexpr (Depth::kEnabled) {
+    detail::fill_values_wordwise(
+        t.depth, static_cast<uint32_t>(t.band_rows) * static_cast<uint32_t>(t.frame_width),
+        static_cast<typename Depth::value_type>(depth_clear));
   }
 }
 

@@ -35,6 +35,16 @@ constexpr int kVaryingFracBits = 8;
 
 namespace detail {
 
+/// uint32_t when true, uint64_t otherwise (no <type_traits> in a freestanding build).
+template <bool kNarrow>
+struct conditional_int {
+  using type = uint32_t;
+};
+template <>
+struct conditional_int<false> {
+  using type = uint64_t;
+};
+
 /// Clamp a Q.16 value to [0, max] after rounding to an integer (nearest, ties up).
 inline uint32_t round_q16_clamped(int64_t v, uint32_t max) {
   const int64_t i = (v + (int64_t{1} << 15)) >> 16;
@@ -75,6 +85,8 @@ inline bool covered_span(const TriangleSetup& t, int32_t iy, int32_t clip_lo, in
 /// Gouraud: colour planes evaluated at the span start, stepped by d/dx along the span.
 template <int S>
 struct GouraudShading {
+  static constexpr bool kAffineColour = true;  ///< colour is r, g, b stepped by t.*.ddx
+  static constexpr bool kInterpolatesColour = true;
   const TriangleSetup& t;
   int64_t r = 0;
   int64_t g = 0;
@@ -94,10 +106,16 @@ struct GouraudShading {
     g += t.g.ddx;
     b += t.b.ddx;
   }
+  int64_t start(int c) const { return c == 0 ? r : c == 1 ? g : b; }
+  int64_t gradient(int c) const { return c == 0 ? t.r.ddx : c == 1 ? t.g.ddx : t.b.ddx; }
+  const AttributePlane* plane(int c) const { return c == 0 ? &t.r : c == 1 ? &t.g : &t.b; }
+  int64_t constant(int /*c*/) const { return 0; }
 };
 
 /// Flat: one colour for the whole triangle (the provoking vertex's).
 struct FlatShading {
+  static constexpr bool kAffineColour = true;
+  static constexpr bool kInterpolatesColour = false;
   uint32_t rgb[3];
   void begin_span(int64_t, int64_t, int64_t, int64_t) {}
   void colour(uint32_t out[3]) const {
@@ -106,12 +124,18 @@ struct FlatShading {
     out[2] = rgb[2];
   }
   void step() {}
+  // As a Q.16 value that rounds to the channel, with a zero gradient.
+  int64_t start(int c) const { return int64_t{rgb[c]} << 16; }
+  int64_t gradient(int /*c*/) const { return 0; }
+  const AttributePlane* plane(int /*c*/) const { return nullptr; }
+  int64_t constant(int c) const { return int64_t{rgb[c]} << 16; }
 };
 
 /// N further varyings (e.g. normals for Phong shading) interpolated like colour and handed
 /// to a shader functor per pixel, which returns the colour.
 template <int S, int N, class Shader>
 struct VaryingShading {
+  static constexpr bool kAffineColour = false;
   const TriangleSetup& t;
   const AttributePlane* planes;  // N planes, values carry kVaryingFracBits extra bits
   const Shader& shader;
@@ -135,6 +159,310 @@ struct VaryingShading {
   }
 };
 
+/// A Q.16 value stepped along a span of n pixels, rounded (ties up) to [0, max] at each
+/// pixel. When both ends of the span round inside [0, max] without clamping, so does every
+/// pixel between them (the value is affine along the span), and the value biased by 1/2
+/// fits `Int`: the pixel's integer is then one shift of the biased value, exactly what
+/// round_q16_clamped gives. `Int` is uint32_t when (max + 1) * 2^16 <= 2^32.
+template <typename Int>
+struct UnclampedRamp {
+  Int biased;
+  Int step;
+  /// False when the span needs the clamped path (or a gradient is too steep to check).
+  static bool make(int64_t start, int64_t gradient, int32_t n, uint32_t max, UnclampedRamp* out) {
+    constexpr int64_t kSteep = int64_t{1} << 40;  // n < 2^12: n * gradient < 2^52
+    if (gradient <= -kSteep || gradient >= kSteep) {
+      return false;
+    }
+    const int64_t limit = (int64_t{max} + 1) << 16;  // biased values in [0, limit)
+    const int64_t first = start + (int64_t{1} << 15);
+    const int64_t last = first + int64_t{n - 1} * gradient;
+    if (first < 0 || first >= limit || last < 0 || last >= limit) {
+      return false;
+    }
+    out->biased = static_cast<Int>(first);
+    out->step = static_cast<Int>(gradient);  // modular: exact while the value stays in range
+    return true;
+  }
+  uint32_t value() const { return static_cast<uint32_t>(biased >> 16); }
+  void advance() { biased += step; }
+};
+
+/// The span loop of affine colour (Gouraud, flat) with depth test LESS (or no depth) when
+/// no value needs clamping: per pixel one depth compare, the format store and four adds.
+/// Returns false (having written nothing) when the span must take the general loop.
+template <class Shading, class Format, class Depth>
+bool scan_span_fast(const RasterState& state, const Shading& shading, const AttributePlane& zp,
+                    int64_t z, const PlaneRows& rows, typename Depth::value_type* depth_row,
+                    int32_t iy, int32_t lo, int32_t hi, uint32_t* written) {
+  using Ramp = UnclampedRamp<uint32_t>;
+  const int32_t n = hi - lo + 1;
+  Ramp r{};
+  Ramp g{};
+  Ramp b{};
+  if (!Ramp::make(shading.start(0), shading.gradient(0), n, 255, &r) ||
+      !Ramp::make(shading.start(1), shading.gradient(1), n, 255, &g) ||
+      !Ramp::make(shading.start(2), shading.gradient(2), n, 255, &b)) {
+    return false;
+  }
+  uint32_t count = 0;
+  if constexpr (Depth::kEnabled) {
+    static_assert(Depth::kMax <= 0xFFFFu || sizeof(typename Depth::value_type) == 4,
+                  "depth ramp type");
+    using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+    UnclampedRamp<DepthInt> zr{};
+    if (state.depth_func != DepthFunc::kLess || !state.depth_write ||
+        !UnclampedRamp<DepthInt>::make(z, zp.ddx, n, Depth::kMax, &zr)) {
+      return false;
+    }
+    for (int32_t ix = lo; ix <= hi; ++ix) {
+      const uint32_t zi = zr.value();
+      if (zi < depth_row[ix]) {
+        depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+        Format::store(rows, ix, iy, r.value(), g.value(), b.value());
+        ++count;
+      }
+      zr.advance();
+      r.advance();
+      g.advance();
+      b.advance();
+    }
+  } else {
+    static_cast<void>(state);
+    static_cast<void>(zp);
+    static_cast<void>(z);
+    static_cast<void>(depth_row);
+    for (int32_t ix = lo; ix <= hi; ++ix) {
+      Format::store(rows, ix, iy, r.value(), g.value(), b.value());
+      r.advance();
+      g.advance();
+      b.advance();
+    }
+    count = static_cast<uint32_t>(n);
+  }
+  *written += count;
+  return true;
+}
+
+/// One edge's column bound along the rows of a triangle: q = floor(e0 / d), r = e0 - q d
+/// for d = |a| 2^S, where e0 is E - bias at the centre of column 0 of the current row; a
+/// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r.
+/// kind is the sign of a (0: a horizontal edge, which only tests e0 >= 0).
+struct EdgeWalk {
+  int64_t q = 0;
+  int64_t r = 0;
+  int64_t d = 1;
+  int64_t dq = 0;
+  int64_t dr = 0;
+  int64_t e0 = 0;
+  int64_t de0 = 0;
+  int kind = 0;
+  template <int S>
+  void begin(const EdgeFunction& e, int64_t first_y) {
+    const int64_t half = int64_t{1} << (S - 1);
+    e0 = e.a * half + e.b * first_y + e.c - e.bias;
+    de0 = e.b * (int64_t{1} << S);
+    kind = e.a > 0 ? 1 : e.a < 0 ? -1 : 0;
+    if (kind != 0) {
+      d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
+      q = floor_div_pos(e0, d);
+      r = e0 - q * d;
+      dq = floor_div_pos(de0, d);
+      dr = de0 - dq * d;
+    }
+  }
+  void next_row() {
+    e0 += de0;
+    q += dq;
+    r += dr;
+    if (r >= d) {
+      r -= d;
+      ++q;
+    }
+  }
+};
+
+/// A plane on the direct path, evaluated at the start of each row's span from a per-row
+/// accumulator: at_v0 + round((ddx * X + row)/2^S) with row = ddy * (Y - y0) - ddx * x0,
+/// the same integer as evaluate_attribute's ddx * (X - x0) + ddy * (Y - y0) (each term
+/// < 2^60 for |gradient| < 2^40 and coordinates in the guard band, the sum < 2^61).
+struct DirectRamp {
+  int64_t at_v0 = 0;
+  int64_t ddx = 0;
+  int64_t row = 0;
+  int64_t row_step = 0;
+  template <int S>
+  void begin(const AttributePlane& p, int32_t x0, int32_t y0, int64_t first_y) {
+    at_v0 = p.at_v0;
+    ddx = p.ddx;
+    row = p.ddy * (first_y - y0) - p.ddx * x0;
+    row_step = p.ddy * (int64_t{1} << S);
+  }
+  /// The plane's value at span start X, biased by 1/2 so rounding is a shift.
+  template <int S>
+  int64_t biased_at(int64_t X) const {
+    return at_v0 + shift_round(ddx * X + row, S) + (int64_t{1} << 15);
+  }
+  void next_row() { row += row_step; }
+};
+
+/// Largest Q.16 value at a vertex for which no pixel of the triangle needs clamping to
+/// [0, max]: on the direct path a covered centre's value is within 2^12 + 1 units of the
+/// exact plane (gradients rounded to 1/2 unit, |X - x0|, |Y - y0| < 2^12 px; see
+/// evaluate_attribute), and the exact plane lies between the vertex values; so values in
+/// [0, (max + 1/2) * 2^16 - 2^12 - 2) round without clamping (and 0 - 2^12 - 1 > -2^15).
+constexpr int64_t unclamped_vertex_limit(uint32_t max) {
+  return ((int64_t{max} << 16) + (int64_t{1} << 15)) - (int64_t{1} << 12) - 2;
+}
+
+inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
+  const int64_t a1 = p.at_v0 + p.d1;
+  const int64_t a2 = p.at_v0 + p.d2;
+  const int64_t limit = unclamped_vertex_limit(max);
+  return p.direct && p.at_v0 >= 0 && a1 >= 0 && a2 >= 0 && p.at_v0 < limit && a1 < limit &&
+         a2 < limit;
+}
+
+/// The scan loop of a triangle whose values never need clamping (checked once from its
+/// vertices), for affine colour and depth test LESS with writes (or no depth): per row the
+/// exact span from incrementally stepped edge values and the four planes at its start; per
+/// pixel one compare, the store and four adds. Same bytes as the general loop. Returns
+/// false, having drawn nothing, when the triangle does not qualify.
+template <int S, class Shading, class Format, class Depth>
+bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                             const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
+  using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+  if constexpr (Depth::kEnabled) {
+    if (state.depth_func != DepthFunc::kLess || !state.depth_write ||
+        !plane_unclamped(t.z, Depth::kMax)) {
+      return false;
+    }
+  }
+  if constexpr (Shading::kInterpolatesColour) {
+    for (int c = 0; c < 3; ++c) {
+      if (!plane_unclamped(*shading.plane(c), 255)) {
+        return false;
+      }
+    }
+  }
+  const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
+  const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
+  const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
+  const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
+  const int64_t half = int64_t{1} << (S - 1);
+  const int64_t first_y = (int64_t{row_first} << S) + half;
+  // Per edge, the bound its inequality E(i) - bias >= 0 puts on the column i of a row:
+  // floor(e0 / |a 2^S|) with e0 the edge value at the centre of column 0, kept as quotient
+  // and remainder and stepped row by row (e0 grows by b 2^S) without a divide.
+  EdgeWalk walk[3];
+  for (int k = 0; k < 3; ++k) {
+    walk[k].begin<S>(t.edge[k], first_y);
+  }
+  constexpr int kRamps = (Depth::kEnabled ? 1 : 0) + (Shading::kInterpolatesColour ? 3 : 0);
+  constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
+  DirectRamp ramp[kRamps > 0 ? kRamps : 1];
+  if constexpr (Depth::kEnabled) {
+    ramp[0].template begin<S>(t.z, t.x0, t.y0, first_y);
+  }
+  if constexpr (Shading::kInterpolatesColour) {
+    for (int c = 0; c < 3; ++c) {
+      ramp[kColour0 + c].template begin<S>(*shading.plane(c), t.x0, t.y0, first_y);
+    }
+  }
+  int64_t constant[3] = {0, 0, 0};
+  for (int c = 0; c < 3; ++c) {
+    constant[c] = shading.constant(c) + (int64_t{1} << 15);
+  }
+  uint32_t fragments = 0;
+  uint32_t written = 0;
+  for (int32_t iy = row_first; iy <= row_last; ++iy) {
+    int64_t l = col_first;
+    int64_t h = col_last;
+    bool empty = false;
+    for (int k = 0; k < 3; ++k) {
+      EdgeWalk& w = walk[k];
+      if (w.kind > 0) {  // need i >= ceil(-e0 / step) = -floor(e0 / step)
+        l = -w.q > l ? -w.q : l;
+      } else if (w.kind < 0) {  // need i <= floor(e0 / -step)
+        h = w.q < h ? w.q : h;
+      } else if (w.e0 < 0) {
+        empty = true;
+      }
+      w.next_row();
+    }
+    if (empty || l > h) {
+      for (int i = 0; i < kRamps; ++i) {
+        ramp[i].next_row();
+      }
+      continue;
+    }
+    int64_t start[kRamps > 0 ? kRamps : 1];
+    const int64_t X = (l << S) + half;
+    for (int i = 0; i < kRamps; ++i) {
+      start[i] = ramp[i].template biased_at<S>(X);
+      ramp[i].next_row();
+    }
+    const int32_t lo = static_cast<int32_t>(l);
+    const int32_t hi = static_cast<int32_t>(h);
+    const int32_t band_row = iy - target.band_y0;
+    PlaneRows rows{};
+    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
+      rows.row[p] = target.plane[p] + static_cast<uint32_t>(band_row) * target.plane_stride[p];
+    }
+    fragments += static_cast<uint32_t>(hi - lo + 1);
+    // Biased Q.16 colour, < 2^24: uint32_t steps are exact (modular, the values stay in
+    // range); a flat triangle keeps its constants with zero steps.
+    uint32_t rgb[3];
+    uint32_t step[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c) {
+      if constexpr (Shading::kInterpolatesColour) {
+        rgb[c] = static_cast<uint32_t>(start[kColour0 + c]);
+        step[c] = static_cast<uint32_t>(ramp[kColour0 + c].ddx);
+      } else {
+        rgb[c] = static_cast<uint32_t>(constant[c]);
+      }
+    }
+    uint32_t r = rgb[0];
+    uint32_t g = rgb[1];
+    uint32_t b = rgb[2];
+    const uint32_t dr = step[0];
+    const uint32_t dg = step[1];
+    const uint32_t db = step[2];
+    if constexpr (Depth::kEnabled) {
+      typename Depth::value_type* depth_row =
+          target.depth +
+          static_cast<uint32_t>(band_row) * static_cast<uint32_t>(target.frame_width);
+      DepthInt z = static_cast<DepthInt>(start[0]);
+      const DepthInt dz = static_cast<DepthInt>(ramp[0].ddx);
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        const uint32_t zi = static_cast<uint32_t>(z >> 16);
+        if (zi < depth_row[ix]) {
+          depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+          Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+          ++written;
+        }
+        z += dz;
+        r += dr;
+        g += dg;
+        b += db;
+      }
+    } else {
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+        r += dr;
+        g += dg;
+        b += db;
+      }
+      written += static_cast<uint32_t>(hi - lo + 1);
+    }
+  }
+  if (stats != nullptr) {
+    stats->fragments += fragments;
+    stats->written += written;
+  }
+  return true;
+}
+
 /// The scan loop shared by every shading policy: exact spans, the incremental z-buffer,
 /// the format store.
 template <int S, class Shading, class Format, class Depth>
@@ -145,6 +473,11 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
   const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
   const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
   const int64_t half = int64_t{1} << (S - 1);
+  if constexpr (Shading::kAffineColour) {
+    if (scan_triangle_unclamped<S>(target, state, t, shading, stats)) {
+      return;
+    }
+  }
   uint32_t fragments = 0;
   uint32_t written = 0;
   for (int32_t iy = row_first; iy <= row_last; ++iy) {
@@ -159,7 +492,7 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
     const EdgeFunction& e2 = t.edge[2];
     const int64_t w1 = e1.a * X + e1.b * Y + e1.c;
     const int64_t w2 = e2.a * X + e2.b * Y + e2.c;
-    int64_t z = evaluate_attribute<S>(t.z, t, X, Y, w1, w2);
+    int64_t z = Depth::kEnabled ? evaluate_attribute<S>(t.z, t, X, Y, w1, w2) : 0;
     shading.begin_span(X, Y, w1, w2);
     const int32_t band_row = iy - target.band_y0;
     const PlaneRows rows = target.rows_at(band_row);
@@ -167,6 +500,13 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
         Depth::kEnabled ? target.depth + static_cast<uint32_t>(band_row) *
                                              static_cast<uint32_t>(target.frame_width)
                         : nullptr;
+    fragments += static_cast<uint32_t>(hi - lo + 1);
+    if constexpr (Shading::kAffineColour) {
+      if (scan_span_fast<Shading, Format, Depth>(state, shading, t.z, z, rows, depth_row, iy, lo,
+                                                 hi, &written)) {
+        continue;
+      }
+    }
     for (int32_t ix = lo; ix <= hi; ++ix) {
       bool pass = true;
       if constexpr (Depth::kEnabled) {
@@ -185,7 +525,6 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
       z += t.z.ddx;
       shading.step();
     }
-    fragments += static_cast<uint32_t>(hi - lo + 1);
   }
   if (stats != nullptr) {
     stats->fragments += fragments;
@@ -222,7 +561,7 @@ template <int S = kDefaultSubpixelBits, class Format, class Depth>
 TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                              RasterStats* stats = nullptr) {
-  TriangleSetup setup{};
+  TriangleSetup setup;  // filled by setup when it returns kDrawn, never read otherwise
   const TriangleResult result =
       detail::setup_for_target<S>(target, state, v0, v1, v2, &setup, stats);
   if (result != TriangleResult::kDrawn) {

@@ -112,8 +112,16 @@ inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2, const EdgeF
   auto clamp_gradient = [](int64_t g) {
     return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
   };
-  p.ddx = clamp_gradient(mul_div_round(p.d1 * e1.a + p.d2 * e2.a, int64_t{1} << S, area2));
-  p.ddy = clamp_gradient(mul_div_round(p.d1 * e1.b + p.d2 * e2.b, int64_t{1} << S, area2));
+  // round(num * 2^S / area2): one divide when num * 2^S stays below 2^62 (every colour and
+  // depth plane of a triangle inside the guard band but the steepest), else the exact
+  // 128-bit path; both give mul_div_round's value.
+  auto gradient = [area2](int64_t num) {
+    constexpr int64_t kFast = int64_t{1} << (62 - S);
+    return num > -kFast && num < kFast ? div_round_pos(num * (int64_t{1} << S), area2)
+                                       : mul_div_round(num, int64_t{1} << S, area2);
+  };
+  p.ddx = clamp_gradient(gradient(p.d1 * e1.a + p.d2 * e2.a));
+  p.ddy = clamp_gradient(gradient(p.d1 * e1.b + p.d2 * e2.b));
   // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
   // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
   constexpr int64_t kDirectLimit = int64_t{1} << 40;

@@ -119,9 +119,10 @@ constexpr Unit3 normalize_raw(int64_t x, int64_t y, int64_t z) {
   if (len == 0) {
     return Unit3{0, 0, 0};
   }
-  return Unit3{static_cast<int32_t>(mul_div_round(sx, kOneQ30, len)),
-               static_cast<int32_t>(mul_div_round(sy, kOneQ30, len)),
-               static_cast<int32_t>(mul_div_round(sz, kOneQ30, len))};
+  // |s| < 2^30, so s * 2^30 < 2^60: mul_div_round's value with one divide each.
+  return Unit3{static_cast<int32_t>(div_round_pos(sx * kOneQ30, len)),
+               static_cast<int32_t>(div_round_pos(sy * kOneQ30, len)),
+               static_cast<int32_t>(div_round_pos(sz * kOneQ30, len))};
 }
 
 constexpr Unit3 normalize(const Vec3& v) { return normalize_raw(v.x, v.y, v.z); }

@@ -116,6 +116,16 @@ constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
   return mul_div_round_magnitude(abs_u64(a), abs_u64(b), abs_u64(d), negative);
 }
 
+/// round(n / d) for d > 0 and |n| < 2^62, ties away from zero: mul_div_round(n, 1, d) with
+/// one divide and no wide product (the hot paths: gradients, normalization).
+constexpr int64_t div_round_pos(int64_t n, int64_t d) {
+  const int64_t q = n / d;  // truncates toward zero
+  const int64_t r = n % d;  // sign of n
+  const int64_t mag = r < 0 ? -r : r;
+  // Half away from zero: |r| >= d - |r| (no overflow), then one more unit away from zero.
+  return mag >= d - mag ? (n < 0 ? q - 1 : q + 1) : q;
+}
+
 /// round(n / d), ties away from zero, saturated; d == 0 as in mul_div_round.
 constexpr int64_t div_round(int64_t n, int64_t d) { return mul_div_round(n, 1, d); }
 
@@ -134,8 +144,32 @@ constexpr int64_t div_round_half_even(int64_t n, int64_t d) {
   return q;
 }
 
-/// floor(sqrt(n)), exact for every 64-bit n (bit-by-bit method, 32 iterations).
+/// floor(sqrt(n)), exact for every 64-bit n. Where a 64-bit divide is one instruction
+/// (64-bit hosts), Newton's iteration from an overestimate (at most 6 divides, each step
+/// decreasing while above the root); elsewhere the bit-by-bit method (32 iterations, no
+/// divide). Both return the same integer.
+constexpr uint64_t isqrt_floor_bitwise(uint64_t n);
 constexpr uint64_t isqrt_floor(uint64_t n) {
+#if UINTPTR_MAX > 0xFFFFFFFFu
+  if (n < 2) {
+    return n;
+  }
+  // x0 = 2^ceil(bits / 2) >= sqrt(n); then x_{k+1} = (x_k + n / x_k) / 2 while it shrinks.
+  uint64_t x = uint64_t{1} << ((bit_width_u64(n) + 1) / 2);
+  for (;;) {
+    const uint64_t y = (x + n / x) / 2;  // x <= 2^32, so x + n / x < 2^34: no overflow
+    if (y >= x) {
+      return x;
+    }
+    x = y;
+  }
+#else
+  return isqrt_floor_bitwise(n);
+#endif
+}
+
+/// floor(sqrt(n)) bit by bit (the reference method; no divide).
+constexpr uint64_t isqrt_floor_bitwise(uint64_t n) {
   uint64_t result = 0;
   uint64_t bit = uint64_t{1} << 62;
   while (bit > n) {
