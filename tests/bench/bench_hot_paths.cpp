@@ -97,8 +97,8 @@ struct TorusMesh {
         normals.push_back(n);
         // (R + r cos v) (cos u, sin u) and r sin v, Q1.30 -> Q16.16 with r = 0.4.
         auto q16 = [](int64_t q30) { return static_cast<int32_t>(q30 >> 14); };
-        positions.push_back(
-            fxr::Vec3{q16(cu + n.x * 2 / 5), q16(su + n.y * 2 / 5), q16(int64_t{n.z} * 2 / 5)});
+        positions.push_back(fxr::Vec3{q16(cu + int64_t{n.x} * 2 / 5),
+                                      q16(su + int64_t{n.y} * 2 / 5), q16(int64_t{n.z} * 2 / 5)});
       }
     }
   }
