@@ -23,7 +23,9 @@ set(FXR_FIRMWARE_INCLUDES
 
 function(fxr_add_firmware name)
   cmake_parse_arguments(PARSE_ARGV 1 FW "" "CPU;LINKER_SCRIPT" "SOURCES;DEFINES;INCLUDES")
-  if(NOT FXR_ARM_NONE_EABI_GXX OR NOT FXR_ARM_NONE_EABI_GCC)
+  # Cross builds (armhf, aarch64) skip the boards: the ELFs do not depend on the target, and
+  # their tests (tests/boards) run in the host build only (cmake/FxrCrossSkips.cmake).
+  if(CMAKE_CROSSCOMPILING OR NOT FXR_ARM_NONE_EABI_GXX OR NOT FXR_ARM_NONE_EABI_GCC)
     return()
   endif()
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS

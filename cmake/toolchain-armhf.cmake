@@ -16,6 +16,10 @@ set(FXR_CROSS_TRIPLE arm-linux-gnueabihf)
 set(CMAKE_C_COMPILER ${FXR_CROSS_TRIPLE}-gcc)
 set(CMAKE_CXX_COMPILER ${FXR_CROSS_TRIPLE}-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE ${FXR_CROSS_TRIPLE})
+# GCC notes on every std::vector of a struct with 64-bit members that their argument passing
+# changed in GCC 7.1 (-Wpsabi). Everything here is built by one compiler, so the ABI change
+# cannot bite; the notes only drown real diagnostics.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-psabi")
 
 # ctest (and add_test with a target name) runs target executables through qemu.
 set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-arm;-L;/usr/${FXR_CROSS_TRIPLE}")

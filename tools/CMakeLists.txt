@@ -26,6 +26,7 @@ add_library(fxr_cli STATIC
   fxr/scene_source.cpp
   fxr/convert_command.cpp
   fxr/compare_command.cpp
+  fxr/reference_frames.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
 target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)

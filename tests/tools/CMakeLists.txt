@@ -8,6 +8,7 @@ add_executable(fxr_tools_tests
   frame_renderer_test.cpp
   demo_scene_test.cpp
   cli_test.cpp
+  reference_flag_test.cpp
 )
 target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app GTest::gtest_main)
 

@@ -64,6 +64,12 @@ void add_format_options(CLI::App* cmd, RawOptions* raw, bool* dither) {
   cmd->add_flag("--dither", *dither, "Ordered 8x8 Bayer dithering (no effect on 8-bit formats)");
 }
 
+void add_reference_flag(CLI::App* cmd, bool* reference) {
+  cmd->add_flag("--reference", *reference,
+                "Draw with the double-precision reference (tools/reference), whole frame; "
+                "formats rgb565 .. ycgco444");
+}
+
 CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* raw) {
   CLI::App* cmd = app.add_subcommand("raster", "Render a screen-space triangle list into images");
   cmd->add_option("TRIS", o->input, "Triangle list (format below)")->required()->type_name("FILE");
@@ -87,6 +93,7 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
       ->check(CLI::Range(4, 8).description(""))
       ->type_name("S")
       ->capture_default_str();
+  add_reference_flag(cmd, &o->reference);
   cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(
       "Triangle list: '#' starts a comment; every other non-blank line holds three vertices\n"
@@ -184,6 +191,7 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
       ->type_name("flat|gouraud|phong");
   add_format_options(cmd, &raw->base, &o->dither);
   cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
+  add_reference_flag(cmd, &o->reference);
   cmd->add_option("--band-height", o->band_height,
                   "Render in bands of N rows (same bytes; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))

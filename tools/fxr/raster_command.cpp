@@ -5,6 +5,7 @@
 #include "frame_renderer.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "reference_frames.hpp"
 #include "triangle_list.hpp"
 
 namespace fxr::tools {
@@ -32,6 +33,16 @@ Status check_options(const RasterOptions& o) {
   if (o.band_height < 0) {
     return Status::error("--band-height must be positive");
   }
+  if (o.reference) {
+    Status s = check_reference_format(o.format);
+    if (!s.ok()) {
+      return s;
+    }
+    if (o.band_height > 0) {
+      return Status::error("--reference draws the whole frame: --band-height does not apply "
+                           "(bands give the same bytes by the contract)");
+    }
+  }
   Status s = check_image_output(o.output, 3, "frame output");
   if (s.ok() && !o.depth_output.empty()) {
     s = check_image_output(o.depth_output, 1, "depth output");
@@ -52,7 +63,7 @@ Status write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
 
 void print_summary(const RasterOptions& o, std::size_t triangles, const RasterStats& st,
                    std::ostream& err) {
-  err << "fxr raster: " << o.input << ": " << triangles << " triangles: " << st.drawn << " drawn, "
+  err << "fxr raster" << (o.reference ? " (reference)" : "") << ": " << o.input << ": " << triangles << " triangles: " << st.drawn << " drawn, "
       << st.culled << " culled, " << st.degenerate << " degenerate, " << st.outside_guard_band
       << " outside the guard band; " << st.fragments << " fragments, " << st.written
       << " passed the depth test (" << o.size.width << "x" << o.size.height << " "
@@ -68,7 +79,10 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     s = load_triangle_list(options.input, options.subpixel_bits, &vertices);
   }
   RenderedFrame frame;
-  if (s.ok()) {
+  if (s.ok() && options.reference) {
+    s = render_reference_triangles(vertices, options.size.width, options.size.height,
+                                   options.subpixel_bits, options.format, options.dither, &frame);
+  } else if (s.ok()) {
     RenderRequest request;
     request.vertices = vertices.data();
     request.vertex_count = vertices.size();

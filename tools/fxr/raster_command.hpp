@@ -20,6 +20,7 @@ struct RasterOptions {
   bool dither = false;    ///< no effect on formats with 8 or more bits per channel
   int band_height = 0;    ///< rows per band; 0 (or >= height) renders the frame whole
   int subpixel_bits = 8;  ///< 4..8
+  bool reference = false; ///< draw with the double-precision reference (reference_frames.hpp)
   bool verbose = false;   ///< one-line summary on `err`
 };
 

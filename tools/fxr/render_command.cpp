@@ -7,6 +7,7 @@
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "progress_bar.hpp"
+#include "reference_frames.hpp"
 #include "scene_source.hpp"
 
 namespace fxr::tools {
@@ -40,10 +41,22 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return 1;
   };
   const bool video = ends_with(o.output, ".y4m");
-  const FormatId format = o.format.value_or(video ? FormatId::kYcgco420 : FormatId::kRgb565);
+  // The reference has no 4:2:0 encoder, so its videos default to 4:4:4.
+  const FormatId video_format = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
+  const FormatId format = o.format.value_or(video ? video_format : FormatId::kRgb565);
   if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
     return fail(Status::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
                                          "or ycgco444"));
+  }
+  if (o.reference) {
+    Status s = check_reference_format(format);
+    if (!s.ok()) {
+      return fail(s);
+    }
+    if (o.band_height > 0) {
+      return fail(Status::error("--reference draws the whole frame: --band-height does not "
+                                "apply (bands give the same bytes by the contract)"));
+    }
   }
   if (!video) {
     host_sim::ImageFileType type{};
@@ -74,16 +87,20 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   std::vector<host_sim::Image> images;
   RasterStats total{};
   for (uint32_t i = 0; i < o.frames; ++i) {
-    renderer.prepare(o.first_frame + i);
-    SceneRenderRequest request;
-    request.renderer = &renderer;
-    request.width = desc.width;
-    request.height = desc.height;
-    request.format = format;
-    request.dither = o.dither;
-    request.band_height = o.band_height;
     RenderedFrame frame;
-    s = render_scene_frame(request, &frame);
+    if (o.reference) {
+      s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame);
+    } else {
+      renderer.prepare(o.first_frame + i);
+      SceneRenderRequest request;
+      request.renderer = &renderer;
+      request.width = desc.width;
+      request.height = desc.height;
+      request.format = format;
+      request.dither = o.dither;
+      request.band_height = o.band_height;
+      s = render_scene_frame(request, &frame);
+    }
     if (!s.ok()) {
       return fail(s);
     }
@@ -112,7 +129,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return fail(s);
   }
   if (o.verbose) {
-    err << "fxr render: " << desc.name << ", " << o.frames << " frame(s), " << total.fragments
+    err << "fxr render: " << desc.name << (o.reference ? " (reference)" : "") << ", " << o.frames << " frame(s), " << total.fragments
         << " fragments, " << total.written << " written\n";
   }
   out << "fxr render: wrote "

@@ -25,6 +25,7 @@ struct RenderOptions {
   bool dither = false;
   bool perspective_correct = false;
   int band_height = 0;
+  bool reference = false;  ///< draw with the double-precision reference (reference_frames.hpp)
   bool verbose = false;
 };
 

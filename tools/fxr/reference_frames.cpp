@@ -1,0 +1,135 @@
+#include "reference_frames.hpp"
+
+#include <cstdint>
+#include <string>
+
+#include "fxr/compare/stage_compare.hpp"
+#include "fxr/reference/pipeline.hpp"
+#include "fxr/reference/raster.hpp"
+
+namespace fxr::tools {
+namespace {
+
+using reference::OutputFormat;
+
+struct FormatPair {
+  FormatId id;
+  OutputFormat format;
+};
+
+constexpr FormatPair kReferenceFormats[] = {
+    {FormatId::kRgb565, OutputFormat::kRgb565},
+    {FormatId::kRgb565Be, OutputFormat::kRgb565BigEndian},
+    {FormatId::kRgb666, OutputFormat::kRgb666},
+    {FormatId::kRgb888, OutputFormat::kRgb888},
+    {FormatId::kXrgb8888, OutputFormat::kXrgb8888},
+    {FormatId::kGray8, OutputFormat::kGray8},
+    {FormatId::kGray4, OutputFormat::kGray4},
+    {FormatId::kYcgco444, OutputFormat::kYcgco444},
+};
+
+host_sim::Image to_image(const reference::RgbImage& rgb) {
+  host_sim::Image img = host_sim::Image::make(rgb.width, rgb.height, 3, 8);
+  img.data = rgb.rgb;
+  return img;
+}
+
+host_sim::Image depth_image(const std::vector<uint16_t>& depth, int32_t width, int32_t height) {
+  host_sim::Image img = host_sim::Image::make(width, height, 1, 16);
+  for (int32_t y = 0; y < height; ++y) {
+    for (int32_t x = 0; x < width; ++x) {
+      img.set_sample(x, y, 0, depth[static_cast<size_t>(y) * static_cast<size_t>(width) + x]);
+    }
+  }
+  return img;
+}
+
+uint32_t saturate32(uint64_t v) { return v > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(v); }
+
+/// The counts in the core's shape (RasterStats counts in 32 bits; a frame of fxr has far
+/// fewer, the clamp only keeps a pathological list from wrapping). The reference draws one
+/// target, the whole frame, so no triangle is "outside the target" of a band.
+RasterStats to_stats(const reference::RasterCounts& c) {
+  RasterStats s{};
+  s.drawn = saturate32(c.drawn);
+  s.culled = saturate32(c.culled);
+  s.degenerate = saturate32(c.degenerate);
+  s.outside_guard_band = saturate32(c.outside_guard_band);
+  s.fragments = saturate32(c.fragments);
+  s.written = saturate32(c.written);
+  return s;
+}
+
+/// Encode the reference frame in the output format and decode it back for viewing, as the
+/// core's commands do with their own encoders.
+void finish_frame(const reference::RasterFrame& frame, OutputFormat format, bool dither,
+                  RenderedFrame* out) {
+  const int32_t w = frame.image.width;
+  const int32_t h = frame.image.height;
+  out->raw = reference::encode(frame.image, format, dither);
+  out->rgb = to_image(reference::decode(out->raw, w, h, format));
+  out->depth = depth_image(frame.depth, w, h);
+  out->stats = to_stats(frame.counts);
+}
+
+}  // namespace
+
+bool reference_format(FormatId id, OutputFormat* out) {
+  for (const FormatPair& p : kReferenceFormats) {
+    if (p.id == id) {
+      *out = p.format;
+      return true;
+    }
+  }
+  return false;
+}
+
+Status check_reference_format(FormatId id) {
+  OutputFormat f{};
+  if (reference_format(id, &f)) {
+    return Status();
+  }
+  std::string names;
+  for (const FormatPair& p : kReferenceFormats) {
+    names += std::string(names.empty() ? "" : ", ") + format_info(p.id).name;
+  }
+  return Status::error("--reference: the reference has no " +
+                       std::string(format_info(id).name) + " encoder; use one of " + names);
+}
+
+Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
+                                    bool dither, RenderedFrame* out) {
+  OutputFormat f{};
+  if (!reference_format(format, &f)) {
+    return check_reference_format(format);
+  }
+  const reference::SceneFrame rendered = reference::render_scene(scene, frame);
+  finish_frame(rendered.raster, f, dither, out);
+  return Status();
+}
+
+Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
+                                  int32_t height, int subpixel_bits, FormatId format,
+                                  bool dither, RenderedFrame* out) {
+  OutputFormat f{};
+  if (!reference_format(format, &f)) {
+    return check_reference_format(format);
+  }
+  if (width < 1 || height < 1 || width > reference::kMaxFrameSide ||
+      height > reference::kMaxFrameSide) {
+    return Status::error("frame size must be 1..2048 on each side");
+  }
+  std::vector<reference::SnappedTriangle> triangles;
+  triangles.reserve(vertices.size() / 3);
+  for (size_t i = 0; i + 3 <= vertices.size(); i += 3) {
+    triangles.push_back({compare::to_reference(vertices[i]), compare::to_reference(vertices[i + 1]),
+                         compare::to_reference(vertices[i + 2])});
+  }
+  reference::RasterOptions options;  // LESS, depth writes, no culling, Gouraud, black, 1.0
+  options.subpixel_bits = subpixel_bits;
+  const reference::RasterFrame frame = reference::render_snapped(triangles, width, height, options);
+  finish_frame(frame, f, dither, out);
+  return Status();
+}
+
+}  // namespace fxr::tools

@@ -1,0 +1,43 @@
+// `--reference` for `fxr render` and `fxr raster`: the same frames drawn by the double-
+// precision reference (tools/reference) instead of the fixed-point core, in the shape the
+// commands write (RenderedFrame), so every output option works unchanged.
+//
+// The reference draws the whole frame at once (it has no bands) and knows the formats of
+// reference::OutputFormat: rgb565, rgb565be, rgb666, rgb888, xrgb8888, gray8, gray4 and
+// ycgco444. The other formats are refused with a message, never approximated.
+#ifndef FXR_TOOLS_REFERENCE_FRAMES_HPP
+#define FXR_TOOLS_REFERENCE_FRAMES_HPP
+
+#include <cstdint>
+#include <vector>
+
+#include "format_dispatch.hpp"
+#include "frame_renderer.hpp"
+#include "fxr/raster_types.hpp"
+#include "fxr/reference/formats.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace fxr::tools {
+
+/// The reference's encoder for `id`; false when it has none.
+bool reference_format(FormatId id, reference::OutputFormat* out);
+
+/// Fails with a message naming the formats the reference offers when `id` is not one.
+Status check_reference_format(FormatId id);
+
+/// Frame k of `scene` through reference::render_scene (S = 8, the core scene path's bits),
+/// encoded in `format` and decoded back to RGB888. The scene must already be valid
+/// (scene::FixedScene::load accepts it): the two renderers take the same inputs.
+Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
+                                    bool dither, RenderedFrame* out);
+
+/// `fxr raster` semantics (black, depth 1.0, LESS, no culling, Gouraud) through the
+/// reference's exact rasterizer, on the same parsed vertices the core draws: positions
+/// snapped to `subpixel_bits`, z in Q1.30 and colour in Q8.8, all exact in double.
+Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
+                                  int32_t height, int subpixel_bits, FormatId format,
+                                  bool dither, RenderedFrame* out);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_REFERENCE_FRAMES_HPP
