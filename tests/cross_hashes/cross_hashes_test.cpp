@@ -3,6 +3,7 @@
 // source (scene and frame, or triangle list), every format and band height inside it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <map>
@@ -50,7 +51,7 @@ std::string group_of(const FrameCase& c) {
 std::vector<std::string> groups() {
   std::vector<std::string> out;
   for (const FrameCase& c : frame_set()) {
-    if (out.empty() || out.back() != group_of(c)) {
+    if (std::find(out.begin(), out.end(), group_of(c)) == out.end()) {
       out.push_back(group_of(c));
     }
   }
@@ -87,9 +88,9 @@ TEST_P(CrossHashes, FramesMatchTheCommittedHashes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sources, CrossHashes, ::testing::ValuesIn(groups()),
-                         [](const auto& info) {
+                         [](const auto& param_info) {
                            std::string name;
-                           for (const char ch : info.param) {
+                           for (const char ch : param_info.param) {
                              const bool word = std::isalnum(static_cast<unsigned char>(ch)) != 0;
                              name += word ? ch : '_';
                            }

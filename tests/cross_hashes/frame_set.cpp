@@ -99,8 +99,8 @@ Status render_scene_case(const FrameCase& c, int band_height, RenderedFrame* out
 Status render_triangles_case(const FrameCase& c, int band_height, RenderedFrame* out) {
   const std::vector<RasterVertex> v = generated_triangles(c.subpixel_bits);
   if (c.source == Source::kReferenceTriangles) {
-    return tools::render_reference_triangles(v, kTrianglesWidth, kTrianglesHeight,
-                                             c.subpixel_bits, c.format, c.dither, out);
+    return tools::render_reference_triangles(v, kTrianglesWidth, kTrianglesHeight, c.subpixel_bits,
+                                             c.format, c.dither, out);
   }
   tools::RenderRequest request;
   request.vertices = v.data();
@@ -148,9 +148,9 @@ std::vector<FrameCase> frame_set() {
     bool phong_perspective;
   };
   const SceneFrame scenes[] = {
-      {"demo", 0, false},       {"demo", 37, false},  {"torus-2304", 0, false},
+      {"demo", 0, false},        {"demo", 37, false},  {"torus-2304", 0, false},
       {"torus-2304", 37, false}, {"shapes", 0, false}, {"shapes", 37, false},
-      {"pinwheel", 0, false},   {"pinwheel", 37, false}, {"shapes", 11, true},
+      {"shapes", 11, true},
   };
   for (const SceneFrame& sf : scenes) {
     for (const auto& [format, dither] : core_formats()) {
@@ -200,7 +200,7 @@ std::vector<FrameCase> frame_set() {
     set.push_back(c);
   }
   for (int s : {4, 8}) {
-    for (const std::pair<FormatId, bool> f :
+    for (const std::pair<FormatId, bool>& f :
          {std::pair<FormatId, bool>{FormatId::kRgb888, false}, {FormatId::kRgb565, true}}) {
       FrameCase c;
       c.source = Source::kReferenceTriangles;

@@ -27,10 +27,10 @@ enum class Source : uint8_t { kCoreScene, kCoreTriangles, kReferenceScene, kRefe
 
 struct FrameCase {
   Source source = Source::kCoreScene;
-  std::string scene;       ///< built-in scene (scene sources)
-  uint32_t frame = 0;      ///< animation frame (scene sources)
+  std::string scene;               ///< built-in scene (scene sources)
+  uint32_t frame = 0;              ///< animation frame (scene sources)
   bool phong_perspective = false;  ///< override: Phong shading, perspective-correct
-  int subpixel_bits = 8;   ///< triangle sources
+  int subpixel_bits = 8;           ///< triangle sources
   tools::FormatId format = tools::FormatId::kRgb565;
   bool dither = false;
   std::vector<int> band_heights;  ///< each must give the bytes of the whole frame (0)
@@ -43,10 +43,10 @@ struct FrameCase {
 std::vector<FrameCase> frame_set();
 
 struct FrameHashes {
-  std::string error;  ///< non-empty: the case could not be rendered
-  uint64_t raw = 0;   ///< the format's bytes, planes concatenated
-  uint64_t depth = 0; ///< the D16 image (16-bit samples big-endian, as in a PGM file)
-  uint64_t bytes = 0; ///< size of the raw buffer
+  std::string error;   ///< non-empty: the case could not be rendered
+  uint64_t raw = 0;    ///< the format's bytes, planes concatenated
+  uint64_t depth = 0;  ///< the D16 image (16-bit samples big-endian, as in a PGM file)
+  uint64_t bytes = 0;  ///< size of the raw buffer
   /// Band heights whose bytes differed from the whole frame (empty when all agree).
   std::vector<int> band_mismatches;
 };

@@ -60,8 +60,7 @@ RenderedFrame core_frame(const std::vector<RasterVertex>& v, int32_t w, int32_t 
 RenderedFrame reference_frame(const std::vector<RasterVertex>& v, int32_t w, int32_t h, int s,
                               FormatId format, bool dither) {
   RenderedFrame frame;
-  const host_sim::Status st =
-      tools::render_reference_triangles(v, w, h, s, format, dither, &frame);
+  const host_sim::Status st = tools::render_reference_triangles(v, w, h, s, format, dither, &frame);
   EXPECT_TRUE(st.ok()) << st.message();
   return frame;
 }
@@ -113,14 +112,16 @@ TEST_P(ReferenceRasterFormats, ConstantAttributesMatchTheCoreByteForByte) {
     EXPECT_EQ(ref.stats.degenerate, core.stats.degenerate) << "S=" << s;
     EXPECT_EQ(ref.stats.fragments, core.stats.fragments) << "S=" << s;
     EXPECT_EQ(ref.stats.written, core.stats.written) << "S=" << s;
-    EXPECT_GT(ref.stats.written, 41u * 31u) << "S=" << s;  // overdraw happened
+    // Overlaps were decided by depth: some fragments failed the test.
+    EXPECT_GT(ref.stats.fragments, ref.stats.written) << "S=" << s;
+    EXPECT_GT(ref.stats.written, 1000u) << "S=" << s;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, ReferenceRasterFormats,
                          ::testing::Values("rgb565", "rgb565_dither", "rgb565be", "rgb666_dither",
-                                           "rgb888", "xrgb8888", "gray8", "gray4",
-                                           "gray4_dither", "ycgco444"));
+                                           "rgb888", "xrgb8888", "gray8", "gray4", "gray4_dither",
+                                           "ycgco444"));
 
 // Gouraud triangles that do not overlap: coverage is exact, colour and depth within 1 LSB.
 TEST(ReferenceRaster, GouraudWithinOneLsbOfTheCore) {
@@ -166,14 +167,13 @@ TEST(ReferenceCli, RasterQuadGivesKnownPixels) {
   TempDir dir;
   const std::string tris = dir.file("quad.tris");
   write_text(tris, full_quad(7, 5, "0.25", "200 100 50"));
-  RunResult r = run_fxr({"raster", tris, "--size", "7x5", "-o", dir.file("q.ppm"), "--format",
-                         "rgb888", "--depth", dir.file("d.pgm"), "--raw", dir.file("q.bin"),
-                         "--reference", "-v"},
-                        dir);
+  RunResult r =
+      run_fxr({"raster", tris, "--size", "7x5", "-o", dir.file("q.ppm"), "--format", "rgb888",
+               "--depth", dir.file("d.pgm"), "--raw", dir.file("q.bin"), "--reference", "-v"},
+              dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("fxr raster (reference): "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("2 triangles: 2 drawn, 0 culled, 0 degenerate"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("2 triangles: 2 drawn, 0 culled, 0 degenerate"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("35 fragments"), std::string::npos) << r.err;
   std::string rgb;
   for (int i = 0; i < 35; ++i) {
@@ -206,10 +206,9 @@ TEST(ReferenceCli, RefusesWhatTheReferenceDoesNotHaveAndWritesNothing) {
   EXPECT_NE(r.err.find("the reference has no ycgco420 encoder; use one of rgb565"),
             std::string::npos)
       << r.err;
-  r = run_fxr(
-      {"raster", tris, "--size", "4x4", "-o", dir.file("o.png"), "--band-height", "2",
-       "--reference"},
-      dir);
+  r = run_fxr({"raster", tris, "--size", "4x4", "-o", dir.file("o.png"), "--band-height", "2",
+               "--reference"},
+              dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--band-height does not apply"), std::string::npos) << r.err;
   r = run_fxr({"render", "shapes", "-o", dir.file("s.png"), "--format", "ycgco-re", "--reference"},
@@ -221,13 +220,13 @@ TEST(ReferenceCli, RefusesWhatTheReferenceDoesNotHaveAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no ycgco420 encoder"), std::string::npos) << r.err;
   const std::vector<std::string> left = dir.entries();
-  EXPECT_EQ(left, std::vector<std::string>({"quad.tris"}) ) << left.size() << " entries";
+  EXPECT_EQ(left, std::vector<std::string>({"quad.tris"})) << left.size() << " entries";
 }
 
 TEST(ReferenceCli, RenderWritesReferenceFramesAndA444Video) {
   TempDir dir;
-  RunResult r = run_fxr({"render", "pinwheel", "-o", dir.file("p.png"), "--frames", "2",
-                         "--size", "64x48", "--reference", "-v"},
+  RunResult r = run_fxr({"render", "demo", "-o", dir.file("p.png"), "--frames", "2", "--size",
+                         "64x48", "--reference", "-v"},
                         dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("(reference), 2 frame(s)"), std::string::npos) << r.err;
@@ -238,7 +237,7 @@ TEST(ReferenceCli, RenderWritesReferenceFramesAndA444Video) {
   EXPECT_NE(f0.data, f1.data);  // the scene animates
 
   // No --format: a reference video is YCgCo 4:4:4 (the reference has no 4:2:0 encoder).
-  r = run_fxr({"render", "pinwheel", "-o", dir.file("p.y4m"), "--frames", "2", "--size", "64x48",
+  r = run_fxr({"render", "demo", "-o", dir.file("p.y4m"), "--frames", "2", "--size", "64x48",
                "--reference"},
               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

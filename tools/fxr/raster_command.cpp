@@ -39,8 +39,9 @@ Status check_options(const RasterOptions& o) {
       return s;
     }
     if (o.band_height > 0) {
-      return Status::error("--reference draws the whole frame: --band-height does not apply "
-                           "(bands give the same bytes by the contract)");
+      return Status::error(
+          "--reference draws the whole frame: --band-height does not apply "
+          "(bands give the same bytes by the contract)");
     }
   }
   Status s = check_image_output(o.output, 3, "frame output");
@@ -63,11 +64,11 @@ Status write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
 
 void print_summary(const RasterOptions& o, std::size_t triangles, const RasterStats& st,
                    std::ostream& err) {
-  err << "fxr raster" << (o.reference ? " (reference)" : "") << ": " << o.input << ": " << triangles << " triangles: " << st.drawn << " drawn, "
-      << st.culled << " culled, " << st.degenerate << " degenerate, " << st.outside_guard_band
-      << " outside the guard band; " << st.fragments << " fragments, " << st.written
-      << " passed the depth test (" << o.size.width << "x" << o.size.height << " "
-      << format_info(o.format).name << ")\n";
+  err << "fxr raster" << (o.reference ? " (reference)" : "") << ": " << o.input << ": " << triangles
+      << " triangles: " << st.drawn << " drawn, " << st.culled << " culled, " << st.degenerate
+      << " degenerate, " << st.outside_guard_band << " outside the guard band; " << st.fragments
+      << " fragments, " << st.written << " passed the depth test (" << o.size.width << "x"
+      << o.size.height << " " << format_info(o.format).name << ")\n";
 }
 
 }  // namespace

@@ -17,11 +17,11 @@ struct RasterOptions {
   std::string depth_output;  ///< optional .pgm or .png: D16 as 16-bit grey
   std::string raw_output;    ///< optional: the format's bytes, planes concatenated
   FormatId format = FormatId::kRgb565;
-  bool dither = false;    ///< no effect on formats with 8 or more bits per channel
-  int band_height = 0;    ///< rows per band; 0 (or >= height) renders the frame whole
-  int subpixel_bits = 8;  ///< 4..8
-  bool reference = false; ///< draw with the double-precision reference (reference_frames.hpp)
-  bool verbose = false;   ///< one-line summary on `err`
+  bool dither = false;     ///< no effect on formats with 8 or more bits per channel
+  int band_height = 0;     ///< rows per band; 0 (or >= height) renders the frame whole
+  int subpixel_bits = 8;   ///< 4..8
+  bool reference = false;  ///< draw with the double-precision reference (reference_frames.hpp)
+  bool verbose = false;    ///< one-line summary on `err`
 };
 
 /// Run the command; errors go to `err` as one line naming the file (and line) at fault.

@@ -93,8 +93,8 @@ Status check_reference_format(FormatId id) {
   for (const FormatPair& p : kReferenceFormats) {
     names += std::string(names.empty() ? "" : ", ") + format_info(p.id).name;
   }
-  return Status::error("--reference: the reference has no " +
-                       std::string(format_info(id).name) + " encoder; use one of " + names);
+  return Status::error("--reference: the reference has no " + std::string(format_info(id).name) +
+                       " encoder; use one of " + names);
 }
 
 Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
@@ -109,8 +109,8 @@ Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, F
 }
 
 Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
-                                  int32_t height, int subpixel_bits, FormatId format,
-                                  bool dither, RenderedFrame* out) {
+                                  int32_t height, int subpixel_bits, FormatId format, bool dither,
+                                  RenderedFrame* out) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
     return check_reference_format(format);

@@ -35,8 +35,8 @@ Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, F
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions
 /// snapped to `subpixel_bits`, z in Q1.30 and colour in Q8.8, all exact in double.
 Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
-                                  int32_t height, int subpixel_bits, FormatId format,
-                                  bool dither, RenderedFrame* out);
+                                  int32_t height, int subpixel_bits, FormatId format, bool dither,
+                                  RenderedFrame* out);
 
 }  // namespace fxr::tools
 

@@ -54,8 +54,9 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
       return fail(s);
     }
     if (o.band_height > 0) {
-      return fail(Status::error("--reference draws the whole frame: --band-height does not "
-                                "apply (bands give the same bytes by the contract)"));
+      return fail(
+          Status::error("--reference draws the whole frame: --band-height does not "
+                        "apply (bands give the same bytes by the contract)"));
     }
   }
   if (!video) {
@@ -129,8 +130,8 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return fail(s);
   }
   if (o.verbose) {
-    err << "fxr render: " << desc.name << (o.reference ? " (reference)" : "") << ", " << o.frames << " frame(s), " << total.fragments
-        << " fragments, " << total.written << " written\n";
+    err << "fxr render: " << desc.name << (o.reference ? " (reference)" : "") << ", " << o.frames
+        << " frame(s), " << total.fragments << " fragments, " << total.written << " written\n";
   }
   out << "fxr render: wrote "
       << (video || o.frames == 1 ? o.output : numbered_file_name(o.output, 0))
