@@ -55,6 +55,8 @@ foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
               ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\""
       INCLUDES ${boards}/mps2)
-    add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)
+    if(TARGET fxr_fw_mps2_${image}_${kind})  # fxr_add_firmware skips cross builds
+      add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)
+    endif()
   endforeach()
 endforeach()
