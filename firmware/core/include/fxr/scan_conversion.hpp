@@ -246,33 +246,24 @@ bool scan_span_fast(const RasterState& state, const Shading& shading, const Attr
 
 /// One edge's column bound along the rows of a triangle: q = floor(e0 / d), r = e0 - q d
 /// for d = |a| 2^S, where e0 is E - bias at the centre of column 0 of the current row; a
-/// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r.
-/// kind is the sign of a (0: a horizontal edge, which only tests e0 >= 0).
-struct EdgeWalk {
+/// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r. A left
+/// edge (a > 0) bounds the span's first column by -q, a right edge (a < 0) its last by q.
+struct ColumnBound {
   int64_t q = 0;
   int64_t r = 0;
   int64_t d = 1;
   int64_t dq = 0;
   int64_t dr = 0;
-  int64_t e0 = 0;
-  int64_t de0 = 0;
-  int kind = 0;
   template <int S>
   void begin(const EdgeFunction& e, int64_t first_y) {
     const int64_t half = int64_t{1} << (S - 1);
-    e0 = e.a * half + e.b * first_y + e.c - e.bias;
-    de0 = e.b * (int64_t{1} << S);
-    kind = e.a > 0 ? 1 : e.a < 0 ? -1 : 0;
-    if (kind != 0) {
-      d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
-      q = floor_div_pos(e0, d);
-      r = e0 - q * d;
-      dq = floor_div_pos(de0, d);
-      dr = de0 - dq * d;
-    }
+    const int64_t e0 = e.a * half + e.b * first_y + e.c - e.bias;
+    const int64_t de0 = e.b * (int64_t{1} << S);
+    d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
+    floor_divmod_pos(e0, d, &q, &r);
+    floor_divmod_pos(de0, d, &dq, &dr);
   }
   void next_row() {
-    e0 += de0;
     q += dq;
     r += dr;
     if (r >= d) {
@@ -282,28 +273,32 @@ struct EdgeWalk {
   }
 };
 
-/// A plane on the direct path, evaluated at the start of each row's span from a per-row
-/// accumulator: at_v0 + round((ddx * X + row)/2^S) with row = ddy * (Y - y0) - ddx * x0,
-/// the same integer as evaluate_attribute's ddx * (X - x0) + ddy * (Y - y0) (each term
-/// < 2^60 for |gradient| < 2^40 and coordinates in the guard band, the sum < 2^61).
-struct DirectRamp {
-  int64_t at_v0 = 0;
-  int64_t ddx = 0;
-  int64_t row = 0;
-  int64_t row_step = 0;
+/// A plane on the direct path, evaluated at the start of a row's span: at_v0 +
+/// round((ddx * X + ddy * (Y - y0) - ddx * x0) / 2^S) + 1/2 (biased so rounding the pixel is
+/// a shift) for the span's first column l on row iy, X = l 2^S + 2^(S-1), Y = iy 2^S +
+/// 2^(S-1). Everything but the two products is folded into one constant, so a span start is
+/// two multiplies, two adds, one shift and one add, and an empty row costs nothing: the
+/// same integer as evaluate_attribute (each term < 2^60 for |gradient| < 2^40 in the guard
+/// band, the sum < 2^61).
+struct SpanStartRamp {
+  int64_t base = 0;     ///< at_v0 + 2^15
+  int64_t ddx = 0;      ///< per pixel, Q.16
+  int64_t ddx_col = 0;  ///< ddx 2^S: per column
+  int64_t ddy_row = 0;  ///< ddy 2^S: per row
+  int64_t k = 0;        ///< (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1)
   template <int S>
-  void begin(const AttributePlane& p, int32_t x0, int32_t y0, int64_t first_y) {
-    at_v0 = p.at_v0;
+  void begin(const AttributePlane& p, int32_t x0, int32_t y0) {
+    const int64_t half = int64_t{1} << (S - 1);
+    base = p.at_v0 + (int64_t{1} << 15);
     ddx = p.ddx;
-    row = p.ddy * (first_y - y0) - p.ddx * x0;
-    row_step = p.ddy * (int64_t{1} << S);
+    ddx_col = p.ddx * (int64_t{1} << S);
+    ddy_row = p.ddy * (int64_t{1} << S);
+    k = (p.ddx + p.ddy) * half - p.ddx * x0 - p.ddy * y0 + half;
   }
-  /// The plane's value at span start X, biased by 1/2 so rounding is a shift.
   template <int S>
-  int64_t biased_at(int64_t X) const {
-    return at_v0 + shift_round(ddx * X + row, S) + (int64_t{1} << 15);
+  int64_t biased_at(int64_t l, int64_t iy) const {
+    return base + ((ddx_col * l + ddy_row * iy + k) >> S);
   }
-  void next_row() { row += row_step; }
 };
 
 /// Largest Q.16 value at a vertex for which no pixel of the triangle needs clamping to
@@ -323,15 +318,132 @@ inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
          a2 < limit;
 }
 
+/// Rows [first, last] of a triangle, narrowed to those where a horizontal edge (a = 0:
+/// E - bias is the same for every column of a row) holds; e0 is E - bias on row `first`,
+/// changing by de0 = b 2^S (never 0: b = 0 too would be a degenerate edge) per row.
+/// Returns false when no row is left.
+inline bool narrow_rows_to_edge(int64_t e0, int64_t de0, int32_t* first, int32_t* last) {
+  const int64_t f = *first;
+  int64_t lo = f;
+  int64_t hi = *last;
+  if (de0 > 0) {  // e0 + j de0 >= 0 for j >= ceil(-e0 / de0)
+    const int64_t j = e0 >= 0 ? 0 : -floor_div_pos(e0, de0);
+    lo = f + j;
+  } else {  // e0 + j de0 >= 0 for j <= floor(e0 / -de0)
+    if (e0 < 0) {
+      return false;
+    }
+    const int64_t j = floor_div_pos(e0, -de0);
+    hi = f + j < hi ? f + j : hi;
+  }
+  if (lo > hi) {
+    return false;
+  }
+  *first = static_cast<int32_t>(lo);
+  *last = static_cast<int32_t>(hi);
+  return true;
+}
+
+/// The rows of a triangle on the unclamped path. Edges were classified once: `bound[0]`
+/// is a left edge, `bound[1]` a right edge, `bound[2]` the third edge, left when
+/// kThirdLeft (a triangle with a horizontal edge passes a copy of its left edge), so a row
+/// is two maxima, two minima and three bound steps, with no test of the edge kinds.
+template <int S, bool kThirdLeft, int kRamps, class Format, class Depth>
+void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound (&bound)[3],
+                         const SpanStartRamp (&ramp)[kRamps > 0 ? kRamps : 1],
+                         const uint32_t (&constant)[3], int32_t row_first, int32_t row_last,
+                         int32_t col_first, int32_t col_last, uint32_t* fragments_out,
+                         uint32_t* written_out) {
+  constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
+  constexpr bool kColourRamps = kRamps > kColour0;
+  using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+  uint32_t fragments = 0;
+  uint32_t written = 0;
+  for (int32_t iy = row_first; iy <= row_last; ++iy) {
+    int64_t l = -bound[0].q;
+    int64_t h = bound[1].q;
+    if constexpr (kThirdLeft) {
+      l = -bound[2].q > l ? -bound[2].q : l;
+    } else {
+      h = bound[2].q < h ? bound[2].q : h;
+    }
+    l = l > col_first ? l : col_first;
+    h = h < col_last ? h : col_last;
+    bound[0].next_row();
+    bound[1].next_row();
+    bound[2].next_row();
+    if (l <= h) {
+      int64_t start[kRamps > 0 ? kRamps : 1];
+      // Constant-count loops: GCC's -O2 keeps them rolled unless asked.
+#pragma GCC unroll 4
+      for (int i = 0; i < kRamps; ++i) {
+        start[i] = ramp[i].template biased_at<S>(l, iy);
+      }
+      const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+      PlaneRows rows{};
+#pragma GCC unroll 3
+      for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
+        rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
+      }
+      const int32_t lo = static_cast<int32_t>(l);
+      const int32_t hi = static_cast<int32_t>(h);
+      fragments += static_cast<uint32_t>(hi - lo + 1);
+      // Biased Q.16 colour, < 2^24: uint32_t steps are exact (modular, the values stay in
+      // range); a flat triangle keeps its constants with zero steps.
+      uint32_t r = constant[0];
+      uint32_t g = constant[1];
+      uint32_t b = constant[2];
+      uint32_t dr = 0;
+      uint32_t dg = 0;
+      uint32_t db = 0;
+      if constexpr (kColourRamps) {
+        r = static_cast<uint32_t>(start[kColour0]);
+        g = static_cast<uint32_t>(start[kColour0 + 1]);
+        b = static_cast<uint32_t>(start[kColour0 + 2]);
+        dr = static_cast<uint32_t>(ramp[kColour0].ddx);
+        dg = static_cast<uint32_t>(ramp[kColour0 + 1].ddx);
+        db = static_cast<uint32_t>(ramp[kColour0 + 2].ddx);
+      }
+      if constexpr (Depth::kEnabled) {
+        typename Depth::value_type* depth_row =
+            target.depth + band_row * static_cast<uint32_t>(target.frame_width);
+        DepthInt z = static_cast<DepthInt>(start[0]);
+        const DepthInt dz = static_cast<DepthInt>(ramp[0].ddx);
+        for (int32_t ix = lo; ix <= hi; ++ix) {
+          const uint32_t zi = static_cast<uint32_t>(z >> 16);
+          if (zi < depth_row[ix]) {
+            depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+            Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+            ++written;
+          }
+          z += dz;
+          r += dr;
+          g += dg;
+          b += db;
+        }
+      } else {
+        for (int32_t ix = lo; ix <= hi; ++ix) {
+          Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+          r += dr;
+          g += dg;
+          b += db;
+        }
+        written += static_cast<uint32_t>(hi - lo + 1);
+      }
+    }
+  }
+  *fragments_out += fragments;
+  *written_out += written;
+}
+
 /// The scan loop of a triangle whose values never need clamping (checked once from its
 /// vertices), for affine colour and depth test LESS with writes (or no depth): per row the
-/// exact span from incrementally stepped edge values and the four planes at its start; per
-/// pixel one compare, the store and four adds. Same bytes as the general loop. Returns
+/// exact span from incrementally stepped column bounds and the four planes at its start;
+/// per pixel one compare, the store and four adds. Same bytes as the general loop. Returns
 /// false, having drawn nothing, when the triangle does not qualify.
 template <int S, class Shading, class Format, class Depth>
 bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
-  using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   if constexpr (Depth::kEnabled) {
     if (state.depth_func != DepthFunc::kLess || !state.depth_write ||
         !plane_unclamped(t.z, Depth::kMax)) {
@@ -345,116 +457,69 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
       }
     }
   }
-  const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
-  const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
+  int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
+  int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
   const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
   const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
   const int64_t half = int64_t{1} << (S - 1);
-  const int64_t first_y = (int64_t{row_first} << S) + half;
-  // Per edge, the bound its inequality E(i) - bias >= 0 puts on the column i of a row:
-  // floor(e0 / |a 2^S|) with e0 the edge value at the centre of column 0, kept as quotient
-  // and remainder and stepped row by row (e0 grows by b 2^S) without a divide.
-  EdgeWalk walk[3];
+  // Classify the edges once: left (a > 0), right (a < 0), horizontal (a = 0, which only
+  // narrows the rows). A triangle of positive area has at least one left and one right edge.
+  int left[2] = {0, 0};
+  int right[2] = {0, 0};
+  int lefts = 0;
+  int rights = 0;
   for (int k = 0; k < 3; ++k) {
-    walk[k].begin<S>(t.edge[k], first_y);
+    const EdgeFunction& e = t.edge[k];
+    if (e.a > 0) {
+      left[lefts++] = k;
+    } else if (e.a < 0) {
+      right[rights++] = k;
+    } else {
+      const int64_t e0 = e.b * ((int64_t{row_first} << S) + half) + e.c - e.bias;
+      if (!narrow_rows_to_edge(e0, e.b * (int64_t{1} << S), &row_first, &row_last)) {
+        return true;  // no covered row: nothing drawn, nothing counted
+      }
+    }
+  }
+  if (row_first > row_last) {
+    return true;
+  }
+  const int64_t first_y = (int64_t{row_first} << S) + half;
+  ColumnBound bound[3];
+  bound[0].begin<S>(t.edge[left[0]], first_y);
+  bound[1].begin<S>(t.edge[right[0]], first_y);
+  const bool third_left = lefts == 2 || rights == 1;
+  if (lefts == 2) {
+    bound[2].begin<S>(t.edge[left[1]], first_y);
+  } else if (rights == 2) {
+    bound[2].begin<S>(t.edge[right[1]], first_y);
+  } else {
+    bound[2] = bound[0];  // one left, one right: the left edge again bounds nothing new
   }
   constexpr int kRamps = (Depth::kEnabled ? 1 : 0) + (Shading::kInterpolatesColour ? 3 : 0);
   constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
-  DirectRamp ramp[kRamps > 0 ? kRamps : 1];
+  SpanStartRamp ramp[kRamps > 0 ? kRamps : 1];
   if constexpr (Depth::kEnabled) {
-    ramp[0].template begin<S>(t.z, t.x0, t.y0, first_y);
+    ramp[0].template begin<S>(t.z, t.x0, t.y0);
   }
   if constexpr (Shading::kInterpolatesColour) {
     for (int c = 0; c < 3; ++c) {
-      ramp[kColour0 + c].template begin<S>(*shading.plane(c), t.x0, t.y0, first_y);
+      ramp[kColour0 + c].template begin<S>(*shading.plane(c), t.x0, t.y0);
     }
   }
-  int64_t constant[3] = {0, 0, 0};
+  uint32_t constant[3] = {0, 0, 0};
   for (int c = 0; c < 3; ++c) {
-    constant[c] = shading.constant(c) + (int64_t{1} << 15);
+    // Flat colour biased by 1/2 as a Q.16 value < 2^24 (0 for interpolated colour).
+    constant[c] = static_cast<uint32_t>(shading.constant(c) + (int64_t{1} << 15));
   }
   uint32_t fragments = 0;
   uint32_t written = 0;
-  for (int32_t iy = row_first; iy <= row_last; ++iy) {
-    int64_t l = col_first;
-    int64_t h = col_last;
-    bool empty = false;
-    for (int k = 0; k < 3; ++k) {
-      EdgeWalk& w = walk[k];
-      if (w.kind > 0) {  // need i >= ceil(-e0 / step) = -floor(e0 / step)
-        l = -w.q > l ? -w.q : l;
-      } else if (w.kind < 0) {  // need i <= floor(e0 / -step)
-        h = w.q < h ? w.q : h;
-      } else if (w.e0 < 0) {
-        empty = true;
-      }
-      w.next_row();
-    }
-    if (empty || l > h) {
-      for (int i = 0; i < kRamps; ++i) {
-        ramp[i].next_row();
-      }
-      continue;
-    }
-    int64_t start[kRamps > 0 ? kRamps : 1];
-    const int64_t X = (l << S) + half;
-    for (int i = 0; i < kRamps; ++i) {
-      start[i] = ramp[i].template biased_at<S>(X);
-      ramp[i].next_row();
-    }
-    const int32_t lo = static_cast<int32_t>(l);
-    const int32_t hi = static_cast<int32_t>(h);
-    const int32_t band_row = iy - target.band_y0;
-    PlaneRows rows{};
-    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
-      rows.row[p] = target.plane[p] + static_cast<uint32_t>(band_row) * target.plane_stride[p];
-    }
-    fragments += static_cast<uint32_t>(hi - lo + 1);
-    // Biased Q.16 colour, < 2^24: uint32_t steps are exact (modular, the values stay in
-    // range); a flat triangle keeps its constants with zero steps.
-    uint32_t rgb[3];
-    uint32_t step[3] = {0, 0, 0};
-    for (int c = 0; c < 3; ++c) {
-      if constexpr (Shading::kInterpolatesColour) {
-        rgb[c] = static_cast<uint32_t>(start[kColour0 + c]);
-        step[c] = static_cast<uint32_t>(ramp[kColour0 + c].ddx);
-      } else {
-        rgb[c] = static_cast<uint32_t>(constant[c]);
-      }
-    }
-    uint32_t r = rgb[0];
-    uint32_t g = rgb[1];
-    uint32_t b = rgb[2];
-    const uint32_t dr = step[0];
-    const uint32_t dg = step[1];
-    const uint32_t db = step[2];
-    if constexpr (Depth::kEnabled) {
-      typename Depth::value_type* depth_row =
-          target.depth +
-          static_cast<uint32_t>(band_row) * static_cast<uint32_t>(target.frame_width);
-      DepthInt z = static_cast<DepthInt>(start[0]);
-      const DepthInt dz = static_cast<DepthInt>(ramp[0].ddx);
-      for (int32_t ix = lo; ix <= hi; ++ix) {
-        const uint32_t zi = static_cast<uint32_t>(z >> 16);
-        if (zi < depth_row[ix]) {
-          depth_row[ix] = static_cast<typename Depth::value_type>(zi);
-          Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
-          ++written;
-        }
-        z += dz;
-        r += dr;
-        g += dg;
-        b += db;
-      }
-    } else {
-      for (int32_t ix = lo; ix <= hi; ++ix) {
-        Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
-        r += dr;
-        g += dg;
-        b += db;
-      }
-      written += static_cast<uint32_t>(hi - lo + 1);
-    }
+  if (third_left) {
+    scan_rows_unclamped<S, true, kRamps>(target, bound, ramp, constant, row_first, row_last,
+                                         col_first, col_last, &fragments, &written);
+  } else {
+    scan_rows_unclamped<S, false, kRamps>(target, bound, ramp, constant, row_first, row_last,
+                                          col_first, col_last, &fragments, &written);
   }
   if (stats != nullptr) {
     stats->fragments += fragments;

@@ -72,6 +72,10 @@ struct TriangleSetup {
 namespace detail {
 
 /// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7).
+/// q = floor(n / d) and r = n - q d in [0, d) for d > 0: one divide where a 64-bit divide
+/// is an instruction (64-bit hosts), floor_div_pos's 32-bit divide elsewhere.
+inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r);
+
 inline int64_t floor_div_pos(int64_t n, int64_t d) {
   if (n >= -INT32_MAX && n <= INT32_MAX && d <= INT32_MAX) {
     const int32_t n32 = static_cast<int32_t>(n);
@@ -81,6 +85,22 @@ inline int64_t floor_div_pos(int64_t n, int64_t d) {
   }
   const int64_t q = n / d;
   return q * d > n ? q - 1 : q;
+}
+
+inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
+#if UINTPTR_MAX > 0xFFFFFFFFu
+  int64_t quotient = n / d;  // truncates toward zero; the remainder has the sign of n
+  int64_t rest = n % d;
+  if (rest < 0) {
+    --quotient;
+    rest += d;
+  }
+  *q = quotient;
+  *r = rest;
+#else
+  *q = floor_div_pos(n, d);
+  *r = n - *q * d;
+#endif
 }
 
 inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk, int32_t yk) {
@@ -194,11 +214,12 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   const int32_t xmax = v0.x > v1.x ? (v0.x > v2.x ? v0.x : v2.x) : (v1.x > v2.x ? v1.x : v2.x);
   const int32_t ymin = v0.y < v1.y ? (v0.y < v2.y ? v0.y : v2.y) : (v1.y < v2.y ? v1.y : v2.y);
   const int32_t ymax = v0.y > v1.y ? (v0.y > v2.y ? v0.y : v2.y) : (v1.y > v2.y ? v1.y : v2.y);
+  // floor(n / 2^S) is the arithmetic shift; inside the guard band n < 2^(12+S) fits int32.
   const int32_t one = 1 << S;
-  t.ix_min = static_cast<int32_t>(detail::floor_div_pos(int64_t{xmin} - half + one - 1, one));
-  t.ix_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{xmax} - half, one));
-  t.iy_min = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymin} - half + one - 1, one));
-  t.iy_max = static_cast<int32_t>(detail::floor_div_pos(int64_t{ymax} - half, one));
+  t.ix_min = (xmin - half + one - 1) >> S;
+  t.ix_max = (xmax - half) >> S;
+  t.iy_min = (ymin - half + one - 1) >> S;
+  t.iy_max = (ymax - half) >> S;
   if (t.ix_max < bounds.col_first || t.ix_min > bounds.col_last || t.iy_max < bounds.row_first ||
       t.iy_min > bounds.row_last || t.ix_min > t.ix_max || t.iy_min > t.iy_max) {
     return TriangleResult::kOutsideTarget;
