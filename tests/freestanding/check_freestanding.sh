@@ -124,6 +124,17 @@ for cpu in cortex-m0plus cortex-m4; do
   echo "sizes (core_probe.o = the core's three configurations; all.elf adds libgcc and board_mem;"
   echo "       rgb565.elf = Gouraud/flat + D16 + RGB565 native alone):"
   "${prefix}size" "$out/core_probe.o" "$out/all.elf" "$out/rgb565.elf"
+
+  # The flash goal of the performance issue: one Cortex-M0+ board configuration (Gouraud +
+  # D16 + RGB565 at -Os) fits in 16 KB of .text.
+  if [[ $cpu == cortex-m0plus ]]; then
+    text=$("${prefix}size" -A "$out/rgb565.elf" | awk '$1 == ".text" {print $2}')
+    if ((text > 16384)); then
+      fail "cortex-m0plus rgb565.elf .text is $text bytes, over the 16384-byte flash budget"
+    else
+      echo "cortex-m0plus rgb565.elf .text $text of 16384 bytes"
+    fi
+  fi
 done
 
 if [[ $status -ne 0 ]]; then

@@ -103,7 +103,8 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 #endif
 }
 
-inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk, int32_t yk) {
+[[gnu::always_inline]] inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk,
+                                                     int32_t yk) {
   const int64_t dx = int64_t{xk} - xj;
   const int64_t dy = int64_t{yk} - yj;
   // E(X, Y) = dx * (Y - yj) - dy * (X - xj); > 0 on the interior side for area2 > 0.
@@ -119,8 +120,9 @@ inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk, int32_t yk) {
 }
 
 template <int S>
-inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2, const EdgeFunction& e1,
-                                 const EdgeFunction& e2, int64_t area2) {
+[[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
+                                                        const EdgeFunction& e1,
+                                                        const EdgeFunction& e2, int64_t area2) {
   AttributePlane p{};
   p.at_v0 = a0;
   p.d1 = a1 - a0;
