@@ -58,11 +58,13 @@ void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
   const LightingCache cache = lit && draw.shade == ShadeModel::kGouraud
                                   ? make_lighting_cache(*draw.lighting)
                                   : LightingCache{};
+  const bool perspective = mat4_is_perspective_shaped(draw.projection);
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     ShadedVertex& sv = out[i];
     const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
     const Vec3 view{view4.x, view4.y, view4.z};
-    const Vec4 clip = mat4_transform_point(draw.projection, view);
+    const Vec4 clip = perspective ? perspective_transform_point(draw.projection, view)
+                                  : mat4_transform_point(draw.projection, view);
     const Unit3 n = transform_normal(normal_matrix, mesh.normals[i]);
     ChannelQ8_8 colour[3] = {65280, 65280, 65280};
     if (lit && draw.shade == ShadeModel::kGouraud) {

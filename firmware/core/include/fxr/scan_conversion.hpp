@@ -388,21 +388,22 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
       const int32_t lo = static_cast<int32_t>(l);
       const int32_t hi = static_cast<int32_t>(h);
       fragments += static_cast<uint32_t>(hi - lo + 1);
-      // Biased Q.16 colour, < 2^24: uint32_t steps are exact (modular, the values stay in
-      // range); a flat triangle keeps its constants with zero steps.
-      uint32_t r = constant[0];
-      uint32_t g = constant[1];
-      uint32_t b = constant[2];
+      // Biased Q.16 colour, < 2^24, kept times 2^8 so the channel is the top byte (one
+      // shift, no mask): uint32_t steps are exact (modular, the values stay in range); a
+      // flat triangle keeps its constants with zero steps.
+      uint32_t r = constant[0] << 8;
+      uint32_t g = constant[1] << 8;
+      uint32_t b = constant[2] << 8;
       uint32_t dr = 0;
       uint32_t dg = 0;
       uint32_t db = 0;
       if constexpr (kColourRamps) {
-        r = static_cast<uint32_t>(start[kColour0]);
-        g = static_cast<uint32_t>(start[kColour0 + 1]);
-        b = static_cast<uint32_t>(start[kColour0 + 2]);
-        dr = static_cast<uint32_t>(ramp[kColour0].ddx);
-        dg = static_cast<uint32_t>(ramp[kColour0 + 1].ddx);
-        db = static_cast<uint32_t>(ramp[kColour0 + 2].ddx);
+        r = static_cast<uint32_t>(start[kColour0]) << 8;
+        g = static_cast<uint32_t>(start[kColour0 + 1]) << 8;
+        b = static_cast<uint32_t>(start[kColour0 + 2]) << 8;
+        dr = static_cast<uint32_t>(ramp[kColour0].ddx) << 8;
+        dg = static_cast<uint32_t>(ramp[kColour0 + 1].ddx) << 8;
+        db = static_cast<uint32_t>(ramp[kColour0 + 2].ddx) << 8;
       }
       if constexpr (Depth::kEnabled) {
         typename Depth::value_type* depth_row =
@@ -413,7 +414,7 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
           const uint32_t zi = static_cast<uint32_t>(z >> 16);
           if (zi < depth_row[ix]) {
             depth_row[ix] = static_cast<typename Depth::value_type>(zi);
-            Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+            Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
             ++written;
           }
           z += dz;
@@ -423,7 +424,7 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
         }
       } else {
         for (int32_t ix = lo; ix <= hi; ++ix) {
-          Format::store(rows, ix, iy, r >> 16, g >> 16, b >> 16);
+          Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
           r += dr;
           g += dg;
           b += db;

@@ -127,6 +127,25 @@ constexpr Mat4 mat4_orthographic(Q16_16 left, Q16_16 right, Q16_16 bottom, Q16_1
   return m;
 }
 
+/// Whether `m` has the zeros of a perspective projection (mat4_perspective, also off-centre
+/// or with a shear of x and y by z): rows (a 0 b 0), (0 c d 0), (0 0 e f), (0 0 g 0).
+constexpr bool mat4_is_perspective_shaped(const Mat4& m) {
+  return m.m[0][1] == 0 && m.m[0][3] == 0 && m.m[1][0] == 0 && m.m[1][3] == 0 && m.m[2][0] == 0 &&
+         m.m[2][1] == 0 && m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][3] == 0;
+}
+
+/// mat4_transform_point for a perspective-shaped `m` (mat4_is_perspective_shaped): the
+/// products with its zeros are left out, which changes no sum, so the result is the same
+/// integer with 7 multiplies instead of 16.
+constexpr Vec4 perspective_transform_point(const Mat4& m, const Vec3& p) {
+  const int64_t x = int64_t{m.m[0][0]} * p.x + int64_t{m.m[0][2]} * p.z;
+  const int64_t y = int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z;
+  const int64_t z = int64_t{m.m[2][2]} * p.z + int64_t{m.m[2][3]} * kOneQ16;
+  const int64_t w = int64_t{m.m[3][2]} * p.z;
+  return Vec4{saturate_to<int32_t>(shift_round(x, 16)), saturate_to<int32_t>(shift_round(y, 16)),
+              saturate_to<int32_t>(shift_round(z, 16)), saturate_to<int32_t>(shift_round(w, 16))};
+}
+
 /// The matrix that carries normals: the cofactor matrix of the upper 3x3 of `m` (the
 /// inverse transpose times the determinant, with the determinant's sign folded in so a
 /// mirroring transform keeps normals outward). Normals are normalized after it, so the
