@@ -2,7 +2,8 @@
 # system calls against kernel emulations: umockdev provides /dev/spidev0.0, /dev/gpiochip0
 # (and the line-handle nodes it hands out) with ioctl handlers written in the test
 # (spidev_rig.hpp), which feed the host simulator's panel emulators; `fxr run` on those
-# (run_spi_test.cpp) and on an emulated GUD display (gud_usb_test.cpp). The test re-executes itself with
+# (run_spi_test.cpp) and on an emulated GUD display (gud_device_emulation.hpp, gud_usb_test.cpp).
+# The fault tests use the same emulations and their fault hooks. The test re-executes itself with
 # LD_PRELOAD=libumockdev-preload.so.0 (libasan first under FXR_SANITIZE) and a scratch TMPDIR.
 #
 #   linux.*   fxr_linux_tests (skipped, with a message, when umockdev or libgpiod is missing);

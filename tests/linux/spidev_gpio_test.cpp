@@ -1,6 +1,7 @@
 // hal/linux against emulated kernel interfaces: the real SpidevTransport, GpiodPins (libgpiod)
-// and LinuxClock code issue their open()/ioctl() calls, umockdev routes them to the handlers
-// of spidev_rig.hpp, which play the kernel's part and feed the ST7789 emulator.
+// and LinuxClock code (the stack of spi_panel_stack.hpp) issue their open()/ioctl() calls,
+// umockdev routes them to the handlers of spidev_rig.hpp, which play the kernel's part and
+// feed the ST7789 emulator.
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -11,84 +12,22 @@
 #include <string>
 #include <vector>
 
-#include "fxr/hal/damage_tracking_display.hpp"
-#include "fxr/hal/dc_pin_bus.hpp"
 #include "fxr/hal/linux/errno_text.hpp"
 #include "fxr/hal/linux/gpiod_pins.hpp"
-#include "fxr/hal/linux/linux_clock.hpp"
-#include "fxr/hal/linux/resync_display.hpp"
 #include "fxr/hal/linux/spidev_transport.hpp"
-#include "fxr/host_sim/panels/emulator_catalog.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "hal_test_support.hpp"
+#include "spi_panel_stack.hpp"
 #include "spidev_rig.hpp"
-
-// ASSERT_HAL_OK with the backend's message.
-#define ASSERT_LINUX_OK(expr, message)                                                  \
-  do {                                                                                  \
-    const ::fxr::hal::Status s_ = (expr);                                               \
-    ASSERT_TRUE(s_.ok()) << #expr << " -> " << ::fxr::hal_test::status_text(s_) << ": " \
-                         << (message);                                                  \
-  } while (false)
 
 namespace fxr {
 namespace {
 
 using namespace linux_test;  // NOLINT(google-build-using-namespace): the rig's names
 using hal::linux_backend::GpiodPins;
-using hal::linux_backend::LinuxClock;
-using hal::linux_backend::ResyncDisplay;
 using hal::linux_backend::SpidevTransport;
-using hal_test::compare_glass;
 using hal_test::Comparison;
 using hal_test::render_test_frame;
 using hal_test::TestFrame;
-
-// The stack of `fxr run --display st7789-240x240 --spi /dev/spidev0.0 --dc gpiochip0:24
-// --reset gpiochip0:25 --backlight gpiochip0:18 --speed 62500000 --rotate 90`.
-struct SpiStack {
-  std::unique_ptr<host_sim::PanelEmulator> emulator;
-  SpidevTransport spi;
-  GpiodPins pins;
-  LinuxClock clock;
-  std::unique_ptr<hal::DcPinBus> bus;
-  std::unique_ptr<host_sim::PanelDriver> driver;
-  std::vector<uint8_t> framebuffer;
-  std::unique_ptr<hal::DamageTrackingDisplay> tracking;
-  std::unique_ptr<ResyncDisplay> display;
-  hal::Rotation rotation = hal::Rotation::k90;
-};
-
-void build_stack(SpiStack* s) {
-  const host_sim::EmulatorModule* module = host_sim::find_emulator_module("st7789-240x240");
-  ASSERT_NE(module, nullptr);
-  s->emulator = host_sim::make_emulator(*module);
-  s->emulator->set_backlight_wired(true);
-  {
-    std::lock_guard<std::mutex> lock(rig().mutex);
-    rig().emulator = s->emulator.get();
-  }
-  ASSERT_LINUX_OK(s->spi.open(default_spi()), s->spi.last_error());
-  ASSERT_LINUX_OK(s->pins.open(default_pins()), s->pins.last_error());
-  s->bus = std::make_unique<hal::DcPinBus>(s->spi, s->pins);
-  hal::PanelOptions options;
-  ASSERT_TRUE(host_sim::default_panel_options("st7789-240x240", &options));
-  options.rotation = s->rotation;
-  s->driver = host_sim::make_panel_driver(
-      "st7789-240x240", hal::PanelIo{s->bus.get(), &s->pins, &s->clock}, &options);
-  ASSERT_NE(s->driver, nullptr);
-  hal::Panel& panel = s->driver->panel();
-  ASSERT_LINUX_OK(panel.init(), s->spi.last_error() + s->pins.last_error());
-  s->framebuffer.assign(hal::DamageTrackingDisplay::required_bytes(panel), 0);
-  s->tracking = std::make_unique<hal::DamageTrackingDisplay>(
-      panel, s->framebuffer.data(), static_cast<uint32_t>(s->framebuffer.size()));
-  s->display = std::make_unique<ResyncDisplay>(*s->tracking);
-}
-
-Comparison glass_vs(const SpiStack& s, const TestFrame& f, const std::string& label) {
-  std::lock_guard<std::mutex> lock(rig().mutex);
-  return compare_glass(*s.emulator, f, s.rotation, label);
-}
 
 TEST_F(LinuxSpi, FrameArrivesIntactThroughSpidevAndGpiod) {
   SpiStack s;

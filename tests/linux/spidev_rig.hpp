@@ -9,8 +9,11 @@
 //   * /dev/gpiochip0 (GPIO uAPI v1, what libgpiod 1.6 uses): chip info, line info (with a
 //     consumer for lines in use), line-handle requests answered with an fd on one of the
 //     emulated /dev/gpiohandleN nodes, whose SET/GET_LINE_VALUES drive D/C, reset and backlight.
-// Faults the tests inject: EIO on the Nth SPI message, a kernel bufsiz below the published one,
-// a line held by another consumer.
+// Fault hooks (all cleared by reset_state()), shared by the backend tests and the fault
+// injection test (spi_fault_injection_test.cpp, its own executable: one testbed per process):
+// an errno on the Nth SPI message, one byte short on the Nth, a kernel bufsiz below the
+// published one, EIO on the Nth line value change, a line request refused with an errno, a
+// line held by another consumer.
 #ifndef FXR_TESTS_LINUX_SPIDEV_RIG_HPP
 #define FXR_TESTS_LINUX_SPIDEV_RIG_HPP
 
@@ -76,9 +79,14 @@ struct Rig {
   uint8_t mode = 0;
   uint8_t bits = 8;
   uint32_t speed_hz = 0;
+  // Fault hooks.
   int64_t fail_message = -1;  // index of the SPI message that fails with fail_errno
   int fail_errno = EIO;
-  size_t kernel_bufsiz = kBufsiz;                  // what the emulated kernel accepts per message
+  int64_t short_message = -1;              // index of the SPI message that moves one byte less
+  size_t kernel_bufsiz = kBufsiz;          // what the emulated kernel accepts per message
+  int64_t line_set_calls = 0;              // GPIOHANDLE_SET_LINE_VALUES calls so far
+  int64_t fail_line_set = -1;              // index of the SET_LINE_VALUES call that fails with EIO
+  std::map<uint32_t, int> refuse_request;  // line -> errno for GPIO_GET_LINEHANDLE_IOCTL
   std::map<uint32_t, std::string> held_by_others;  // line -> consumer
   std::map<uint32_t, std::string> requested;       // line -> our consumer label
   int next_handle = 0;
@@ -92,7 +100,11 @@ struct Rig {
     line_sets.clear();
     fail_message = -1;
     fail_errno = EIO;
+    short_message = -1;
     kernel_bufsiz = kBufsiz;
+    line_set_calls = 0;
+    fail_line_set = -1;
+    refuse_request.clear();
     held_by_others.clear();
     requested.clear();
   }
@@ -155,6 +167,11 @@ inline gboolean handle_spidev(UMockdevIoctlBase*, UMockdevIoctlClient* client, g
       r.messages.push_back(msg);
       umockdev_ioctl_client_complete(client, -1, msg.error);
       return TRUE;
+    }
+    // A short transfer: the controller clocked out all but the last byte.
+    if (index == r.short_message && n == 1 && msg.lengths[0] > 1) {
+      msg.lengths[0] -= 1;
+      total -= 1;
     }
     for (size_t i = 0; i < n; ++i) {
       if (msg.lengths[i] == 0) {
@@ -260,6 +277,10 @@ inline gboolean handle_gpiochip(UMockdevIoctlBase*, UMockdevIoctlClient* client,
         return TRUE;
       }
       const uint32_t line = req.lineoffsets[0];
+      if (auto refused = r.refuse_request.find(line); refused != r.refuse_request.end()) {
+        umockdev_ioctl_client_complete(client, -1, refused->second);
+        return TRUE;
+      }
       if (r.held_by_others.count(line) != 0 || r.requested.count(line) != 0) {
         umockdev_ioctl_client_complete(client, -1, EBUSY);
         return TRUE;
@@ -300,6 +321,10 @@ inline gboolean handle_line_handle(UMockdevIoctlBase*, UMockdevIoctlClient* clie
   const uint32_t line = r.handle_line[node];
   switch (request) {
     case GPIOHANDLE_SET_LINE_VALUES_IOCTL: {
+      if (r.line_set_calls++ == r.fail_line_set) {
+        umockdev_ioctl_client_complete(client, -1, EIO);  // the line's value did not change
+        return TRUE;
+      }
       g_autoptr(UMockdevIoctlData) d = resolve(arg, 0, sizeof(gpiohandle_data));
       r.drive_line(line, d->data[0]);
       umockdev_ioctl_client_complete(client, 0, 0);
@@ -335,7 +360,6 @@ class Testbed {
 
  private:
   Testbed() {
-    tb_ = linux_test::shared_testbed();
     add("P: /devices/platform/soc/fe204000.spi/spi_master/spi0/spi0.0/spidev/spidev0.0\n"
         "N: spidev0.0\n"
         "E: SUBSYSTEM=spidev\n"
@@ -358,7 +382,7 @@ class Testbed {
              G_CALLBACK(handle_vanished), GINT_TO_POINTER(i));
     }
     // spidev's module parameter, as /sys/module/spidev/parameters/bufsiz.
-    gchar* root = umockdev_testbed_get_root_dir(tb_);
+    gchar* root = umockdev_testbed_get_root_dir(shared_testbed());
     const std::filesystem::path params =
         std::filesystem::path(root) / "sys/module/spidev/parameters";
     g_free(root);
@@ -367,29 +391,11 @@ class Testbed {
     std::ofstream(params / "bufsiz") << kBufsiz << "\n";
   }
 
-  void add(const std::string& record) {
-    GError* error = nullptr;
-    if (!umockdev_testbed_add_from_string(tb_, record.c_str(), &error)) {
-      error_ += std::string("add device: ") + (error != nullptr ? error->message : "?") + "\n";
-      g_clear_error(&error);
-    }
-  }
+  void add(const std::string& record) { add_device(record, &error_); }
   void attach(const std::string& node, GCallback ioctl_cb, GCallback vanished_cb, gpointer data) {
-    UMockdevIoctlBase* handler =
-        UMOCKDEV_IOCTL_BASE(g_object_new(UMOCKDEV_TYPE_IOCTL_BASE, nullptr));
-    g_signal_connect(handler, "handle-ioctl", ioctl_cb, data);
-    if (vanished_cb != nullptr) {
-      g_signal_connect(handler, "client-vanished", vanished_cb, data);
-    }
-    GError* error = nullptr;
-    if (!umockdev_testbed_attach_ioctl(tb_, node.c_str(), handler, &error)) {
-      error_ += "attach " + node + ": " + (error != nullptr ? error->message : "?") + "\n";
-      g_clear_error(&error);
-    }
-    handlers_.push_back(handler);
+    handlers_.push_back(attach_handler(node, ioctl_cb, vanished_cb, data, &error_));
   }
 
-  UMockdevTestbed* tb_ = nullptr;
   std::vector<UMockdevIoctlBase*> handlers_;
   std::string error_;
 };
