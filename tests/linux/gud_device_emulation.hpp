@@ -378,45 +378,42 @@ inline std::string hex(const std::vector<uint8_t>& bytes) {
   return s;
 }
 
-class UsbTestbed {
- public:
-  static UsbTestbed& get() {
-    static UsbTestbed* tb = new UsbTestbed;  // one per process; umockdev's worker keeps running
-    return *tb;
-  }
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
+// Adds the GUD display (sysfs record, usbfs node and handle_usb) to the process's testbed;
+// returns what failed (empty: all there).
+inline std::string add_gud_device() {
+  std::string errors;
+  linux_test::attach_handler("/dev/bus/usb/001/002", G_CALLBACK(handle_usb), nullptr, nullptr,
+                             &errors);
+  // gud-pico: full speed, EP0 64 B, interface 0 vendor class, bulk OUT 0x03 (64 B).
+  const std::vector<uint8_t> descriptors = {
+      0x12, 0x01, 0x10, 0x01, 0x00, 0x00, 0x00, 0x40, 0x50,
+      0x1d, 0x4d, 0x61, 0x00, 0x01, 0x01, 0x02, 0x03, 0x01,  // device
+      0x09, 0x02, 0x19, 0x00, 0x01, 0x01, 0x00, 0x80, 0x32,  // configuration
+      0x09, 0x04, 0x00, 0x00, 0x01, 0xff, 0x00, 0x00, 0x00,  // interface
+      0x07, 0x05, 0x03, 0x02, 0x40, 0x00, 0x00};             // endpoint
+  const std::string record =
+      "P: /devices/pci0000:00/0000:00:14.0/usb1/1-1\n"
+      "N: bus/usb/001/002\n"
+      "E: SUBSYSTEM=usb\n"
+      "E: DEVTYPE=usb_device\n"
+      "E: DEVNAME=/dev/bus/usb/001/002\n"
+      "E: BUSNUM=001\n"
+      "E: DEVNUM=002\n"
+      "A: busnum=1\\n\n"
+      "A: devnum=2\\n\n"
+      "A: speed=12\\n\n"
+      "A: bConfigurationValue=1\\n\n"
+      "H: descriptors=" +
+      hex(descriptors) + "\n";
+  linux_test::add_device(record, &errors);
+  return errors;
+}
 
- private:
-  UsbTestbed() {
-    handler_ = linux_test::attach_handler("/dev/bus/usb/001/002", G_CALLBACK(handle_usb), nullptr,
-                                          nullptr, &error_);
-    // gud-pico: full speed, EP0 64 B, interface 0 vendor class, bulk OUT 0x03 (64 B).
-    const std::vector<uint8_t> descriptors = {
-        0x12, 0x01, 0x10, 0x01, 0x00, 0x00, 0x00, 0x40, 0x50,
-        0x1d, 0x4d, 0x61, 0x00, 0x01, 0x01, 0x02, 0x03, 0x01,  // device
-        0x09, 0x02, 0x19, 0x00, 0x01, 0x01, 0x00, 0x80, 0x32,  // configuration
-        0x09, 0x04, 0x00, 0x00, 0x01, 0xff, 0x00, 0x00, 0x00,  // interface
-        0x07, 0x05, 0x03, 0x02, 0x40, 0x00, 0x00};             // endpoint
-    const std::string record =
-        "P: /devices/pci0000:00/0000:00:14.0/usb1/1-1\n"
-        "N: bus/usb/001/002\n"
-        "E: SUBSYSTEM=usb\n"
-        "E: DEVTYPE=usb_device\n"
-        "E: DEVNAME=/dev/bus/usb/001/002\n"
-        "E: BUSNUM=001\n"
-        "E: DEVNUM=002\n"
-        "A: busnum=1\\n\n"
-        "A: devnum=2\\n\n"
-        "A: speed=12\\n\n"
-        "A: bConfigurationValue=1\\n\n"
-        "H: descriptors=" +
-        hex(descriptors) + "\n";
-    linux_test::add_device(record, &error_);
-  }
-  UMockdevIoctlBase* handler_ = nullptr;
-  std::string error_;
-};
+// add_gud_device(), once per process (umockdev's worker keeps serving the node).
+inline const std::string& gud_device_errors() {
+  static const std::string* errors = new std::string(add_gud_device());
+  return *errors;
+}
 
 // A whole frame in wire order (big-endian RGB565): a gradient, or noise (seeded) that LZ4
 // cannot shrink.
@@ -449,7 +446,7 @@ inline bool arrived_intact(const std::vector<uint8_t>& frame) {
 class GudDeviceTest : public testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(UsbTestbed::get().ok()) << UsbTestbed::get().error();
+    ASSERT_TRUE(gud_device_errors().empty()) << gud_device_errors();
     gud().reset();
   }
 };

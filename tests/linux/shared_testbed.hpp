@@ -20,7 +20,7 @@ inline UMockdevTestbed* shared_testbed() {
 // *errors.
 inline void add_device(const std::string& record, std::string* errors) {
   GError* error = nullptr;
-  if (!umockdev_testbed_add_from_string(shared_testbed(), record.c_str(), &error)) {
+  if (umockdev_testbed_add_from_string(shared_testbed(), record.c_str(), &error) == FALSE) {
     *errors += std::string("add device: ") + (error != nullptr ? error->message : "?") + "\n";
     g_clear_error(&error);
   }
@@ -28,21 +28,19 @@ inline void add_device(const std::string& record, std::string* errors) {
 
 // Emulates the ioctls on `node` with a new handler: handle-ioctl goes to ioctl_cb and, unless
 // null, client-vanished to vanished_cb, both with `data`. A failure is appended to *errors. The
-// handler is returned; it serves for the rest of the process.
-inline UMockdevIoctlBase* attach_handler(const std::string& node, GCallback ioctl_cb,
-                                         GCallback vanished_cb, gpointer data,
-                                         std::string* errors) {
+// handler is never released: it serves for the rest of the process.
+inline void attach_handler(const std::string& node, GCallback ioctl_cb, GCallback vanished_cb,
+                           gpointer data, std::string* errors) {
   UMockdevIoctlBase* handler = umockdev_ioctl_base_new();
   g_signal_connect(handler, "handle-ioctl", ioctl_cb, data);
   if (vanished_cb != nullptr) {
     g_signal_connect(handler, "client-vanished", vanished_cb, data);
   }
   GError* error = nullptr;
-  if (!umockdev_testbed_attach_ioctl(shared_testbed(), node.c_str(), handler, &error)) {
+  if (umockdev_testbed_attach_ioctl(shared_testbed(), node.c_str(), handler, &error) == FALSE) {
     *errors += "attach " + node + ": " + (error != nullptr ? error->message : "?") + "\n";
     g_clear_error(&error);
   }
-  return handler;
 }
 
 }  // namespace fxr::linux_test

@@ -349,56 +349,51 @@ inline void handle_vanished(UMockdevIoctlBase*, UMockdevIoctlClient*, gpointer n
   r.requested.erase(r.handle_line[GPOINTER_TO_INT(node_ptr)]);
 }
 
-class Testbed {
- public:
-  static Testbed& get() {
-    static Testbed* tb = new Testbed;  // one per process; umockdev's worker keeps running
-    return *tb;
+// Adds the spidev, GPIO chip and line-handle nodes with their handlers to the process's
+// testbed; returns what failed (empty: all there).
+inline std::string add_spi_devices() {
+  std::string errors;
+  add_device(
+      "P: /devices/platform/soc/fe204000.spi/spi_master/spi0/spi0.0/spidev/spidev0.0\n"
+      "N: spidev0.0\n"
+      "E: SUBSYSTEM=spidev\n"
+      "E: DEVNAME=/dev/spidev0.0\n"
+      "A: dev=153:0\\n\n",
+      &errors);
+  add_device(
+      "P: /devices/platform/soc/fe200000.gpio/gpiochip0\n"
+      "N: gpiochip0\n"
+      "E: SUBSYSTEM=gpio\n"
+      "E: DEVNAME=/dev/gpiochip0\n"
+      "A: dev=254:0\\n\n",
+      &errors);
+  for (int i = 0; i < kHandleNodes; ++i) {
+    add_device("P: /devices/virtual/fxr-gpiohandle/gpiohandle" + std::to_string(i) +
+                   "\nN: gpiohandle" + std::to_string(i) +
+                   "\nE: SUBSYSTEM=fxr-gpiohandle\nA: dev=240:" + std::to_string(i) + "\\n\n",
+               &errors);
   }
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
-
- private:
-  Testbed() {
-    add("P: /devices/platform/soc/fe204000.spi/spi_master/spi0/spi0.0/spidev/spidev0.0\n"
-        "N: spidev0.0\n"
-        "E: SUBSYSTEM=spidev\n"
-        "E: DEVNAME=/dev/spidev0.0\n"
-        "A: dev=153:0\\n\n");
-    add("P: /devices/platform/soc/fe200000.gpio/gpiochip0\n"
-        "N: gpiochip0\n"
-        "E: SUBSYSTEM=gpio\n"
-        "E: DEVNAME=/dev/gpiochip0\n"
-        "A: dev=254:0\\n\n");
-    for (int i = 0; i < kHandleNodes; ++i) {
-      add("P: /devices/virtual/fxr-gpiohandle/gpiohandle" + std::to_string(i) + "\nN: gpiohandle" +
-          std::to_string(i) + "\nE: SUBSYSTEM=fxr-gpiohandle\nA: dev=240:" + std::to_string(i) +
-          "\\n\n");
-    }
-    attach("/dev/spidev0.0", G_CALLBACK(handle_spidev), nullptr, nullptr);
-    attach("/dev/gpiochip0", G_CALLBACK(handle_gpiochip), nullptr, nullptr);
-    for (int i = 0; i < kHandleNodes; ++i) {
-      attach("/dev/gpiohandle" + std::to_string(i), G_CALLBACK(handle_line_handle),
-             G_CALLBACK(handle_vanished), GINT_TO_POINTER(i));
-    }
-    // spidev's module parameter, as /sys/module/spidev/parameters/bufsiz.
-    gchar* root = umockdev_testbed_get_root_dir(shared_testbed());
-    const std::filesystem::path params =
-        std::filesystem::path(root) / "sys/module/spidev/parameters";
-    g_free(root);
-    std::error_code ec;
-    std::filesystem::create_directories(params, ec);
-    std::ofstream(params / "bufsiz") << kBufsiz << "\n";
+  attach_handler("/dev/spidev0.0", G_CALLBACK(handle_spidev), nullptr, nullptr, &errors);
+  attach_handler("/dev/gpiochip0", G_CALLBACK(handle_gpiochip), nullptr, nullptr, &errors);
+  for (int i = 0; i < kHandleNodes; ++i) {
+    attach_handler("/dev/gpiohandle" + std::to_string(i), G_CALLBACK(handle_line_handle),
+                   G_CALLBACK(handle_vanished), GINT_TO_POINTER(i), &errors);
   }
+  // spidev's module parameter, as /sys/module/spidev/parameters/bufsiz.
+  gchar* root = umockdev_testbed_get_root_dir(shared_testbed());
+  const std::filesystem::path params = std::filesystem::path(root) / "sys/module/spidev/parameters";
+  g_free(root);
+  std::error_code ec;
+  std::filesystem::create_directories(params, ec);
+  std::ofstream(params / "bufsiz") << kBufsiz << "\n";
+  return errors;
+}
 
-  void add(const std::string& record) { add_device(record, &error_); }
-  void attach(const std::string& node, GCallback ioctl_cb, GCallback vanished_cb, gpointer data) {
-    handlers_.push_back(attach_handler(node, ioctl_cb, vanished_cb, data, &error_));
-  }
-
-  std::vector<UMockdevIoctlBase*> handlers_;
-  std::string error_;
-};
+// add_spi_devices(), once per process (umockdev's worker keeps serving the nodes).
+inline const std::string& spi_device_errors() {
+  static const std::string* errors = new std::string(add_spi_devices());
+  return *errors;
+}
 
 inline GpiodPinsConfig default_pins() {
   GpiodPinsConfig c;
@@ -419,8 +414,7 @@ inline SpidevConfig default_spi() {
 class LinuxSpi : public testing::Test {
  protected:
   void SetUp() override {
-    Testbed& tb = Testbed::get();
-    ASSERT_TRUE(tb.ok()) << tb.error();
+    ASSERT_TRUE(spi_device_errors().empty()) << spi_device_errors();
     rig().reset_state();
   }
   void TearDown() override {
