@@ -9,8 +9,11 @@
 //   * /dev/gpiochip0 (GPIO uAPI v1, what libgpiod 1.6 uses): chip info, line info (with a
 //     consumer for lines in use), line-handle requests answered with an fd on one of the
 //     emulated /dev/gpiohandleN nodes, whose SET/GET_LINE_VALUES drive D/C, reset and backlight.
-// Faults the tests inject: EIO on the Nth SPI message, a kernel bufsiz below the published one,
-// a line held by another consumer.
+// Fault hooks (all cleared by reset_state()), shared by the backend tests and the fault
+// injection test (spi_fault_injection_test.cpp, its own executable: one testbed per process):
+// an errno on the Nth SPI message, one byte short on the Nth, a kernel bufsiz below the
+// published one, EIO on the Nth line value change, a line request refused with an errno, a
+// line held by another consumer.
 #ifndef FXR_TESTS_LINUX_SPIDEV_RIG_HPP
 #define FXR_TESTS_LINUX_SPIDEV_RIG_HPP
 
@@ -76,9 +79,14 @@ struct Rig {
   uint8_t mode = 0;
   uint8_t bits = 8;
   uint32_t speed_hz = 0;
+  // Fault hooks.
   int64_t fail_message = -1;  // index of the SPI message that fails with fail_errno
   int fail_errno = EIO;
-  size_t kernel_bufsiz = kBufsiz;                  // what the emulated kernel accepts per message
+  int64_t short_message = -1;              // index of the SPI message that moves one byte less
+  size_t kernel_bufsiz = kBufsiz;          // what the emulated kernel accepts per message
+  int64_t line_set_calls = 0;              // GPIOHANDLE_SET_LINE_VALUES calls so far
+  int64_t fail_line_set = -1;              // index of the SET_LINE_VALUES call that fails with EIO
+  std::map<uint32_t, int> refuse_request;  // line -> errno for GPIO_GET_LINEHANDLE_IOCTL
   std::map<uint32_t, std::string> held_by_others;  // line -> consumer
   std::map<uint32_t, std::string> requested;       // line -> our consumer label
   int next_handle = 0;
@@ -92,7 +100,11 @@ struct Rig {
     line_sets.clear();
     fail_message = -1;
     fail_errno = EIO;
+    short_message = -1;
     kernel_bufsiz = kBufsiz;
+    line_set_calls = 0;
+    fail_line_set = -1;
+    refuse_request.clear();
     held_by_others.clear();
     requested.clear();
   }
@@ -155,6 +167,11 @@ inline gboolean handle_spidev(UMockdevIoctlBase*, UMockdevIoctlClient* client, g
       r.messages.push_back(msg);
       umockdev_ioctl_client_complete(client, -1, msg.error);
       return TRUE;
+    }
+    // A short transfer: the controller clocked out all but the last byte.
+    if (index == r.short_message && n == 1 && msg.lengths[0] > 1) {
+      msg.lengths[0] -= 1;
+      total -= 1;
     }
     for (size_t i = 0; i < n; ++i) {
       if (msg.lengths[i] == 0) {
@@ -260,6 +277,10 @@ inline gboolean handle_gpiochip(UMockdevIoctlBase*, UMockdevIoctlClient* client,
         return TRUE;
       }
       const uint32_t line = req.lineoffsets[0];
+      if (auto refused = r.refuse_request.find(line); refused != r.refuse_request.end()) {
+        umockdev_ioctl_client_complete(client, -1, refused->second);
+        return TRUE;
+      }
       if (r.held_by_others.count(line) != 0 || r.requested.count(line) != 0) {
         umockdev_ioctl_client_complete(client, -1, EBUSY);
         return TRUE;
@@ -300,6 +321,10 @@ inline gboolean handle_line_handle(UMockdevIoctlBase*, UMockdevIoctlClient* clie
   const uint32_t line = r.handle_line[node];
   switch (request) {
     case GPIOHANDLE_SET_LINE_VALUES_IOCTL: {
+      if (r.line_set_calls++ == r.fail_line_set) {
+        umockdev_ioctl_client_complete(client, -1, EIO);  // the line's value did not change
+        return TRUE;
+      }
       g_autoptr(UMockdevIoctlData) d = resolve(arg, 0, sizeof(gpiohandle_data));
       r.drive_line(line, d->data[0]);
       umockdev_ioctl_client_complete(client, 0, 0);
@@ -324,75 +349,51 @@ inline void handle_vanished(UMockdevIoctlBase*, UMockdevIoctlClient*, gpointer n
   r.requested.erase(r.handle_line[GPOINTER_TO_INT(node_ptr)]);
 }
 
-class Testbed {
- public:
-  static Testbed& get() {
-    static Testbed* tb = new Testbed;  // one per process; umockdev's worker keeps running
-    return *tb;
+// Adds the spidev, GPIO chip and line-handle nodes with their handlers to the process's
+// testbed; returns what failed (empty: all there).
+inline std::string add_spi_devices() {
+  std::string errors;
+  add_device(
+      "P: /devices/platform/soc/fe204000.spi/spi_master/spi0/spi0.0/spidev/spidev0.0\n"
+      "N: spidev0.0\n"
+      "E: SUBSYSTEM=spidev\n"
+      "E: DEVNAME=/dev/spidev0.0\n"
+      "A: dev=153:0\\n\n",
+      &errors);
+  add_device(
+      "P: /devices/platform/soc/fe200000.gpio/gpiochip0\n"
+      "N: gpiochip0\n"
+      "E: SUBSYSTEM=gpio\n"
+      "E: DEVNAME=/dev/gpiochip0\n"
+      "A: dev=254:0\\n\n",
+      &errors);
+  for (int i = 0; i < kHandleNodes; ++i) {
+    add_device("P: /devices/virtual/fxr-gpiohandle/gpiohandle" + std::to_string(i) +
+                   "\nN: gpiohandle" + std::to_string(i) +
+                   "\nE: SUBSYSTEM=fxr-gpiohandle\nA: dev=240:" + std::to_string(i) + "\\n\n",
+               &errors);
   }
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
+  attach_handler("/dev/spidev0.0", G_CALLBACK(handle_spidev), nullptr, nullptr, &errors);
+  attach_handler("/dev/gpiochip0", G_CALLBACK(handle_gpiochip), nullptr, nullptr, &errors);
+  for (int i = 0; i < kHandleNodes; ++i) {
+    attach_handler("/dev/gpiohandle" + std::to_string(i), G_CALLBACK(handle_line_handle),
+                   G_CALLBACK(handle_vanished), GINT_TO_POINTER(i), &errors);
+  }
+  // spidev's module parameter, as /sys/module/spidev/parameters/bufsiz.
+  gchar* root = umockdev_testbed_get_root_dir(shared_testbed());
+  const std::filesystem::path params = std::filesystem::path(root) / "sys/module/spidev/parameters";
+  g_free(root);
+  std::error_code ec;
+  std::filesystem::create_directories(params, ec);
+  std::ofstream(params / "bufsiz") << kBufsiz << "\n";
+  return errors;
+}
 
- private:
-  Testbed() {
-    tb_ = linux_test::shared_testbed();
-    add("P: /devices/platform/soc/fe204000.spi/spi_master/spi0/spi0.0/spidev/spidev0.0\n"
-        "N: spidev0.0\n"
-        "E: SUBSYSTEM=spidev\n"
-        "E: DEVNAME=/dev/spidev0.0\n"
-        "A: dev=153:0\\n\n");
-    add("P: /devices/platform/soc/fe200000.gpio/gpiochip0\n"
-        "N: gpiochip0\n"
-        "E: SUBSYSTEM=gpio\n"
-        "E: DEVNAME=/dev/gpiochip0\n"
-        "A: dev=254:0\\n\n");
-    for (int i = 0; i < kHandleNodes; ++i) {
-      add("P: /devices/virtual/fxr-gpiohandle/gpiohandle" + std::to_string(i) + "\nN: gpiohandle" +
-          std::to_string(i) + "\nE: SUBSYSTEM=fxr-gpiohandle\nA: dev=240:" + std::to_string(i) +
-          "\\n\n");
-    }
-    attach("/dev/spidev0.0", G_CALLBACK(handle_spidev), nullptr, nullptr);
-    attach("/dev/gpiochip0", G_CALLBACK(handle_gpiochip), nullptr, nullptr);
-    for (int i = 0; i < kHandleNodes; ++i) {
-      attach("/dev/gpiohandle" + std::to_string(i), G_CALLBACK(handle_line_handle),
-             G_CALLBACK(handle_vanished), GINT_TO_POINTER(i));
-    }
-    // spidev's module parameter, as /sys/module/spidev/parameters/bufsiz.
-    gchar* root = umockdev_testbed_get_root_dir(tb_);
-    const std::filesystem::path params =
-        std::filesystem::path(root) / "sys/module/spidev/parameters";
-    g_free(root);
-    std::error_code ec;
-    std::filesystem::create_directories(params, ec);
-    std::ofstream(params / "bufsiz") << kBufsiz << "\n";
-  }
-
-  void add(const std::string& record) {
-    GError* error = nullptr;
-    if (!umockdev_testbed_add_from_string(tb_, record.c_str(), &error)) {
-      error_ += std::string("add device: ") + (error != nullptr ? error->message : "?") + "\n";
-      g_clear_error(&error);
-    }
-  }
-  void attach(const std::string& node, GCallback ioctl_cb, GCallback vanished_cb, gpointer data) {
-    UMockdevIoctlBase* handler =
-        UMOCKDEV_IOCTL_BASE(g_object_new(UMOCKDEV_TYPE_IOCTL_BASE, nullptr));
-    g_signal_connect(handler, "handle-ioctl", ioctl_cb, data);
-    if (vanished_cb != nullptr) {
-      g_signal_connect(handler, "client-vanished", vanished_cb, data);
-    }
-    GError* error = nullptr;
-    if (!umockdev_testbed_attach_ioctl(tb_, node.c_str(), handler, &error)) {
-      error_ += "attach " + node + ": " + (error != nullptr ? error->message : "?") + "\n";
-      g_clear_error(&error);
-    }
-    handlers_.push_back(handler);
-  }
-
-  UMockdevTestbed* tb_ = nullptr;
-  std::vector<UMockdevIoctlBase*> handlers_;
-  std::string error_;
-};
+// add_spi_devices(), once per process (umockdev's worker keeps serving the nodes).
+inline const std::string& spi_device_errors() {
+  static const std::string* errors = new std::string(add_spi_devices());
+  return *errors;
+}
 
 inline GpiodPinsConfig default_pins() {
   GpiodPinsConfig c;
@@ -413,8 +414,7 @@ inline SpidevConfig default_spi() {
 class LinuxSpi : public testing::Test {
  protected:
   void SetUp() override {
-    Testbed& tb = Testbed::get();
-    ASSERT_TRUE(tb.ok()) << tb.error();
+    ASSERT_TRUE(spi_device_errors().empty()) << spi_device_errors();
     rig().reset_state();
   }
   void TearDown() override {
