@@ -107,13 +107,20 @@ Status DamageTrackingDisplay::write_rect(const Rect& rect, const uint8_t* pixels
   return kOkStatus;
 }
 
-Status DamageTrackingDisplay::flush() {
+Status DamageTrackingDisplay::flush() { return flush_rows(0, height_); }
+
+Status DamageTrackingDisplay::flush_rows(int32_t y0, int32_t rows) {
   FXR_HAL_TRY(check());
-  const Rect full{0, 0, width_, height_};
-  const bool send_full = whole_frame_dirty_ || options_.full_updates ||
-                         tracker_.total_cost_bits() >= tracker_.cost().of(full);
+  const Rect band{0, y0, width_, rows};
+  if (!band.inside(width_, height_)) {
+    return Status::error(StatusCode::kOutOfRange);
+  }
+  // Whole rows go out when the glass is undefined, when asked to, or when the damage would
+  // cost more than resending them; the rows then hold every change recorded in them.
+  const bool send_whole = whole_frame_dirty_ || options_.full_updates ||
+                          tracker_.total_cost_bits() >= tracker_.cost().of(band);
   FlushStats stats;
-  stats.full_frame = send_full;
+  stats.full_frame = send_whole && band.height == height_;
   const uint32_t bpp = bits_per_pixel(format_);
   auto send = [&](const Rect& r) -> Status {
     const uint8_t* first = fb_ + static_cast<uint32_t>(r.y) * stride_ + pixel_offset(format_, r.x);
@@ -123,15 +130,20 @@ Status DamageTrackingDisplay::flush() {
     stats.bytes += overhead_bytes_ + (r.area() * bpp + 7u) / 8u;
     return kOkStatus;
   };
-  if (send_full) {
-    FXR_HAL_TRY(send(full));
-  } else {
-    for (const Rect& r : tracker_) {
+  if (!band.empty() && send_whole) {
+    FXR_HAL_TRY(send(band));
+  }
+  for (const Rect& r : tracker_) {
+    const bool in_band = r.y >= band.y && r.bottom() <= band.bottom();
+    if (!(send_whole && in_band)) {
       FXR_HAL_TRY(send(r));  // on failure the damage stays recorded for a retry
     }
   }
   tracker_.clear();
-  whole_frame_dirty_ = false;
+  // Bands go top to bottom: the glass is defined once the last rows have gone out whole.
+  whole_frame_dirty_ = whole_frame_dirty_ && !(send_whole && band.bottom() == height_ &&
+                                               (y0 == 0 || whole_rows_sent_ == y0));
+  whole_rows_sent_ = send_whole && (y0 == 0 || y0 == whole_rows_sent_) ? band.bottom() : 0;
   last_flush_ = stats;
   return kOkStatus;
 }

@@ -1,10 +1,11 @@
 # Host simulator: panel emulators, a simulated clock, pins and SPI link, the link budget, and
 # a whole simulated display (driver + link + emulator + damage tracking) for `fxr run`.
 #
-#   fxr_panel_emulators    emulators, SimClock, SimPins, SimSpiLink, link budget, module
-#                          catalogue, panel-mipi-dbi text form. Written from the controllers'
-#                          documented behaviour; it does not link the drivers (fxr_panels), so
-#                          no driver code can leak into an emulator.
+#   fxr_panel_emulators    emulators, SimClock, SimPins, SimSpiLink, link budget, band
+#                          pipeline timeline, module catalogue, panel-mipi-dbi text form.
+#                          Written from the controllers' documented behaviour; it does not
+#                          link the drivers (fxr_panels), so no driver code can leak into an
+#                          emulator.
 #   fxr_simulated_display  the driver catalogue and SimulatedDisplay (links both sides).
 add_library(fxr_panel_emulators STATIC
   src/panel_emulator.cpp
@@ -14,6 +15,7 @@ add_library(fxr_panel_emulators STATIC
   src/emulator_catalog.cpp
   src/sim_spi_link.cpp
   src/link_budget.cpp
+  src/band_pipeline.cpp
   src/mipi_dbi_text.cpp
 )
 add_library(fxr::panel_emulators ALIAS fxr_panel_emulators)

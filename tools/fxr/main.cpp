@@ -113,6 +113,7 @@ struct RunRaw {
   std::string size;
   std::map<std::string, std::string> display;  ///< run_config keys given on the command line
   bool backlight_active_low = false;
+  std::string render_cost;
 };
 
 /// Checks a display setting with the same validator the config file uses.
@@ -181,6 +182,23 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->type_name("N");
   cmd->add_flag(
       "--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
+  cmd->add_option("--band-buffers", o->band_buffers,
+                  "Simulated panels: band buffers (2: render the next band while DMA sends "
+                  "this one; 1: no overlap)")
+      ->check(CLI::Range(1, 8).description(""))
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--render-cost", raw->render_cost,
+                  "Simulated panels: render time model in ns, per band, per pixel, per fragment "
+                  "(default 20000,10,100)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            fxr::host_sim::RenderCost cost;
+            std::string error;
+            return fxr::tools::parse_render_cost(text, &cost, &error) ? std::string() : error;
+          },
+          "", "render-cost"))
+      ->type_name("B,P,F");
   cmd->add_option("--size", raw->size, "Frame size for --display file (default 240x240)")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
@@ -213,6 +231,10 @@ void convert_run(const RunRaw& raw, CLI::App* cmd, fxr::tools::RunOptions* o) {
   }
   if (raw.backlight_active_low) {
     o->display.backlight_active_low = true;
+  }
+  if (!raw.render_cost.empty()) {
+    std::string error;  // validated by the option's check
+    static_cast<void>(fxr::tools::parse_render_cost(raw.render_cost, &o->render_cost, &error));
   }
 }
 

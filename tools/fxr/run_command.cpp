@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <system_error>
 #include <vector>
@@ -134,50 +135,66 @@ std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
   return planes;
 }
 
-/// Render into the display's frame buffer, band by band in its wire format (present() sends).
+/// What happens to a band once it is drawn and written to the display (the simulated panel
+/// sends it at once); null: nothing until present().
+using BandDone = std::function<Status(int32_t y0, int32_t rows, uint32_t fragments)>;
+
+/// Render into the display's frame buffer, band by band in its wire format, into `buffers`
+/// band buffers in turn, as a firmware does while DMA sends the band before; the depth buffer
+/// is one (it is not on the bus). present() or `done` sends.
 template <class Format>
 Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
-                         RasterStats* stats) {
+                         uint32_t buffers, const BandDone& done, RasterStats* stats) {
   const int32_t w = display.width();
   const int32_t h = display.height();
   const int32_t rows = band_height <= 0 ? h : std::min(band_height, h);
   const uint32_t stride = Format::row_bytes(w, 0);
-  std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
+  std::vector<std::vector<uint8_t>> colour(std::max(buffers, 1u));
+  for (std::vector<uint8_t>& c : colour) {
+    c.resize(static_cast<size_t>(stride) * rows);
+  }
   std::vector<uint16_t> depth(static_cast<size_t>(w) * rows);
-  for (int32_t y0 = 0; y0 < h; y0 += rows) {
+  for (int32_t y0 = 0, k = 0; y0 < h; y0 += rows, ++k) {
+    uint8_t* buffer = colour[static_cast<size_t>(k) % colour.size()].data();
     RenderTarget<Format, DepthD16> band;
     band.frame_width = w;
     band.frame_height = h;
     band.band_y0 = y0;
     band.band_rows = std::min(rows, h - y0);
-    band.plane[0] = colour.data();
+    band.plane[0] = buffer;
     band.plane_stride[0] = stride;
     band.depth = depth.data();
+    const uint32_t fragments_before = stats->fragments;
     source.draw_band(band, stats);
-    const hal::Status s =
-        display.write_rect(hal::Rect{0, y0, w, band.band_rows}, colour.data(), stride);
+    const hal::Status s = display.write_rect(hal::Rect{0, y0, w, band.band_rows}, buffer, stride);
     if (!s.ok()) {
       return Status::error(host_sim::describe(s, "write_rect"));
+    }
+    if (done) {
+      Status sent = done(y0, band.band_rows, stats->fragments - fragments_before);
+      if (!sent.ok()) {
+        return sent;
+      }
     }
   }
   return Status();
 }
 
 Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
-                         bool dither, RasterStats* stats) {
+                         bool dither, uint32_t buffers, const BandDone& done, RasterStats* stats) {
+  auto run = [&](auto format) {
+    using Format = decltype(format);
+    return render_to_display<Format>(source, display, band_height, buffers, done, stats);
+  };
   switch (display.pixel_format()) {
     case hal::PixelFormat::kRgb565:
-      return dither ? render_to_display<FormatRgb565<ByteOrder::kBigEndian, true>>(
-                          source, display, band_height, stats)
-                    : render_to_display<FormatRgb565<ByteOrder::kBigEndian, false>>(
-                          source, display, band_height, stats);
+      return dither ? run(FormatRgb565<ByteOrder::kBigEndian, true>{})
+                    : run(FormatRgb565<ByteOrder::kBigEndian, false>{});
     case hal::PixelFormat::kRgb666:
-      return dither ? render_to_display<FormatRgb666<true>>(source, display, band_height, stats)
-                    : render_to_display<FormatRgb666<false>>(source, display, band_height, stats);
+      return dither ? run(FormatRgb666<true>{}) : run(FormatRgb666<false>{});
     case hal::PixelFormat::kGray4:
     default:
-      return dither ? render_to_display<FormatGray4<true>>(source, display, band_height, stats)
-                    : render_to_display<FormatGray4<false>>(source, display, band_height, stats);
+      return dither ? run(FormatGray4<true>{}) : run(FormatGray4<false>{});
   }
 }
 
@@ -233,9 +250,48 @@ std::string fps_text(double fps) {
   return buf;
 }
 
+/// The band pipeline's figures: two lines, without a final newline.
+std::string pipeline_text(const host_sim::PipelineFigures& f, const host_sim::RenderCost& cost) {
+  const unsigned long long bands = f.frames == 0 ? 0 : f.bands / f.frames;
+  char buf[512];
+  const int n = std::snprintf(
+      buf, sizeof buf,
+      "  band pipeline: %u band buffer%s, %llu band%s/frame, render cost %llu ns/band + %llu "
+      "ns/pixel + %llu ns/fragment\n"
+      "  render %.2f fps, link %.2f fps, display %.2f fps, bus busy %.2f %%",
+      f.buffers, f.buffers == 1 ? "" : "s", bands, bands == 1 ? "" : "s",
+      static_cast<unsigned long long>(cost.per_band_ns),
+      static_cast<unsigned long long>(cost.per_pixel_ns),
+      static_cast<unsigned long long>(cost.per_fragment_ns), f.render_fps, f.link_fps,
+      f.display_fps, f.bus_busy_percent);
+  return n > 0 ? std::string(buf) : std::string();
+}
+
 }  // namespace
 
 std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("frame.png", frame); }
+
+bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error) {
+  constexpr uint64_t kMaxCostNs = 1u << 20;  // keeps RenderCost::band_ns below 2^53
+  uint64_t v[3] = {0, 0, 0};
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t end = i < 2 ? text.find(',', at) : text.size();
+    const std::string part = end == std::string::npos ? std::string() : text.substr(at, end - at);
+    bool ok = !part.empty() && part.size() <= 7 &&
+              part.find_first_not_of("0123456789") == std::string::npos;
+    v[i] = ok ? std::stoull(part) : 0;
+    if (!ok || v[i] > kMaxCostNs) {
+      *error = "'" + text +
+               "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT: three whole numbers of nanoseconds "
+               "in 0..1048576 (e.g. 20000,10,100)";
+      return false;
+    }
+    at = end + 1;
+  }
+  *cost = host_sim::RenderCost{v[0], v[1], v[2]};
+  return true;
+}
 
 int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool progress) {
   auto fail = [&err](const Status& s) {
@@ -294,6 +350,22 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   double render_seconds = 0;
   double present_seconds = 0;
   uint32_t failures = 0;
+  // Simulated panels: each band goes on the link once drawn and the pipeline times it.
+  host_sim::SimulatedDisplay* sim = device ? device->simulated() : nullptr;
+  host_sim::BandPipeline pipeline(o.band_buffers);
+  BandDone send_band;
+  if (sim != nullptr) {
+    send_band = [&](int32_t y0, int32_t rows, uint32_t fragments) {
+      const Clock::time_point start = Clock::now();
+      const uint64_t busy_before = sim->link().counters().busy_ns;
+      Status sent = sim->present_rows(y0, rows);
+      const uint64_t link_ns = sim->link().counters().busy_ns - busy_before;
+      const uint64_t pixels = uint64_t{static_cast<uint32_t>(rows)} * static_cast<uint32_t>(width);
+      pipeline.add_band(o.render_cost.band_ns(pixels, fragments), link_ns);
+      present_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+      return sent;
+    };
+  }
   for (uint32_t i = 0; s.ok() && i < o.frames; ++i) {
     const Clock::time_point start = Clock::now();
     source.prepare(i);
@@ -305,8 +377,19 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
       stats.fragments += frame.stats.fragments;
       shown = std::move(frame.rgb);
       render_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    } else if (sim != nullptr) {
+      const double sent_before = present_seconds;
+      s = render_to_display(source, device->display(), o.band_height, o.dither, o.band_buffers,
+                            send_band, &stats);
+      pipeline.end_frame();
+      render_seconds += std::chrono::duration<double>(Clock::now() - start).count() -
+                        (present_seconds - sent_before);
+      if (s.ok()) {
+        shown = *device->glass();
+      }
     } else {
-      s = render_to_display(source, device->display(), o.band_height, o.dither, &stats);
+      s = render_to_display(source, device->display(), o.band_height, o.dither, o.band_buffers,
+                            nullptr, &stats);
       const Clock::time_point sent = Clock::now();
       render_seconds += std::chrono::duration<double>(sent - start).count();
       if (s.ok()) {
@@ -362,6 +445,9 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   out << "\n";
   if (device) {
     out << "  " << device->summary_text() << "\n";
+  }
+  if (sim != nullptr) {
+    out << pipeline_text(pipeline.figures(), o.render_cost) << "\n";
   }
   return 0;
 }

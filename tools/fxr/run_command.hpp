@@ -7,6 +7,12 @@
 // it prints the frame rates and link figures. Display settings may come from a config file
 // (run_config.hpp); the command line overrides it.
 //
+// On a simulated panel the bands stream: each band goes on the simulated link as soon as it is
+// drawn, into one of --band-buffers band buffers, and the band pipeline
+// (host_sim/panels/band_pipeline.hpp) times render and link as a firmware with DMA would
+// overlap them; render time comes from the --render-cost model, not from the host's clock, so
+// the printed render, link and display fps and bus busy share are exact and repeatable.
+//
 // A frame whose flush fails (EIO on the SPI bus, a GUD display unplugged) is reported, the
 // display recovers (GUD: waits for the device to come back) and the same frame goes out again,
 // whole; three failures in a row end the run with exit status 1.
@@ -20,6 +26,7 @@
 
 #include "format_dispatch.hpp"
 #include "frame_size.hpp"
+#include "fxr/host_sim/panels/band_pipeline.hpp"
 #include "run_config.hpp"
 #include "run_display.hpp"
 
@@ -36,7 +43,9 @@ struct RunOptions {
   std::optional<FrameSize> size;   ///< `file` display only (default 240x240)
   std::optional<FormatId> format;  ///< `file` display only (default rgb565)
   bool dither = false;
-  bool video = true;  ///< also write video.y4m
+  bool video = true;                 ///< also write video.y4m
+  uint32_t band_buffers = 2;         ///< simulated panels: 2 overlaps render and send, 1 does not
+  host_sim::RenderCost render_cost;  ///< simulated panels: render time per band
   RunDisplayTuning tuning;
 };
 
@@ -45,6 +54,10 @@ inline constexpr const char* kDefaultRunDisplay = "st7789-240x240";
 
 /// Returns the process exit status: 0 on success, 1 on any error (reported on `err`).
 int run_main_job(const RunOptions& options, std::ostream& out, std::ostream& err, bool progress);
+
+/// "--render-cost PER_BAND,PER_PIXEL,PER_FRAGMENT" in nanoseconds, each 0..1048576; false
+/// with `error` naming the problem.
+bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error);
 
 /// "frame_007.png": at least three digits, more when the frame number needs them.
 std::string demo_frame_file_name(uint32_t frame);

@@ -23,6 +23,7 @@ class SimulatedRunDisplay final : public RunDisplay {
     return Status::error("simulated " + sim_->config().panel + ": the emulator has no recovery");
   }
   std::optional<host_sim::Image> glass() const override { return sim_->glass(); }
+  host_sim::SimulatedDisplay* simulated() override { return sim_.get(); }
   std::string name() const override { return "simulated " + sim_->config().panel; }
   std::string summary_text() const override { return "link " + sim_->summary_text(); }
 

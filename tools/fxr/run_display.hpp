@@ -17,6 +17,10 @@
 #include "fxr/host_sim/status.hpp"
 #include "run_config.hpp"
 
+namespace fxr::host_sim {
+class SimulatedDisplay;
+}
+
 namespace fxr::tools {
 
 using host_sim::Status;
@@ -35,6 +39,9 @@ class RunDisplay {
   virtual Status recover(std::ostream& err) = 0;
   /// What the glass shows (simulated panels only).
   virtual std::optional<host_sim::Image> glass() const { return std::nullopt; }
+  /// The simulated display behind a simulated panel (null for real ones): the run streams
+  /// bands to it and times them on the band pipeline.
+  virtual host_sim::SimulatedDisplay* simulated() { return nullptr; }
   /// "simulated st7789-240x240", "st7789-240x240 on /dev/spidev0.0", "GUD display 1d50:614d".
   virtual std::string name() const = 0;
   /// One or more lines of link figures (bytes, transfers per frame), without a final newline.

@@ -71,17 +71,39 @@ Status SimulatedDisplay::init() {
   return check_protocol("during init");
 }
 
-Status SimulatedDisplay::present() {
+Status SimulatedDisplay::present() { return present_rows(0, display_->height()); }
+
+Status SimulatedDisplay::present_rows(int32_t y0, int32_t rows) {
   const LinkCounters before = link_.counters();
-  const hal::Status s = display_->flush();
+  const hal::Status s = display_->flush_rows(y0, rows);
   if (!s.ok()) {
     return Status::error(describe(s, "simulated " + config_.panel + ": flush failed"));
   }
-  last_.link = link_.counters() - before;
-  last_.flush = display_->last_flush();
-  last_.link_fps = link_fps(config_.sck_hz, static_cast<double>(last_.link.bytes));
-  ++frames_;
-  frame_bytes_ += last_.link.bytes;
+  const LinkCounters sent = link_.counters() - before;
+  const hal::FlushStats& flush = display_->last_flush();
+  if (y0 == 0) {
+    pending_ = FrameLink{};
+    pending_.flush.full_frame = true;
+  }
+  pending_.link = LinkCounters{
+      pending_.link.bytes + sent.bytes,           pending_.link.command_bytes + sent.command_bytes,
+      pending_.link.data_bytes + sent.data_bytes, pending_.link.writes + sent.writes,
+      pending_.link.transfers + sent.transfers,   pending_.link.dc_changes + sent.dc_changes,
+      pending_.link.busy_ns + sent.busy_ns};
+  pending_.flush.rects += flush.rects;
+  pending_.flush.pixels += flush.pixels;
+  pending_.flush.bytes += flush.bytes;
+  // A frame of bands went whole when each of its bands went out as one whole rectangle.
+  const bool band_whole =
+      flush.rects == 1 &&
+      flush.pixels == static_cast<uint32_t>(rows) * static_cast<uint32_t>(display_->width());
+  pending_.flush.full_frame = pending_.flush.full_frame && band_whole;
+  if (y0 + rows == display_->height()) {
+    last_ = pending_;
+    last_.link_fps = link_fps(config_.sck_hz, static_cast<double>(last_.link.bytes));
+    ++frames_;
+    frame_bytes_ += last_.link.bytes;
+  }
   return check_protocol("in a frame");
 }
 

@@ -51,11 +51,19 @@ class DamageTrackingDisplay final : public Display {
   PixelFormat pixel_format() const override { return format_; }
   Status write_rect(const Rect& rect, const uint8_t* pixels, uint32_t stride) override;
   Status flush() override;
+  /// Band streaming: send what changed in rows [y0, y0 + rows) as soon as that band is drawn,
+  /// while the next band is rendered. The bands of a frame go top to bottom; a full update
+  /// (or the first frame) sends each band's rows whole. Damage recorded outside the rows is
+  /// sent too. flush() is flush_rows(0, height()).
+  Status flush_rows(int32_t y0, int32_t rows);
 
   void set_full_updates(bool on) { options_.full_updates = on; }
   bool full_updates() const { return options_.full_updates; }
   /// Send the whole frame on the next flush (e.g. after the panel was reset).
-  void invalidate() { whole_frame_dirty_ = true; }
+  void invalidate() {
+    whole_frame_dirty_ = true;
+    whole_rows_sent_ = 0;
+  }
 
   const DamageTracker& damage() const { return tracker_; }
   const FlushStats& last_flush() const { return last_flush_; }
@@ -79,6 +87,7 @@ class DamageTrackingDisplay final : public Display {
   int32_t span_gap_;  ///< unchanged pixels that split a row into two spans
   DamageTracker tracker_;
   bool whole_frame_dirty_ = true;
+  int32_t whole_rows_sent_ = 0;  ///< rows from the top sent whole by this frame's bands
   FlushStats last_flush_;
 };
 

@@ -65,6 +65,10 @@ class SimulatedDisplay {
   hal::Display& display() { return *display_; }
   /// Flush the damage to the panel; fails on a driver error or any protocol error.
   Status present();
+  /// Band streaming: flush rows [y0, y0 + rows) as soon as that band is drawn (see
+  /// DamageTrackingDisplay::flush_rows); the frame is complete, and counted, when its last
+  /// band has gone out. present() is present_rows(0, height).
+  Status present_rows(int32_t y0, int32_t rows);
 
   Image glass() const { return emulator_->glass(); }
   const PanelEmulator& emulator() const { return *emulator_; }
@@ -91,6 +95,7 @@ class SimulatedDisplay {
   std::vector<uint8_t> framebuffer_;
   std::unique_ptr<hal::DamageTrackingDisplay> display_;
   FrameLink last_;
+  FrameLink pending_;  ///< the bands of the current frame so far
   uint64_t frames_ = 0;
   uint64_t frame_bytes_ = 0;
 };
