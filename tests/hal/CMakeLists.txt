@@ -13,6 +13,8 @@ add_executable(fxr_hal_tests
   protocol_errors_test.cpp
   mipi_dbi_firmware_test.cpp
   link_budget_test.cpp
+  band_pipeline_test.cpp
+  band_streaming_test.cpp
   driver_behaviour_test.cpp
 )
 target_link_libraries(fxr_hal_tests PRIVATE fxr_simulated_display fxr_panel_emulators fxr_panels
