@@ -10,6 +10,7 @@ add_executable(fxr_tools_tests
   cli_test.cpp
   cli_error_paths_test.cpp
   reference_flag_test.cpp
+  run_pipeline_test.cpp
 )
 target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app GTest::gtest_main)
 
