@@ -168,22 +168,29 @@ TEST(RunPipeline, RenderCostParsing) {
   EXPECT_EQ(cost.per_band_ns, 1u);
   EXPECT_EQ(cost.per_pixel_ns, 2u);
   EXPECT_EQ(cost.per_fragment_ns, 3u);
-  ASSERT_TRUE(tools::parse_render_cost("1048576,0,0", &cost, &error)) << error;
+  ASSERT_TRUE(tools::parse_render_cost("10000000,0,0", &cost, &error)) << error;
   for (const char* bad :
-       {"", "1,2", "1,2,3,4", "1,,3", "a,2,3", "1048577,0,0", "-1,2,3", "1,2,3 "}) {
+       {"", "1,2", "1,2,3,4", "1,,3", "a,2,3", "10000001,0,0", "-1,2,3", "1,2,3 "}) {
     EXPECT_FALSE(tools::parse_render_cost(bad, &cost, &error)) << "'" << bad << "'";
     EXPECT_NE(error.find("PER_BAND,PER_PIXEL,PER_FRAGMENT"), std::string::npos) << error;
   }
 }
 
-TEST(RunPipeline, CommandLineErrors) {
+TEST(RunPipeline, CommandLineOptionsAndErrors) {
   TempDir dir;
-  RunResult r = run_fxr({"run", "--out", dir.file("o"), "--render-cost", "5,x,1"}, dir);
+  RunResult r = run_fxr({"run", "--out", dir.file("o"), "--frames", "1", "--render-cost",
+                         "5000000,0,100", "--band-height", "120"},
+                        dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("render cost 5000000 ns/band + 0 ns/pixel + 100 ns/fragment"),
+            std::string::npos)
+      << r.out;
+  r = run_fxr({"run", "--out", dir.file("o"), "--render-cost", "5,x,1"}, dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("PER_BAND,PER_PIXEL,PER_FRAGMENT"), std::string::npos) << r.err;
-  r = run_fxr({"run", "--out", dir.file("o"), "--band-buffers", "0"}, dir);
+  r = run_fxr({"run", "--out", dir.file("p"), "--band-buffers", "0"}, dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_FALSE(file_exists(dir.file("o")));
+  EXPECT_FALSE(file_exists(dir.file("p")));
 }
 
 }  // namespace

@@ -272,19 +272,19 @@ std::string pipeline_text(const host_sim::PipelineFigures& f, const host_sim::Re
 std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("frame.png", frame); }
 
 bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error) {
-  constexpr uint64_t kMaxCostNs = 1u << 20;  // keeps RenderCost::band_ns below 2^53
+  constexpr uint64_t kMaxCostNs = 10'000'000;  // 10 ms: RenderCost::band_ns stays < 2^57
   uint64_t v[3] = {0, 0, 0};
   size_t at = 0;
   for (int i = 0; i < 3; ++i) {
     const size_t end = i < 2 ? text.find(',', at) : text.size();
     const std::string part = end == std::string::npos ? std::string() : text.substr(at, end - at);
-    bool ok = !part.empty() && part.size() <= 7 &&
+    bool ok = !part.empty() && part.size() <= 8 &&
               part.find_first_not_of("0123456789") == std::string::npos;
     v[i] = ok ? std::stoull(part) : 0;
     if (!ok || v[i] > kMaxCostNs) {
       *error = "'" + text +
                "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT: three whole numbers of nanoseconds "
-               "in 0..1048576 (e.g. 20000,10,100)";
+               "in 0..10000000 (e.g. 20000,10,100)";
       return false;
     }
     at = end + 1;

@@ -55,7 +55,7 @@ inline constexpr const char* kDefaultRunDisplay = "st7789-240x240";
 /// Returns the process exit status: 0 on success, 1 on any error (reported on `err`).
 int run_main_job(const RunOptions& options, std::ostream& out, std::ostream& err, bool progress);
 
-/// "--render-cost PER_BAND,PER_PIXEL,PER_FRAGMENT" in nanoseconds, each 0..1048576; false
+/// "--render-cost PER_BAND,PER_PIXEL,PER_FRAGMENT" in nanoseconds, each 0..10000000; false
 /// with `error` naming the problem.
 bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error);
 

@@ -33,7 +33,8 @@ struct RenderCost {
   uint64_t per_fragment_ns = 100;
 
   /// A band has at most 2^22 pixels (2048 x 2048) and fewer than 2^32 fragments; with each
-  /// cost at most 2^20 ns (fxr run checks) the sum stays below 2^53.
+  /// cost at most 10^7 ns < 2^24 (fxr run checks) the sum stays below 2^57. Run totals in
+  /// uint64 nanoseconds hold 584 years of simulated time.
   uint64_t band_ns(uint64_t pixels, uint64_t fragments) const {
     return per_band_ns + per_pixel_ns * pixels + per_fragment_ns * fragments;
   }
