@@ -5,6 +5,7 @@ set -euo pipefail
 fxr=${1:?usage: check_fxr_bench.sh <fxr>}
 whole=$("$fxr" bench torus-2304 --frames 2 --hash)
 banded=$("$fxr" bench torus-2304 --frames 2 --hash --band-height 7)
+compact=$("$fxr" bench torus-2304 --frames 2 --hash --compact)
 key() { awk -v k="$1" '$1 == k {print $2}' <<<"$2"; }
 fail() { echo "check_fxr_bench: $*" >&2; echo "$whole" >&2; exit 1; }
 [[ $(key frames "$whole") == 2 ]] || fail "frames is not 2"
@@ -18,5 +19,11 @@ awk -v p="$(key covered_px_per_frame "$whole")" 'BEGIN {exit !(p > 10000 && p < 
   fail "bands of 7 rows need less memory than the whole frame"
 [[ $(key hash "$whole") == "$(key hash "$banded")" ]] ||
   fail "banded hash $(key hash "$banded") differs from whole-frame hash $(key hash "$whole")"
+[[ $(key hash "$compact") == "$(key hash "$whole")" ]] ||
+  fail "--compact hash $(key hash "$compact") differs from whole-frame hash $(key hash "$whole")"
+[[ $(key renderer "$compact") == compact && $(key band_rows "$compact") == 8 ]] ||
+  fail "--compact renders in bands of 8 rows"
+[[ $(key memory_working_bytes "$compact") -le 16384 ]] ||
+  fail "--compact working memory $(key memory_working_bytes "$compact") B > 16384 B"
 "$fxr" bench no-such-scene --frames 1 >/dev/null 2>&1 && fail "an unknown scene must fail"
 echo "check_fxr_bench: ok ($(key covered_px_per_frame "$whole") px/frame, hash $(key hash "$whole"))"

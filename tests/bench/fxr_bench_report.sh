@@ -62,6 +62,13 @@ for scene in torus-2304 demo; do
   f16=$(per_frame "$fxr" bench "$scene" --frames FRAMES --band-height 16)
   awk -v l="fxr $scene bands of 16" -v f="$f16" -v t="$tri" -v p="$px" -v m="$mem16" 'BEGIN {
     printf "%-24s %12.0f %10.1f %12.1f %10.0f %14d\n", l, f, f / t, f / p, p, m }'
+  # The compact banded renderer (--compact: bucket byte per vertex, vertex cache), bands of 8.
+  "$fxr" bench "$scene" --frames 1 --compact >"$tmp/countsc"
+  memc=$(key memory_working_bytes "$tmp/countsc")
+  rowsc=$(key band_rows "$tmp/countsc")
+  fc=$(per_frame "$fxr" bench "$scene" --frames FRAMES --compact)
+  awk -v l="fxr $scene compact $rowsc" -v f="$fc" -v t="$tri" -v p="$px" -v m="$memc" -v x="$f" 'BEGIN {
+    printf "%-24s %12.0f %10.1f %12.1f %10.0f %14d   %.2fx the whole frame\n", l, f, f / t, f / p, p, m, f / x }'
 done
 
 if [[ -x $osmesa ]]; then

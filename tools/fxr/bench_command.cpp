@@ -7,12 +7,15 @@
 #include "format_dispatch.hpp"
 #include "frame_assembly.hpp"
 #include "frame_size.hpp"
+#include "fxr/scene/banded_scene_renderer.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 #include "scene_source.hpp"
 
 namespace fxr::tools {
 namespace {
+
+constexpr int32_t kCompactBandRows = 8;
 
 /// FNV-1a over bytes, 64-bit: a frame fingerprint that needs no library.
 class Fnv1a {
@@ -38,9 +41,9 @@ struct BenchCounts {
 
 /// N frames of the scene, each band rendered into the same band buffers (what a firmware
 /// with one band buffer does before it sends the band to the panel).
-template <class Format>
+template <class Format, class Renderer>
 void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t band_rows,
-                  scene::SceneRenderer* renderer, BenchCounts* counts) {
+                  Renderer* renderer, BenchCounts* counts) {
   const int32_t width = fixed.desc().width;
   const int32_t height = fixed.desc().height;
   BandBuffers<Format> band(width, band_rows);
@@ -108,14 +111,31 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (!fixed.load(desc, &error)) {
     return fail(o.scene + ": " + error);
   }
-  const int32_t band_rows =
-      o.band_height <= 0 ? desc.height : std::min<int32_t>(o.band_height, desc.height);
-  scene::SceneRenderer renderer(fixed);
+  // The compact renderer's default band: 8 rows, its 16 KB configuration for torus-2304.
+  const int32_t default_rows = o.compact ? kCompactBandRows : desc.height;
+  const int32_t band_rows = o.band_height <= 0 ? std::min(default_rows, desc.height)
+                                               : std::min<int32_t>(o.band_height, desc.height);
   BenchCounts counts;
-  dispatch_format(format, o.dither, [&](auto tag) {
-    using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
-    bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
-  });
+  std::size_t compact_own_bytes = 0;
+  uint64_t cache_misses = 0;
+  if (o.compact) {
+    scene::BandedSceneRenderer renderer(fixed, band_rows);
+    if (renderer.vertex_count() > 65535) {
+      return fail("--compact: the scene has more than 65535 vertices in all");
+    }
+    dispatch_format(format, o.dither, [&](auto tag) {
+      using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+    });
+    compact_own_bytes = renderer.own_bytes();
+    cache_misses = renderer.cache_misses();  // of the last frame
+  } else {
+    scene::SceneRenderer renderer(fixed);
+    dispatch_format(format, o.dither, [&](auto tag) {
+      using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+    });
+  }
 
   uint64_t submitted = 0;
   std::size_t vertices = 0;
@@ -123,13 +143,15 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     submitted += obj.mesh.indices.size() / 3;
     vertices += obj.mesh.positions.size();
   }
-  // Working memory the caller owns: one band's colour and depth, the vertex stage's output.
-  const std::size_t scratch = vertices * sizeof(ShadedVertex);
+  // Working memory the caller owns: one band's colour and depth, the vertex stage's output
+  // (compact: pass 1's bucket bytes and the vertex cache).
+  const std::size_t scratch = o.compact ? compact_own_bytes : vertices * sizeof(ShadedVertex);
   const double frames = o.frames;
   const RasterStats& s = counts.stats;
   out << "scene " << desc.name << "\n"
       << "size " << desc.width << "x" << desc.height << "\n"
       << "format " << o.format << (o.dither ? " dithered" : "") << " depth D16\n"
+      << "renderer " << (o.compact ? "compact" : "full") << "\n"
       << "band_rows " << band_rows << "\n"
       << "frames " << o.frames << "\n"
       << "bands_per_frame " << counts.bands / o.frames << "\n"
@@ -146,6 +168,11 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       << "memory_depth_band_bytes " << counts.depth_bytes << "\n"
       << "memory_vertex_scratch_bytes " << scratch << "\n"
       << "memory_working_bytes " << counts.colour_bytes + counts.depth_bytes + scratch << "\n";
+  if (o.compact) {
+    out << "memory_bucket_bytes " << vertices << "\n"
+        << "memory_vertex_cache_bytes " << sizeof(scene::BandedSceneRenderer::Cache) << "\n"
+        << "vertex_cache_misses_last_frame " << cache_misses << "\n";
+  }
   if (o.hash) {
     char text[17];
     static const char kHex[] = "0123456789abcdef";

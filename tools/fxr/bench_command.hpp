@@ -18,8 +18,9 @@ struct BenchOptions {
   std::string format = "rgb565";  ///< a name of kFormats
   bool dither = false;
   bool perspective_correct = false;
-  int band_height = 0;  ///< rows per band; 0: the whole frame in one band
-  bool hash = false;    ///< also hash every band (costs instructions: off when measuring)
+  int band_height = 0;   ///< rows per band; 0: the whole frame in one band
+  bool compact = false;  ///< the compact banded renderer (banded_mesh.hpp); bands of 8 by default
+  bool hash = false;     ///< also hash every band (costs instructions: off when measuring)
 };
 
 /// Returns the process exit status: 0 on success, 1 on an error (one line on `err`).

@@ -340,6 +340,9 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o) {
   cmd->add_option("--band-height", o->band_height, "Render in bands of N rows (default: whole)")
       ->check(CLI::Range(1, 2048).description(""))
       ->type_name("N");
+  cmd->add_flag("--compact", o->compact,
+                "The compact banded renderer: per-vertex band bytes and a vertex cache "
+                "(bands of 8 rows unless --band-height)");
   cmd->add_flag("--hash", o->hash, "Print a hash of every band's bytes (costs instructions)");
   return cmd;
 }

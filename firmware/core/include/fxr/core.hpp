@@ -28,6 +28,7 @@
 #ifndef FXR_CORE_HPP
 #define FXR_CORE_HPP
 
+#include "fxr/banded_mesh.hpp"
 #include "fxr/clipping.hpp"
 #include "fxr/depth_buffer.hpp"
 #include "fxr/dither.hpp"

@@ -47,32 +47,48 @@ struct MeshDraw {
   bool perspective_correct = false;  ///< Gouraud colour / Phong varyings divided by w
 };
 
-/// Vertex stage: transform every vertex, light it (Gouraud), compute its outcode and, when
-/// it needs no clipping, its snapped screen position. Cost per vertex: two matrix-vector
-/// products, one normalization, the lighting model (Gouraud only), three divides.
+/// What the vertex stage computes once per draw, before its first vertex.
+struct VertexStageSetup {
+  Mat4 normal_matrix;
+  bool lit;
+  LightingCache cache;
+};
+
+inline VertexStageSetup make_vertex_stage(const MeshDraw& draw) {
+  const bool lit = draw.lighting != nullptr && draw.material != nullptr;
+  return VertexStageSetup{mat4_normal_matrix(draw.model_view), lit,
+                          lit && draw.shade == ShadeModel::kGouraud
+                              ? make_lighting_cache(*draw.lighting)
+                              : LightingCache{}};
+}
+
+/// The vertex stage of vertex i: transform, light it (Gouraud), outcode and, when it needs
+/// no clipping, its snapped screen position. Cost: two matrix-vector products, one
+/// normalization, the lighting model (Gouraud only), three divides.
+template <int S>
+void shade_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                  const VertexStageSetup& setup, uint32_t i, ShadedVertex& sv) {
+  const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
+  const Vec3 view{view4.x, view4.y, view4.z};
+  const Vec4 clip = mat4_transform_point(draw.projection, view);
+  const Unit3 n = transform_normal(setup.normal_matrix, mesh.normals[i]);
+  ChannelQ8_8 colour[3] = {65280, 65280, 65280};
+  if (setup.lit && draw.shade == ShadeModel::kGouraud) {
+    light_vertex(*draw.lighting, *draw.material, view, n, colour, &setup.cache);
+  }
+  sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2], n, view};
+  sv.outcode = clip_outcode(sv.clip, vp);
+  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_to_screen<S>(sv.clip, vp)
+                                                                 : RasterVertex{};
+}
+
+/// Vertex stage: shade_vertex for every vertex of the mesh.
 template <int S>
 void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                     ShadedVertex* out) {
-  const Mat4 normal_matrix = mat4_normal_matrix(draw.model_view);
-  const bool lit = draw.lighting != nullptr && draw.material != nullptr;
-  const LightingCache cache = lit && draw.shade == ShadeModel::kGouraud
-                                  ? make_lighting_cache(*draw.lighting)
-                                  : LightingCache{};
+  const VertexStageSetup setup = make_vertex_stage(draw);
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
-    ShadedVertex& sv = out[i];
-    const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
-    const Vec3 view{view4.x, view4.y, view4.z};
-    const Vec4 clip = mat4_transform_point(draw.projection, view);
-    const Unit3 n = transform_normal(normal_matrix, mesh.normals[i]);
-    ChannelQ8_8 colour[3] = {65280, 65280, 65280};
-    if (lit && draw.shade == ShadeModel::kGouraud) {
-      light_vertex(*draw.lighting, *draw.material, view, n, colour, &cache);
-    }
-    sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2], n, view};
-    sv.outcode = clip_outcode(sv.clip, vp);
-    sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0
-                    ? project_to_screen<S>(sv.clip, vp)
-                    : RasterVertex{};
+    shade_vertex<S>(mesh, draw, vp, setup, i, out[i]);
   }
 }
 

@@ -1,0 +1,279 @@
+// Band rendering of an indexed mesh in a few kilobytes of RAM (contract rule 8): the same
+// bytes as draw_shaded_mesh over the whole frame, without the vertex stage's 76-byte
+// ShadedVertex per vertex.
+//
+// Pass 1, once per frame (classify_vertex_bands): per vertex only the position transform,
+// the outcode and the snapped y, reduced to one byte: the bucket of rows the vertex lies in
+// (kBandAll when it must be clipped). A triangle can only cover rows between its vertices'
+// buckets, so per band the triangles whose bucket range misses the band are skipped after
+// three byte loads, before any vertex work.
+//
+// Per band (draw_mesh_band): the triangles left take their snapped vertices from a small
+// direct-mapped VertexCache (RasterVertex + outcode, 24 bytes a vertex); a miss runs
+// shade_vertex, the vertex stage's own code, so every bit is the one shade_vertices gives.
+// Triangles that need more than the snapped vertex (clipping, flat shading's face normal,
+// Phong, perspective-correct colour) recompute the three full ShadedVertex on demand.
+// Everything after that is draw_shaded_mesh's per-triangle sequence, unchanged.
+#ifndef FXR_BANDED_MESH_HPP
+#define FXR_BANDED_MESH_HPP
+
+#include <stdint.h>
+
+#include "fxr/mesh_pipeline.hpp"
+#include "fxr/render_target.hpp"
+
+namespace fxr {
+
+/// Bucket byte of a vertex that must be clipped (or has w <= 0): every band considers it.
+constexpr uint8_t kBandAll = 255;
+/// Buckets a frame may have (0 .. 254).
+constexpr int32_t kMaxBandBuckets = 255;
+
+/// How pass 1 grouped rows: bucket k holds frame rows [k * rows, (k + 1) * rows).
+struct BandBuckets {
+  int32_t rows = 0;          ///< rows per bucket, >= 1
+  int32_t frame_height = 0;  ///< rows of the frame
+};
+
+/// Buckets for bands of `band_rows` rows: one per band when at most 255 bands, otherwise
+/// coarser (a bucket then spans several bands; the filter stays conservative).
+constexpr BandBuckets make_band_buckets(int32_t frame_height, int32_t band_rows) {
+  const int32_t fewest = (frame_height + kMaxBandBuckets - 1) / kMaxBandBuckets;
+  return BandBuckets{band_rows > fewest ? band_rows : (fewest > 0 ? fewest : 1), frame_height};
+}
+
+/// Direct-mapped cache of snapped vertices: slot = vertex id mod kEntries. Ids are the
+/// mesh's vertex index plus the draw's vertex_base, so several meshes can share one cache.
+template <uint32_t kEntries>
+struct VertexCache {
+  static_assert(kEntries >= 1 && kEntries <= 65535, "entries must fit 16-bit tags");
+  static constexpr uint16_t kEmpty = 0xFFFFu;  ///< never an id: ids are at most 65534
+  RasterVertex screen[kEntries];
+  uint16_t outcode[kEntries];
+  uint16_t tag[kEntries];
+  uint32_t misses = 0;  ///< shade_vertex runs since clear() (for reports)
+
+  /// Forget every vertex: once per frame, before its first band.
+  void clear() {
+    for (uint32_t i = 0; i < kEntries; ++i) {
+      tag[i] = kEmpty;
+    }
+    misses = 0;
+  }
+};
+
+/// Pass 1 for one mesh draw: bands[i] = bucket of vertex i's snapped y (clamped to the
+/// frame), or kBandAll. Cost per vertex: two matrix-vector products, the outcode, one divide
+/// (projection's x and z are dead code and fold away).
+template <int S>
+void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                           const BandBuckets& buckets, uint8_t* bands) {
+  const int32_t last_row = buckets.frame_height - 1;
+  for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
+    // The first three steps of shade_vertex: the same products, so the same outcode and y.
+    const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
+    const Vec3 view{view4.x, view4.y, view4.z};
+    const Vec4 clip4 = mat4_transform_point(draw.projection, view);
+    const ClipVertex clip{clip4.x, clip4.y, clip4.z, clip4.w, 0, 0, 0, Unit3{0, 0, 0}, view};
+    const uint16_t outcode = clip_outcode(clip, vp);
+    if ((outcode & kClipMustClip) != 0 || clip.w <= 0) {
+      bands[i] = kBandAll;
+      continue;
+    }
+    // Inside the guard band: |y| < 2^(11+S), so the row fits int32 and floors by shifting.
+    const int32_t row = project_to_screen<S>(clip, vp).y >> S;
+    const int32_t clamped = row < 0 ? 0 : row > last_row ? last_row : row;
+    bands[i] = static_cast<uint8_t>(clamped / buckets.rows);
+  }
+}
+
+namespace detail {
+
+/// The vertex's snapped position and outcode, from the cache or from shade_vertex.
+template <int S, uint32_t kEntries>
+inline void fetch_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                         const VertexStageSetup& setup, uint32_t index, uint32_t id,
+                         VertexCache<kEntries>* cache, RasterVertex* screen, uint16_t* outcode) {
+  const uint32_t slot = id % kEntries;
+  if (cache->tag[slot] != id) {
+    ShadedVertex sv;
+    shade_vertex<S>(mesh, draw, vp, setup, index, sv);
+    cache->screen[slot] = sv.screen;
+    cache->outcode[slot] = sv.outcode;
+    cache->tag[slot] = static_cast<uint16_t>(id);
+    ++cache->misses;
+  }
+  *screen = cache->screen[slot];
+  *outcode = cache->outcode[slot];
+}
+
+/// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
+/// colour, then the triangle or its clipped fan. Culling was decided by the caller.
+template <int S, class Format, class Depth>
+void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                        const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
+                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped,
+                        RasterStats* stats) {
+  ChannelQ8_8 face[3] = {0, 0, 0};
+  if (draw.shade == ShadeModel::kFlat) {
+    light_face(draw, a.clip, b.clip, c.clip, face);
+  }
+  auto with_face_colour = [&](RasterVertex v) {
+    if (draw.shade == ShadeModel::kFlat) {
+      v.r = face[0];
+      v.g = face[1];
+      v.b = face[2];
+    }
+    return v;
+  };
+  if (unclipped) {
+    const RasterVertex first = with_face_colour(a.screen);
+    const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
+    const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+    return;
+  }
+  ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
+  const uint16_t planes = (a.outcode | b.outcode | c.outcode) & kClipMustClip;
+  const int n = clip_polygon(poly, 3, planes, vp);
+  RasterVertex projected[kMaxClippedVertices];
+  bool ok = n > 0;
+  for (int k = 0; k < n && ok; ++k) {
+    ok = poly[k].w > 0;
+    projected[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
+  }
+  for (int k = 1; ok && k + 1 < n; ++k) {
+    const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
+    const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+  }
+}
+
+}  // namespace detail
+
+/// Draw the mesh's triangles that can touch the target (one band, or any row range of the
+/// frame) from pass 1's `bands` and the cache. The bytes are those draw_shaded_mesh writes
+/// into the same target from shade_vertices' output. `vertex_base` offsets this mesh's ids
+/// in the cache (0 for a single mesh; the sum of the earlier meshes' vertex counts
+/// otherwise); base + vertex_count must stay <= 65535.
+template <int S = kDefaultSubpixelBits, uint32_t kEntries, class Format, class Depth>
+void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState& base_state,
+                    const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                    const BandBuckets& buckets, const uint8_t* bands, uint32_t vertex_base,
+                    VertexCache<kEntries>* cache, RasterStats* stats = nullptr) {
+  RasterState state = base_state;
+  state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
+  state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
+  if (!target.valid() || buckets.rows <= 0 || vertex_base + mesh.vertex_count > 65535u) {
+    return;
+  }
+  // The buckets this target's rows fall in; a triangle is drawn when its range meets them.
+  const uint32_t first = static_cast<uint32_t>(target.band_y0 / buckets.rows);
+  const uint32_t last = static_cast<uint32_t>((target.band_end() - 1) / buckets.rows);
+  // The cull of a snapped triangle needs no full vertex; clipping, the face normal, Phong's
+  // varyings and perspective weights do.
+  const bool needs_full = draw.shade != ShadeModel::kGouraud || draw.perspective_correct;
+  const VertexStageSetup setup = make_vertex_stage(draw);
+  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
+    const uint16_t i0 = mesh.indices[3 * t];
+    const uint16_t i1 = mesh.indices[3 * t + 1];
+    const uint16_t i2 = mesh.indices[3 * t + 2];
+    if (i0 >= mesh.vertex_count || i1 >= mesh.vertex_count || i2 >= mesh.vertex_count) {
+      continue;  // as draw_shaded_mesh: an index out of range draws nothing
+    }
+    const uint32_t b0 = bands[i0];
+    const uint32_t b1 = bands[i1];
+    const uint32_t b2 = bands[i2];
+    const uint32_t lo = b0 < b1 ? (b0 < b2 ? b0 : b2) : (b1 < b2 ? b1 : b2);
+    const uint32_t hi = b0 > b1 ? (b0 > b2 ? b0 : b2) : (b1 > b2 ? b1 : b2);
+    if (hi != kBandAll && (hi < first || lo > last)) {
+      continue;  // every covered row lies in another band
+    }
+    RasterVertex sa;
+    RasterVertex sb;
+    RasterVertex sc;
+    uint16_t oa = 0;
+    uint16_t ob = 0;
+    uint16_t oc = 0;
+    // Copies, not pointers: two vertices of one triangle may share a cache slot.
+    detail::fetch_vertex<S>(mesh, draw, vp, setup, i0, vertex_base + i0, cache, &sa, &oa);
+    detail::fetch_vertex<S>(mesh, draw, vp, setup, i1, vertex_base + i1, cache, &sb, &ob);
+    detail::fetch_vertex<S>(mesh, draw, vp, setup, i2, vertex_base + i2, cache, &sc, &oc);
+    if ((oa & ob & oc) != 0) {
+      continue;  // all three outside the same plane
+    }
+    const bool unclipped = ((oa | ob | oc) & kClipMustClip) == 0;
+    if (unclipped && detail::inside_guard_band(sa, S) && detail::inside_guard_band(sb, S) &&
+        detail::inside_guard_band(sc, S)) {
+      // draw_shaded_mesh's cull on the snapped positions, with its counts.
+      const int64_t area2 = (int64_t{sb.x} - sa.x) * (int64_t{sc.y} - sa.y) -
+                            (int64_t{sc.x} - sa.x) * (int64_t{sb.y} - sa.y);
+      const bool culled =
+          (state.cull == CullMode::kCw && area2 > 0) || (state.cull == CullMode::kCcw && area2 < 0);
+      if (area2 == 0 || culled) {
+        if (stats != nullptr) {
+          stats->degenerate += area2 == 0 ? 1u : 0u;
+          stats->culled += area2 == 0 ? 0u : 1u;
+        }
+        continue;
+      }
+    }
+    if (unclipped && !needs_full) {
+      const RasterVertex* const screen[3] = {&sa, &sb, &sc};
+      const ClipVertex* const clip[3] = {nullptr, nullptr, nullptr};  // unused by Gouraud
+      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+      continue;
+    }
+    ShadedVertex full[3];
+    shade_vertex<S>(mesh, draw, vp, setup, i0, full[0]);
+    shade_vertex<S>(mesh, draw, vp, setup, i1, full[1]);
+    shade_vertex<S>(mesh, draw, vp, setup, i2, full[2]);
+    detail::draw_full_triangle<S>(target, state, draw, vp, full[0], full[1], full[2], unclipped,
+                                  stats);
+  }
+}
+
+/// Everything the banded renderer needs for frames up to kMaxWidth pixels wide in one
+/// single-plane colour format and a depth format, bands of kBandRows rows and meshes of up
+/// to kMaxVertices vertices in all: the band's colour and depth buffers, pass 1's bucket
+/// bytes and the vertex cache. Its size is the working memory (besides the stack).
+template <class Format, class Depth, int32_t kMaxWidth, int32_t kBandRows, uint32_t kMaxVertices,
+          uint32_t kCacheEntries>
+struct BandedMeshWorkspace {
+  static_assert(Format::kPlanes == 1, "one colour plane");
+  static_assert(kMaxWidth >= 1 && kMaxWidth <= kMaxFrameSide && kBandRows >= 1, "sizes");
+  static_assert(kMaxVertices >= 1 && kMaxVertices <= 65535, "16-bit vertex ids");
+  static constexpr uint32_t kColourStride = Format::row_bytes(kMaxWidth, 0);
+  static constexpr uint32_t kColourBytes = kColourStride * kBandRows;
+  static constexpr uint32_t kDepthBytes =
+      Depth::kEnabled ? sizeof(typename Depth::value_type) * kMaxWidth * kBandRows : 0;
+  static constexpr uint32_t kBucketBytes = kMaxVertices;
+  static constexpr uint32_t kCacheBytes = sizeof(VertexCache<kCacheEntries>);
+  static constexpr uint32_t kBytes = kColourBytes + kDepthBytes + kBucketBytes + kCacheBytes;
+
+  uint8_t colour[kColourBytes];
+  typename Depth::value_type depth[Depth::kEnabled ? kMaxWidth * kBandRows : 1];
+  uint8_t buckets[kBucketBytes];
+  VertexCache<kCacheEntries> cache;
+
+  /// The band of rows [y0, y0 + kBandRows) (fewer for the last band) of a width x height
+  /// frame over this workspace's buffers; invalid (valid() false) when width > kMaxWidth.
+  RenderTarget<Format, Depth> band(int32_t width, int32_t height, int32_t y0) {
+    RenderTarget<Format, Depth> t;
+    if (width > kMaxWidth) {
+      return t;
+    }
+    t.frame_width = width;
+    t.frame_height = height;
+    t.band_y0 = y0;
+    t.band_rows = height - y0 < kBandRows ? height - y0 : kBandRows;
+    t.plane[0] = colour;
+    t.plane_stride[0] = Format::row_bytes(width, 0);
+    t.depth = Depth::kEnabled ? depth : nullptr;
+    return t;
+  }
+};
+
+}  // namespace fxr
+
+#endif  // FXR_BANDED_MESH_HPP

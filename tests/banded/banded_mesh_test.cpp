@@ -1,0 +1,328 @@
+// The compact banded renderer against the full-frame pipeline: the same colour and depth
+// bytes for every band height, shading model, cull mode and clipping case, the golden
+// hashes through it, and the working memory of its 16 KB configuration.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fxr/core.hpp"
+#include "fxr/scene/banded_scene_renderer.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/scene.hpp"
+#include "fxr/scene/scene_renderer.hpp"
+#include "golden_set.hpp"
+
+namespace fxr {
+namespace {
+
+constexpr int kS = kDefaultSubpixelBits;
+
+/// The 16 KB configuration: torus-2304 at 320 x 240, RGB565 + D16, bands of 8 rows.
+using TorusWorkspace = BandedMeshWorkspace<FormatRgb565<>, DepthD16, 320, 8, 1152, 207>;
+
+/// A whole frame's colour and depth, and the counts of the draw.
+struct FrameBytes {
+  std::vector<uint8_t> colour;
+  std::vector<uint16_t> depth;
+  RasterStats stats;
+};
+
+scene::FixedScene load(scene::Scene desc) {
+  scene::FixedScene fixed;
+  std::string error;
+  EXPECT_TRUE(fixed.load(desc, &error)) << error;
+  return fixed;
+}
+
+scene::Scene builtin(const std::string& name) {
+  const std::optional<scene::Scene> s = scene::builtin_scene(name);
+  EXPECT_TRUE(s.has_value()) << name;
+  return s.value_or(scene::Scene{});
+}
+
+/// The reference: shade_vertices + draw_shaded_mesh over the whole frame (SceneRenderer).
+template <class Format>
+FrameBytes render_full(const scene::FixedScene& fixed, uint32_t frame) {
+  const int32_t w = fixed.desc().width;
+  const int32_t h = fixed.desc().height;
+  FrameBytes out;
+  out.colour.assign(std::size_t{Format::row_bytes(w, 0)} * h, 0);
+  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  RenderTarget<Format, DepthD16> t;
+  t.frame_width = w;
+  t.frame_height = h;
+  t.band_rows = h;
+  t.plane[0] = out.colour.data();
+  t.plane_stride[0] = Format::row_bytes(w, 0);
+  t.depth = out.depth.data();
+  scene::SceneRenderer renderer(fixed);
+  renderer.prepare(frame);
+  renderer.draw_band(t, &out.stats);
+  return out;
+}
+
+/// The compact renderer through the core API alone: pass 1 per object, then per band of
+/// `band_rows` rows a clear and draw_mesh_band per object, each band copied into the frame.
+template <class Format, uint32_t kEntries>
+FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_t band_rows,
+                          uint32_t* misses = nullptr) {
+  const int32_t w = fixed.desc().width;
+  const int32_t h = fixed.desc().height;
+  const uint32_t stride = Format::row_bytes(w, 0);
+  FrameBytes out;
+  out.colour.assign(std::size_t{stride} * h, 0);
+  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  // Band buffers filled with garbage first: nothing may depend on what they held.
+  std::vector<uint8_t> colour(std::size_t{stride} * band_rows, 0xA5);
+  std::vector<uint16_t> depth(static_cast<std::size_t>(w) * band_rows, 0x1234);
+  scene::FramePlan plan;
+  fixed.plan_frame(frame, &plan);
+  const Viewport vp = fixed.viewport();
+  const BandBuckets buckets = make_band_buckets(h, band_rows);
+  std::vector<uint32_t> base;
+  uint32_t vertices = 0;
+  for (const scene::FixedObject& obj : fixed.objects()) {
+    base.push_back(vertices);
+    vertices += static_cast<uint32_t>(obj.mesh.positions.size());
+  }
+  std::vector<uint8_t> bands(vertices);
+  auto cache = std::make_unique<VertexCache<kEntries>>();
+  cache->clear();
+  for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
+    classify_vertex_bands<kS>(fixed.objects()[o].mesh.view(), plan.draws[o], vp, buckets,
+                              bands.data() + base[o]);
+  }
+  const auto& bg = fixed.desc().clear_colour;
+  for (int32_t y0 = 0; y0 < h; y0 += band_rows) {
+    RenderTarget<Format, DepthD16> t;
+    t.frame_width = w;
+    t.frame_height = h;
+    t.band_y0 = y0;
+    t.band_rows = std::min(band_rows, h - y0);
+    t.plane[0] = colour.data();
+    t.plane_stride[0] = stride;
+    t.depth = depth.data();
+    clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
+    for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
+      draw_mesh_band<kS>(t, RasterState{}, fixed.objects()[o].mesh.view(), plan.draws[o], vp,
+                         buckets, bands.data() + base[o], base[o], cache.get(), &out.stats);
+    }
+    std::memcpy(out.colour.data() + std::size_t{stride} * y0, colour.data(),
+                std::size_t{stride} * t.band_rows);
+    std::memcpy(out.depth.data() + static_cast<std::size_t>(w) * y0, depth.data(),
+                sizeof(uint16_t) * w * t.band_rows);
+  }
+  if (misses != nullptr) {
+    *misses = cache->misses;
+  }
+  return out;
+}
+
+/// Index of the first differing element, or -1.
+template <typename T>
+long first_difference(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) {
+    return 0;
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] != b[i]) {
+      return static_cast<long>(i);
+    }
+  }
+  return -1;
+}
+
+void expect_same_frame(const FrameBytes& full, const FrameBytes& banded, const std::string& what,
+                       int32_t width) {
+  const long c = first_difference(full.colour, banded.colour);
+  EXPECT_EQ(c, -1) << what << ": colour differs first at byte " << c << " (row "
+                   << (c < 0 ? -1 : c / (2 * width)) << ")";
+  const long d = first_difference(full.depth, banded.depth);
+  EXPECT_EQ(d, -1) << what << ": depth differs first at value " << d << " (row "
+                   << (d < 0 ? -1 : d / width) << ")";
+  // Every pixel centre is scanned in exactly one band.
+  EXPECT_EQ(banded.stats.fragments, full.stats.fragments) << what;
+  EXPECT_EQ(banded.stats.written, full.stats.written) << what;
+}
+
+TEST(BandedMesh, WorkingMemoryOfTheTorusConfigurationFits16KB) {
+  constexpr uint32_t kBudget = 16384;
+  EXPECT_EQ(TorusWorkspace::kColourBytes, 320u * 8 * 2);
+  EXPECT_EQ(TorusWorkspace::kDepthBytes, 320u * 8 * 2);
+  EXPECT_EQ(TorusWorkspace::kBucketBytes, 1152u);
+  EXPECT_EQ(TorusWorkspace::kCacheBytes, 207u * 24 + 4);
+  EXPECT_EQ(sizeof(TorusWorkspace), TorusWorkspace::kBytes) << "padding in the workspace";
+  EXPECT_LE(TorusWorkspace::kBytes, kBudget)
+      << "working memory " << TorusWorkspace::kBytes << " B = colour "
+      << TorusWorkspace::kColourBytes << " + D16 " << TorusWorkspace::kDepthBytes << " + buckets "
+      << TorusWorkspace::kBucketBytes << " + vertex cache " << TorusWorkspace::kCacheBytes << " > "
+      << kBudget;
+  // The tool's renderer is the same configuration.
+  EXPECT_EQ(sizeof(scene::BandedSceneRenderer::Cache), TorusWorkspace::kCacheBytes);
+  const scene::FixedScene torus = load(builtin("torus-2304"));
+  ASSERT_EQ(torus.objects().size(), 1u);
+  EXPECT_EQ(torus.objects()[0].mesh.positions.size(), 1152u) << "torus-2304's vertex count";
+  EXPECT_EQ(torus.desc().width, 320);
+  EXPECT_EQ(torus.desc().height, 240);
+}
+
+TEST(BandedMesh, TorusFramesInTheWorkspaceEqualTheFullFrame) {
+  // The firmware's loop: everything in one 16 KB workspace.
+  const scene::FixedScene fixed = load(builtin("torus-2304"));
+  auto ws = std::make_unique<TorusWorkspace>();
+  const MeshView mesh = fixed.objects()[0].mesh.view();
+  const Viewport vp = fixed.viewport();
+  const BandBuckets buckets = make_band_buckets(240, 8);
+  for (uint32_t frame = 0; frame < 8; ++frame) {
+    const FrameBytes full = render_full<FormatRgb565<>>(fixed, frame);
+    scene::FramePlan plan;
+    fixed.plan_frame(frame, &plan);
+    ws->cache.clear();
+    classify_vertex_bands<kS>(mesh, plan.draws[0], vp, buckets, ws->buckets);
+    for (int32_t y0 = 0; y0 < 240; y0 += 8) {
+      const RenderTarget<FormatRgb565<>, DepthD16> t = ws->band(320, 240, y0);
+      ASSERT_TRUE(t.valid());
+      clear_target(t, Rgb8{0, 0, 0});
+      const auto& bg = fixed.desc().clear_colour;
+      clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
+      draw_mesh_band<kS>(t, RasterState{}, mesh, plan.draws[0], vp, buckets, ws->buckets, 0,
+                         &ws->cache);
+      ASSERT_EQ(std::memcmp(ws->colour, full.colour.data() + std::size_t{640} * y0, 640 * 8), 0)
+          << "frame " << frame << " band at row " << y0 << ": colour";
+      ASSERT_EQ(std::memcmp(ws->depth, full.depth.data() + std::size_t{320} * y0, 640 * 8), 0)
+          << "frame " << frame << " band at row " << y0 << ": depth";
+    }
+    // Each vertex is shaded at least once; bands sharing vertices re-shade a few.
+    EXPECT_GE(ws->cache.misses, 500u) << "frame " << frame;
+    EXPECT_LE(ws->cache.misses, 3u * 1152) << "frame " << frame;
+  }
+}
+
+TEST(BandedMesh, TorusAndDemoEqualTheFullFrameAtEveryBandHeight) {
+  for (const char* name : {"torus-2304", "demo"}) {
+    const scene::FixedScene fixed = load(builtin(name));
+    for (uint32_t frame = 0; frame < 6; ++frame) {
+      const FrameBytes full = render_full<FormatRgb565<>>(fixed, frame);
+      EXPECT_GT(full.stats.written, 10000u) << name << " frame " << frame;
+      for (const int32_t rows : {1, 3, 4, 8, 16}) {
+        const FrameBytes banded = render_compact<FormatRgb565<>, 207>(fixed, frame, rows);
+        expect_same_frame(full, banded,
+                          std::string(name) + " frame " + std::to_string(frame) + " bands of " +
+                              std::to_string(rows),
+                          fixed.desc().width);
+      }
+    }
+  }
+}
+
+TEST(BandedMesh, OneBandGivesDrawShadedMeshsCountsToo) {
+  const scene::FixedScene fixed = load(builtin("torus-2304"));
+  const FrameBytes full = render_full<FormatRgb565<>>(fixed, 3);
+  const FrameBytes one = render_compact<FormatRgb565<>, 207>(fixed, 3, 240);
+  expect_same_frame(full, one, "one band", 320);
+  EXPECT_EQ(one.stats.drawn, full.stats.drawn);
+  EXPECT_EQ(one.stats.culled, full.stats.culled);
+  EXPECT_EQ(one.stats.degenerate, full.stats.degenerate);
+  EXPECT_EQ(one.stats.outside_target, full.stats.outside_target);
+}
+
+TEST(BandedMesh, ShadingModelsAndCullModesEqualTheFullFrame) {
+  struct Case {
+    ShadeModel shade;
+    bool cull;
+    bool perspective;
+  };
+  const Case cases[] = {{ShadeModel::kFlat, true, false},     {ShadeModel::kFlat, false, false},
+                        {ShadeModel::kGouraud, false, false}, {ShadeModel::kGouraud, true, true},
+                        {ShadeModel::kPhong, true, false},    {ShadeModel::kPhong, false, true}};
+  for (const Case& c : cases) {
+    scene::Scene desc = builtin("torus-2304");
+    desc.shading = c.shade;
+    desc.cull_back_faces = c.cull;
+    desc.perspective_correct = c.perspective;
+    const scene::FixedScene fixed = load(desc);
+    for (uint32_t frame : {0u, 7u}) {
+      const FrameBytes full = render_full<FormatRgb565<>>(fixed, frame);
+      for (const int32_t rows : {3, 8}) {
+        expect_same_frame(full, render_compact<FormatRgb565<>, 207>(fixed, frame, rows),
+                          "shade " + std::to_string(static_cast<int>(c.shade)) + " cull " +
+                              std::to_string(c.cull) + " perspective " +
+                              std::to_string(c.perspective) + " frame " + std::to_string(frame) +
+                              " bands of " + std::to_string(rows),
+                          320);
+      }
+    }
+  }
+}
+
+TEST(BandedMesh, TinyCachesWithSharedSlotsStillGiveTheSameBytes) {
+  // One entry: the three vertices of every triangle evict each other; three entries: some
+  // triangles map two vertices to one slot.
+  const scene::FixedScene fixed = load(builtin("demo"));
+  const FrameBytes full = render_full<FormatRgb565<>>(fixed, 2);
+  uint32_t misses1 = 0;
+  uint32_t misses207 = 0;
+  expect_same_frame(full, render_compact<FormatRgb565<>, 1>(fixed, 2, 8, &misses1), "1 entry", 240);
+  expect_same_frame(full, render_compact<FormatRgb565<>, 3>(fixed, 2, 8), "3 entries", 240);
+  expect_same_frame(full, render_compact<FormatRgb565<>, 207>(fixed, 2, 8, &misses207),
+                    "207 entries", 240);
+  EXPECT_GT(misses1, misses207) << "a larger cache must miss less";
+}
+
+TEST(BandedMesh, TallFramesUseCoarserBucketsAndStayIdentical) {
+  // 600 rows in bands of 1: more bands than bucket bytes can number, so buckets of 3 rows.
+  EXPECT_EQ(make_band_buckets(600, 1).rows, 3);
+  EXPECT_EQ(make_band_buckets(240, 1).rows, 1);
+  EXPECT_EQ(make_band_buckets(240, 8).rows, 8);
+  scene::Scene desc = builtin("demo");
+  desc.width = 160;
+  desc.height = 600;
+  const scene::FixedScene fixed = load(desc);
+  expect_same_frame(render_full<FormatRgb565<>>(fixed, 1),
+                    render_compact<FormatRgb565<>, 207>(fixed, 1, 1), "160x600 bands of 1", 160);
+}
+
+TEST(BandedMesh, GoldenFramesThroughTheCompactRenderer) {
+  // Every golden frame (flat, Gouraud, Phong, perspective, culling, near plane, camera
+  // inside the mesh, guard band, torus-2304, demo) in RGB888 bands of 8 rows through the
+  // tool's BandedSceneRenderer: the manifest's hash.
+  std::vector<golden::Entry> entries;
+  std::string error;
+  ASSERT_TRUE(golden::read_manifest(golden::golden_dir() + "/manifest.txt", &entries, &error))
+      << error;
+  ASSERT_GE(entries.size(), 21u);
+  for (const golden::Entry& e : entries) {
+    scene::Scene desc;
+    ASSERT_TRUE(golden::load_entry_scene(golden::golden_dir(), e, &desc, &error)) << error;
+    const scene::FixedScene fixed = load(desc);
+    scene::BandedSceneRenderer renderer(fixed, 8);
+    renderer.prepare(e.frame);
+    const int32_t w = desc.width;
+    const int32_t h = desc.height;
+    const uint32_t stride = FormatRgb888::row_bytes(w, 0);
+    std::vector<uint8_t> rgb;
+    std::vector<uint8_t> colour(std::size_t{stride} * 8);
+    std::vector<uint16_t> depth(static_cast<std::size_t>(w) * 8);
+    for (int32_t y0 = 0; y0 < h; y0 += 8) {
+      RenderTarget<FormatRgb888, DepthD16> t;
+      t.frame_width = w;
+      t.frame_height = h;
+      t.band_y0 = y0;
+      t.band_rows = std::min(8, h - y0);
+      t.plane[0] = colour.data();
+      t.plane_stride[0] = stride;
+      t.depth = depth.data();
+      renderer.draw_band(t, nullptr);
+      rgb.insert(rgb.end(), colour.begin(), colour.begin() + std::size_t{stride} * t.band_rows);
+    }
+    EXPECT_EQ(golden::hex64(golden::hash_rgb(rgb)), golden::hex64(e.hash)) << e.name;
+  }
+}
+
+}  // namespace
+}  // namespace fxr

@@ -1,0 +1,78 @@
+// Renders frames of a FixedScene in bands with the compact banded renderer (banded_mesh.hpp):
+// pass 1 once per frame (one bucket byte per vertex), then per band only the triangles that
+// can touch it, their vertices from a small cache. The bytes equal SceneRenderer's.
+#ifndef FXR_SCENE_BANDED_SCENE_RENDERER_HPP
+#define FXR_SCENE_BANDED_SCENE_RENDERER_HPP
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "fxr/core.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+
+namespace fxr::scene {
+
+/// Vertex cache entries of the 16 KB configuration (torus-2304, 320 px, bands of 8 rows):
+/// 16384 - 10240 band bytes - 1152 bucket bytes leaves 4992: 207 entries of 24 B and the
+/// 4-byte miss counter (4972 B).
+constexpr uint32_t kCompactCacheEntries = 207;
+
+class BandedSceneRenderer {
+ public:
+  using Cache = VertexCache<kCompactCacheEntries>;
+
+  BandedSceneRenderer(const FixedScene& scene, int32_t band_rows)
+      : scene_(scene), buckets_(make_band_buckets(scene.desc().height, band_rows)) {
+    std::size_t vertices = 0;
+    for (const FixedObject& obj : scene_.objects()) {
+      base_.push_back(static_cast<uint32_t>(vertices));
+      vertices += obj.mesh.positions.size();
+    }
+    bands_.resize(vertices);
+    cache_ = std::make_unique<Cache>();
+  }
+
+  /// Pass 1 of frame k for every object; forgets the cached vertices of the last frame.
+  void prepare(uint32_t frame) {
+    scene_.plan_frame(frame, &plan_);
+    cache_->clear();
+    const Viewport vp = scene_.viewport();
+    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
+      classify_vertex_bands<kDefaultSubpixelBits>(scene_.objects()[o].mesh.view(), plan_.draws[o],
+                                                  vp, buckets_, bands_.data() + base_[o]);
+    }
+  }
+
+  /// Clear the band to the scene's background and far depth, then draw every object.
+  template <class Format, class Depth>
+  void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
+    const auto& bg = scene_.desc().clear_colour;
+    clear_target(band, Rgb8{bg[0], bg[1], bg[2]});
+    const RasterState state;
+    const Viewport vp = scene_.viewport();
+    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
+      draw_mesh_band<kDefaultSubpixelBits>(band, state, scene_.objects()[o].mesh.view(),
+                                           plan_.draws[o], vp, buckets_, bands_.data() + base_[o],
+                                           base_[o], cache_.get(), stats);
+    }
+  }
+
+  /// Total vertices of the scene: ids must stay below 65535.
+  std::size_t vertex_count() const { return bands_.size(); }
+  /// The renderer's own working memory: bucket bytes and the cache.
+  std::size_t own_bytes() const { return bands_.size() + sizeof(Cache); }
+  uint32_t cache_misses() const { return cache_->misses; }
+
+ private:
+  const FixedScene& scene_;
+  BandBuckets buckets_;
+  FramePlan plan_;
+  std::vector<uint32_t> base_;
+  std::vector<uint8_t> bands_;
+  std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace fxr::scene
+
+#endif  // FXR_SCENE_BANDED_SCENE_RENDERER_HPP
