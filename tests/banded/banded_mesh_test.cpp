@@ -23,7 +23,7 @@ namespace {
 constexpr int kS = kDefaultSubpixelBits;
 
 /// The 16 KB configuration: torus-2304 at 320 x 240, RGB565 + D16, bands of 8 rows.
-using TorusWorkspace = BandedMeshWorkspace<FormatRgb565<>, DepthD16, 320, 8, 1152, 207>;
+using TorusWorkspace = BandedMeshWorkspace<FormatRgb565<>, DepthD16, 320, 8, 1152, 2304, 201>;
 
 /// A whole frame's colour and depth, and the counts of the draw.
 struct FrameBytes {
@@ -68,9 +68,10 @@ FrameBytes render_full(const scene::FixedScene& fixed, uint32_t frame) {
 
 /// The compact renderer through the core API alone: pass 1 per object, then per band of
 /// `band_rows` rows a clear and draw_mesh_band per object, each band copied into the frame.
+/// Without `use_blocks` every triangle goes through the per-triangle bucket test.
 template <class Format, uint32_t kEntries>
 FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_t band_rows,
-                          uint32_t* misses = nullptr) {
+                          uint32_t* misses = nullptr, bool use_blocks = true) {
   const int32_t w = fixed.desc().width;
   const int32_t h = fixed.desc().height;
   const uint32_t stride = Format::row_bytes(w, 0);
@@ -85,17 +86,23 @@ FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_
   const Viewport vp = fixed.viewport();
   const BandBuckets buckets = make_band_buckets(h, band_rows);
   std::vector<uint32_t> base;
+  std::vector<uint32_t> block_base;
   uint32_t vertices = 0;
+  uint32_t block_bytes = 0;
   for (const scene::FixedObject& obj : fixed.objects()) {
     base.push_back(vertices);
+    block_base.push_back(block_bytes);
     vertices += static_cast<uint32_t>(obj.mesh.positions.size());
+    block_bytes += triangle_block_bytes(static_cast<uint32_t>(obj.mesh.indices.size() / 3));
   }
   std::vector<uint8_t> bands(vertices);
+  std::vector<uint8_t> blocks(block_bytes);
   auto cache = std::make_unique<VertexCache<kEntries>>();
   cache->clear();
   for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
-    classify_vertex_bands<kS>(fixed.objects()[o].mesh.view(), plan.draws[o], vp, buckets,
-                              bands.data() + base[o]);
+    const MeshView mesh = fixed.objects()[o].mesh.view();
+    classify_vertex_bands<kS>(mesh, plan.draws[o], vp, buckets, bands.data() + base[o]);
+    classify_triangle_blocks(mesh, bands.data() + base[o], blocks.data() + block_base[o]);
   }
   const auto& bg = fixed.desc().clear_colour;
   for (int32_t y0 = 0; y0 < h; y0 += band_rows) {
@@ -110,7 +117,9 @@ FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_
     clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
     for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
       draw_mesh_band<kS>(t, RasterState{}, fixed.objects()[o].mesh.view(), plan.draws[o], vp,
-                         buckets, bands.data() + base[o], base[o], cache.get(), &out.stats);
+                         buckets, bands.data() + base[o],
+                         use_blocks ? blocks.data() + block_base[o] : nullptr, base[o], cache.get(),
+                         &out.stats);
     }
     std::memcpy(out.colour.data() + std::size_t{stride} * y0, colour.data(),
                 std::size_t{stride} * t.band_rows);
@@ -155,13 +164,14 @@ TEST(BandedMesh, WorkingMemoryOfTheTorusConfigurationFits16KB) {
   EXPECT_EQ(TorusWorkspace::kColourBytes, 320u * 8 * 2);
   EXPECT_EQ(TorusWorkspace::kDepthBytes, 320u * 8 * 2);
   EXPECT_EQ(TorusWorkspace::kBucketBytes, 1152u);
-  EXPECT_EQ(TorusWorkspace::kCacheBytes, 207u * 24 + 4);
+  EXPECT_EQ(TorusWorkspace::kBlockBytes, 2u * 2304 / 32);
+  EXPECT_EQ(TorusWorkspace::kCacheBytes, 201u * 24 + 4);
   EXPECT_EQ(sizeof(TorusWorkspace), TorusWorkspace::kBytes) << "padding in the workspace";
   EXPECT_LE(TorusWorkspace::kBytes, kBudget)
       << "working memory " << TorusWorkspace::kBytes << " B = colour "
       << TorusWorkspace::kColourBytes << " + D16 " << TorusWorkspace::kDepthBytes << " + buckets "
-      << TorusWorkspace::kBucketBytes << " + vertex cache " << TorusWorkspace::kCacheBytes << " > "
-      << kBudget;
+      << TorusWorkspace::kBucketBytes << " + blocks " << TorusWorkspace::kBlockBytes
+      << " + vertex cache " << TorusWorkspace::kCacheBytes << " > " << kBudget;
   // The tool's renderer is the same configuration.
   EXPECT_EQ(sizeof(scene::BandedSceneRenderer::Cache), TorusWorkspace::kCacheBytes);
   const scene::FixedScene torus = load(builtin("torus-2304"));
@@ -184,14 +194,15 @@ TEST(BandedMesh, TorusFramesInTheWorkspaceEqualTheFullFrame) {
     fixed.plan_frame(frame, &plan);
     ws->cache.clear();
     classify_vertex_bands<kS>(mesh, plan.draws[0], vp, buckets, ws->buckets);
+    classify_triangle_blocks(mesh, ws->buckets, ws->blocks);
     for (int32_t y0 = 0; y0 < 240; y0 += 8) {
       const RenderTarget<FormatRgb565<>, DepthD16> t = ws->band(320, 240, y0);
       ASSERT_TRUE(t.valid());
       clear_target(t, Rgb8{0, 0, 0});
       const auto& bg = fixed.desc().clear_colour;
       clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
-      draw_mesh_band<kS>(t, RasterState{}, mesh, plan.draws[0], vp, buckets, ws->buckets, 0,
-                         &ws->cache);
+      draw_mesh_band<kS>(t, RasterState{}, mesh, plan.draws[0], vp, buckets, ws->buckets,
+                         ws->blocks, 0, &ws->cache);
       ASSERT_EQ(std::memcmp(ws->colour, full.colour.data() + std::size_t{640} * y0, 640 * 8), 0)
           << "frame " << frame << " band at row " << y0 << ": colour";
       ASSERT_EQ(std::memcmp(ws->depth, full.depth.data() + std::size_t{320} * y0, 640 * 8), 0)
@@ -210,7 +221,13 @@ TEST(BandedMesh, TorusAndDemoEqualTheFullFrameAtEveryBandHeight) {
       const FrameBytes full = render_full<FormatRgb565<>>(fixed, frame);
       EXPECT_GT(full.stats.written, 10000u) << name << " frame " << frame;
       for (const int32_t rows : {1, 3, 4, 8, 16}) {
-        const FrameBytes banded = render_compact<FormatRgb565<>, 207>(fixed, frame, rows);
+        const FrameBytes banded = render_compact<FormatRgb565<>, 201>(fixed, frame, rows);
+        if (rows == 4) {  // and without the block skip: the per-triangle test alone
+          expect_same_frame(
+              full, render_compact<FormatRgb565<>, 201>(fixed, frame, 4, nullptr, false),
+              std::string(name) + " frame " + std::to_string(frame) + " bands of 4 without blocks",
+              fixed.desc().width);
+        }
         expect_same_frame(full, banded,
                           std::string(name) + " frame " + std::to_string(frame) + " bands of " +
                               std::to_string(rows),
@@ -223,7 +240,7 @@ TEST(BandedMesh, TorusAndDemoEqualTheFullFrameAtEveryBandHeight) {
 TEST(BandedMesh, OneBandGivesDrawShadedMeshsCountsToo) {
   const scene::FixedScene fixed = load(builtin("torus-2304"));
   const FrameBytes full = render_full<FormatRgb565<>>(fixed, 3);
-  const FrameBytes one = render_compact<FormatRgb565<>, 207>(fixed, 3, 240);
+  const FrameBytes one = render_compact<FormatRgb565<>, 201>(fixed, 3, 240);
   expect_same_frame(full, one, "one band", 320);
   EXPECT_EQ(one.stats.drawn, full.stats.drawn);
   EXPECT_EQ(one.stats.culled, full.stats.culled);
@@ -249,7 +266,7 @@ TEST(BandedMesh, ShadingModelsAndCullModesEqualTheFullFrame) {
     for (uint32_t frame : {0u, 7u}) {
       const FrameBytes full = render_full<FormatRgb565<>>(fixed, frame);
       for (const int32_t rows : {3, 8}) {
-        expect_same_frame(full, render_compact<FormatRgb565<>, 207>(fixed, frame, rows),
+        expect_same_frame(full, render_compact<FormatRgb565<>, 201>(fixed, frame, rows),
                           "shade " + std::to_string(static_cast<int>(c.shade)) + " cull " +
                               std::to_string(c.cull) + " perspective " +
                               std::to_string(c.perspective) + " frame " + std::to_string(frame) +
@@ -266,12 +283,12 @@ TEST(BandedMesh, TinyCachesWithSharedSlotsStillGiveTheSameBytes) {
   const scene::FixedScene fixed = load(builtin("demo"));
   const FrameBytes full = render_full<FormatRgb565<>>(fixed, 2);
   uint32_t misses1 = 0;
-  uint32_t misses207 = 0;
+  uint32_t misses201 = 0;
   expect_same_frame(full, render_compact<FormatRgb565<>, 1>(fixed, 2, 8, &misses1), "1 entry", 240);
   expect_same_frame(full, render_compact<FormatRgb565<>, 3>(fixed, 2, 8), "3 entries", 240);
-  expect_same_frame(full, render_compact<FormatRgb565<>, 207>(fixed, 2, 8, &misses207),
-                    "207 entries", 240);
-  EXPECT_GT(misses1, misses207) << "a larger cache must miss less";
+  expect_same_frame(full, render_compact<FormatRgb565<>, 201>(fixed, 2, 8, &misses201),
+                    "201 entries", 240);
+  EXPECT_GT(misses1, misses201) << "a larger cache must miss less";
 }
 
 TEST(BandedMesh, TallFramesUseCoarserBucketsAndStayIdentical) {
@@ -284,7 +301,7 @@ TEST(BandedMesh, TallFramesUseCoarserBucketsAndStayIdentical) {
   desc.height = 600;
   const scene::FixedScene fixed = load(desc);
   expect_same_frame(render_full<FormatRgb565<>>(fixed, 1),
-                    render_compact<FormatRgb565<>, 207>(fixed, 1, 1), "160x600 bands of 1", 160);
+                    render_compact<FormatRgb565<>, 201>(fixed, 1, 1), "160x600 bands of 1", 160);
 }
 
 TEST(BandedMesh, GoldenFramesThroughTheCompactRenderer) {

@@ -118,6 +118,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   BenchCounts counts;
   std::size_t compact_own_bytes = 0;
   uint64_t cache_misses = 0;
+  std::size_t block_bytes = 0;
   if (o.compact) {
     scene::BandedSceneRenderer renderer(fixed, band_rows);
     if (renderer.vertex_count() > 65535) {
@@ -128,6 +129,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
     });
     compact_own_bytes = renderer.own_bytes();
+    block_bytes = renderer.block_bytes();
     cache_misses = renderer.cache_misses();  // of the last frame
   } else {
     scene::SceneRenderer renderer(fixed);
@@ -170,6 +172,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       << "memory_working_bytes " << counts.colour_bytes + counts.depth_bytes + scratch << "\n";
   if (o.compact) {
     out << "memory_bucket_bytes " << vertices << "\n"
+        << "memory_block_bytes " << block_bytes << "\n"
         << "memory_vertex_cache_bytes " << sizeof(scene::BandedSceneRenderer::Cache) << "\n"
         << "vertex_cache_misses_last_frame " << cache_misses << "\n";
   }

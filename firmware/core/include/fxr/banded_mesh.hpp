@@ -6,7 +6,8 @@
 // the outcode and the snapped y, reduced to one byte: the bucket of rows the vertex lies in
 // (kBandAll when it must be clipped). A triangle can only cover rows between its vertices'
 // buckets, so per band the triangles whose bucket range misses the band are skipped after
-// three byte loads, before any vertex work.
+// three byte loads, before any vertex work, and blocks of 32 triangles whose bucket range
+// misses it after two (classify_triangle_blocks).
 //
 // Per band (draw_mesh_band): the triangles left take their snapped vertices from a small
 // direct-mapped VertexCache (RasterVertex + outcode, 24 bytes a vertex); a miss runs
@@ -87,7 +88,56 @@ void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Vie
   }
 }
 
+/// Triangles per block of classify_triangle_blocks.
+constexpr uint32_t kTriangleBlock = 32;
+
+/// Bytes classify_triangle_blocks writes for a mesh of `triangles` triangles.
+constexpr uint32_t triangle_block_bytes(uint32_t triangles) {
+  return 2 * ((triangles + kTriangleBlock - 1) / kTriangleBlock);
+}
+
+/// Pass 1, second half: for each block of kTriangleBlock consecutive triangles the lowest
+/// and highest bucket its triangles can touch (0 and 254 when one has a vertex to clip;
+/// 255 and 0, touching none, when all its indices are out of range), so a band skips whole
+/// blocks. `blocks` holds triangle_block_bytes(mesh.triangle_count) bytes.
+inline void classify_triangle_blocks(const MeshView& mesh, const uint8_t* vertex_buckets,
+                                     uint8_t* blocks) {
+  for (uint32_t first = 0; first < mesh.triangle_count; first += kTriangleBlock) {
+    uint32_t lo = kBandAll;
+    uint32_t hi = 0;
+    const uint32_t end =
+        mesh.triangle_count - first < kTriangleBlock ? mesh.triangle_count : first + kTriangleBlock;
+    for (uint32_t t = first; t < end; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t i = mesh.indices[3 * t + k];
+        if (i >= mesh.vertex_count) {
+          continue;  // the triangle draws nothing; its other vertices widen the range harmlessly
+        }
+        const uint32_t b = vertex_buckets[i];
+        lo = b == kBandAll ? 0 : (b < lo ? b : lo);
+        hi = b == kBandAll ? kBandAll - 1 : (b > hi ? b : hi);
+      }
+    }
+    blocks[2 * (first / kTriangleBlock)] = static_cast<uint8_t>(lo);
+    blocks[2 * (first / kTriangleBlock) + 1] = static_cast<uint8_t>(hi);
+  }
+}
+
 namespace detail {
+
+/// A cache miss: shade_vertex into the slot. Out of line, so the hit path stays small.
+template <int S, uint32_t kEntries>
+__attribute__((noinline)) void refill_slot(const MeshView& mesh, const MeshDraw& draw,
+                                           const Viewport& vp, const VertexStageSetup& setup,
+                                           uint32_t index, uint32_t id, uint32_t slot,
+                                           VertexCache<kEntries>* cache) {
+  ShadedVertex sv;
+  shade_vertex<S>(mesh, draw, vp, setup, index, sv);
+  cache->screen[slot] = sv.screen;
+  cache->outcode[slot] = sv.outcode;
+  cache->tag[slot] = static_cast<uint16_t>(id);
+  ++cache->misses;
+}
 
 /// The vertex's snapped position and outcode, from the cache or from shade_vertex.
 template <int S, uint32_t kEntries>
@@ -96,12 +146,7 @@ inline void fetch_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewp
                          VertexCache<kEntries>* cache, RasterVertex* screen, uint16_t* outcode) {
   const uint32_t slot = id % kEntries;
   if (cache->tag[slot] != id) {
-    ShadedVertex sv;
-    shade_vertex<S>(mesh, draw, vp, setup, index, sv);
-    cache->screen[slot] = sv.screen;
-    cache->outcode[slot] = sv.outcode;
-    cache->tag[slot] = static_cast<uint16_t>(id);
-    ++cache->misses;
+    refill_slot<S>(mesh, draw, vp, setup, index, id, slot, cache);
   }
   *screen = cache->screen[slot];
   *outcode = cache->outcode[slot];
@@ -152,15 +197,17 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
 }  // namespace detail
 
 /// Draw the mesh's triangles that can touch the target (one band, or any row range of the
-/// frame) from pass 1's `bands` and the cache. The bytes are those draw_shaded_mesh writes
+/// frame) from pass 1's vertex `bands`, its triangle `blocks` (optional: nullptr tests every
+/// triangle) and the cache. The bytes are those draw_shaded_mesh writes
 /// into the same target from shade_vertices' output. `vertex_base` offsets this mesh's ids
 /// in the cache (0 for a single mesh; the sum of the earlier meshes' vertex counts
 /// otherwise); base + vertex_count must stay <= 65535.
 template <int S = kDefaultSubpixelBits, uint32_t kEntries, class Format, class Depth>
 void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState& base_state,
                     const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
-                    const BandBuckets& buckets, const uint8_t* bands, uint32_t vertex_base,
-                    VertexCache<kEntries>* cache, RasterStats* stats = nullptr) {
+                    const BandBuckets& buckets, const uint8_t* bands, const uint8_t* blocks,
+                    uint32_t vertex_base, VertexCache<kEntries>* cache,
+                    RasterStats* stats = nullptr) {
   RasterState state = base_state;
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
   state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
@@ -174,11 +221,23 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
   // varyings and perspective weights do.
   const bool needs_full = draw.shade != ShadeModel::kGouraud || draw.perspective_correct;
   const VertexStageSetup setup = make_vertex_stage(draw);
-  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
-    const uint16_t i0 = mesh.indices[3 * t];
-    const uint16_t i1 = mesh.indices[3 * t + 1];
-    const uint16_t i2 = mesh.indices[3 * t + 2];
-    if (i0 >= mesh.vertex_count || i1 >= mesh.vertex_count || i2 >= mesh.vertex_count) {
+  // In locals: the stores below (stats, cache) could otherwise alias them for the compiler.
+  const uint16_t* const indices = mesh.indices;
+  const uint32_t vertex_count = mesh.vertex_count;
+  const uint32_t triangle_count = mesh.triangle_count;
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    if (blocks != nullptr && t % kTriangleBlock == 0) {
+      const uint32_t block = t / kTriangleBlock;
+      if (blocks[2 * block + 1] < first || blocks[2 * block] > last) {
+        t += kTriangleBlock - 1;  // no triangle of the block touches this band
+        continue;
+      }
+    }
+    const uint32_t i0 = indices[3 * t];
+    const uint32_t i1 = indices[3 * t + 1];
+    const uint32_t i2 = indices[3 * t + 2];
+    const uint32_t i_max = i0 > i1 ? (i0 > i2 ? i0 : i2) : (i1 > i2 ? i1 : i2);
+    if (i_max >= vertex_count) {
       continue;  // as draw_shaded_mesh: an index out of range draws nothing
     }
     const uint32_t b0 = bands[i0];
@@ -235,10 +294,11 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
 
 /// Everything the banded renderer needs for frames up to kMaxWidth pixels wide in one
 /// single-plane colour format and a depth format, bands of kBandRows rows and meshes of up
-/// to kMaxVertices vertices in all: the band's colour and depth buffers, pass 1's bucket
-/// bytes and the vertex cache. Its size is the working memory (besides the stack).
+/// to kMaxVertices vertices and kMaxTriangles triangles in all: the band's colour and depth
+/// buffers, pass 1's bucket and block bytes and the vertex cache. Its size is the working memory
+/// (besides the stack).
 template <class Format, class Depth, int32_t kMaxWidth, int32_t kBandRows, uint32_t kMaxVertices,
-          uint32_t kCacheEntries>
+          uint32_t kMaxTriangles, uint32_t kCacheEntries>
 struct BandedMeshWorkspace {
   static_assert(Format::kPlanes == 1, "one colour plane");
   static_assert(kMaxWidth >= 1 && kMaxWidth <= kMaxFrameSide && kBandRows >= 1, "sizes");
@@ -248,12 +308,15 @@ struct BandedMeshWorkspace {
   static constexpr uint32_t kDepthBytes =
       Depth::kEnabled ? sizeof(typename Depth::value_type) * kMaxWidth * kBandRows : 0;
   static constexpr uint32_t kBucketBytes = kMaxVertices;
+  static constexpr uint32_t kBlockBytes = triangle_block_bytes(kMaxTriangles);
   static constexpr uint32_t kCacheBytes = sizeof(VertexCache<kCacheEntries>);
-  static constexpr uint32_t kBytes = kColourBytes + kDepthBytes + kBucketBytes + kCacheBytes;
+  static constexpr uint32_t kBytes =
+      kColourBytes + kDepthBytes + kBucketBytes + kBlockBytes + kCacheBytes;
 
   uint8_t colour[kColourBytes];
   typename Depth::value_type depth[Depth::kEnabled ? kMaxWidth * kBandRows : 1];
   uint8_t buckets[kBucketBytes];
+  uint8_t blocks[kBlockBytes];
   VertexCache<kCacheEntries> cache;
 
   /// The band of rows [y0, y0 + kBandRows) (fewer for the last band) of a width x height

@@ -14,9 +14,9 @@
 namespace fxr::scene {
 
 /// Vertex cache entries of the 16 KB configuration (torus-2304, 320 px, bands of 8 rows):
-/// 16384 - 10240 band bytes - 1152 bucket bytes leaves 4992: 207 entries of 24 B and the
-/// 4-byte miss counter (4972 B).
-constexpr uint32_t kCompactCacheEntries = 207;
+/// 16384 - 10240 band bytes - 1152 vertex bucket bytes - 144 block bytes leaves 4848: 201
+/// entries of 24 B and the 4-byte miss counter (4828 B).
+constexpr uint32_t kCompactCacheEntries = 201;
 
 class BandedSceneRenderer {
  public:
@@ -25,11 +25,15 @@ class BandedSceneRenderer {
   BandedSceneRenderer(const FixedScene& scene, int32_t band_rows)
       : scene_(scene), buckets_(make_band_buckets(scene.desc().height, band_rows)) {
     std::size_t vertices = 0;
+    std::size_t block_bytes = 0;
     for (const FixedObject& obj : scene_.objects()) {
       base_.push_back(static_cast<uint32_t>(vertices));
+      block_base_.push_back(block_bytes);
       vertices += obj.mesh.positions.size();
+      block_bytes += triangle_block_bytes(static_cast<uint32_t>(obj.mesh.indices.size() / 3));
     }
     bands_.resize(vertices);
+    blocks_.resize(block_bytes);
     cache_ = std::make_unique<Cache>();
   }
 
@@ -39,8 +43,10 @@ class BandedSceneRenderer {
     cache_->clear();
     const Viewport vp = scene_.viewport();
     for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
-      classify_vertex_bands<kDefaultSubpixelBits>(scene_.objects()[o].mesh.view(), plan_.draws[o],
-                                                  vp, buckets_, bands_.data() + base_[o]);
+      const MeshView mesh = scene_.objects()[o].mesh.view();
+      classify_vertex_bands<kDefaultSubpixelBits>(mesh, plan_.draws[o], vp, buckets_,
+                                                  bands_.data() + base_[o]);
+      classify_triangle_blocks(mesh, bands_.data() + base_[o], blocks_.data() + block_base_[o]);
     }
   }
 
@@ -52,16 +58,17 @@ class BandedSceneRenderer {
     const RasterState state;
     const Viewport vp = scene_.viewport();
     for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
-      draw_mesh_band<kDefaultSubpixelBits>(band, state, scene_.objects()[o].mesh.view(),
-                                           plan_.draws[o], vp, buckets_, bands_.data() + base_[o],
-                                           base_[o], cache_.get(), stats);
+      draw_mesh_band<kDefaultSubpixelBits>(
+          band, state, scene_.objects()[o].mesh.view(), plan_.draws[o], vp, buckets_,
+          bands_.data() + base_[o], blocks_.data() + block_base_[o], base_[o], cache_.get(), stats);
     }
   }
 
   /// Total vertices of the scene: ids must stay below 65535.
   std::size_t vertex_count() const { return bands_.size(); }
-  /// The renderer's own working memory: bucket bytes and the cache.
-  std::size_t own_bytes() const { return bands_.size() + sizeof(Cache); }
+  /// The renderer's own working memory: vertex bucket and block bytes, the cache.
+  std::size_t own_bytes() const { return bands_.size() + blocks_.size() + sizeof(Cache); }
+  std::size_t block_bytes() const { return blocks_.size(); }
   uint32_t cache_misses() const { return cache_->misses; }
 
  private:
@@ -70,6 +77,8 @@ class BandedSceneRenderer {
   FramePlan plan_;
   std::vector<uint32_t> base_;
   std::vector<uint8_t> bands_;
+  std::vector<std::size_t> block_base_;
+  std::vector<uint8_t> blocks_;
   std::unique_ptr<Cache> cache_;
 };
 
