@@ -2,7 +2,8 @@
 """boards.mps2-*: run an MPS2 firmware ELF in QEMU with semihosting, and check that the
 demo frame hashes it prints equal the host's (fxr_board_frame_hashes), that with --manifest
 the golden frames it prints ("fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ...") are exactly
-the entries of tests/golden/manifest.txt with their sizes and hashes, and that it exits 0.
+the entries of tests/golden/manifest.txt with their sizes and hashes (and so are its
+"fxr: compact ..." lines, the compact banded renderer's), and that it exits 0.
 Timeout on the whole run; QEMU is killed on timeout. A missing qemu-system-arm fails.
 """
 import argparse
@@ -27,12 +28,12 @@ def hashes(text):
     return out
 
 
-def golden_lines(text):
-    """(name, size, hash) of the firmware's golden lines, in order."""
+def golden_lines(text, kind="golden"):
+    """(name, size, hash) of the firmware's golden (or compact) lines, in order."""
     out = []
     for line in text.splitlines():
         words = line.split()
-        if len(words) >= 6 and words[:2] == ["fxr:", "golden"] and words[4] == "hash":
+        if len(words) >= 6 and words[:2] == ["fxr:", kind] and words[4] == "hash":
             out.append((words[2], words[3], words[5]))
     return out
 
@@ -102,6 +103,16 @@ def main():
             fail("golden frames differ from %s (%d firmware lines, %d entries):\n%s" % (
                 a.manifest, len(got), len(want), "\n".join(diff)))
         print("PASS: %d golden frames hash as %s records" % (len(got), a.manifest))
+        # The same frames through the compact banded renderer (16 KB working memory).
+        compact = golden_lines(output, "compact")
+        if compact != want:
+            diff = difflib.unified_diff(["%s %s %s" % w for w in want],
+                                        ["%s %s %s" % g for g in compact],
+                                        "manifest", "firmware compact", lineterm="")
+            fail("compact frames differ from %s (%d firmware lines, %d entries):\n%s" % (
+                a.manifest, len(compact), len(want), "\n".join(diff)))
+        print("PASS: %d golden frames through the compact renderer hash as %s records"
+              % (len(compact), a.manifest))
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@
 //    D16; its FNV-1a 64 must equal the manifest's:
 //    "fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ticks <t> hash_ticks <h> triangles <n>
 //     fragments <f>" (ticks: vertex stage + bands without the hashing; hash_ticks: hashing)
+// 3. The same golden frames through the compact banded renderer (fxr/banded_mesh.hpp) in one
+//    BandedMeshWorkspace (RGB888 + D16, bands of 4 rows, vertex cache): the same hashes in
+//    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> ..."
 // then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
 //
 // SysTick counts the 25 MHz processor clock: under `qemu -icount shift=0` (1 ns per
@@ -20,6 +23,7 @@
 #include <stdint.h>
 
 #include "fxr/app/compiled_scene.hpp"
+#include "fxr/app/compiled_scene_banded.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
 #include "fxr/app/frame_hash64.hpp"
 #include "fxr/boards/cortex_m.hpp"
@@ -44,6 +48,14 @@ constexpr uint32_t kMaxSceneVertices = 2048;    // fxr::golden::kFirmwareMaxVert
 uint8_t g_colour[kBandRows * kMaxStride];
 fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
 fxr::ShadedVertex g_shaded[kMaxSceneVertices] = {};  // aggregate-initialized: no start-up code
+
+/// The compact renderer's whole working memory (besides the stack): 320 px RGB888 + D16
+/// bands of 4 rows, bucket bytes for 2048 vertices, blocks for 4096 triangles, 201 cached
+/// vertices.
+using CompactWorkspace = fxr::BandedMeshWorkspace<fxr::FormatRgb888, fxr::DepthD16, kMaxWidth, 4,
+                                                  kMaxSceneVertices, 4096, 201>;
+static_assert(CompactWorkspace::kBytes <= 16384, "the compact renderer's 16 KB budget");
+CompactWorkspace g_compact = {};
 
 fxr::boards::SysTickClock g_clock(25000000u);
 
@@ -210,6 +222,44 @@ bool run_golden() {
   return true;
 }
 
+bool run_compact() {
+  uint32_t count = 0;
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
+  for (uint32_t i = 0; i < count; ++i) {
+    const fxr::app::CompiledFrame& f = frames[i];
+    TimedHash timed{fxr::FormatRgb888::row_bytes(f.width, 0), {}, 0};
+    fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
+    fxr::RasterStats stats;
+    const uint64_t t0 = g_clock.ticks();
+    const bool ok = fxr::app::render_compiled_frame_compact(f, g_compact, sink, &stats);
+    const uint64_t t1 = g_clock.ticks();
+    if (!ok) {
+      g_out.str("fxr: FAIL compact ");
+      g_out.str(f.name);
+      g_out.str("\n");
+      return false;
+    }
+    g_out.str("fxr: compact ");
+    g_out.str(f.name);
+    g_out.str(" ");
+    g_out.dec(static_cast<uint32_t>(f.width));
+    g_out.str("x");
+    g_out.dec(static_cast<uint32_t>(f.height));
+    g_out.str(" hash ");
+    hex64(timed.hash.value);
+    g_out.str(" ram ");
+    g_out.dec(CompactWorkspace::kBytes);
+    g_out.str(" ticks ");
+    g_out.dec(t1 - t0 - timed.ticks);
+    g_out.str(" misses ");
+    g_out.dec(g_compact.cache.misses);
+    g_out.str(" fragments ");
+    g_out.dec(stats.fragments);
+    g_out.str("\n");
+  }
+  return true;
+}
+
 }  // namespace
 
 extern "C" void SysTick_Handler(void) { g_clock.on_wrap(); }
@@ -231,7 +281,7 @@ int main() {
   const bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
                   run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240,
                                                                            240, vertices) &&
-                  run_golden();
+                  run_golden() && run_compact();
   g_out.str(ok ? "fxr: done\n" : "fxr: FAIL\n");
   exit_qemu(ok);
 }

@@ -303,6 +303,9 @@ struct BandedMeshWorkspace {
   static_assert(Format::kPlanes == 1, "one colour plane");
   static_assert(kMaxWidth >= 1 && kMaxWidth <= kMaxFrameSide && kBandRows >= 1, "sizes");
   static_assert(kMaxVertices >= 1 && kMaxVertices <= 65535, "16-bit vertex ids");
+  static constexpr int32_t kWidth = kMaxWidth;
+  static constexpr int32_t kRows = kBandRows;
+  static constexpr uint32_t kVertices = kMaxVertices;
   static constexpr uint32_t kColourStride = Format::row_bytes(kMaxWidth, 0);
   static constexpr uint32_t kColourBytes = kColourStride * kBandRows;
   static constexpr uint32_t kDepthBytes =

@@ -1,0 +1,71 @@
+// A compiled scene frame (compiled_scene.hpp) through the compact banded renderer
+// (fxr/banded_mesh.hpp): everything in one BandedMeshWorkspace, no ShadedVertex array. The
+// bytes equal render_compiled_frame's (and so the golden manifest's).
+//
+// Freestanding (no heap, no libc, no floating point, no exceptions).
+#ifndef FXR_APP_COMPILED_SCENE_BANDED_HPP
+#define FXR_APP_COMPILED_SCENE_BANDED_HPP
+
+#include <stdint.h>
+
+#include "fxr/app/compiled_scene.hpp"
+#include "fxr/banded_mesh.hpp"
+
+namespace fxr::app {
+
+/// Render `frame` band by band in `ws` (a BandedMeshWorkspace); after each band call
+/// sink(band_y0, rows, colour, stride), which returns false to stop. Returns false when the
+/// frame does not fit the workspace (width, vertices, triangles) or the sink stopped.
+template <class Workspace, class Sink>
+bool render_compiled_frame_compact(const CompiledFrame& frame, Workspace& ws, Sink& sink,
+                                   RasterStats* stats = nullptr) {
+  uint32_t vertices = 0;
+  uint32_t block_bytes = 0;
+  for (uint32_t o = 0; o < frame.object_count; ++o) {
+    vertices += frame.objects[o].mesh.vertex_count;
+    block_bytes += triangle_block_bytes(frame.objects[o].mesh.triangle_count);
+  }
+  if (frame.width > Workspace::kWidth || vertices > Workspace::kBucketBytes ||
+      block_bytes > Workspace::kBlockBytes || vertices > 65535u) {
+    return false;
+  }
+  const Viewport vp = make_viewport(frame.width, frame.height);
+  const BandBuckets buckets = make_band_buckets(frame.height, Workspace::kRows);
+  ws.cache.clear();
+  uint32_t vertex_base = 0;
+  uint32_t block_base = 0;
+  for (uint32_t o = 0; o < frame.object_count; ++o) {  // pass 1
+    const CompiledObject& obj = frame.objects[o];
+    classify_vertex_bands<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buckets,
+                                                ws.buckets + vertex_base);
+    classify_triangle_blocks(obj.mesh, ws.buckets + vertex_base, ws.blocks + block_base);
+    vertex_base += obj.mesh.vertex_count;
+    block_base += triangle_block_bytes(obj.mesh.triangle_count);
+  }
+  const RasterState state;  // LESS, depth writes on; cull and shading come from each draw
+  for (int32_t y0 = 0; y0 < frame.height; y0 += Workspace::kRows) {
+    const auto rt = ws.band(frame.width, frame.height, y0);
+    if (!rt.valid()) {
+      return false;
+    }
+    clear_target(rt, frame.clear_colour);
+    vertex_base = 0;
+    block_base = 0;
+    for (uint32_t o = 0; o < frame.object_count; ++o) {
+      const CompiledObject& obj = frame.objects[o];
+      draw_mesh_band<kDefaultSubpixelBits>(rt, state, obj.mesh, obj.draw, vp, buckets,
+                                           ws.buckets + vertex_base, ws.blocks + block_base,
+                                           vertex_base, &ws.cache, stats);
+      vertex_base += obj.mesh.vertex_count;
+      block_base += triangle_block_bytes(obj.mesh.triangle_count);
+    }
+    if (!sink(y0, rt.band_rows, static_cast<const uint8_t*>(rt.plane[0]), rt.plane_stride[0])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace fxr::app
+
+#endif  // FXR_APP_COMPILED_SCENE_BANDED_HPP
