@@ -32,7 +32,7 @@ struct FrameBytes {
   RasterStats stats;
 };
 
-scene::FixedScene load(scene::Scene desc) {
+scene::FixedScene load(const scene::Scene& desc) {
   scene::FixedScene fixed;
   std::string error;
   EXPECT_TRUE(fixed.load(desc, &error)) << error;
@@ -150,7 +150,7 @@ void expect_same_frame(const FrameBytes& full, const FrameBytes& banded, const s
                        int32_t width) {
   const long c = first_difference(full.colour, banded.colour);
   EXPECT_EQ(c, -1) << what << ": colour differs first at byte " << c << " (row "
-                   << (c < 0 ? -1 : c / (2 * width)) << ")";
+                   << (c < 0 ? -1 : c / (2L * width)) << ")";
   const long d = first_difference(full.depth, banded.depth);
   EXPECT_EQ(d, -1) << what << ": depth differs first at value " << d << " (row "
                    << (d < 0 ? -1 : d / width) << ")";
@@ -203,9 +203,13 @@ TEST(BandedMesh, TorusFramesInTheWorkspaceEqualTheFullFrame) {
       clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
       draw_mesh_band<kS>(t, RasterState{}, mesh, plan.draws[0], vp, buckets, ws->buckets,
                          ws->blocks, 0, &ws->cache);
-      ASSERT_EQ(std::memcmp(ws->colour, full.colour.data() + std::size_t{640} * y0, 640 * 8), 0)
+      ASSERT_EQ(
+          std::memcmp(ws->colour, full.colour.data() + std::size_t{640} * y0, std::size_t{640} * 8),
+          0)
           << "frame " << frame << " band at row " << y0 << ": colour";
-      ASSERT_EQ(std::memcmp(ws->depth, full.depth.data() + std::size_t{320} * y0, 640 * 8), 0)
+      ASSERT_EQ(
+          std::memcmp(ws->depth, full.depth.data() + std::size_t{320} * y0, std::size_t{640} * 8),
+          0)
           << "frame " << frame << " band at row " << y0 << ": depth";
     }
     // Each vertex is shaded at least once; bands sharing vertices re-shade a few.
@@ -268,8 +272,8 @@ TEST(BandedMesh, ShadingModelsAndCullModesEqualTheFullFrame) {
       for (const int32_t rows : {3, 8}) {
         expect_same_frame(full, render_compact<FormatRgb565<>, 201>(fixed, frame, rows),
                           "shade " + std::to_string(static_cast<int>(c.shade)) + " cull " +
-                              std::to_string(c.cull) + " perspective " +
-                              std::to_string(c.perspective) + " frame " + std::to_string(frame) +
+                              (c.cull ? "on" : "off") + " perspective " +
+                              (c.perspective ? "on" : "off") + " frame " + std::to_string(frame) +
                               " bands of " + std::to_string(rows),
                           320);
       }
@@ -335,7 +339,8 @@ TEST(BandedMesh, GoldenFramesThroughTheCompactRenderer) {
       t.plane_stride[0] = stride;
       t.depth = depth.data();
       renderer.draw_band(t, nullptr);
-      rgb.insert(rgb.end(), colour.begin(), colour.begin() + std::size_t{stride} * t.band_rows);
+      rgb.insert(rgb.end(), colour.begin(),
+                 colour.begin() + static_cast<std::ptrdiff_t>(stride) * t.band_rows);
     }
     EXPECT_EQ(golden::hex64(golden::hash_rgb(rgb)), golden::hex64(e.hash)) << e.name;
   }
