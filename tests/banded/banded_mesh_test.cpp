@@ -300,12 +300,32 @@ TEST(BandedMesh, TallFramesUseCoarserBucketsAndStayIdentical) {
   EXPECT_EQ(make_band_buckets(600, 1).rows, 3);
   EXPECT_EQ(make_band_buckets(240, 1).rows, 1);
   EXPECT_EQ(make_band_buckets(240, 8).rows, 8);
+  EXPECT_EQ(detail::bucket_rows(BandBuckets{1, 600}), 3) << "hand-made buckets are widened";
+  EXPECT_EQ(detail::bucket_rows(BandBuckets{0, 240}), 1);
   scene::Scene desc = builtin("demo");
   desc.width = 160;
   desc.height = 600;
   const scene::FixedScene fixed = load(desc);
   expect_same_frame(render_full<FormatRgb565<>>(fixed, 1),
                     render_compact<FormatRgb565<>, 201>(fixed, 1, 1), "160x600 bands of 1", 160);
+}
+
+TEST(BandedMesh, BucketsOfAnotherFrameHeightDrawNothing) {
+  // Pass 1 clamps rows to its own frame: a target of another height is refused, not misdrawn.
+  const scene::FixedScene fixed = load(builtin("torus-2304"));
+  scene::FramePlan plan;
+  fixed.plan_frame(0, &plan);
+  const MeshView mesh = fixed.objects()[0].mesh.view();
+  std::vector<uint8_t> bands(mesh.vertex_count);
+  const BandBuckets buckets = make_band_buckets(200, 8);
+  classify_vertex_bands<kS>(mesh, plan.draws[0], fixed.viewport(), buckets, bands.data());
+  auto ws = std::make_unique<TorusWorkspace>();
+  ws->cache.clear();
+  RasterStats stats;
+  draw_mesh_band<kS>(ws->band(320, 240, 0), RasterState{}, mesh, plan.draws[0], fixed.viewport(),
+                     buckets, bands.data(), nullptr, 0, &ws->cache, &stats);
+  EXPECT_EQ(stats.drawn + stats.culled + stats.fragments, 0u);
+  EXPECT_EQ(ws->cache.misses, 0u);
 }
 
 TEST(BandedMesh, GoldenFramesThroughTheCompactRenderer) {

@@ -43,6 +43,16 @@ constexpr BandBuckets make_band_buckets(int32_t frame_height, int32_t band_rows)
   return BandBuckets{band_rows > fewest ? band_rows : (fewest > 0 ? fewest : 1), frame_height};
 }
 
+namespace detail {
+
+/// Rows per bucket as pass 1 and the bands use them: at least the rows that keep bucket
+/// indices in 0 .. 254, whatever BandBuckets the caller built by hand.
+constexpr int32_t bucket_rows(const BandBuckets& b) {
+  return make_band_buckets(b.frame_height, b.rows).rows;
+}
+
+}  // namespace detail
+
 /// Direct-mapped cache of snapped vertices: slot = vertex id mod kEntries. Ids are the
 /// mesh's vertex index plus the draw's vertex_base, so several meshes can share one cache.
 template <uint32_t kEntries>
@@ -70,6 +80,7 @@ template <int S>
 void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                            const BandBuckets& buckets, uint8_t* bands) {
   const int32_t last_row = buckets.frame_height - 1;
+  const int32_t rows = detail::bucket_rows(buckets);
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     // The first three steps of shade_vertex: the same products, so the same outcode and y.
     const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
@@ -84,7 +95,7 @@ void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Vie
     // Inside the guard band: |y| < 2^(11+S), so the row fits int32 and floors by shifting.
     const int32_t row = project_to_screen<S>(clip, vp).y >> S;
     const int32_t clamped = row < 0 ? 0 : row > last_row ? last_row : row;
-    bands[i] = static_cast<uint8_t>(clamped / buckets.rows);
+    bands[i] = static_cast<uint8_t>(clamped / rows);
   }
 }
 
@@ -211,12 +222,15 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
   RasterState state = base_state;
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
   state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
-  if (!target.valid() || buckets.rows <= 0 || vertex_base + mesh.vertex_count > 65535u) {
+  // Pass 1 clamped rows to its frame: a target of another frame height would be misjudged.
+  if (!target.valid() || target.frame_height != buckets.frame_height ||
+      vertex_base + mesh.vertex_count > 65535u) {
     return;
   }
   // The buckets this target's rows fall in; a triangle is drawn when its range meets them.
-  const uint32_t first = static_cast<uint32_t>(target.band_y0 / buckets.rows);
-  const uint32_t last = static_cast<uint32_t>((target.band_end() - 1) / buckets.rows);
+  const int32_t rows = detail::bucket_rows(buckets);
+  const uint32_t first = static_cast<uint32_t>(target.band_y0 / rows);
+  const uint32_t last = static_cast<uint32_t>((target.band_end() - 1) / rows);
   // The cull of a snapped triangle needs no full vertex; clipping, the face normal, Phong's
   // varyings and perspective weights do.
   const bool needs_full = draw.shade != ShadeModel::kGouraud || draw.perspective_correct;
