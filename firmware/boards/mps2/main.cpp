@@ -175,6 +175,27 @@ struct TimedHash {
   }
 };
 
+/// "fxr: <kind> <name> <W>x<H> hash 0x<hash>" (the caller adds its figures and the newline),
+/// or "fxr: FAIL <kind> <name>" and false when the frame was not rendered.
+bool report_frame(const char* kind, const fxr::app::CompiledFrame& f, bool ok,
+                  const TimedHash& timed) {
+  g_out.str(ok ? "fxr: " : "fxr: FAIL ");
+  g_out.str(kind);
+  g_out.str(" ");
+  g_out.str(f.name);
+  if (!ok) {
+    g_out.str("\n");
+    return false;
+  }
+  g_out.str(" ");
+  g_out.dec(static_cast<uint32_t>(f.width));
+  g_out.str("x");
+  g_out.dec(static_cast<uint32_t>(f.height));
+  g_out.str(" hash ");
+  hex64(timed.hash.value);
+  return true;
+}
+
 bool run_golden() {
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -195,20 +216,9 @@ bool run_golden() {
     const bool ok =
         f.width <= kMaxWidth && fxr::boards::render_golden_frame(f, buffers, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
-    if (!ok) {
-      g_out.str("fxr: FAIL golden ");
-      g_out.str(f.name);
-      g_out.str("\n");
+    if (!report_frame("golden", f, ok, timed)) {
       return false;
     }
-    g_out.str("fxr: golden ");
-    g_out.str(f.name);
-    g_out.str(" ");
-    g_out.dec(static_cast<uint32_t>(f.width));
-    g_out.str("x");
-    g_out.dec(static_cast<uint32_t>(f.height));
-    g_out.str(" hash ");
-    hex64(timed.hash.value);
     g_out.str(" ticks ");
     g_out.dec(t1 - t0 - timed.ticks);
     g_out.str(" hash_ticks ");
@@ -233,20 +243,9 @@ bool run_compact() {
     const uint64_t t0 = g_clock.ticks();
     const bool ok = fxr::app::render_compiled_frame_compact(f, g_compact, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
-    if (!ok) {
-      g_out.str("fxr: FAIL compact ");
-      g_out.str(f.name);
-      g_out.str("\n");
+    if (!report_frame("compact", f, ok, timed)) {
       return false;
     }
-    g_out.str("fxr: compact ");
-    g_out.str(f.name);
-    g_out.str(" ");
-    g_out.dec(static_cast<uint32_t>(f.width));
-    g_out.str("x");
-    g_out.dec(static_cast<uint32_t>(f.height));
-    g_out.str(" hash ");
-    hex64(timed.hash.value);
     g_out.str(" ram ");
     g_out.dec(CompactWorkspace::kBytes);
     g_out.str(" ticks ");

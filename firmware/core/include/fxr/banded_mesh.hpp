@@ -165,48 +165,6 @@ inline void fetch_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewp
   *outcode = cache->outcode[slot];
 }
 
-/// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
-/// colour, then the triangle or its clipped fan. Culling was decided by the caller.
-template <int S, class Format, class Depth>
-void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
-                        const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
-                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped,
-                        RasterStats* stats) {
-  ChannelQ8_8 face[3] = {0, 0, 0};
-  if (draw.shade == ShadeModel::kFlat) {
-    light_face(draw, a.clip, b.clip, c.clip, face);
-  }
-  auto with_face_colour = [&](RasterVertex v) {
-    if (draw.shade == ShadeModel::kFlat) {
-      v.r = face[0];
-      v.g = face[1];
-      v.b = face[2];
-    }
-    return v;
-  };
-  if (unclipped) {
-    const RasterVertex first = with_face_colour(a.screen);
-    const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
-    const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
-    return;
-  }
-  ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
-  const uint16_t planes = (a.outcode | b.outcode | c.outcode) & kClipMustClip;
-  const int n = clip_polygon(poly, 3, planes, vp);
-  RasterVertex projected[kMaxClippedVertices];
-  bool ok = n > 0;
-  for (int k = 0; k < n && ok; ++k) {
-    ok = poly[k].w > 0;
-    projected[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
-  }
-  for (int k = 1; ok && k + 1 < n; ++k) {
-    const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
-    const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
-  }
-}
-
 }  // namespace detail
 
 /// Draw the mesh's triangles that can touch the target (one band, or any row range of the
@@ -278,20 +236,8 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((oa | ob | oc) & kClipMustClip) == 0;
-    if (unclipped && detail::inside_guard_band(sa, S) && detail::inside_guard_band(sb, S) &&
-        detail::inside_guard_band(sc, S)) {
-      // draw_shaded_mesh's cull on the snapped positions, with its counts.
-      const int64_t area2 = (int64_t{sb.x} - sa.x) * (int64_t{sc.y} - sa.y) -
-                            (int64_t{sc.x} - sa.x) * (int64_t{sb.y} - sa.y);
-      const bool culled =
-          (state.cull == CullMode::kCw && area2 > 0) || (state.cull == CullMode::kCcw && area2 < 0);
-      if (area2 == 0 || culled) {
-        if (stats != nullptr) {
-          stats->degenerate += area2 == 0 ? 1u : 0u;
-          stats->culled += area2 == 0 ? 0u : 1u;
-        }
-        continue;
-      }
+    if (unclipped && detail::dropped_on_snapped(sa, sb, sc, S, state.cull, stats)) {
+      continue;  // draw_shaded_mesh's cull on the snapped positions, with its counts
     }
     if (unclipped && !needs_full) {
       const RasterVertex* const screen[3] = {&sa, &sb, &sc};

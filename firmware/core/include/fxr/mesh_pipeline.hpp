@@ -217,6 +217,69 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
 }
 
+/// Back faces and zero-area triangles whose unclipped vertices lie in the guard band end
+/// on the snapped positions, before any lighting or setup work: the same decision and count
+/// setup_triangle would make. True when the triangle is dropped.
+inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
+                               int S, CullMode cull, RasterStats* stats) {
+  if (!inside_guard_band(a, S) || !inside_guard_band(b, S) || !inside_guard_band(c, S)) {
+    return false;  // setup refuses it; the caller clips
+  }
+  const int64_t area2 =
+      (int64_t{b.x} - a.x) * (int64_t{c.y} - a.y) - (int64_t{c.x} - a.x) * (int64_t{b.y} - a.y);
+  const bool culled = (cull == CullMode::kCw && area2 > 0) || (cull == CullMode::kCcw && area2 < 0);
+  if (area2 != 0 && !culled) {
+    return false;
+  }
+  if (stats != nullptr) {
+    stats->degenerate += area2 == 0 ? 1u : 0u;
+    stats->culled += area2 == 0 ? 0u : 1u;
+  }
+  return true;
+}
+
+/// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
+/// colour, then the triangle or its clipped fan. Culling was decided by the caller.
+template <int S, class Format, class Depth>
+void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                        const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
+                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped,
+                        RasterStats* stats) {
+  ChannelQ8_8 face[3] = {0, 0, 0};
+  if (draw.shade == ShadeModel::kFlat) {
+    light_face(draw, a.clip, b.clip, c.clip, face);
+  }
+  auto with_face_colour = [&](RasterVertex v) {
+    if (draw.shade == ShadeModel::kFlat) {
+      v.r = face[0];
+      v.g = face[1];
+      v.b = face[2];
+    }
+    return v;
+  };
+  if (unclipped) {
+    const RasterVertex first = with_face_colour(a.screen);
+    const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
+    const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+    return;
+  }
+  ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
+  const uint16_t planes = (a.outcode | b.outcode | c.outcode) & kClipMustClip;
+  const int n = clip_polygon(poly, 3, planes, vp);
+  RasterVertex projected[kMaxClippedVertices];
+  bool ok = n > 0;
+  for (int k = 0; k < n && ok; ++k) {
+    ok = poly[k].w > 0;
+    projected[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
+  }
+  for (int k = 1; ok && k + 1 < n; ++k) {
+    const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
+    const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+  }
+}
+
 }  // namespace detail
 
 /// Draw the mesh's triangles from the vertex stage's output into the target (a frame or
@@ -248,56 +311,11 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
-    if (unclipped && detail::inside_guard_band(a.screen, S) &&
-        detail::inside_guard_band(b.screen, S) && detail::inside_guard_band(c.screen, S)) {
-      // Back faces and zero-area triangles end here, on the snapped positions, before any
-      // lighting or setup work: the same decision and count setup_triangle would make.
-      const int64_t area2 =
-          (int64_t{b.screen.x} - a.screen.x) * (int64_t{c.screen.y} - a.screen.y) -
-          (int64_t{c.screen.x} - a.screen.x) * (int64_t{b.screen.y} - a.screen.y);
-      const bool culled =
-          (state.cull == CullMode::kCw && area2 > 0) || (state.cull == CullMode::kCcw && area2 < 0);
-      if (area2 == 0 || culled) {
-        if (stats != nullptr) {
-          stats->degenerate += area2 == 0 ? 1u : 0u;
-          stats->culled += area2 == 0 ? 0u : 1u;
-        }
-        continue;
-      }
-    }
-    ChannelQ8_8 face[3] = {0, 0, 0};
-    if (draw.shade == ShadeModel::kFlat) {
-      detail::light_face(draw, a.clip, b.clip, c.clip, face);
-    }
-    auto with_face_colour = [&](RasterVertex v) {
-      if (draw.shade == ShadeModel::kFlat) {
-        v.r = face[0];
-        v.g = face[1];
-        v.b = face[2];
-      }
-      return v;
-    };
-    if (unclipped) {
-      const RasterVertex first = with_face_colour(a.screen);
-      const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
-      const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
-      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+    if (unclipped &&
+        detail::dropped_on_snapped(a.screen, b.screen, c.screen, S, state.cull, stats)) {
       continue;
     }
-    ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
-    const uint16_t planes = (a.outcode | b.outcode | c.outcode) & kClipMustClip;
-    const int n = clip_polygon(poly, 3, planes, vp);
-    RasterVertex projected[kMaxClippedVertices];
-    bool ok = n > 0;
-    for (int k = 0; k < n && ok; ++k) {
-      ok = poly[k].w > 0;
-      projected[k] = ok ? with_face_colour(project_to_screen<S>(poly[k], vp)) : RasterVertex{};
-    }
-    for (int k = 1; ok && k + 1 < n; ++k) {
-      const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
-      const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
-      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
-    }
+    detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, stats);
   }
 }
 
