@@ -278,8 +278,8 @@ struct ColumnBound {
 /// a shift) for the span's first column l on row iy, X = l 2^S + 2^(S-1), Y = iy 2^S +
 /// 2^(S-1). Everything but the two products is folded into one constant, so a span start is
 /// two multiplies, two adds, one shift and one add, and an empty row costs nothing: the
-/// same integer as evaluate_attribute (each term < 2^60 for |gradient| < 2^40 in the guard
-/// band, the sum < 2^61).
+/// same integer as evaluate_attribute (with |gradient| < 2^40, coordinates in the guard
+/// band and columns and rows < 2^11, each of the five terms is < 2^60, the sum < 2^62).
 struct SpanStartRamp {
   int64_t base = 0;     ///< at_v0 + 2^15
   int64_t ddx = 0;      ///< per pixel, Q.16
