@@ -72,10 +72,6 @@ struct TriangleSetup {
 namespace detail {
 
 /// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7).
-/// q = floor(n / d) and r = n - q d in [0, d) for d > 0: one divide where a 64-bit divide
-/// is an instruction (64-bit hosts), floor_div_pos's 32-bit divide elsewhere.
-inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r);
-
 inline int64_t floor_div_pos(int64_t n, int64_t d) {
   if (n >= -INT32_MAX && n <= INT32_MAX && d <= INT32_MAX) {
     const int32_t n32 = static_cast<int32_t>(n);
@@ -87,6 +83,8 @@ inline int64_t floor_div_pos(int64_t n, int64_t d) {
   return q * d > n ? q - 1 : q;
 }
 
+/// q = floor(n / d) and r = n - q d in [0, d) for d > 0: one divide where a 64-bit divide
+/// is an instruction (64-bit hosts), floor_div_pos's 32-bit divide elsewhere.
 inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 #if UINTPTR_MAX > 0xFFFFFFFFu
   int64_t quotient = n / d;  // truncates toward zero; the remainder has the sign of n
