@@ -2,10 +2,11 @@
 # arm-none-eabi-gcc/g++ commands (no second CMake project, no toolchain file):
 #
 #   fxr_add_firmware(<name> CPU cortex-m3 LINKER_SCRIPT <file.ld>
-#                    SOURCES <.c/.cpp ...> [DEFINES FOO=1 ...] [INCLUDES <dir> ...])
+#                    SOURCES <.c/.cpp ...> [DEFINES FOO=1 ...] [INCLUDES <dir> ...]
+#                    [OPT -O2])
 #
 # gives target <name> (part of ALL) building ${CMAKE_CURRENT_BINARY_DIR}/<name>.elf and its
-# linker map <name>.map: Thumb, soft-float ABI, -Os, -ffreestanding -fno-exceptions
+# linker map <name>.map: Thumb, soft-float ABI, -Os (or OPT), -ffreestanding -fno-exceptions
 # -fno-rtti, linked with -nostdlib and an explicit -lgcc. Every source is compiled in one
 # custom command that depends on all headers of the core, the HAL, the app and the boards.
 # FXR_ARM_NONE_EABI_GXX is empty when the toolchain is missing: then no firmware target is
@@ -22,7 +23,7 @@ set(FXR_FIRMWARE_INCLUDES
     ${PROJECT_SOURCE_DIR}/hal/panels/include)
 
 function(fxr_add_firmware name)
-  cmake_parse_arguments(PARSE_ARGV 1 FW "" "CPU;LINKER_SCRIPT" "SOURCES;DEFINES;INCLUDES")
+  cmake_parse_arguments(PARSE_ARGV 1 FW "" "CPU;LINKER_SCRIPT;OPT" "SOURCES;DEFINES;INCLUDES")
   # Cross builds (armhf, aarch64) skip the boards: the ELFs do not depend on the target, and
   # their tests (tests/boards) run in the host build only (cmake/FxrCrossSkips.cmake).
   if(CMAKE_CROSSCOMPILING OR NOT FXR_ARM_NONE_EABI_GXX OR NOT FXR_ARM_NONE_EABI_GCC)
@@ -33,7 +34,10 @@ function(fxr_add_firmware name)
        ${PROJECT_SOURCE_DIR}/firmware/*.ld ${PROJECT_SOURCE_DIR}/hal/include/*.hpp
        ${PROJECT_SOURCE_DIR}/hal/panels/include/*.hpp)
   set(target_flags -mcpu=${FW_CPU} -mthumb -mfloat-abi=soft)
-  set(common -Os -g -ffreestanding -ffunction-sections -fdata-sections -Wall -Wextra -Werror)
+  if(NOT FW_OPT)
+    set(FW_OPT -Os)
+  endif()
+  set(common ${FW_OPT} -g -ffreestanding -ffunction-sections -fdata-sections -Wall -Wextra -Werror)
   foreach(d ${FW_DEFINES})
     list(APPEND common -D${d})
   endforeach()

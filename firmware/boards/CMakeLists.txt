@@ -54,7 +54,8 @@ foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
       SOURCES ${common_sources} ${boards}/mps2/main.cpp ${boards}/mps2/golden_render.cpp
               ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\""
-      INCLUDES ${boards}/mps2)
+      INCLUDES ${boards}/mps2
+      OPT -O2)
     if(TARGET fxr_fw_mps2_${image}_${kind})  # fxr_add_firmware skips cross builds
       add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)
     endif()

@@ -248,12 +248,13 @@ bool scan_span_fast(const RasterState& state, const Shading& shading, const Attr
 /// for d = |a| 2^S, where e0 is E - bias at the centre of column 0 of the current row; a
 /// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r. A left
 /// edge (a > 0) bounds the span's first column by -q, a right edge (a < 0) its last by q.
+/// begin() sets every member (no initializers: they would cost a copy per triangle).
 struct ColumnBound {
-  int64_t q = 0;
-  int64_t r = 0;
-  int64_t d = 1;
-  int64_t dq = 0;
-  int64_t dr = 0;
+  int64_t q;
+  int64_t r;
+  int64_t d;
+  int64_t dq;
+  int64_t dr;
   template <int S>
   void begin(const EdgeFunction& e, int64_t first_y) {
     const int64_t half = int64_t{1} << (S - 1);
@@ -280,12 +281,15 @@ struct ColumnBound {
 /// two multiplies, two adds, one shift and one add, and an empty row costs nothing: the
 /// same integer as evaluate_attribute (with |gradient| < 2^40, coordinates in the guard
 /// band and columns and rows < 2^11, each of the five terms is < 2^60, the sum < 2^62).
+///
+/// No member initializers: begin() sets every member, and zeroing the four ramps of each
+/// triangle first is a 160-byte memset on a microcontroller.
 struct SpanStartRamp {
-  int64_t base = 0;     ///< at_v0 + 2^15
-  int64_t ddx = 0;      ///< per pixel, Q.16
-  int64_t ddx_col = 0;  ///< ddx 2^S: per column
-  int64_t ddy_row = 0;  ///< ddy 2^S: per row
-  int64_t k = 0;        ///< (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1)
+  int64_t base;     ///< at_v0 + 2^15
+  int64_t ddx;      ///< per pixel, Q.16
+  int64_t ddx_col;  ///< ddx 2^S: per column
+  int64_t ddy_row;  ///< ddy 2^S: per row
+  int64_t k;        ///< (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1)
   template <int S>
   void begin(const AttributePlane& p, int32_t x0, int32_t y0) {
     const int64_t half = int64_t{1} << (S - 1);
