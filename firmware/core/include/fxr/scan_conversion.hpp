@@ -277,31 +277,34 @@ struct ColumnBound {
 /// A plane on the direct path, evaluated at the start of a row's span: at_v0 +
 /// round((ddx * X + ddy * (Y - y0) - ddx * x0) / 2^S) + 1/2 (biased so rounding the pixel is
 /// a shift) for the span's first column l on row iy, X = l 2^S + 2^(S-1), Y = iy 2^S +
-/// 2^(S-1). Everything but the two products is folded into one constant, so a span start is
-/// two multiplies, two adds, one shift and one add, and an empty row costs nothing: the
-/// same integer as evaluate_attribute (with |gradient| < 2^40, coordinates in the guard
-/// band and columns and rows < 2^11, each of the five terms is < 2^60, the sum < 2^62).
+/// 2^(S-1). The two products are whole multiples of 2^S, ddx l 2^S and ddy iy 2^S, so they
+/// leave the floor division and everything else folds into one constant:
+///   value(l, iy) = c + ddx l + ddy iy,  c = at_v0 + 2^15 + floor(k / 2^S),
+///   k = (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1),
+/// the same integer as evaluate_attribute, and an empty row costs nothing. With |gradient| <
+/// 2^40, coordinates in the guard band and columns and rows < 2^11, each term is < 2^60.
+/// The scan keeps colour and D16 depth modulo 2^32 (a covered pixel's value lies in [0,
+/// 2^32)), so a span start is two 32-bit multiply-adds there (start<uint32_t>).
 ///
 /// No member initializers: begin() sets every member, and zeroing the four ramps of each
-/// triangle first is a 160-byte memset on a microcontroller.
+/// triangle first is a memset on a microcontroller.
 struct SpanStartRamp {
-  int64_t base;     ///< at_v0 + 2^15
-  int64_t ddx;      ///< per pixel, Q.16
-  int64_t ddx_col;  ///< ddx 2^S: per column
-  int64_t ddy_row;  ///< ddy 2^S: per row
-  int64_t k;        ///< (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1)
+  int64_t c;    ///< the value at column 0 of row 0, biased by 1/2, Q.16
+  int64_t ddx;  ///< per column, Q.16
+  int64_t ddy;  ///< per row, Q.16
   template <int S>
   void begin(const AttributePlane& p, int32_t x0, int32_t y0) {
     const int64_t half = int64_t{1} << (S - 1);
-    base = p.at_v0 + (int64_t{1} << 15);
+    const int64_t k = (p.ddx + p.ddy) * half - p.ddx * x0 - p.ddy * y0 + half;
+    c = p.at_v0 + (int64_t{1} << 15) + (k >> S);  // >> is floor (arithmetic shift)
     ddx = p.ddx;
-    ddx_col = p.ddx * (int64_t{1} << S);
-    ddy_row = p.ddy * (int64_t{1} << S);
-    k = (p.ddx + p.ddy) * half - p.ddx * x0 - p.ddy * y0 + half;
+    ddy = p.ddy;
   }
-  template <int S>
-  int64_t biased_at(int64_t l, int64_t iy) const {
-    return base + ((ddx_col * l + ddy_row * iy + k) >> S);
+  /// value(l, iy) modulo 2^bits(T), T unsigned: exact when the value fits T.
+  template <class T>
+  T start(int32_t l, int32_t iy) const {
+    return static_cast<T>(static_cast<T>(c) + static_cast<T>(ddx) * static_cast<T>(l) +
+                          static_cast<T>(ddy) * static_cast<T>(iy));
   }
 };
 
@@ -377,20 +380,14 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
     bound[1].next_row();
     bound[2].next_row();
     if (l <= h) {
-      int64_t start[kRamps > 0 ? kRamps : 1];
-      // Constant-count loops: GCC's -O2 keeps them rolled unless asked.
-#pragma GCC unroll 4
-      for (int i = 0; i < kRamps; ++i) {
-        start[i] = ramp[i].template biased_at<S>(l, iy);
-      }
+      const int32_t lo = static_cast<int32_t>(l);
+      const int32_t hi = static_cast<int32_t>(h);
       const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
       PlaneRows rows{};
 #pragma GCC unroll 3
       for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
         rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
       }
-      const int32_t lo = static_cast<int32_t>(l);
-      const int32_t hi = static_cast<int32_t>(h);
       fragments += static_cast<uint32_t>(hi - lo + 1);
       // Biased Q.16 colour, < 2^24, kept times 2^8 so the channel is the top byte (one
       // shift, no mask): uint32_t steps are exact (modular, the values stay in range); a
@@ -402,9 +399,9 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
       uint32_t dg = 0;
       uint32_t db = 0;
       if constexpr (kColourRamps) {
-        r = static_cast<uint32_t>(start[kColour0]) << 8;
-        g = static_cast<uint32_t>(start[kColour0 + 1]) << 8;
-        b = static_cast<uint32_t>(start[kColour0 + 2]) << 8;
+        r = ramp[kColour0].template start<uint32_t>(lo, iy) << 8;
+        g = ramp[kColour0 + 1].template start<uint32_t>(lo, iy) << 8;
+        b = ramp[kColour0 + 2].template start<uint32_t>(lo, iy) << 8;
         dr = static_cast<uint32_t>(ramp[kColour0].ddx) << 8;
         dg = static_cast<uint32_t>(ramp[kColour0 + 1].ddx) << 8;
         db = static_cast<uint32_t>(ramp[kColour0 + 2].ddx) << 8;
@@ -412,7 +409,7 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
       if constexpr (Depth::kEnabled) {
         typename Depth::value_type* depth_row =
             target.depth + band_row * static_cast<uint32_t>(target.frame_width);
-        DepthInt z = static_cast<DepthInt>(start[0]);
+        DepthInt z = ramp[0].template start<DepthInt>(lo, iy);
         const DepthInt dz = static_cast<DepthInt>(ramp[0].ddx);
         for (int32_t ix = lo; ix <= hi; ++ix) {
           const uint32_t zi = static_cast<uint32_t>(z >> 16);
