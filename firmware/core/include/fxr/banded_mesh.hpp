@@ -236,7 +236,7 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((oa | ob | oc) & kClipMustClip) == 0;
-    if (unclipped && detail::dropped_on_snapped(sa, sb, sc, S, state.cull, stats)) {
+    if (unclipped && detail::dropped_on_snapped<S>(sa, sb, sc, state.cull, stats)) {
       continue;  // draw_shaded_mesh's cull on the snapped positions, with its counts
     }
     if (unclipped && !needs_full) {

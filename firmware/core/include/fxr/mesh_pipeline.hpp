@@ -220,9 +220,10 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
 /// Back faces and zero-area triangles whose unclipped vertices lie in the guard band end
 /// on the snapped positions, before any lighting or setup work: the same decision and count
 /// setup_triangle would make. True when the triangle is dropped.
+template <int S>
 inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-                               int S, CullMode cull, RasterStats* stats) {
-  if (!inside_guard_band(a, S) || !inside_guard_band(b, S) || !inside_guard_band(c, S)) {
+                               CullMode cull, RasterStats* stats) {
+  if (!inside_guard_band<S>(a) || !inside_guard_band<S>(b) || !inside_guard_band<S>(c)) {
     return false;  // setup refuses it; the caller clips
   }
   const int64_t area2 =
@@ -312,7 +313,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     }
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
     if (unclipped &&
-        detail::dropped_on_snapped(a.screen, b.screen, c.screen, S, state.cull, stats)) {
+        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats)) {
       continue;
     }
     detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, stats);

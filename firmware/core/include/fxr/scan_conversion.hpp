@@ -320,9 +320,10 @@ constexpr int64_t unclamped_vertex_limit(uint32_t max) {
 inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
   const int64_t a1 = p.at_v0 + p.d1;
   const int64_t a2 = p.at_v0 + p.d2;
-  const int64_t limit = unclamped_vertex_limit(max);
-  return p.direct && p.at_v0 >= 0 && a1 >= 0 && a2 >= 0 && p.at_v0 < limit && a1 < limit &&
-         a2 < limit;
+  // 0 <= v < limit as one unsigned compare (a negative v wraps above the limit).
+  const uint64_t limit = static_cast<uint64_t>(unclamped_vertex_limit(max));
+  return p.direct & (static_cast<uint64_t>(p.at_v0) < limit) &
+         (static_cast<uint64_t>(a1) < limit) & (static_cast<uint64_t>(a2) < limit);
 }
 
 /// Rows [first, last] of a triangle, narrowed to those where a horizontal edge (a = 0:
@@ -453,7 +454,8 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
     }
   }
   if constexpr (Shading::kInterpolatesColour) {
-    for (int c = 0; c < 3; ++c) {
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {  // unrolled, so shading.plane(c) is a constant member
       if (!plane_unclamped(*shading.plane(c), 255)) {
         return false;
       }
@@ -505,11 +507,13 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
     ramp[0].template begin<S>(t.z, t.x0, t.y0);
   }
   if constexpr (Shading::kInterpolatesColour) {
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) {
       ramp[kColour0 + c].template begin<S>(*shading.plane(c), t.x0, t.y0);
     }
   }
   uint32_t constant[3] = {0, 0, 0};
+#pragma GCC unroll 3
   for (int c = 0; c < 3; ++c) {
     // Flat colour biased by 1/2 as a Q.16 value < 2^24 (0 for interpolated colour).
     constant[c] = static_cast<uint32_t>(shading.constant(c) + (int64_t{1} << 15));

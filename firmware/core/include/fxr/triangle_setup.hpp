@@ -112,47 +112,61 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
   e.c = dy * xj - dx * yj;
   // Top edge: horizontal with the interior below (dx > 0). Left edge: interior to the
   // right, i.e. E grows with X (dy < 0).
-  const bool top_left = (dy == 0 && dx > 0) || dy < 0;
-  e.bias = top_left ? 0 : 1;
+  // bias = not top-left, without branches (an edge is set up three times a triangle).
+  e.bias = static_cast<int64_t>((dy > 0) | ((dy == 0) & (dx <= 0)));
   return e;
+}
+
+/// mul_div_round(num, 2^S, area2) clamped to +-2^62 for the steep planes make_plane's one
+/// divide cannot take (kept out of line: it is rare and large).
+template <int S>
+[[gnu::noinline]] int64_t steep_gradient(int64_t num, int64_t area2) {
+  constexpr int64_t kGradientLimit = int64_t{1} << 62;
+  const int64_t g = mul_div_round(num, int64_t{1} << S, area2);
+  return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
+}
+
+/// round(num * 2^S / area2): one divide when |num * 2^S| < 2^62 (every colour and depth
+/// plane of a triangle inside the guard band but the steepest), whose quotient is then below
+/// 2^62 already (area2 >= 1); else steep_gradient's exact 128-bit path. Both give
+/// mul_div_round's value.
+template <int S>
+[[gnu::always_inline]] inline int64_t plane_gradient(int64_t num, int64_t area2) {
+  constexpr int64_t kFast = int64_t{1} << (62 - S);
+  return num > -kFast && num < kFast ? div_round_pos(num * (int64_t{1} << S), area2)
+                                     : steep_gradient<S>(num, area2);
 }
 
 template <int S>
 [[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
                                                         const EdgeFunction& e1,
                                                         const EdgeFunction& e2, int64_t area2) {
-  AttributePlane p{};
+  AttributePlane p;  // every member is set below
   p.at_v0 = a0;
   p.d1 = a1 - a0;
   p.d2 = a2 - a0;
   // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file). A gradient
   // beyond +-2^62 (a sliver of tiny area) is clamped there: such a plane has at most one
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
-  constexpr int64_t kGradientLimit = int64_t{1} << 62;
-  auto clamp_gradient = [](int64_t g) {
-    return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
-  };
-  // round(num * 2^S / area2): one divide when num * 2^S stays below 2^62 (every colour and
-  // depth plane of a triangle inside the guard band but the steepest), else the exact
-  // 128-bit path; both give mul_div_round's value.
-  auto gradient = [area2](int64_t num) {
-    constexpr int64_t kFast = int64_t{1} << (62 - S);
-    return num > -kFast && num < kFast ? div_round_pos(num * (int64_t{1} << S), area2)
-                                       : mul_div_round(num, int64_t{1} << S, area2);
-  };
-  p.ddx = clamp_gradient(gradient(p.d1 * e1.a + p.d2 * e2.a));
-  p.ddy = clamp_gradient(gradient(p.d1 * e1.b + p.d2 * e2.b));
+  p.ddx = plane_gradient<S>(p.d1 * e1.a + p.d2 * e2.a, area2);
+  p.ddy = plane_gradient<S>(p.d1 * e1.b + p.d2 * e2.b, area2);
   // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
   // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
-  constexpr int64_t kDirectLimit = int64_t{1} << 40;
-  p.direct = p.ddx > -kDirectLimit && p.ddx < kDirectLimit && p.ddy > -kDirectLimit &&
-             p.ddy < kDirectLimit;
+  // -2^40 < g < 2^40 as one unsigned compare: g + 2^40 - 1 in [0, 2^41 - 1).
+  constexpr uint64_t kDirectLimit = uint64_t{1} << 40;
+  auto small = [](int64_t g) {
+    return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
+  };
+  p.direct = small(p.ddx) & small(p.ddy);
   return p;
 }
 
-inline bool inside_guard_band(const RasterVertex& v, int S) {
-  const int32_t limit = kGuardBandPx << S;
-  return v.x >= -limit && v.x < limit && v.y >= -limit && v.y < limit;
+/// -limit <= x, y < limit, as one unsigned compare each (x + limit in [0, 2 limit)).
+template <int S>
+inline bool inside_guard_band(const RasterVertex& v) {
+  constexpr uint32_t limit = static_cast<uint32_t>(kGuardBandPx) << S;
+  return static_cast<uint32_t>(v.x) + limit < 2 * limit &&
+         static_cast<uint32_t>(v.y) + limit < 2 * limit;
 }
 
 }  // namespace detail
@@ -186,8 +200,8 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
                               const RasterVertex& in2, CullMode cull, const TargetBounds& bounds,
                               TriangleSetup* out) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
-  if (!detail::inside_guard_band(in0, S) || !detail::inside_guard_band(in1, S) ||
-      !detail::inside_guard_band(in2, S)) {
+  if (!detail::inside_guard_band<S>(in0) || !detail::inside_guard_band<S>(in1) ||
+      !detail::inside_guard_band<S>(in2)) {
     return TriangleResult::kOutsideGuardBand;
   }
   const int64_t area2 = (int64_t{in1.x} - in0.x) * (int64_t{in2.y} - in0.y) -
