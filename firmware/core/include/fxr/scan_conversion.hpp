@@ -293,7 +293,7 @@ struct SpanStartRamp {
   int64_t ddx;  ///< per column, Q.16
   int64_t ddy;  ///< per row, Q.16
   template <int S>
-  void begin(const AttributePlane& p, int32_t x0, int32_t y0) {
+  [[gnu::always_inline]] void begin(const AttributePlane& p, int32_t x0, int32_t y0) {
     const int64_t half = int64_t{1} << (S - 1);
     const int64_t k = (p.ddx + p.ddy) * half - p.ddx * x0 - p.ddy * y0 + half;
     c = p.at_v0 + (int64_t{1} << 15) + (k >> S);  // >> is floor (arithmetic shift)
@@ -322,8 +322,8 @@ inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
   const int64_t a2 = p.at_v0 + p.d2;
   // 0 <= v < limit as one unsigned compare (a negative v wraps above the limit).
   const uint64_t limit = static_cast<uint64_t>(unclamped_vertex_limit(max));
-  return p.direct & (static_cast<uint64_t>(p.at_v0) < limit) &
-         (static_cast<uint64_t>(a1) < limit) & (static_cast<uint64_t>(a2) < limit);
+  return p.direct & (static_cast<uint64_t>(p.at_v0) < limit) & (static_cast<uint64_t>(a1) < limit) &
+         (static_cast<uint64_t>(a2) < limit);
 }
 
 /// Rows [first, last] of a triangle, narrowed to those where a horizontal edge (a = 0:
@@ -352,34 +352,40 @@ inline bool narrow_rows_to_edge(int64_t e0, int64_t de0, int32_t* first, int32_t
   return true;
 }
 
-/// The rows of a triangle on the unclamped path. Edges were classified once: `bound[0]`
-/// is a left edge, `bound[1]` a right edge, `bound[2]` the third edge, left when
-/// kThirdLeft (a triangle with a horizontal edge passes a copy of its left edge), so a row
-/// is two maxima, two minima and three bound steps, with no test of the edge kinds.
-template <int S, bool kThirdLeft, int kRamps, class Format, class Depth>
-void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound (&bound)[3],
-                         const SpanStartRamp (&ramp)[kRamps > 0 ? kRamps : 1],
-                         const uint32_t (&constant)[3], int32_t row_first, int32_t row_last,
-                         int32_t col_first, int32_t col_last, uint32_t* fragments_out,
-                         uint32_t* written_out) {
+/// Which edges bound the rows a scan_rows_unclamped call runs over: a left and a right one,
+/// plus, on the one row through the middle vertex, the other edge of its side.
+enum class ThirdBound { kNone, kLeft, kRight };
+
+/// Rows [row_first, row_last] of a triangle on the unclamped path. Edges were classified
+/// once: `left` bounds the first column, `right` the last, `third` (kLeft or kRight) too,
+/// so a row is at most two maxima, two minima and three bound steps, with no test of the
+/// edge kinds. Each bound is on row_first on entry and is stepped past row_last.
+template <int S, ThirdBound kThird, int kRamps, class Format, class Depth>
+[[gnu::always_inline]] inline void scan_rows_unclamped(
+    const RenderTarget<Format, Depth>& target, ColumnBound& left, ColumnBound& right,
+    ColumnBound& third, const SpanStartRamp (&ramp)[kRamps > 0 ? kRamps : 1],
+    const uint32_t (&constant)[3], int32_t row_first, int32_t row_last, int32_t col_first,
+    int32_t col_last, uint32_t* fragments_out, uint32_t* written_out) {
   constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
   constexpr bool kColourRamps = kRamps > kColour0;
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   uint32_t fragments = 0;
   uint32_t written = 0;
   for (int32_t iy = row_first; iy <= row_last; ++iy) {
-    int64_t l = -bound[0].q;
-    int64_t h = bound[1].q;
-    if constexpr (kThirdLeft) {
-      l = -bound[2].q > l ? -bound[2].q : l;
-    } else {
-      h = bound[2].q < h ? bound[2].q : h;
+    int64_t l = -left.q;
+    int64_t h = right.q;
+    if constexpr (kThird == ThirdBound::kLeft) {
+      l = -third.q > l ? -third.q : l;
+    } else if constexpr (kThird == ThirdBound::kRight) {
+      h = third.q < h ? third.q : h;
     }
     l = l > col_first ? l : col_first;
     h = h < col_last ? h : col_last;
-    bound[0].next_row();
-    bound[1].next_row();
-    bound[2].next_row();
+    left.next_row();
+    right.next_row();
+    if constexpr (kThird != ThirdBound::kNone) {
+      third.next_row();
+    }
     if (l <= h) {
       const int32_t lo = static_cast<int32_t>(l);
       const int32_t hi = static_cast<int32_t>(h);
@@ -439,6 +445,12 @@ void scan_rows_unclamped(const RenderTarget<Format, Depth>& target, ColumnBound 
   *written_out += written;
 }
 
+/// A ThirdBound as a type, to pass it through a generic lambda.
+template <ThirdBound K>
+struct ThirdKind {
+  static constexpr ThirdBound kKind = K;
+};
+
 /// The scan loop of a triangle whose values never need clamping (checked once from its
 /// vertices), for affine colour and depth test LESS with writes (or no depth): per row the
 /// exact span from incrementally stepped column bounds and the four planes at its start;
@@ -489,17 +501,6 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
     return true;
   }
   const int64_t first_y = (int64_t{row_first} << S) + half;
-  ColumnBound bound[3];
-  bound[0].begin<S>(t.edge[left[0]], first_y);
-  bound[1].begin<S>(t.edge[right[0]], first_y);
-  const bool third_left = lefts == 2 || rights == 1;
-  if (lefts == 2) {
-    bound[2].begin<S>(t.edge[left[1]], first_y);
-  } else if (rights == 2) {
-    bound[2].begin<S>(t.edge[right[1]], first_y);
-  } else {
-    bound[2] = bound[0];  // one left, one right: the left edge again bounds nothing new
-  }
   constexpr int kRamps = (Depth::kEnabled ? 1 : 0) + (Shading::kInterpolatesColour ? 3 : 0);
   constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
   SpanStartRamp ramp[kRamps > 0 ? kRamps : 1];
@@ -520,12 +521,78 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
   }
   uint32_t fragments = 0;
   uint32_t written = 0;
-  if (third_left) {
-    scan_rows_unclamped<S, true, kRamps>(target, bound, ramp, constant, row_first, row_last,
-                                         col_first, col_last, &fragments, &written);
+  auto rows = [&](auto third_kind, ColumnBound& l, ColumnBound& r, ColumnBound& third,
+                  int32_t first, int32_t last) {
+    scan_rows_unclamped<S, decltype(third_kind)::kKind, kRamps>(target, l, r, third, ramp, constant,
+                                                                first, last, col_first, col_last,
+                                                                &fragments, &written);
+  };
+  // Where a 64-bit bound step is a few instructions (64-bit hosts), one loop over every row
+  // with all three edges costs less than the split at the middle vertex's row (more loop
+  // entries per triangle); on 32-bit cores the third 64-bit step per row costs more. Both
+  // give the same spans (the boards' golden hashes and the 32-bit builds' tests check it).
+#if UINTPTR_MAX > 0xFFFFFFFFu
+  constexpr bool kSplitAtMiddleVertex = false;
+#else
+  constexpr bool kSplitAtMiddleVertex = true;
+#endif
+  ColumnBound side[2];  // the two edges of one side (or one), then the opposite edge
+  ColumnBound opposite;
+  if (lefts + rights == 2) {  // a horizontal edge narrowed the rows: one left, one right
+    side[0].begin<S>(t.edge[left[0]], first_y);
+    opposite.begin<S>(t.edge[right[0]], first_y);
+    rows(ThirdKind<ThirdBound::kNone>{}, side[0], opposite, side[0], row_first, row_last);
+  } else if (!kSplitAtMiddleVertex) {  // every row takes all three edges
+    side[0].begin<S>(t.edge[left[0]], first_y);
+    opposite.begin<S>(t.edge[right[0]], first_y);
+    if (lefts == 2) {
+      side[1].begin<S>(t.edge[left[1]], first_y);
+      rows(ThirdKind<ThirdBound::kLeft>{}, side[0], opposite, side[1], row_first, row_last);
+    } else {
+      side[1].begin<S>(t.edge[right[1]], first_y);
+      rows(ThirdKind<ThirdBound::kRight>{}, side[0], opposite, side[1], row_first, row_last);
+    }
   } else {
-    scan_rows_unclamped<S, false, kRamps>(target, bound, ramp, constant, row_first, row_last,
-                                          col_first, col_last, &fragments, &written);
+    // Two edges on one side meet at the middle vertex m. On rows whose centre is above m
+    // only the upper one bounds the span, below m only the lower one: by convexity the
+    // other's line lies strictly outside there, where its integer edge value is >= 1 >=
+    // bias. The row through m itself, if any, takes both.
+    const bool two_left = lefts == 2;
+    const int i = two_left ? left[0] : right[0];
+    const int j = two_left ? left[1] : right[1];
+    const int m = 3 - i - j;
+    // Vertex y from v0 and the edges (edge[2] runs v0 -> v1, edge[1] v2 -> v0; a = -dy).
+    const int64_t vy[3] = {t.y0, t.y0 - t.edge[2].a, t.y0 + t.edge[1].a};
+    const int upper = vy[j] < vy[i] ? i : j;  // edge i joins m and j, edge j joins m and i
+    const int lower = upper == i ? j : i;
+    side[0].begin<S>(t.edge[upper], first_y);
+    opposite.begin<S>(t.edge[two_left ? right[0] : left[0]], first_y);
+    // Rows with centre iy 2^S + 2^(S-1) < y_m: iy <= floor((y_m - 2^(S-1) - 1) / 2^S).
+    const int64_t last_above = (vy[m] - half - 1) >> S;  // floor: arithmetic shift
+    const int32_t above_end = last_above < row_last ? static_cast<int32_t>(last_above) : row_last;
+    ColumnBound& l0 = two_left ? side[0] : opposite;
+    ColumnBound& r0 = two_left ? opposite : side[0];
+    if (above_end >= row_first) {
+      rows(ThirdKind<ThirdBound::kNone>{}, l0, r0, l0, row_first, above_end);
+    }
+    int32_t below_first = above_end >= row_first ? above_end + 1 : row_first;
+    if (below_first <= row_last) {
+      const int64_t y = (int64_t{below_first} << S) + half;
+      side[1].begin<S>(t.edge[lower], y);
+      ColumnBound& l1 = two_left ? side[1] : opposite;
+      ColumnBound& r1 = two_left ? opposite : side[1];
+      if (y == vy[m]) {  // the row through m: both edges of the side
+        if (two_left) {
+          rows(ThirdKind<ThirdBound::kLeft>{}, l1, r1, side[0], below_first, below_first);
+        } else {
+          rows(ThirdKind<ThirdBound::kRight>{}, l1, r1, side[0], below_first, below_first);
+        }
+        ++below_first;
+      }
+      if (below_first <= row_last) {
+        rows(ThirdKind<ThirdBound::kNone>{}, l1, r1, l1, below_first, row_last);
+      }
+    }
   }
   if (stats != nullptr) {
     stats->fragments += fragments;
