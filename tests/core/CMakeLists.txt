@@ -3,6 +3,7 @@
 # fxr_core_tests builds them all.
 set(FXR_CORE_TESTS
     fixed_math
+    wide_divide
     pixel_formats
     ycgco
     fill_rule

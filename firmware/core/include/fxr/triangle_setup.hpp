@@ -71,7 +71,16 @@ struct TriangleSetup {
 
 namespace detail {
 
-/// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7).
+/// floor(n / d) for d > 0 from the magnitudes with divmod_u64_in_parts: -ceil(|n| / d) for
+/// n < 0, negated in unsigned arithmetic (the result >= -2^63 even for n = INT64_MIN, d = 1).
+inline int64_t floor_div_pos_in_parts(int64_t n, int64_t d) {
+  uint64_t r = 0;
+  const uint64_t q = divmod_u64_in_parts(abs_u64(n), static_cast<uint64_t>(d), &r);
+  return static_cast<int64_t>(n < 0 ? uint64_t{0} - q - (r != 0 ? 1u : 0u) : q);
+}
+
+/// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7), else
+/// floor_div_pos_in_parts where a 64-bit divide is a library loop (kDivideInParts).
 inline int64_t floor_div_pos(int64_t n, int64_t d) {
   if (n >= -INT32_MAX && n <= INT32_MAX && d <= INT32_MAX) {
     const int32_t n32 = static_cast<int32_t>(n);
@@ -79,12 +88,15 @@ inline int64_t floor_div_pos(int64_t n, int64_t d) {
     const int32_t q = n32 / d32;
     return q * d32 > n32 ? q - 1 : q;
   }
+  if (kDivideInParts) {
+    return floor_div_pos_in_parts(n, d);
+  }
   const int64_t q = n / d;
   return q * d > n ? q - 1 : q;
 }
 
 /// q = floor(n / d) and r = n - q d in [0, d) for d > 0: one divide where a 64-bit divide
-/// is an instruction (64-bit hosts), floor_div_pos's 32-bit divide elsewhere.
+/// is an instruction (64-bit hosts), floor_div_pos's divide elsewhere (32-bit or in parts).
 inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 #if UINTPTR_MAX > 0xFFFFFFFFu
   int64_t quotient = n / d;  // truncates toward zero; the remainder has the sign of n

@@ -3,11 +3,15 @@
 // Everything here is exact or rounds to nearest with the tie rule stated at each function.
 // No floating point, no libc. On 64-bit hosts `__int128` carries the wide products; on
 // 32-bit targets a portable 64x64->128 multiply and a shift-subtract divide stand in, so the
-// result is the same bit pattern everywhere (contract rule 9, determinism).
+// result is the same bit pattern everywhere (contract rule 9, determinism). The 64-bit
+// divides go through detail::divmod_u64 (wide_divide.hpp): 32/32 hardware steps on
+// Cortex-M3/M4/M7 and other 32-bit targets, the plain operators elsewhere.
 #ifndef FXR_WIDE_MATH_HPP
 #define FXR_WIDE_MATH_HPP
 
 #include <stdint.h>
+
+#include "fxr/wide_divide.hpp"
 
 namespace fxr {
 
@@ -85,8 +89,8 @@ constexpr int64_t mul_div_round_magnitude(uint64_t ua, uint64_t ub, uint64_t ud,
   // Fast path: the product and the rounding addend fit in 63 bits.
   if (bit_width_u64(ua) + bit_width_u64(ub) <= 62) {
     const uint64_t p = ua * ub;
-    const uint64_t q = p / ud;
-    const uint64_t r = p % ud;
+    uint64_t r = 0;
+    const uint64_t q = detail::divmod_u64(p, ud, &r);
     // Round half away from zero: up when 2r >= d, compared as r >= d - r (no overflow).
     const uint64_t mag = q + (r >= ud - r ? 1u : 0u);
     return saturate_signed(mag, negative);
@@ -104,6 +108,32 @@ constexpr int64_t mul_div_round_magnitude(uint64_t ua, uint64_t ub, uint64_t ud,
   return saturate_signed(mag, negative);
 }
 
+namespace detail {
+
+/// div_round_pos's value (d > 0, |n| < 2^62) from the magnitudes: |n| / d rounded half up,
+/// then the sign of n. One divmod_u64_in_parts.
+constexpr int64_t div_round_pos_in_parts(int64_t n, int64_t d) {
+  const uint64_t ud = static_cast<uint64_t>(d);
+  uint64_t r = 0;
+  uint64_t q = divmod_u64_in_parts(abs_u64(n), ud, &r);
+  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
+  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+}
+
+/// div_round_half_even's value (d > 0, |n| < 2^63) from the magnitudes: ties to even is
+/// symmetric, round(-x) = -round(x), so |n| / d is rounded and the sign of n applied.
+constexpr int64_t div_round_half_even_in_parts(int64_t n, int64_t d) {
+  const uint64_t ud = static_cast<uint64_t>(d);
+  uint64_t r = 0;
+  uint64_t q = divmod_u64_in_parts(abs_u64(n), ud, &r);
+  if (r > ud - r || (r == ud - r && (q & 1u) != 0)) {
+    q += 1;  // r > 0 needs d >= 2, so q <= |n| / 2 < 2^62
+  }
+  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+}
+
+}  // namespace detail
+
 /// round(a * b / d), ties away from zero, saturated to the int64 range. Exact for every
 /// int64 input (the product is formed in 128 bits when it does not fit in 63); d == 0 gives
 /// 0 when a * b == 0 and the int64 limit of the product's sign otherwise. Cost: one 64-bit
@@ -119,6 +149,9 @@ constexpr int64_t mul_div_round(int64_t a, int64_t b, int64_t d) {
 /// round(n / d) for d > 0 and |n| < 2^62, ties away from zero: mul_div_round(n, 1, d) with
 /// one divide and no wide product (the hot paths: gradients, normalization).
 constexpr int64_t div_round_pos(int64_t n, int64_t d) {
+  if (detail::kDivideInParts) {
+    return detail::div_round_pos_in_parts(n, d);
+  }
   const int64_t q = n / d;  // truncates toward zero
   const int64_t r = n % d;  // sign of n
   const int64_t mag = r < 0 ? -r : r;
@@ -131,6 +164,9 @@ constexpr int64_t div_round(int64_t n, int64_t d) { return mul_div_round(n, 1, d
 
 /// round(n / d) for d > 0, ties to even (the snapping rule). Requires |n| < 2^63.
 constexpr int64_t div_round_half_even(int64_t n, int64_t d) {
+  if (detail::kDivideInParts) {
+    return detail::div_round_half_even_in_parts(n, d);
+  }
   int64_t q = n / d;
   int64_t r = n % d;
   if (r < 0) {  // floor division
@@ -144,10 +180,59 @@ constexpr int64_t div_round_half_even(int64_t n, int64_t d) {
   return q;
 }
 
+namespace detail {
+
+/// floor(sqrt(n)) for a 32-bit n by Newton's iteration in 32-bit arithmetic: from the
+/// overestimate x0 = 2^ceil(bits / 2), x_{k+1} = (x_k + n / x_k) / 2 decreases while above
+/// the root and stops there (about 5 divides).
+constexpr uint32_t isqrt_floor_u32(uint32_t n) {
+  if (n < 2) {
+    return n;
+  }
+  uint32_t x = uint32_t{1} << ((32 - __builtin_clz(n) + 1) / 2);  // <= 2^16
+  for (;;) {
+    // x >= r = floor(sqrt(n)) throughout, so n / x < (r + 1)^2 / r <= r + 3: sum < 2^18.
+    const uint32_t y = (x + n / x) / 2;
+    if (y >= x) {
+      return x;
+    }
+    x = y;
+  }
+}
+
+/// floor(sqrt(n)) for every 64-bit n from 32-bit steps: the 32-bit root of the top bits gives
+/// an overestimate with relative error below 2^-15, one Newton step with the 64/32 divide
+/// brings it to the root or one above, and a 32x32-bit square decides which.
+constexpr uint64_t isqrt_floor_in_parts(uint64_t n) {
+  if ((n >> 32) == 0) {
+    return isqrt_floor_u32(static_cast<uint32_t>(n));
+  }
+  constexpr uint64_t kMaxRoot = 0xFFFFFFFFu;
+  if (n >= kMaxRoot * kMaxRoot) {
+    return kMaxRoot;  // then sqrt(n) < 2^32 - 1 below, so the estimate fits in 32 bits
+  }
+  // top = n >> 2e has 31 or 32 bits, so y = isqrt(top) is in [2^15, 2^16) and
+  // y 2^e <= sqrt(n) < (y + 1) 2^e.
+  const int e = (bit_width_u64(n) - 31) / 2;  // 1 <= e <= 16
+  const uint32_t y = isqrt_floor_u32(static_cast<uint32_t>(n >> (2 * e)));
+  uint64_t x0 = (uint64_t{y} + 1) << e;
+  x0 = x0 > kMaxRoot ? kMaxRoot : x0;  // still >= sqrt(n)
+  // x0 >= sqrt(n) and x0 < 2^32 give n <= x0^2 < x0 2^32: the narrow divide applies.
+  uint32_t rest = 0;
+  const uint32_t q = divide_u64_by_u32_narrow(n, static_cast<uint32_t>(x0), &rest);
+  // Newton from above: x1 >= floor(sqrt(n)), and x1 - sqrt(n) <= (x0 - sqrt(n))^2 / (2 x0)
+  // <= 2^(2e) / (2 (y + 1) 2^e) < 1, so x1 is the root or one above; x1 <= x0 < 2^32.
+  const uint64_t x1 = (x0 + q) / 2;
+  return x1 * x1 > n ? x1 - 1 : x1;
+}
+
+}  // namespace detail
+
 /// floor(sqrt(n)), exact for every 64-bit n. Where a 64-bit divide is one instruction
 /// (64-bit hosts), Newton's iteration from an overestimate (at most 6 divides, each step
-/// decreasing while above the root); elsewhere the bit-by-bit method (32 iterations, no
-/// divide). Both return the same integer.
+/// decreasing while above the root); where a 32/32 divide is cheap (detail::kDivideInParts),
+/// detail::isqrt_floor_in_parts; elsewhere (Cortex-M0+) the bit-by-bit method (32
+/// iterations, no divide). All return the same integer.
 constexpr uint64_t isqrt_floor_bitwise(uint64_t n);
 constexpr uint64_t isqrt_floor(uint64_t n) {
 #if UINTPTR_MAX > 0xFFFFFFFFu
@@ -164,7 +249,7 @@ constexpr uint64_t isqrt_floor(uint64_t n) {
     x = y;
   }
 #else
-  return isqrt_floor_bitwise(n);
+  return detail::kDivideInParts ? detail::isqrt_floor_in_parts(n) : isqrt_floor_bitwise(n);
 #endif
 }
 

@@ -1,0 +1,374 @@
+// wide_divide.hpp and the 32-bit-target paths of wide_math.hpp / triangle_setup.hpp, run
+// directly on every platform: the 64/32 divide from 32-bit digits, the rounding and floor
+// wrappers built on it, and the square root from a 32-bit estimate. The references are the
+// compiler's own 64-bit `/` and `%` (one instruction on 64-bit hosts, libgcc on armhf) and
+// the bit-by-bit square root, checked itself by r^2 <= n < (r + 1)^2. Edge cases first,
+// then pseudo-random values of every bit width with fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "fxr/triangle_setup.hpp"
+#include "fxr/wide_divide.hpp"
+#include "fxr/wide_math.hpp"
+#include "raster_test_support.hpp"
+
+namespace fxr_test {
+namespace {
+
+constexpr uint64_t kU32Max = 0xFFFFFFFFu;
+constexpr uint64_t kU64Max = ~uint64_t{0};
+
+/// A value with a random bit width in [0, 64] (every magnitude equally often).
+uint64_t random_width_u64(Rng& rng) {
+  const int width = static_cast<int>(rng.uniform(0, 64));
+  return width == 0 ? 0 : rng.bits() >> (64 - width);
+}
+
+/// Checks divide_u64_by_u32_narrow(n, d) against `/` and `%`; false (with a failure naming the
+/// operands) on a mismatch. Requires d > 0 and n >> 32 < d.
+bool narrow_matches(uint64_t n, uint32_t d) {
+  uint32_t rem = 0;
+  const uint32_t q = fxr::detail::divide_u64_by_u32_narrow(n, d, &rem);
+  if (q == n / d && rem == n % d) {
+    return true;
+  }
+  ADD_FAILURE() << "divide_u64_by_u32_narrow(" << n << ", " << d << ") = " << q << " rem " << rem
+                << ", expected " << n / d << " rem " << n % d;
+  return false;
+}
+
+/// Checks divmod_u64_in_parts and divmod_u64 against `/` and `%`. Requires d > 0.
+bool in_parts_matches(uint64_t n, uint64_t d) {
+  uint64_t rem = 0;
+  const uint64_t q = fxr::detail::divmod_u64_in_parts(n, d, &rem);
+  uint64_t rem_selected = 0;
+  const uint64_t q_selected = fxr::detail::divmod_u64(n, d, &rem_selected);
+  if (q == n / d && rem == n % d && q_selected == q && rem_selected == rem) {
+    return true;
+  }
+  ADD_FAILURE() << "divmod_u64_in_parts(" << n << ", " << d << ") = " << q << " rem " << rem
+                << ", divmod_u64 = " << q_selected << " rem " << rem_selected << ", expected "
+                << n / d << " rem " << n % d;
+  return false;
+}
+
+/// How far the first-guess digit top / (dn >> 16) exceeds the true base-2^16 digit of the
+/// normalized division of (top, next) by dn: the number of corrections the digit needs.
+/// This models the method (not its code) so the tests can show every case is reached.
+int digit_excess(uint32_t top, uint32_t next, uint32_t dn) {
+  const uint64_t guess = top / (dn >> 16);
+  const uint64_t digit = ((uint64_t{top} << 16) | next) / dn;
+  return static_cast<int>(guess - digit);
+}
+
+/// The larger digit excess of the two digits of n / d (d > 0, n >> 32 < d).
+int max_digit_excess(uint64_t n, uint32_t d) {
+  const int s = __builtin_clz(d);
+  const uint32_t dn = d << s;
+  const uint64_t nn = n << s;
+  const uint32_t top = static_cast<uint32_t>(nn >> 32);
+  const uint32_t lo = static_cast<uint32_t>(nn);
+  const int first = digit_excess(top, lo >> 16, dn);
+  const uint64_t partial = ((uint64_t{top} << 16) | (lo >> 16)) % dn;
+  const int second = digit_excess(static_cast<uint32_t>(partial), lo & 0xFFFFu, dn);
+  return first > second ? first : second;
+}
+
+// Divisors where the method has its boundaries: 1, powers of two and their neighbours (the
+// normalization shift), 2^16 +- 1 (one- versus two-digit divisors) and 2^32 - 1.
+std::vector<uint32_t> edge_divisors() {
+  std::vector<uint32_t> ds = {1u,          2u,          3u,          0xFFFFu,     0x10000u,
+                              0x10001u,    0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0x8000FFFFu,
+                              0xFFFF0000u, 0xFFFF8000u, 0xFFFFFFFEu, 0xFFFFFFFFu, 0x12345678u};
+  for (int k = 1; k < 32; ++k) {
+    ds.push_back(uint32_t{1} << k);
+    ds.push_back((uint32_t{1} << k) - 1);
+    ds.push_back((uint32_t{1} << k) + 1);
+  }
+  return ds;
+}
+
+TEST(WideDivide, NarrowDivideEdgeCases) {
+  int excess_seen[3] = {0, 0, 0};
+  for (const uint32_t d : edge_divisors()) {
+    const uint64_t n_max = (uint64_t{d} << 32) - 1;  // the largest n with n >> 32 < d
+    const uint64_t high_words[] = {0, 1, d / 2, uint64_t{d} - 1};
+    const uint64_t low_words[] = {0,           1,           0xFFFFu, 0x10000u, 0x7FFFFFFFu,
+                                  0x80000000u, 0xFFFF0000u, kU32Max, d,        uint64_t{d} - 1};
+    for (const uint64_t hi : high_words) {
+      for (const uint64_t lo : low_words) {
+        const uint64_t n = (hi << 32) | (lo & kU32Max);
+        if ((n >> 32) >= d) {
+          continue;
+        }
+        ASSERT_TRUE(narrow_matches(n, d));
+        ++excess_seen[max_digit_excess(n, d)];
+      }
+    }
+    ASSERT_TRUE(narrow_matches(n_max, d));
+    ASSERT_TRUE(narrow_matches(n_max - (n_max % d), d));  // remainder 0, largest quotient
+  }
+  // The textbook worst case: the normalized divisor 0x8000FFFF and a partial remainder just
+  // below it make the first guess 0x10001, two above the digit 0xFFFF.
+  ASSERT_TRUE(narrow_matches(uint64_t{0x8000FFFEu} << 32, 0x8000FFFFu));
+  EXPECT_EQ(max_digit_excess(uint64_t{0x8000FFFEu} << 32, 0x8000FFFFu), 2);
+  ++excess_seen[2];
+  EXPECT_GT(excess_seen[0], 0);
+  EXPECT_GT(excess_seen[1], 0) << "no edge case needed one correction";
+}
+
+TEST(WideDivide, NarrowDivideRandom) {
+  Rng rng(91);
+  int excess_seen[3] = {0, 0, 0};
+  for (int i = 0; i < 1500000; ++i) {
+    // Divisor of random width >= 1; the high word below it; the low word random.
+    const int width = static_cast<int>(rng.uniform(1, 32));
+    const uint32_t d =
+        static_cast<uint32_t>((rng.bits() >> (64 - width)) | (uint64_t{1} << (width - 1)));
+    // A divisor whose second digit is large makes corrections likely: force it now and then.
+    const uint32_t dd = rng.percent(25) ? (d | 0xFFFFu) : d;
+    const uint64_t hi = rng.bits() % dd;
+    const uint64_t n = (hi << 32) | (rng.bits() & kU32Max);
+    ASSERT_TRUE(narrow_matches(n, dd));
+    ++excess_seen[max_digit_excess(n, dd)];
+  }
+  // Each digit estimate can be exact, one above or two above; random inputs reach all three.
+  EXPECT_GT(excess_seen[0], 1000) << excess_seen[0];
+  EXPECT_GT(excess_seen[1], 1000) << excess_seen[1];
+  EXPECT_GT(excess_seen[2], 0) << excess_seen[2];
+}
+
+TEST(WideDivide, InPartsEdgeCases) {
+  const uint64_t numerators[] = {0,
+                                 1,
+                                 kU32Max,
+                                 kU32Max + 1,
+                                 uint64_t{1} << 62,
+                                 (uint64_t{1} << 63) - 1,
+                                 uint64_t{1} << 63,
+                                 kU64Max - 1,
+                                 kU64Max,
+                                 0x123456789ABCDEF0u};
+  for (const uint64_t n : numerators) {
+    for (const uint32_t d : edge_divisors()) {
+      ASSERT_TRUE(in_parts_matches(n, d));  // covers n >> 32 >= d: the quotient's high word
+    }
+    // Wide divisors take the plain 64-bit operators.
+    const uint64_t wide[] = {kU32Max + 1, kU32Max + 2, uint64_t{1} << 63, kU64Max, n | 1u};
+    for (const uint64_t d : wide) {
+      ASSERT_TRUE(in_parts_matches(n, d));
+    }
+  }
+}
+
+TEST(WideDivide, InPartsRandom) {
+  Rng rng(92);
+  for (int i = 0; i < 1500000; ++i) {
+    const uint64_t n = rng.coin() ? rng.bits() : random_width_u64(rng);
+    const uint64_t d = random_width_u64(rng) | 1u;  // > 0; a third of them wider than 32 bits
+    ASSERT_TRUE(in_parts_matches(n, d));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The signed wrappers, against the int64 formulas the core uses where a 64-bit divide is
+// cheap (64-bit hosts): truncating `/` and `%` and a fix-up.
+
+int64_t reference_div_round_pos(int64_t n, int64_t d) {
+  const int64_t q = n / d;
+  const int64_t r = n % d;
+  const int64_t mag = r < 0 ? -r : r;
+  return mag >= d - mag ? (n < 0 ? q - 1 : q + 1) : q;
+}
+
+int64_t reference_div_round_half_even(int64_t n, int64_t d) {
+  int64_t q = n / d;
+  int64_t r = n % d;
+  if (r < 0) {
+    q -= 1;
+    r += d;
+  }
+  if (r > d - r || (r == d - r && (q & 1) != 0)) {
+    q += 1;
+  }
+  return q;
+}
+
+int64_t reference_floor_div_pos(int64_t n, int64_t d) {
+  const int64_t q = n / d;
+  return q * d > n ? q - 1 : q;
+}
+
+/// Checks the three signed wrappers for one (n, d): |n| < 2^62 and d > 0.
+bool wrappers_match(int64_t n, int64_t d) {
+  const int64_t round = fxr::detail::div_round_pos_in_parts(n, d);
+  const int64_t even = fxr::detail::div_round_half_even_in_parts(n, d);
+  const int64_t floor = fxr::detail::floor_div_pos_in_parts(n, d);
+  int64_t q = 0;
+  int64_t r = 0;
+  fxr::detail::floor_divmod_pos(n, d, &q, &r);
+  const int64_t want_floor = reference_floor_div_pos(n, d);
+  if (round == reference_div_round_pos(n, d) && round == fxr::div_round_pos(n, d) &&
+      even == reference_div_round_half_even(n, d) && even == fxr::div_round_half_even(n, d) &&
+      floor == want_floor && fxr::detail::floor_div_pos(n, d) == want_floor && q == want_floor &&
+      r == n - want_floor * d) {
+    return true;
+  }
+  ADD_FAILURE() << "n = " << n << ", d = " << d << ": div_round_pos_in_parts " << round << " (want "
+                << reference_div_round_pos(n, d) << "), div_round_half_even_in_parts " << even
+                << " (want " << reference_div_round_half_even(n, d) << "), floor_div_pos_in_parts "
+                << floor << " (want " << want_floor << "), floor_divmod_pos " << q << " rem " << r;
+  return false;
+}
+
+TEST(WideDivide, SignedWrappersEdgeCases) {
+  constexpr int64_t kLimit = (int64_t{1} << 62) - 1;
+  const int64_t numerators[] = {0,
+                                1,
+                                -1,
+                                2,
+                                -2,
+                                3,
+                                -3,
+                                INT32_MAX,
+                                -INT32_MAX,
+                                int64_t{INT32_MAX} + 1,
+                                INT32_MIN,
+                                -(int64_t{1} << 32),
+                                int64_t{1} << 40,
+                                kLimit,
+                                -kLimit};
+  const int64_t divisors[] = {1,
+                              2,
+                              3,
+                              4,
+                              5,
+                              7,
+                              0xFFFF,
+                              0x10000,
+                              INT32_MAX,
+                              int64_t{1} << 31,
+                              int64_t{kU32Max},
+                              int64_t{kU32Max} + 1,
+                              int64_t{1} << 40,
+                              kLimit};
+  for (const int64_t n : numerators) {
+    for (const int64_t d : divisors) {
+      ASSERT_TRUE(wrappers_match(n, d));
+      // Ties: n = k d + d / 2 for even d, both signs (away from zero versus to even).
+      if (d % 2 == 0 && d <= (int64_t{1} << 31)) {
+        for (const int64_t k : {int64_t{0}, int64_t{1}, int64_t{2}, int64_t{12345}}) {
+          ASSERT_TRUE(wrappers_match(k * d + d / 2, d));
+          ASSERT_TRUE(wrappers_match(-(k * d + d / 2), d));
+        }
+      }
+    }
+  }
+}
+
+TEST(WideDivide, SignedWrappersRandom) {
+  Rng rng(93);
+  for (int i = 0; i < 300000; ++i) {
+    const int64_t n = rng.log_uniform(62, true);
+    const int64_t d = rng.log_uniform(62, false) | 1;
+    ASSERT_TRUE(wrappers_match(n, d));
+    // An exact tie now and then: n = q d + d / 2 with d even and q d below 2^61.
+    const int64_t de = (d & ~int64_t{1}) == 0 ? 2 : d & ~int64_t{1};
+    const int room = 61 - fxr::bit_width_u64(static_cast<uint64_t>(de));
+    const int64_t q = rng.log_uniform(room < 0 ? 0 : room, true);
+    ASSERT_TRUE(wrappers_match(q * de + (q < 0 ? -(de / 2) : de / 2), de));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Square roots.
+
+/// True when r = floor(sqrt(n)): r^2 <= n < (r + 1)^2, without 128-bit arithmetic.
+bool is_floor_root(uint64_t n, uint64_t r) {
+  if (r > kU32Max || r * r > n) {
+    return false;
+  }
+  return r == kU32Max || (r + 1) * (r + 1) > n;  // (2^32)^2 exceeds every 64-bit n
+}
+
+/// Checks isqrt_floor_in_parts, isqrt_floor and isqrt_floor_bitwise for one n.
+bool roots_match(uint64_t n) {
+  const uint64_t parts = fxr::detail::isqrt_floor_in_parts(n);
+  const uint64_t bitwise = fxr::isqrt_floor_bitwise(n);
+  const uint64_t selected = fxr::isqrt_floor(n);
+  if (parts == bitwise && selected == bitwise && is_floor_root(n, bitwise)) {
+    return true;
+  }
+  ADD_FAILURE() << "n = " << n << ": isqrt_floor_in_parts " << parts << ", isqrt_floor " << selected
+                << ", isqrt_floor_bitwise " << bitwise;
+  return false;
+}
+
+TEST(WideSqrt, Isqrt32EveryValueBelow2To20AndEdges) {
+  for (uint32_t n = 0; n < (uint32_t{1} << 20); ++n) {
+    const uint32_t r = fxr::detail::isqrt_floor_u32(n);
+    ASSERT_TRUE(is_floor_root(n, r)) << "isqrt_floor_u32(" << n << ") = " << r;
+  }
+  for (uint64_t k = 1; k <= 0xFFFFu; k += (k < 1024 ? 1 : 97)) {
+    for (const uint64_t n : {k * k - 1, k * k, k * k + 1}) {
+      const uint32_t r = fxr::detail::isqrt_floor_u32(static_cast<uint32_t>(n));
+      ASSERT_TRUE(is_floor_root(n, r)) << "isqrt_floor_u32(" << n << ") = " << r;
+    }
+  }
+  const uint32_t top = fxr::detail::isqrt_floor_u32(0xFFFFFFFFu);
+  EXPECT_EQ(top, 0xFFFFu);
+  EXPECT_EQ(fxr::detail::isqrt_floor_u32(0xFFFE0001u), 0xFFFFu);  // 0xFFFF^2
+  EXPECT_EQ(fxr::detail::isqrt_floor_u32(0xFFFE0000u), 0xFFFEu);
+}
+
+TEST(WideSqrt, EveryValueBelow2To20) {
+  for (uint64_t n = 0; n < (uint64_t{1} << 20); ++n) {
+    ASSERT_TRUE(roots_match(n));
+  }
+}
+
+TEST(WideSqrt, SquaresAndNeighbours) {
+  std::vector<uint64_t> roots = {1,           2,           3,           0xFFFFu,     0x10000u,
+                                 0x10001u,    0xB504u,     0xB505u,     0x7FFFFFFFu, 0x80000000u,
+                                 0x80000001u, 0xB504F333u, 0xB504F334u, 0xFFFFFFFEu, kU32Max};
+  for (int k = 1; k < 32; ++k) {
+    roots.push_back(uint64_t{1} << k);
+    roots.push_back((uint64_t{1} << k) - 1);
+    roots.push_back((uint64_t{1} << k) + 1);
+  }
+  Rng rng(94);
+  for (int i = 0; i < 100000; ++i) {
+    roots.push_back(random_width_u64(rng) & kU32Max);
+  }
+  for (const uint64_t r : roots) {
+    const uint64_t sq = r * r;  // r < 2^32: no overflow
+    ASSERT_TRUE(roots_match(sq));
+    ASSERT_TRUE(roots_match(sq - 1));
+    if (r < kU32Max) {
+      ASSERT_TRUE(roots_match(sq + 1));
+      ASSERT_TRUE(roots_match(sq + 2 * r));  // (r + 1)^2 - 1: the largest n with root r
+    }
+  }
+  ASSERT_TRUE(roots_match(kU64Max));
+  ASSERT_TRUE(roots_match(kU64Max - 1));
+  ASSERT_TRUE(roots_match(kU32Max * kU32Max - 1));
+  ASSERT_TRUE(roots_match(uint64_t{1} << 63));
+  EXPECT_EQ(fxr::detail::isqrt_floor_in_parts(kU64Max), kU32Max);
+  EXPECT_EQ(fxr::detail::isqrt_floor_in_parts(kU32Max * kU32Max - 1), kU32Max - 1);
+}
+
+TEST(WideSqrt, RandomEveryWidth) {
+  Rng rng(95);
+  for (int i = 0; i < 300000; ++i) {
+    ASSERT_TRUE(roots_match(random_width_u64(rng)));
+  }
+  // The normalization's range (vec_math.hpp): sums of three squares below 2^62.
+  for (int i = 0; i < 100000; ++i) {
+    ASSERT_TRUE(roots_match((rng.bits() >> 2) | (uint64_t{1} << 58)));
+  }
+}
+
+}  // namespace
+}  // namespace fxr_test
