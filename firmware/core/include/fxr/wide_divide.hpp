@@ -29,53 +29,57 @@ constexpr bool kDivideInParts = false;
 constexpr bool kDivideInParts = true;
 #endif
 
+/// One base-2^16 digit of a normalized long division (dn >= 2^31): the digit q of
+/// (partial * 2^16 + next) / dn, where partial < dn and next < 2^16; partial becomes the
+/// remainder. The guess from dn's leading digit is never below q and at most 2 above it
+/// (dn_hi >= 2^15); the test q * dn_lo > (rhat, next) catches each excess. While rhat < 2^16,
+/// both sides of that test fit in 32 bits (q < 2^16 is checked first).
+[[gnu::always_inline]] constexpr uint32_t quotient_digit(uint32_t* partial, uint32_t next,
+                                                         uint32_t dn) {
+  constexpr uint32_t kDigit = uint32_t{1} << 16;
+  const uint32_t dn_hi = dn >> 16;
+  const uint32_t dn_lo = dn & 0xFFFFu;
+  const uint32_t top = *partial;
+  uint32_t q = top / dn_hi;
+  uint32_t rhat = top - q * dn_hi;
+  while (q >= kDigit || q * dn_lo > ((rhat << 16) | next)) {
+    --q;
+    rhat += dn_hi;
+    if (rhat >= kDigit) {
+      break;
+    }
+  }
+  // The new partial remainder is < dn, so it fits in 32 bits: the products wrap modulo 2^32
+  // but their difference is exact.
+  *partial = ((top << 16) | next) - q * dn;
+  return q;
+}
+
 /// Quotient of the 64-bit n by the 32-bit d, for d > 0 and n >> 32 < d (then the quotient
-/// fits in 32 bits); *rem receives n mod d. Two 32/32 divides plus corrections.
-constexpr uint32_t divide_u64_by_u32_narrow(uint64_t n, uint32_t d, uint32_t* rem) {
-  constexpr uint32_t kDigit = uint32_t{1} << 16;  // the base of the quotient digits
+/// fits in 32 bits); *rem receives n mod d. Two 32/32 divides plus corrections, inlined:
+/// about 30 instructions on Cortex-M4, against a call into libgcc's generic loop.
+[[gnu::always_inline]] constexpr uint32_t divide_u64_by_u32_narrow(uint64_t n, uint32_t d,
+                                                                   uint32_t* rem) {
   // Normalize: shift d until its top bit is set, n by the same amount. n < d * 2^32, so
-  // n << s < (d << s) * 2^32 <= 2^64: no bit of n is lost.
+  // n << s < (d << s) * 2^32: no bit of n is lost and the top word stays below dn.
   const int s = __builtin_clz(d);
   const uint32_t dn = d << s;
-  const uint64_t nn = n << s;
-  const uint32_t dn_hi = dn >> 16;  // >= 2^15 after normalization
-  const uint32_t dn_lo = dn & 0xFFFFu;
-  const uint32_t n_hi = static_cast<uint32_t>(nn >> 32);  // < dn
-  const uint32_t n_lo = static_cast<uint32_t>(nn);
-  const uint32_t n_lo_hi = n_lo >> 16;
-  const uint32_t n_lo_lo = n_lo & 0xFFFFu;
-
-  // Each digit: estimate q from the top 32 bits of the partial remainder and dn's leading
-  // digit. The estimate is never below the true digit and exceeds it by at most 2 (dn_hi >=
-  // 2^15); the test q * dn_lo > (rhat, next digit) catches each excess. While rhat < 2^16,
-  // both sides of that test fit in 32 bits (q < 2^16 is checked first).
-  auto digit = [dn, dn_hi, dn_lo](uint32_t top, uint32_t next) {
-    uint32_t q = top / dn_hi;
-    uint32_t rhat = top - q * dn_hi;
-    while (q >= kDigit || q * dn_lo > ((rhat << 16) | next)) {
-      --q;
-      rhat += dn_hi;
-      if (rhat >= kDigit) {
-        break;
-      }
-    }
-    // The partial remainder (top, next) - q * dn is < dn, so it fits in 32 bits; the
-    // products wrap modulo 2^32 but their difference is exact.
-    const uint32_t r = ((top << 16) | next) - q * dn;
-    return (static_cast<uint64_t>(q) << 32) | r;
-  };
-  const uint64_t first = digit(n_hi, n_lo_hi);
-  const uint32_t q1 = static_cast<uint32_t>(first >> 32);
-  const uint64_t second = digit(static_cast<uint32_t>(first), n_lo_lo);
-  const uint32_t q0 = static_cast<uint32_t>(second >> 32);
-  *rem = static_cast<uint32_t>(second) >> s;  // undo the normalization
+  const uint32_t n_hi = static_cast<uint32_t>(n >> 32);
+  const uint32_t n_lo = static_cast<uint32_t>(n);
+  // (n_lo >> 1) >> (31 - s) is n_lo >> (32 - s) without a shift by 32 when s = 0.
+  uint32_t partial = (n_hi << s) | ((n_lo >> 1) >> (31 - s));
+  const uint32_t low = n_lo << s;
+  const uint32_t q1 = quotient_digit(&partial, low >> 16, dn);
+  const uint32_t q0 = quotient_digit(&partial, low & 0xFFFFu, dn);
+  *rem = partial >> s;  // undo the normalization
   return (q1 << 16) | q0;
 }
 
 /// n / d and n % d for d > 0, exact for every 64-bit n and d. A divisor below 2^32 takes 32-bit
 /// steps (one more 32/32 divide first when the quotient needs more than 32 bits); a wider
 /// divisor falls back to the plain 64-bit operators.
-constexpr uint64_t divmod_u64_in_parts(uint64_t n, uint64_t d, uint64_t* rem) {
+[[gnu::always_inline]] constexpr uint64_t divmod_u64_in_parts(uint64_t n, uint64_t d,
+                                                              uint64_t* rem) {
   if ((d >> 32) != 0) {
     *rem = n % d;
     return n / d;
@@ -98,7 +102,7 @@ constexpr uint64_t divmod_u64_in_parts(uint64_t n, uint64_t d, uint64_t* rem) {
 }
 
 /// n / d and n % d for d > 0: divmod_u64_in_parts where kDivideInParts, else `/` and `%`.
-constexpr uint64_t divmod_u64(uint64_t n, uint64_t d, uint64_t* rem) {
+[[gnu::always_inline]] constexpr uint64_t divmod_u64(uint64_t n, uint64_t d, uint64_t* rem) {
   if (kDivideInParts) {
     return divmod_u64_in_parts(n, d, rem);
   }
