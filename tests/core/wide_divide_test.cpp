@@ -173,6 +173,71 @@ TEST(WideDivide, InPartsRandom) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Division by a prepared (invariant) divisor.
+
+int64_t reference_div_round_pos(int64_t n, int64_t d);
+
+/// Checks divmod_u64_invariant(n, prepare_divisor(d)) against `/` and `%`. Requires d > 0.
+bool invariant_matches(uint64_t n, const fxr::detail::InvariantDivisor& inv) {
+  uint64_t rem = 0;
+  const uint64_t q = fxr::detail::divmod_u64_invariant(n, inv, &rem);
+  if (q == n / inv.d && rem == n % inv.d) {
+    return true;
+  }
+  ADD_FAILURE() << "divmod_u64_invariant(" << n << ", " << inv.d << ") = " << q << " rem " << rem
+                << ", expected " << n / inv.d << " rem " << n % inv.d << " (reciprocal " << inv.v
+                << ")";
+  return false;
+}
+
+TEST(WideDivide, InvariantDivisorEdgeCases) {
+  for (const uint32_t d : edge_divisors()) {
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    // The reciprocal's definition: v = floor((2^64 - 1) / dn) - 2^32, checked by
+    // (v + 2^32) dn <= 2^64 - 1 < (v + 2^32 + 1) dn in 64-bit pieces.
+    const uint64_t dn = inv.dn;
+    EXPECT_EQ(dn, uint64_t{d} << inv.shift);
+    EXPECT_GE(dn, uint64_t{1} << 31);
+    const uint64_t low = dn * inv.v;  // < 2^64; (v + 2^32) dn = low + dn 2^32
+    const uint64_t want = ~uint64_t{0} - (dn << 32);
+    EXPECT_TRUE(low <= want && want - low < dn) << "d = " << d << ", v = " << inv.v;
+    const uint64_t numerators[] = {0,
+                                   1,
+                                   uint64_t{d} - 1,
+                                   d,
+                                   (uint64_t{d} << 32) - 1,
+                                   uint64_t{d} << 32,
+                                   kU32Max,
+                                   kU32Max + 1,
+                                   uint64_t{0x8000FFFEu} << 32,
+                                   (uint64_t{1} << 62) - 1,
+                                   uint64_t{1} << 63,
+                                   kU64Max - 1,
+                                   kU64Max};
+    for (const uint64_t n : numerators) {
+      ASSERT_TRUE(invariant_matches(n, inv));
+      ASSERT_TRUE(invariant_matches(n - n % d, inv));  // remainder 0
+    }
+  }
+}
+
+TEST(WideDivide, InvariantDivisorRandom) {
+  Rng rng(96);
+  for (int i = 0; i < 20000; ++i) {
+    const uint32_t d = static_cast<uint32_t>(random_width_u64(rng) >> 32) | 1u;
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    for (int k = 0; k < 50; ++k) {
+      const uint64_t n = rng.coin() ? rng.bits() : random_width_u64(rng);
+      ASSERT_TRUE(invariant_matches(n, inv));
+      // div_round_pos's value through the prepared divisor, |n| < 2^62, both signs.
+      const int64_t sn = static_cast<int64_t>(n >> 2) * (rng.coin() ? -1 : 1);
+      const int64_t got = fxr::detail::div_round_pos_invariant(sn, inv);
+      ASSERT_EQ(got, reference_div_round_pos(sn, d)) << "n = " << sn << ", d = " << d;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // The signed wrappers, against the int64 formulas the core uses where a 64-bit divide is
 // cheap (64-bit hosts): truncating `/` and `%` and a fix-up.
 

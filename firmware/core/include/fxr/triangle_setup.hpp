@@ -129,10 +129,28 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
   return e;
 }
 
+/// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts
+/// and area2 < 2^32 (every triangle but the largest), prepared once for the eight gradient
+/// divides of a triangle's four planes (wide_divide.hpp, InvariantDivisor).
+struct AreaDivisor {
+  int64_t area2;  ///< > 0
+  bool prepared;  ///< inv is valid
+  InvariantDivisor inv;
+};
+
+inline AreaDivisor prepare_area_divisor(int64_t area2) {
+  // Built field by field: a zero-initialized aggregate costs a memset call at -Os.
+  const bool prepared = kDivideInParts && area2 <= int64_t{0xFFFFFFFF};
+  return AreaDivisor{area2, prepared,
+                     prepared ? prepare_divisor(static_cast<uint32_t>(area2))
+                              : InvariantDivisor{1, 0x80000000u, 0xFFFFFFFFu, 31}};
+}
+
 template <int S>
 [[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
                                                         const EdgeFunction& e1,
-                                                        const EdgeFunction& e2, int64_t area2) {
+                                                        const EdgeFunction& e2,
+                                                        const AreaDivisor& area) {
   AttributePlane p{};
   p.at_v0 = a0;
   p.d1 = a1 - a0;
@@ -147,10 +165,13 @@ template <int S>
   // round(num * 2^S / area2): one divide when num * 2^S stays below 2^62 (every colour and
   // depth plane of a triangle inside the guard band but the steepest), else the exact
   // 128-bit path; both give mul_div_round's value.
-  auto gradient = [area2](int64_t num) {
+  auto gradient = [&area](int64_t num) {
     constexpr int64_t kFast = int64_t{1} << (62 - S);
-    return num > -kFast && num < kFast ? div_round_pos(num * (int64_t{1} << S), area2)
-                                       : mul_div_round(num, int64_t{1} << S, area2);
+    if (num > -kFast && num < kFast) {
+      const int64_t n = num * (int64_t{1} << S);
+      return area.prepared ? div_round_pos_invariant(n, area.inv) : div_round_pos(n, area.area2);
+    }
+    return mul_div_round(num, int64_t{1} << S, area.area2);
   };
   p.ddx = clamp_gradient(gradient(p.d1 * e1.a + p.d2 * e2.a));
   p.ddy = clamp_gradient(gradient(p.d1 * e1.b + p.d2 * e2.b));
@@ -247,14 +268,15 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   };
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
-  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, t.area2);
+  const detail::AreaDivisor area = detail::prepare_area_divisor(t.area2);
+  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16.
   t.r = detail::make_plane<S>(int64_t{v0.r} << 8, int64_t{v1.r} << 8, int64_t{v2.r} << 8, e1, e2,
-                              t.area2);
+                              area);
   t.g = detail::make_plane<S>(int64_t{v0.g} << 8, int64_t{v1.g} << 8, int64_t{v2.g} << 8, e1, e2,
-                              t.area2);
+                              area);
   t.b = detail::make_plane<S>(int64_t{v0.b} << 8, int64_t{v1.b} << 8, int64_t{v2.b} << 8, e1, e2,
-                              t.area2);
+                              area);
   return TriangleResult::kDrawn;
 }
 
@@ -264,7 +286,7 @@ template <int S>
 inline AttributePlane make_attribute_plane(const TriangleSetup& t, int64_t a0, int64_t a1,
                                            int64_t a2) {
   return detail::make_plane<S>(a0, t.swapped ? a2 : a1, t.swapped ? a1 : a2, t.edge[1], t.edge[2],
-                               t.area2);
+                               detail::prepare_area_divisor(t.area2));
 }
 
 }  // namespace fxr

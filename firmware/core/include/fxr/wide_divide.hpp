@@ -110,6 +110,72 @@ constexpr bool kDivideInParts = true;
   return n / d;
 }
 
+/// A divisor 0 < d < 2^32 prepared for several divisions by it (division by an invariant
+/// integer, Moeller and Granlund 2011): the normalized divisor dn = d << shift (top bit set)
+/// and its reciprocal v = floor((2^64 - 1) / dn) - 2^32. Preparing costs one narrow divide;
+/// each division then needs one 32x32->64 multiply and two corrections, no divide.
+struct InvariantDivisor {
+  uint32_t d;
+  uint32_t dn;
+  uint32_t v;
+  int shift;
+};
+
+constexpr InvariantDivisor prepare_divisor(uint32_t d) {
+  const int shift = __builtin_clz(d);
+  const uint32_t dn = d << shift;
+  // 2^64 - 1 - 2^32 dn = (2^32 - 1 - dn) 2^32 + (2^32 - 1), and 2^32 - 1 - dn = ~dn < dn.
+  uint32_t rest = 0;
+  const uint32_t v =
+      divide_u64_by_u32_narrow((static_cast<uint64_t>(~dn) << 32) | 0xFFFFFFFFu, dn, &rest);
+  return InvariantDivisor{d, dn, v, shift};
+}
+
+/// (u1 2^32 + u0) / dn for u1 < dn (a 32-bit quotient); *rem receives the remainder. The
+/// reciprocal's product gives a candidate quotient that is exact or one too large or small.
+[[gnu::always_inline]] constexpr uint32_t divide_by_invariant_narrow(uint32_t u1, uint32_t u0,
+                                                                     const InvariantDivisor& inv,
+                                                                     uint32_t* rem) {
+  // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes.
+  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + ((static_cast<uint64_t>(u1) << 32) | u0);
+  uint32_t q = static_cast<uint32_t>(p >> 32) + 1u;
+  const uint32_t q_low = static_cast<uint32_t>(p);
+  uint32_t r = u0 - q * inv.dn;  // modulo 2^32
+  if (r > q_low) {
+    q -= 1u;
+    r += inv.dn;
+  }
+  if (r >= inv.dn) {  // rare
+    q += 1u;
+    r -= inv.dn;
+  }
+  *rem = r;
+  return q;
+}
+
+/// n / inv.d and n % inv.d for every 64-bit n: the normalized n has up to three words, so
+/// one or two reciprocal steps.
+[[gnu::always_inline]] constexpr uint64_t divmod_u64_invariant(uint64_t n,
+                                                               const InvariantDivisor& inv,
+                                                               uint64_t* rem) {
+  const int s = inv.shift;
+  const uint32_t n_hi = static_cast<uint32_t>(n >> 32);
+  const uint32_t n_lo = static_cast<uint32_t>(n);
+  // n << s as three words w2 w1 w0 ((x >> 1) >> (31 - s) is x >> (32 - s), also for s = 0);
+  // w2 < 2^s <= dn.
+  const uint32_t w2 = (n_hi >> 1) >> (31 - s);
+  uint32_t w1 = (n_hi << s) | ((n_lo >> 1) >> (31 - s));
+  const uint32_t w0 = n_lo << s;
+  uint32_t q_hi = 0;
+  if (w2 != 0 || w1 >= inv.dn) {
+    q_hi = divide_by_invariant_narrow(w2, w1, inv, &w1);
+  }
+  uint32_t r = 0;
+  const uint32_t q_lo = divide_by_invariant_narrow(w1, w0, inv, &r);
+  *rem = r >> s;
+  return (static_cast<uint64_t>(q_hi) << 32) | q_lo;
+}
+
 }  // namespace detail
 }  // namespace fxr
 

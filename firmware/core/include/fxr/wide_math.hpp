@@ -132,6 +132,15 @@ constexpr int64_t div_round_half_even_in_parts(int64_t n, int64_t d) {
   return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
 }
 
+/// div_round_pos_in_parts's value (|n| < 2^62) for the prepared divisor inv.d.
+constexpr int64_t div_round_pos_invariant(int64_t n, const InvariantDivisor& inv) {
+  const uint64_t ud = inv.d;
+  uint64_t r = 0;
+  uint64_t q = divmod_u64_invariant(abs_u64(n), inv, &r);
+  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
+  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+}
+
 }  // namespace detail
 
 /// round(a * b / d), ties away from zero, saturated to the int64 range. Exact for every
