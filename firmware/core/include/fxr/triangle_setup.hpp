@@ -169,7 +169,9 @@ template <int S>
     constexpr int64_t kFast = int64_t{1} << (62 - S);
     if (num > -kFast && num < kFast) {
       const int64_t n = num * (int64_t{1} << S);
-      return area.prepared ? div_round_pos_invariant(n, area.inv) : div_round_pos(n, area.area2);
+      // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
+      return kDivideInParts && area.prepared ? div_round_pos_invariant(n, area.inv)
+                                             : div_round_pos(n, area.area2);
     }
     return mul_div_round(num, int64_t{1} << S, area.area2);
   };
