@@ -176,6 +176,7 @@ TEST(WideDivide, InPartsRandom) {
 // Division by a prepared (invariant) divisor.
 
 int64_t reference_div_round_pos(int64_t n, int64_t d);
+int64_t reference_div_round_half_even(int64_t n, int64_t d);
 
 /// Checks divmod_u64_invariant(n, prepare_divisor(d)) against `/` and `%`. Requires d > 0.
 bool invariant_matches(uint64_t n, const fxr::detail::InvariantDivisor& inv) {
@@ -224,7 +225,9 @@ TEST(WideDivide, InvariantDivisorEdgeCases) {
 TEST(WideDivide, InvariantDivisorRandom) {
   Rng rng(96);
   for (int i = 0; i < 20000; ++i) {
-    const uint32_t d = static_cast<uint32_t>(random_width_u64(rng) >> 32) | 1u;
+    const int width = static_cast<int>(rng.uniform(1, 32));  // d > 0, every bit width
+    const uint32_t d =
+        static_cast<uint32_t>((rng.bits() >> (64 - width)) | (uint64_t{1} << (width - 1)));
     const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
     for (int k = 0; k < 50; ++k) {
       const uint64_t n = rng.coin() ? rng.bits() : random_width_u64(rng);
@@ -233,6 +236,18 @@ TEST(WideDivide, InvariantDivisorRandom) {
       const int64_t sn = static_cast<int64_t>(n >> 2) * (rng.coin() ? -1 : 1);
       const int64_t got = fxr::detail::div_round_pos_invariant(sn, inv);
       ASSERT_EQ(got, reference_div_round_pos(sn, d)) << "n = " << sn << ", d = " << d;
+      const int64_t even = fxr::detail::div_round_half_even_invariant(sn, inv);
+      ASSERT_EQ(even, reference_div_round_half_even(sn, d)) << "n = " << sn << ", d = " << d;
+      // An exact tie for even d: n = k d + d / 2, both signs.
+      if (d % 2 == 0) {
+        const int64_t m = static_cast<int64_t>(rng.bits() >> 34);  // m d + d / 2 < 2^62
+        const int64_t tie = (m * int64_t{d} + int64_t{d} / 2) * (rng.coin() ? -1 : 1);
+        ASSERT_EQ(fxr::detail::div_round_half_even_invariant(tie, inv),
+                  reference_div_round_half_even(tie, d))
+            << "n = " << tie << ", d = " << d;
+        ASSERT_EQ(fxr::detail::div_round_pos_invariant(tie, inv), reference_div_round_pos(tie, d))
+            << "n = " << tie << ", d = " << d;
+      }
     }
   }
 }

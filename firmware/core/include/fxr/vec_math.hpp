@@ -119,7 +119,14 @@ constexpr Unit3 normalize_raw(int64_t x, int64_t y, int64_t z) {
   if (len == 0) {
     return Unit3{0, 0, 0};
   }
-  // |s| < 2^30, so s * 2^30 < 2^60: mul_div_round's value with one divide each.
+  // |s| < 2^30, so s * 2^30 < 2^60: mul_div_round's value with one divide each. Where
+  // 64-bit divides are done in 32-bit parts, len <= 2^31 is prepared once for all three.
+  if (detail::kDivideInParts) {
+    const detail::InvariantDivisor inv = detail::prepare_divisor(static_cast<uint32_t>(len));
+    return Unit3{static_cast<int32_t>(detail::div_round_pos_invariant(sx * kOneQ30, inv)),
+                 static_cast<int32_t>(detail::div_round_pos_invariant(sy * kOneQ30, inv)),
+                 static_cast<int32_t>(detail::div_round_pos_invariant(sz * kOneQ30, inv))};
+  }
   return Unit3{static_cast<int32_t>(div_round_pos(sx * kOneQ30, len)),
                static_cast<int32_t>(div_round_pos(sy * kOneQ30, len)),
                static_cast<int32_t>(div_round_pos(sz * kOneQ30, len))};
