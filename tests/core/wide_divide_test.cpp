@@ -176,7 +176,6 @@ TEST(WideDivide, InPartsRandom) {
 // Division by a prepared (invariant) divisor.
 
 int64_t reference_div_round_pos(int64_t n, int64_t d);
-int64_t reference_div_round_half_even(int64_t n, int64_t d);
 
 /// Checks divmod_u64_invariant(n, prepare_divisor(d)) against `/` and `%`. Requires d > 0.
 bool invariant_matches(uint64_t n, const fxr::detail::InvariantDivisor& inv) {
@@ -236,15 +235,10 @@ TEST(WideDivide, InvariantDivisorRandom) {
       const int64_t sn = static_cast<int64_t>(n >> 2) * (rng.coin() ? -1 : 1);
       const int64_t got = fxr::detail::div_round_pos_invariant(sn, inv);
       ASSERT_EQ(got, reference_div_round_pos(sn, d)) << "n = " << sn << ", d = " << d;
-      const int64_t even = fxr::detail::div_round_half_even_invariant(sn, inv);
-      ASSERT_EQ(even, reference_div_round_half_even(sn, d)) << "n = " << sn << ", d = " << d;
-      // An exact tie for even d: n = k d + d / 2, both signs.
+      // An exact tie for even d: n = m d + d / 2, both signs.
       if (d % 2 == 0) {
         const int64_t m = static_cast<int64_t>(rng.bits() >> 34);  // m d + d / 2 < 2^62
         const int64_t tie = (m * int64_t{d} + int64_t{d} / 2) * (rng.coin() ? -1 : 1);
-        ASSERT_EQ(fxr::detail::div_round_half_even_invariant(tie, inv),
-                  reference_div_round_half_even(tie, d))
-            << "n = " << tie << ", d = " << d;
         ASSERT_EQ(fxr::detail::div_round_pos_invariant(tie, inv), reference_div_round_pos(tie, d))
             << "n = " << tie << ", d = " << d;
       }

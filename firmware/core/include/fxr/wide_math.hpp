@@ -141,17 +141,6 @@ constexpr int64_t div_round_pos_invariant(int64_t n, const InvariantDivisor& inv
   return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
 }
 
-/// div_round_half_even_in_parts's value (|n| < 2^63) for the prepared divisor inv.d.
-constexpr int64_t div_round_half_even_invariant(int64_t n, const InvariantDivisor& inv) {
-  const uint64_t ud = inv.d;
-  uint64_t r = 0;
-  uint64_t q = divmod_u64_invariant(abs_u64(n), inv, &r);
-  if (r > ud - r || (r == ud - r && (q & 1u) != 0)) {
-    q += 1;  // r > 0 needs d >= 2, so q <= |n| / 2 < 2^62
-  }
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
-}
-
 }  // namespace detail
 
 /// round(a * b / d), ties away from zero, saturated to the int64 range. Exact for every
