@@ -221,6 +221,15 @@ TEST(WideDivide, InvariantDivisorEdgeCases) {
   }
 }
 
+TEST(WideDivide, InvariantDivisorOneIsPrepared) {
+  const fxr::detail::InvariantDivisor one = fxr::detail::prepare_divisor(1);
+  const fxr::detail::InvariantDivisor& constant = fxr::detail::kInvariantDivisorOne;
+  EXPECT_EQ(one.d, constant.d);
+  EXPECT_EQ(one.dn, constant.dn);
+  EXPECT_EQ(one.v, constant.v);
+  EXPECT_EQ(one.shift, constant.shift);
+}
+
 TEST(WideDivide, InvariantDivisorRandom) {
   Rng rng(96);
   for (int i = 0; i < 20000; ++i) {

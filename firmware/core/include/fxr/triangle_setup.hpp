@@ -141,9 +141,9 @@ struct AreaDivisor {
 inline AreaDivisor prepare_area_divisor(int64_t area2) {
   // Built field by field: a zero-initialized aggregate costs a memset call at -Os.
   const bool prepared = kDivideInParts && area2 <= int64_t{0xFFFFFFFF};
-  return AreaDivisor{area2, prepared,
-                     prepared ? prepare_divisor(static_cast<uint32_t>(area2))
-                              : InvariantDivisor{1, 0x80000000u, 0xFFFFFFFFu, 31}};
+  return AreaDivisor{
+      area2, prepared,
+      prepared ? prepare_divisor(static_cast<uint32_t>(area2)) : kInvariantDivisorOne};
 }
 
 template <int S>

@@ -1,13 +1,16 @@
 // 64-bit division built from 32/32 divides, for 32-bit targets.
 //
 // Cortex-M3/M4/M7 divide 32 by 32 bits in one UDIV instruction but have no 64-bit divide: a
-// plain `uint64_t / uint64_t` there is a libgcc call that loops over the quotient bits. Most
-// of the core's 64-bit divisions have a divisor below 2^32 (triangle areas of small
-// triangles, vector lengths, clip w), and then the quotient follows from 32-bit steps:
-// "long division" in base 2^16 with the divisor normalized so that its top bit is set, where
-// each quotient digit is estimated from the leading divisor digit and corrected at most
-// twice. Every result is the exact quotient and remainder, the same integers `/` and `%`
-// give; only the instruction count differs.
+// plain `uint64_t / uint64_t` there is an out-of-line libgcc call (__aeabi_uldivmod, then the
+// generic __udivmoddi4), plus the signed wrapper for int64. Most of the core's 64-bit
+// divisions have a divisor below 2^32 (triangle areas of small triangles, vector lengths,
+// clip w), and then the quotient follows from inlined 32-bit steps: "long division" in base
+// 2^16 with the divisor normalized so that its top bit is set, where each quotient digit is
+// estimated from the leading divisor digit and corrected at most twice. A divisor used
+// several times (a triangle's area for its eight gradients) is prepared once with its
+// reciprocal, after which a division needs only multiplies. Every result is the exact
+// quotient and remainder, the same integers `/` and `%` give; only the instruction count
+// differs.
 //
 // The functions exist on every platform (host tests run the 32-bit algorithm directly);
 // kDivideInParts says where the core selects them instead of the plain 64-bit operators.
@@ -19,9 +22,9 @@
 namespace fxr {
 namespace detail {
 
-/// True where a 32/32 divide is cheap and a 64-bit divide is a library loop: 32-bit targets,
-/// except ARMv6-M (Cortex-M0+), which has no divide instruction at all, so the two 32-bit
-/// library divides of one step would not beat the single 64-bit library call. On 64-bit
+/// True where a 32/32 divide is cheap and a 64-bit divide is a library call: 32-bit targets,
+/// except ARMv6-M (Cortex-M0+), which has no divide instruction at all (its 32-bit divides
+/// are library calls too), so it keeps the plain operators and its small flash. On 64-bit
 /// hosts a 64-bit divide is one instruction.
 #if UINTPTR_MAX > 0xFFFFFFFFu || defined(__ARM_ARCH_6M__)
 constexpr bool kDivideInParts = false;
@@ -56,8 +59,8 @@ constexpr bool kDivideInParts = true;
 }
 
 /// Quotient of the 64-bit n by the 32-bit d, for d > 0 and n >> 32 < d (then the quotient
-/// fits in 32 bits); *rem receives n mod d. Two 32/32 divides plus corrections, inlined:
-/// about 30 instructions on Cortex-M4, against a call into libgcc's generic loop.
+/// fits in 32 bits); *rem receives n mod d. Two 32/32 divides plus corrections, inlined
+/// (about 30 instructions on Cortex-M4).
 [[gnu::always_inline]] constexpr uint32_t divide_u64_by_u32_narrow(uint64_t n, uint32_t d,
                                                                    uint32_t* rem) {
   // Normalize: shift d until its top bit is set, n by the same amount. n < d * 2^32, so
@@ -130,6 +133,9 @@ constexpr InvariantDivisor prepare_divisor(uint32_t d) {
       divide_u64_by_u32_narrow((static_cast<uint64_t>(~dn) << 32) | 0xFFFFFFFFu, dn, &rest);
   return InvariantDivisor{d, dn, v, shift};
 }
+
+/// prepare_divisor(1), for callers that need an InvariantDivisor value they will not use.
+constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31};
 
 /// (u1 2^32 + u0) / dn for u1 < dn (a 32-bit quotient); *rem receives the remainder. The
 /// reciprocal's product gives a candidate quotient that is exact or one too large or small.
