@@ -153,6 +153,7 @@ TEST(WideDivide, InPartsEdgeCases) {
                                  0x123456789ABCDEF0u};
   for (const uint64_t n : numerators) {
     for (const uint32_t d : edge_divisors()) {
+      ASSERT_GT(d, 0u);
       ASSERT_TRUE(in_parts_matches(n, d));  // covers n >> 32 >= d: the quotient's high word
     }
     // Wide divisors take the plain 64-bit operators.
@@ -201,19 +202,19 @@ TEST(WideDivide, InvariantDivisorEdgeCases) {
     const uint64_t low = dn * inv.v;  // < 2^64; (v + 2^32) dn = low + dn 2^32
     const uint64_t want = ~uint64_t{0} - (dn << 32);
     EXPECT_TRUE(low <= want && want - low < dn) << "d = " << d << ", v = " << inv.v;
-    const uint64_t numerators[] = {0,
-                                   1,
-                                   uint64_t{d} - 1,
-                                   d,
-                                   (uint64_t{d} << 32) - 1,
-                                   uint64_t{d} << 32,
-                                   kU32Max,
-                                   kU32Max + 1,
-                                   uint64_t{0x8000FFFEu} << 32,
-                                   (uint64_t{1} << 62) - 1,
-                                   uint64_t{1} << 63,
-                                   kU64Max - 1,
-                                   kU64Max};
+    const std::vector<uint64_t> numerators = {0,
+                                              1,
+                                              uint64_t{d} - 1,
+                                              d,
+                                              (uint64_t{d} << 32) - 1,
+                                              uint64_t{d} << 32,
+                                              kU32Max,
+                                              kU32Max + 1,
+                                              uint64_t{0x8000FFFEu} << 32,
+                                              (uint64_t{1} << 62) - 1,
+                                              uint64_t{1} << 63,
+                                              kU64Max - 1,
+                                              kU64Max};
     for (const uint64_t n : numerators) {
       ASSERT_TRUE(invariant_matches(n, inv));
       ASSERT_TRUE(invariant_matches(n - n % d, inv));  // remainder 0
