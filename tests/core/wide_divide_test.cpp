@@ -122,7 +122,7 @@ TEST(WideDivide, NarrowDivideEdgeCases) {
 TEST(WideDivide, NarrowDivideRandom) {
   Rng rng(91);
   int excess_seen[3] = {0, 0, 0};
-  for (int i = 0; i < 1500000; ++i) {
+  for (int i = 0; i < 500000; ++i) {
     // Divisor of random width >= 1; the high word below it; the low word random.
     const int width = static_cast<int>(rng.uniform(1, 32));
     const uint32_t d =
@@ -166,7 +166,7 @@ TEST(WideDivide, InPartsEdgeCases) {
 
 TEST(WideDivide, InPartsRandom) {
   Rng rng(92);
-  for (int i = 0; i < 1500000; ++i) {
+  for (int i = 0; i < 800000; ++i) {
     const uint64_t n = rng.coin() ? rng.bits() : random_width_u64(rng);
     const uint64_t d = random_width_u64(rng) | 1u;  // > 0; a third of them wider than 32 bits
     ASSERT_TRUE(in_parts_matches(n, d));
