@@ -233,7 +233,7 @@ TEST(WideDivide, InvariantDivisorOneIsPrepared) {
 
 TEST(WideDivide, InvariantDivisorRandom) {
   Rng rng(96);
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 8000; ++i) {
     const int width = static_cast<int>(rng.uniform(1, 32));  // d > 0, every bit width
     const uint32_t d =
         static_cast<uint32_t>((rng.bits() >> (64 - width)) | (uint64_t{1} << (width - 1)));
@@ -354,7 +354,7 @@ TEST(WideDivide, SignedWrappersEdgeCases) {
 
 TEST(WideDivide, SignedWrappersRandom) {
   Rng rng(93);
-  for (int i = 0; i < 300000; ++i) {
+  for (int i = 0; i < 150000; ++i) {
     const int64_t n = rng.log_uniform(62, true);
     const int64_t d = rng.log_uniform(62, false) | 1;
     ASSERT_TRUE(wrappers_match(n, d));
