@@ -71,7 +71,16 @@ struct TriangleSetup {
 
 namespace detail {
 
-/// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7).
+/// floor(n / d) for d > 0 from the magnitudes with divmod_u64_in_parts: -ceil(|n| / d) for
+/// n < 0, negated in unsigned arithmetic (the result >= -2^63 even for n = INT64_MIN, d = 1).
+inline int64_t floor_div_pos_in_parts(int64_t n, int64_t d) {
+  uint64_t r = 0;
+  const uint64_t q = divmod_u64_in_parts(abs_u64(n), static_cast<uint64_t>(d), &r);
+  return static_cast<int64_t>(n < 0 ? uint64_t{0} - q - (r != 0 ? 1u : 0u) : q);
+}
+
+/// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7), else
+/// floor_div_pos_in_parts where a 64-bit divide is a library loop (kDivideInParts).
 inline int64_t floor_div_pos(int64_t n, int64_t d) {
   if (n >= -INT32_MAX && n <= INT32_MAX && d <= INT32_MAX) {
     const int32_t n32 = static_cast<int32_t>(n);
@@ -79,12 +88,15 @@ inline int64_t floor_div_pos(int64_t n, int64_t d) {
     const int32_t q = n32 / d32;
     return q * d32 > n32 ? q - 1 : q;
   }
+  if (kDivideInParts) {
+    return floor_div_pos_in_parts(n, d);
+  }
   const int64_t q = n / d;
   return q * d > n ? q - 1 : q;
 }
 
 /// q = floor(n / d) and r = n - q d in [0, d) for d > 0: one divide where a 64-bit divide
-/// is an instruction (64-bit hosts), floor_div_pos's 32-bit divide elsewhere.
+/// is an instruction (64-bit hosts), floor_div_pos's divide elsewhere (32-bit or in parts).
 inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 #if UINTPTR_MAX > 0xFFFFFFFFu
   int64_t quotient = n / d;  // truncates toward zero; the remainder has the sign of n
@@ -117,6 +129,23 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
   return e;
 }
 
+/// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts
+/// and area2 < 2^32 (every triangle but the largest), prepared once for the eight gradient
+/// divides of a triangle's four planes (wide_divide.hpp, InvariantDivisor).
+struct AreaDivisor {
+  int64_t area2;  ///< > 0
+  bool prepared;  ///< inv is valid
+  InvariantDivisor inv;
+};
+
+inline AreaDivisor prepare_area_divisor(int64_t area2) {
+  // Built field by field: a zero-initialized aggregate costs a memset call at -Os.
+  const bool prepared = kDivideInParts && area2 <= int64_t{0xFFFFFFFF};
+  return AreaDivisor{
+      area2, prepared,
+      prepared ? prepare_divisor(static_cast<uint32_t>(area2)) : kInvariantDivisorOne};
+}
+
 /// mul_div_round(num, 2^S, area2) clamped to +-2^62 for the steep planes make_plane's one
 /// divide cannot take (kept out of line: it is rare and large).
 template <int S>
@@ -131,16 +160,22 @@ template <int S>
 /// 2^62 already (area2 >= 1); else steep_gradient's exact 128-bit path. Both give
 /// mul_div_round's value.
 template <int S>
-[[gnu::always_inline]] inline int64_t plane_gradient(int64_t num, int64_t area2) {
+[[gnu::always_inline]] inline int64_t plane_gradient(int64_t num, const AreaDivisor& area) {
   constexpr int64_t kFast = int64_t{1} << (62 - S);
-  return num > -kFast && num < kFast ? div_round_pos(num * (int64_t{1} << S), area2)
-                                     : steep_gradient<S>(num, area2);
+  if (num > -kFast && num < kFast) {
+    const int64_t n = num * (int64_t{1} << S);
+    // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
+    return kDivideInParts && area.prepared ? div_round_pos_invariant(n, area.inv)
+                                           : div_round_pos(n, area.area2);
+  }
+  return steep_gradient<S>(num, area.area2);
 }
 
 template <int S>
 [[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
                                                         const EdgeFunction& e1,
-                                                        const EdgeFunction& e2, int64_t area2) {
+                                                        const EdgeFunction& e2,
+                                                        const AreaDivisor& area) {
   AttributePlane p;  // every member is set below
   p.at_v0 = a0;
   p.d1 = a1 - a0;
@@ -148,8 +183,8 @@ template <int S>
   // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file). A gradient
   // beyond +-2^62 (a sliver of tiny area) is clamped there: such a plane has at most one
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
-  p.ddx = plane_gradient<S>(p.d1 * e1.a + p.d2 * e2.a, area2);
-  p.ddy = plane_gradient<S>(p.d1 * e1.b + p.d2 * e2.b, area2);
+  p.ddx = plane_gradient<S>(p.d1 * e1.a + p.d2 * e2.a, area);
+  p.ddy = plane_gradient<S>(p.d1 * e1.b + p.d2 * e2.b, area);
   // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
   // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
   // -2^40 < g < 2^40 as one unsigned compare: g + 2^40 - 1 in [0, 2^41 - 1).
@@ -249,14 +284,15 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   };
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
-  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, t.area2);
+  const detail::AreaDivisor area = detail::prepare_area_divisor(t.area2);
+  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16.
   t.r = detail::make_plane<S>(int64_t{v0.r} << 8, int64_t{v1.r} << 8, int64_t{v2.r} << 8, e1, e2,
-                              t.area2);
+                              area);
   t.g = detail::make_plane<S>(int64_t{v0.g} << 8, int64_t{v1.g} << 8, int64_t{v2.g} << 8, e1, e2,
-                              t.area2);
+                              area);
   t.b = detail::make_plane<S>(int64_t{v0.b} << 8, int64_t{v1.b} << 8, int64_t{v2.b} << 8, e1, e2,
-                              t.area2);
+                              area);
   return TriangleResult::kDrawn;
 }
 
@@ -266,7 +302,7 @@ template <int S>
 inline AttributePlane make_attribute_plane(const TriangleSetup& t, int64_t a0, int64_t a1,
                                            int64_t a2) {
   return detail::make_plane<S>(a0, t.swapped ? a2 : a1, t.swapped ? a1 : a2, t.edge[1], t.edge[2],
-                               t.area2);
+                               detail::prepare_area_divisor(t.area2));
 }
 
 }  // namespace fxr
