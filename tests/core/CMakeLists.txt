@@ -9,7 +9,8 @@ set(FXR_CORE_TESTS
     watertight
     interpolation
     depth
-    bands)
+    bands
+    vertex_stage)
 
 add_custom_target(fxr_core_tests)
 

@@ -84,19 +84,24 @@ constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p)
   }
 }
 
-/// The planes a vertex is outside of (ClipPlaneBit mask).
+/// The planes a vertex is outside of (ClipPlaneBit mask): bit p is plane_distance(v, vp, p)
+/// < 0, each distance's sign decided by one compare instead of a switch per plane (the
+/// guard products formed once). In 64 bits: -w (2^31 for w = INT32_MIN) and g w (|g| <
+/// 2^31, |w| <= 2^31: the product <= 2^62, after the shift < 2^47); far and the view
+/// volume's right and top compare int32 values directly, as w - z < 0 is z > w.
 constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
-  uint16_t code = 0;
-  for (int p = 0; p < kClipPlaneCount; ++p) {
-    code = static_cast<uint16_t>(code | (plane_distance(v, vp, p) < 0 ? 1u << p : 0u));
-  }
-  // -w in 64 bits: for w = INT32_MIN it is 2^31, which int32_t cannot hold.
+  const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
+  const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
   const int64_t minus_w = -int64_t{v.w};
-  const uint32_t outside =
-      (v.x < minus_w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
-      (v.y < minus_w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
-  code = static_cast<uint16_t>(code | outside);
-  return code;
+  const int64_t x = v.x;
+  const int64_t y = v.y;
+  const uint32_t code =
+      (v.z < minus_w ? uint32_t{kClipNear} : 0u) | (v.z > v.w ? uint32_t{kClipFar} : 0u) |
+      (x < -gxw ? uint32_t{kClipGuardLeft} : 0u) | (x > gxw ? uint32_t{kClipGuardRight} : 0u) |
+      (y < -gyw ? uint32_t{kClipGuardBottom} : 0u) | (y > gyw ? uint32_t{kClipGuardTop} : 0u) |
+      (x < minus_w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
+      (y < minus_w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
+  return static_cast<uint16_t>(code);
 }
 
 namespace detail {

@@ -53,15 +53,16 @@ struct VertexStageSetup {
   bool lit;
   LightingCache cache;
   bool perspective;  ///< the projection has mat4_perspective's zeros (skip their products)
+  bool affine;       ///< the model-view's last row is (0 0 0 s) (skip the w row's products)
 };
 
 inline VertexStageSetup make_vertex_stage(const MeshDraw& draw) {
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
-  return VertexStageSetup{mat4_normal_matrix(draw.model_view), lit,
-                          lit && draw.shade == ShadeModel::kGouraud
-                              ? make_lighting_cache(*draw.lighting)
-                              : LightingCache{},
-                          mat4_is_perspective_shaped(draw.projection)};
+  return VertexStageSetup{
+      mat4_normal_matrix(draw.model_view), lit,
+      lit && draw.shade == ShadeModel::kGouraud ? make_lighting_cache(*draw.lighting)
+                                                : LightingCache{},
+      mat4_is_perspective_shaped(draw.projection), mat4_is_affine(draw.model_view)};
 }
 
 /// The vertex stage of vertex i: transform, light it (Gouraud), outcode and, when it needs
@@ -70,7 +71,8 @@ inline VertexStageSetup make_vertex_stage(const MeshDraw& draw) {
 template <int S>
 void shade_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                   const VertexStageSetup& setup, uint32_t i, ShadedVertex& sv) {
-  const Vec4 view4 = mat4_transform_point(draw.model_view, mesh.positions[i]);
+  const Vec4 view4 = setup.affine ? affine_transform_point(draw.model_view, mesh.positions[i])
+                                  : mat4_transform_point(draw.model_view, mesh.positions[i]);
   const Vec3 view{view4.x, view4.y, view4.z};
   const Vec4 clip = setup.perspective ? perspective_transform_point(draw.projection, view)
                                       : mat4_transform_point(draw.projection, view);

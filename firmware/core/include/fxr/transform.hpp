@@ -146,6 +146,28 @@ constexpr Vec4 perspective_transform_point(const Mat4& m, const Vec3& p) {
               saturate_to<int32_t>(shift_round(z, 16)), saturate_to<int32_t>(shift_round(w, 16))};
 }
 
+/// Whether `m` is affine in its last row: (0 0 0 s). Model, view and model-view matrices
+/// built from translations, rotations and scales are (mat4_mul keeps (0 0 0 1) exact).
+constexpr bool mat4_is_affine(const Mat4& m) {
+  return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0;
+}
+
+/// mat4_transform_point for an affine `m` (mat4_is_affine): the same integers with 12
+/// products instead of 16. The w row is only m33 * 2^16, which shift_round(., 16) maps
+/// back to m33 exactly; the translation column's product with 1.0 is a shift.
+constexpr Vec4 affine_transform_point(const Mat4& m, const Vec3& p) {
+  // Each row: three products < 2^62 only at the format's extremes, the sum as in
+  // mat4_transform_point (same terms, same order, so the same 64-bit value).
+  const int64_t x = int64_t{m.m[0][0]} * p.x + int64_t{m.m[0][1]} * p.y + int64_t{m.m[0][2]} * p.z +
+                    int64_t{m.m[0][3]} * kOneQ16;
+  const int64_t y = int64_t{m.m[1][0]} * p.x + int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z +
+                    int64_t{m.m[1][3]} * kOneQ16;
+  const int64_t z = int64_t{m.m[2][0]} * p.x + int64_t{m.m[2][1]} * p.y + int64_t{m.m[2][2]} * p.z +
+                    int64_t{m.m[2][3]} * kOneQ16;
+  return Vec4{saturate_to<int32_t>(shift_round(x, 16)), saturate_to<int32_t>(shift_round(y, 16)),
+              saturate_to<int32_t>(shift_round(z, 16)), m.m[3][3]};
+}
+
 /// The matrix that carries normals: the cofactor matrix of the upper 3x3 of `m` (the
 /// inverse transpose times the determinant, with the determinant's sign folded in so a
 /// mirroring transform keeps normals outward). Normals are normalized after it, so the
@@ -175,12 +197,13 @@ constexpr Mat4 mat4_normal_matrix(const Mat4& m) {
 
 /// A normal (Q1.30 unit) through the normal matrix, renormalized.
 constexpr Unit3 transform_normal(const Mat4& normal_matrix, const Unit3& n) {
-  int64_t out[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    out[i] = int64_t{normal_matrix.m[i][0]} * n.x + int64_t{normal_matrix.m[i][1]} * n.y +
-             int64_t{normal_matrix.m[i][2]} * n.z;
-  }
-  return normalize_raw(out[0], out[1], out[2]);
+  // Written out row by row (GCC kept the loop rolled on Cortex-M). Each product < 2^61,
+  // each sum < 2^63.
+  const Mat4& m = normal_matrix;
+  return normalize_raw(
+      int64_t{m.m[0][0]} * n.x + int64_t{m.m[0][1]} * n.y + int64_t{m.m[0][2]} * n.z,
+      int64_t{m.m[1][0]} * n.x + int64_t{m.m[1][1]} * n.y + int64_t{m.m[1][2]} * n.z,
+      int64_t{m.m[2][0]} * n.x + int64_t{m.m[2][1]} * n.y + int64_t{m.m[2][2]} * n.z);
 }
 
 }  // namespace fxr

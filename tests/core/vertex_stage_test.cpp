@@ -1,0 +1,177 @@
+// The vertex stage's shortcuts (transform.hpp, clipping.hpp, lighting.hpp) against the
+// general code they stand in for: each must give the same integers on every input, the
+// extremes and the saturating cases included, so frames stay byte-identical (contract 9).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <limits>
+
+#include "fxr/clipping.hpp"
+#include "fxr/lighting.hpp"
+#include "fxr/transform.hpp"
+#include "raster_test_support.hpp"
+
+namespace fxr_test {
+namespace {
+
+using fxr::ClipVertex;
+using fxr::Mat4;
+using fxr::Unit3;
+using fxr::Vec3;
+using fxr::Vec4;
+using fxr::Viewport;
+
+constexpr int32_t kI32Min = std::numeric_limits<int32_t>::min();
+constexpr int32_t kI32Max = std::numeric_limits<int32_t>::max();
+
+/// Any int32: every magnitude, the extremes now and then.
+int32_t random_i32(Rng& rng) {
+  switch (rng.uniform(0, 15)) {
+    case 0:
+      return kI32Min;
+    case 1:
+      return kI32Max;
+    case 2:
+      return static_cast<int32_t>(rng.uniform(-2, 2));
+    default:
+      return static_cast<int32_t>(rng.log_uniform(31, true));
+  }
+}
+
+/// A matrix element of at most `bits` magnitude bits (Q16.16: 20 bits is |e| < 16; 24 bits
+/// makes products with large coordinates saturate).
+int32_t random_element(Rng& rng, int bits) {
+  return static_cast<int32_t>(rng.log_uniform(bits, true));
+}
+
+Mat4 random_affine(Rng& rng, int bits) {
+  Mat4 m{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      m.m[r][c] = random_element(rng, bits);
+    }
+  }
+  m.m[3][3] = rng.percent(80) ? fxr::kOneQ16 : random_i32(rng);
+  return m;
+}
+
+// --- model-view transform ---------------------------------------------------------------------
+
+TEST(VertexStage, AffineTransformEqualsTheGeneralProduct) {
+  Rng rng(901);
+  int saturated = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Up to 2^24 raw elements (|e| < 256) keeps each row's sum inside int64 for any int32
+    // coordinates; above 2^20 the results saturate often.
+    const Mat4 m = random_affine(rng, i % 2 == 0 ? 20 : 24);
+    const Vec3 p{random_i32(rng), random_i32(rng), random_i32(rng)};
+    ASSERT_TRUE(fxr::mat4_is_affine(m));
+    const Vec4 want = fxr::mat4_transform_point(m, p);
+    const Vec4 got = fxr::affine_transform_point(m, p);
+    saturated += want.x == kI32Max || want.x == kI32Min ? 1 : 0;
+    ASSERT_EQ(got.x, want.x) << "case " << i;
+    ASSERT_EQ(got.y, want.y) << "case " << i;
+    ASSERT_EQ(got.z, want.z) << "case " << i;
+    ASSERT_EQ(got.w, want.w) << "case " << i << " m33 " << m.m[3][3];
+  }
+  EXPECT_GT(saturated, 100) << "the saturating cases were not exercised";
+}
+
+TEST(VertexStage, ModelViewMatricesAreAffineProjectionsAreNot) {
+  const Mat4 view =
+      fxr::mat4_look_at(Vec3{1 << 16, 2 << 16, 3 << 16}, Vec3{0, 0, 0}, Vec3{0, fxr::kOneQ16, 0});
+  const Mat4 model =
+      fxr::mat4_mul(fxr::mat4_translate(Vec3{-5000, 7000, 123}),
+                    fxr::mat4_mul(fxr::mat4_scale(Vec3{90000, 90000, 90000}),
+                                  fxr::mat4_mul(fxr::mat4_rotate_y(fxr::Angle{0x12345678u}),
+                                                fxr::mat4_rotate_x(fxr::Angle{0x0FEDCBA9u}))));
+  const Mat4 mv = fxr::mat4_mul(view, model);
+  EXPECT_TRUE(fxr::mat4_is_affine(mv));
+  EXPECT_EQ(mv.m[3][3], fxr::kOneQ16);
+  const Mat4 proj =
+      fxr::mat4_perspective(fxr::Angle{0x2AAAAAAAu}, 320, 240, fxr::Q16_16::from_raw(6554),
+                            fxr::Q16_16::from_raw(10 << 16));
+  EXPECT_FALSE(fxr::mat4_is_affine(proj));
+  Mat4 almost = mv;
+  almost.m[3][1] = 1;
+  EXPECT_FALSE(fxr::mat4_is_affine(almost));
+}
+
+/// transform_normal's products as the loop over rows it replaced.
+Unit3 transform_normal_by_rows(const Mat4& m, const Unit3& n) {
+  int64_t out[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    out[i] = int64_t{m.m[i][0]} * n.x + int64_t{m.m[i][1]} * n.y + int64_t{m.m[i][2]} * n.z;
+  }
+  return fxr::normalize_raw(out[0], out[1], out[2]);
+}
+
+TEST(VertexStage, NormalTransformEqualsTheRowLoop) {
+  Rng rng(902);
+  for (int i = 0; i < 5000; ++i) {
+    Mat4 m{};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        m.m[r][c] = random_i32(rng);
+      }
+    }
+    const Unit3 n{static_cast<int32_t>(rng.log_uniform(30, true)),
+                  static_cast<int32_t>(rng.log_uniform(30, true)),
+                  static_cast<int32_t>(rng.log_uniform(30, true))};
+    const Unit3 want = transform_normal_by_rows(m, n);
+    const Unit3 got = fxr::transform_normal(m, n);
+    ASSERT_EQ(got.x, want.x) << "case " << i;
+    ASSERT_EQ(got.y, want.y) << "case " << i;
+    ASSERT_EQ(got.z, want.z) << "case " << i;
+  }
+}
+
+// --- outcodes ---------------------------------------------------------------------------------
+
+/// The outcode as one plane_distance sign per plane plus the view volume's sides (the
+/// definition clip_outcode's direct compares must match).
+uint16_t outcode_by_planes(const ClipVertex& v, const Viewport& vp) {
+  uint32_t code = 0;
+  for (int p = 0; p < fxr::kClipPlaneCount; ++p) {
+    code |= fxr::plane_distance(v, vp, p) < 0 ? 1u << p : 0u;
+  }
+  const int64_t w = v.w;
+  code |= int64_t{v.x} < -w ? uint32_t{fxr::kOutsideLeft} : 0u;
+  code |= int64_t{v.x} > w ? uint32_t{fxr::kOutsideRight} : 0u;
+  code |= int64_t{v.y} < -w ? uint32_t{fxr::kOutsideBottom} : 0u;
+  code |= int64_t{v.y} > w ? uint32_t{fxr::kOutsideTop} : 0u;
+  return static_cast<uint16_t>(code);
+}
+
+TEST(VertexStage, OutcodeEqualsThePlaneDistances) {
+  Rng rng(903);
+  const Viewport viewports[] = {fxr::make_viewport(320, 240), fxr::make_viewport(240, 240),
+                                fxr::make_viewport(1, 4079), fxr::make_viewport(4080, 17),
+                                Viewport{100, 100, kI32Max, kI32Min}};
+  uint32_t seen = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const Viewport& vp = viewports[i % 5];
+    ClipVertex v{};
+    v.w = random_i32(rng);
+    // Near the planes as often as anywhere: coordinates around +-w and +-g w.
+    auto coordinate = [&](int32_t guard) {
+      const int64_t gw = fxr::shift_round(int64_t{guard} * v.w, 16);
+      const int64_t around[] = {v.w, -int64_t{v.w}, gw, -gw};
+      const int64_t c = around[rng.uniform(0, 3)] + rng.uniform(-2, 2);
+      return rng.percent(50) || c < kI32Min || c > kI32Max ? random_i32(rng)
+                                                           : static_cast<int32_t>(c);
+    };
+    v.x = coordinate(vp.guard_x);
+    v.y = coordinate(vp.guard_y);
+    v.z = coordinate(0);  // around +-w: near and far
+    const uint16_t want = outcode_by_planes(v, vp);
+    const uint16_t got = fxr::clip_outcode(v, vp);
+    seen |= want;
+    ASSERT_EQ(got, want) << "case " << i << " x " << v.x << " y " << v.y << " z " << v.z << " w "
+                         << v.w << " guard " << vp.guard_x << "," << vp.guard_y;
+  }
+  EXPECT_EQ(seen, 0x3FFu) << "some plane never tested as outside";
+}
+
+}  // namespace
+}  // namespace fxr_test
