@@ -173,5 +173,116 @@ TEST(VertexStage, OutcodeEqualsThePlaneDistances) {
   EXPECT_EQ(seen, 0x3FFu) << "some plane never tested as outside";
 }
 
+// --- lighting ---------------------------------------------------------------------------------
+
+/// x^n by squaring with every product rounded, 1.0 times the first factor included (the
+/// definition pow_unit's skipped first product must match).
+int64_t pow_unit_all_products(int64_t x, uint32_t n) {
+  int64_t result = fxr::kOneQ30;
+  int64_t base = x;
+  while (n != 0) {
+    if ((n & 1u) != 0) {
+      result = fxr::shift_round(result * base, 30);
+    }
+    n >>= 1;
+    if (n != 0) {
+      base = fxr::shift_round(base * base, 30);
+    }
+  }
+  return result;
+}
+
+TEST(VertexStage, PowerEqualsTheFullProductChain) {
+  Rng rng(904);
+  for (int i = 0; i < 20000; ++i) {
+    // Dot products of unit vectors: [0, 1] plus the few LSB above 1 that rounding gives.
+    const int64_t x =
+        rng.percent(10) ? fxr::kOneQ30 + rng.uniform(-3, 3) : rng.log_uniform(30, false);
+    const uint32_t n =
+        static_cast<uint32_t>(rng.percent(50) ? rng.uniform(0, 64) : rng.uniform(0, 65535));
+    ASSERT_EQ(fxr::pow_unit(x, n), pow_unit_all_products(x, n)) << "x " << x << " n " << n;
+  }
+}
+
+Unit3 random_unit(Rng& rng) {
+  for (;;) {
+    const Unit3 u = fxr::normalize_raw(rng.log_uniform(30, true), rng.log_uniform(30, true),
+                                       rng.log_uniform(30, true));
+    if (u.x != 0 || u.y != 0 || u.z != 0) {
+      return u;
+    }
+  }
+}
+
+/// A coefficient or intensity in [0, 2] (Q16.16), sometimes exactly 0 or 1.
+int32_t random_coefficient(Rng& rng) {
+  switch (rng.uniform(0, 7)) {
+    case 0:
+      return 0;
+    case 1:
+      return fxr::kOneQ16;
+    default:
+      return static_cast<int32_t>(rng.uniform(0, 2 * fxr::kOneQ16));
+  }
+}
+
+TEST(VertexStage, CachedLightingEqualsUncached) {
+  Rng rng(905);
+  int lit_channels = 0;
+  for (int i = 0; i < 4000; ++i) {
+    fxr::Light lights[3];
+    const uint32_t count = static_cast<uint32_t>(rng.uniform(0, 3));
+    for (fxr::Light& l : lights) {
+      l.type = static_cast<fxr::LightType>(rng.uniform(0, 2));
+      l.to_light = random_unit(rng);
+      l.position = Vec3{static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true))};
+      l.spot_direction = random_unit(rng);
+      l.spot_cos_cutoff = static_cast<int32_t>(rng.uniform(-fxr::kOneQ30, fxr::kOneQ30));
+      l.spot_falloff = static_cast<uint16_t>(rng.uniform(0, 40));
+      for (int32_t& c : l.intensity) {
+        c = random_coefficient(rng);
+      }
+    }
+    fxr::LightingModel model;
+    model.lights = lights;
+    model.light_count = count;
+    model.specular = rng.coin() ? fxr::SpecularModel::kBlinn : fxr::SpecularModel::kPhong;
+    model.viewer_at_infinity = rng.percent(70);
+    for (int32_t& c : model.ambient_intensity) {
+      c = random_coefficient(rng);
+    }
+    fxr::Material mat;
+    for (int c = 0; c < 3; ++c) {
+      mat.ambient[c] = random_coefficient(rng);
+      mat.diffuse[c] = random_coefficient(rng);
+      mat.specular[c] = random_coefficient(rng);
+    }
+    mat.shininess =
+        static_cast<uint16_t>(rng.percent(50) ? rng.uniform(0, 128) : rng.uniform(0, 65535));
+    const fxr::LightingCache cache = fxr::make_lighting_cache(model, &mat);
+    const fxr::LightingCache half_only = fxr::make_lighting_cache(model);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 p{static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true))};
+      const Unit3 n = random_unit(rng);
+      fxr::ChannelQ8_8 want[3];
+      fxr::ChannelQ8_8 got[3];
+      fxr::ChannelQ8_8 got_half[3];
+      fxr::light_vertex(model, mat, p, n, want);
+      fxr::light_vertex(model, mat, p, n, got, &cache);
+      fxr::light_vertex(model, mat, p, n, got_half, &half_only);
+      for (int c = 0; c < 3; ++c) {
+        lit_channels += want[c] != 0 ? 1 : 0;
+        ASSERT_EQ(got[c], want[c]) << "case " << i << "." << k << " channel " << c;
+        ASSERT_EQ(got_half[c], want[c]) << "case " << i << "." << k << " channel " << c;
+      }
+    }
+  }
+  EXPECT_GT(lit_channels, 40000) << "too few lit vertices to compare";
+}
+
 }  // namespace
 }  // namespace fxr_test

@@ -50,10 +50,12 @@ struct LightingModel {
 /// x^n for x in [0, 1] as Q1.30, by squaring (each product rounded to nearest).
 constexpr int64_t pow_unit(int64_t x, uint32_t n) {
   int64_t result = kOneQ30;
+  bool result_is_one = true;  // the first product, 1.0 * base, is base exactly: skipped
   int64_t base = x;
   while (n != 0) {
     if ((n & 1u) != 0) {
-      result = shift_round(result * base, 30);
+      result = result_is_one ? base : shift_round(result * base, 30);
+      result_is_one = false;
     }
     n >>= 1;
     if (n != 0) {
@@ -67,16 +69,33 @@ constexpr int64_t pow_unit(int64_t x, uint32_t n) {
 constexpr int64_t mul_q16(int64_t a, int64_t b) { return shift_round(a * b, 16); }
 
 /// What stays the same for every vertex of a draw: Blinn's half vector H of a directional
-/// light when the viewer is at infinity (L and V are then constants). Computed once by
-/// make_lighting_cache, used by light_vertex for the first kLights lights.
+/// light when the viewer is at infinity (L and V are then constants) and, given the
+/// material, the ambient term k_a I_a. Computed once by make_lighting_cache, used by
+/// light_vertex (the half vectors for the first kLights lights).
 struct LightingCache {
   static constexpr uint32_t kLights = 8;
   Unit3 half[kLights] = {};
   bool has_half[kLights] = {};
+  bool has_ambient = false;  ///< ambient holds the material's k_a I_a (Q2.30)
+  int64_t ambient[3] = {0, 0, 0};
 };
 
-constexpr LightingCache make_lighting_cache(const LightingModel& model) {
+/// k_a,c I_a,c in Q2.30, the start of light_vertex's sum.
+constexpr int64_t ambient_term(const LightingModel& model, const Material& mat, int c) {
+  return mul_q16(mat.ambient[c], model.ambient_intensity[c]) * (int64_t{1} << 14);
+}
+
+/// The cache for a draw with `model`; with `material` too, the ambient term (the cache is
+/// then only for vertices of that material).
+constexpr LightingCache make_lighting_cache(const LightingModel& model,
+                                            const Material* material = nullptr) {
   LightingCache cache;
+  if (material != nullptr) {
+    for (int c = 0; c < 3; ++c) {
+      cache.ambient[c] = ambient_term(model, *material, c);
+    }
+    cache.has_ambient = true;
+  }
   if (model.specular != SpecularModel::kBlinn || !model.viewer_at_infinity) {
     return cache;
   }
@@ -94,12 +113,19 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model) {
 
 /// The lit colour of a surface point P with unit normal N (view space), as Q8.8 channels
 /// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power
-/// (one fewer with a cache from make_lighting_cache: the same values, computed once).
+/// (one fewer with a cache from make_lighting_cache: the same values, computed once; a
+/// cache with the ambient term must come from this material).
 inline void light_vertex(const LightingModel& model, const Material& mat, const Vec3& p,
                          const Unit3& n, ChannelQ8_8 out[3], const LightingCache* cache = nullptr) {
   int64_t sum[3];  // Q2.30
-  for (int c = 0; c < 3; ++c) {
-    sum[c] = mul_q16(mat.ambient[c], model.ambient_intensity[c]) * (int64_t{1} << 14);
+  if (cache != nullptr && cache->has_ambient) {
+    sum[0] = cache->ambient[0];
+    sum[1] = cache->ambient[1];
+    sum[2] = cache->ambient[2];
+  } else {
+    for (int c = 0; c < 3; ++c) {
+      sum[c] = ambient_term(model, mat, c);
+    }
   }
   const Unit3 v = model.viewer_at_infinity
                       ? Unit3{0, 0, kOneQ30}
@@ -138,13 +164,22 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
       spec_base = dot_unit(r, v);
     }
     const int64_t spec = spec_base > 0 ? pow_unit(spec_base, mat.shininess) : 0;
-    for (int c = 0; c < 3; ++c) {
-      // k (Q16, <= 2^20) * dot (Q30) -> Q30 term < 2^35; to Q16 (< 2^21) times I_i
-      // (< 2^20) -> Q16 < 2^25; times the spot factor (Q30) -> Q30 < 2^55.
+    // k (Q16, <= 2^20) * dot (Q30) -> Q30 term < 2^35; to Q16 (< 2^21) times I_i
+    // (< 2^20) -> Q16 < 2^25; times the spot factor (Q30) -> Q30 < 2^55.
+    auto lit = [&](int c) {
       const int64_t term =
           shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
-      const int64_t lit = shift_round(shift_round(term, 14) * light.intensity[c], 16);
-      sum[c] += shift_round(lit * spot, 16);
+      return shift_round(shift_round(term, 14) * light.intensity[c], 16);
+    };
+    if (light.type == LightType::kSpot) {
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += shift_round(lit(c) * spot, 16);
+      }
+    } else {
+      // No spot factor: 1.0 (2^30) times lit, shifted by 16, is lit * 2^14 exactly.
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += lit(c) * (1 << 14);
+      }
     }
   }
   for (int c = 0; c < 3; ++c) {

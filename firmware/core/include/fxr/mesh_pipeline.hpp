@@ -60,7 +60,7 @@ inline VertexStageSetup make_vertex_stage(const MeshDraw& draw) {
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
   return VertexStageSetup{
       mat4_normal_matrix(draw.model_view), lit,
-      lit && draw.shade == ShadeModel::kGouraud ? make_lighting_cache(*draw.lighting)
+      lit && draw.shade == ShadeModel::kGouraud ? make_lighting_cache(*draw.lighting, draw.material)
                                                 : LightingCache{},
       mat4_is_perspective_shaped(draw.projection), mat4_is_affine(draw.model_view)};
 }
