@@ -57,6 +57,34 @@ Mat4 random_affine(Rng& rng, int bits) {
 
 // --- model-view transform ---------------------------------------------------------------------
 
+TEST(VertexStage, RowRoundingEqualsShiftRoundThenSaturate) {
+  Rng rng(900);
+  const int64_t edges[] = {0,
+                           1,
+                           -1,
+                           32767,
+                           32768,
+                           -32768,
+                           -32769,
+                           (int64_t{1} << 47) - 32769,
+                           (int64_t{1} << 47) - 32768,
+                           -(int64_t{1} << 47) - 32768,
+                           -(int64_t{1} << 47) - 32769,
+                           (int64_t{1} << 62) - 1,
+                           -(int64_t{1} << 62) + 1};
+  for (const int64_t acc : edges) {
+    const int32_t want = fxr::saturate_to<int32_t>(fxr::shift_round(acc, 16));
+    ASSERT_EQ(fxr::detail::round_q16_saturated_by_words(acc), want) << "acc " << acc;
+    ASSERT_EQ(fxr::round_q16_saturated(acc), want) << "acc " << acc;
+  }
+  for (int i = 0; i < 100000; ++i) {
+    const int64_t acc = rng.log_uniform(61, true);
+    const int32_t want = fxr::saturate_to<int32_t>(fxr::shift_round(acc, 16));
+    ASSERT_EQ(fxr::detail::round_q16_saturated_by_words(acc), want) << "acc " << acc;
+    ASSERT_EQ(fxr::round_q16_saturated(acc), want) << "acc " << acc;
+  }
+}
+
 TEST(VertexStage, AffineTransformEqualsTheGeneralProduct) {
   Rng rng(901);
   int saturated = 0;

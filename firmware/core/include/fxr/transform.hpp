@@ -127,6 +127,33 @@ constexpr Mat4 mat4_orthographic(Q16_16 left, Q16_16 right, Q16_16 bottom, Q16_1
   return m;
 }
 
+namespace detail {
+
+/// saturate_to<int32_t>(shift_round(acc, 16)) for |acc| < 2^62 from 32-bit words:
+/// (acc + 2^15) >> 16 fits int32 exactly when the high word of acc + 2^15 is in
+/// [-2^15, 2^15), one compare of a word instead of two of 64-bit values; otherwise that
+/// word's sign picks the limit.
+constexpr int32_t round_q16_saturated_by_words(int64_t acc) {
+  const int64_t r = acc + (int64_t{1} << 15);
+  const int32_t hi = static_cast<int32_t>(r >> 32);
+  if (static_cast<uint32_t>(hi) + 0x8000u < 0x10000u) {
+    return static_cast<int32_t>(r >> 16);
+  }
+  return hi < 0 ? INT32_MIN : INT32_MAX;
+}
+
+}  // namespace detail
+
+/// A matrix row's sum rounded to Q16.16 and saturated: saturate_to<int32_t>(shift_round(acc,
+/// 16)), the word form on 32-bit cores (where it is cheaper), the 64-bit compares elsewhere.
+constexpr int32_t round_q16_saturated(int64_t acc) {
+  if constexpr (sizeof(void*) < 8) {
+    return detail::round_q16_saturated_by_words(acc);
+  } else {
+    return saturate_to<int32_t>(shift_round(acc, 16));
+  }
+}
+
 /// Whether `m` has the zeros of a perspective projection (mat4_perspective, also off-centre
 /// or with a shear of x and y by z): rows (a 0 b 0), (0 c d 0), (0 0 e f), (0 0 g 0).
 constexpr bool mat4_is_perspective_shaped(const Mat4& m) {
@@ -142,8 +169,8 @@ constexpr Vec4 perspective_transform_point(const Mat4& m, const Vec3& p) {
   const int64_t y = int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z;
   const int64_t z = int64_t{m.m[2][2]} * p.z + int64_t{m.m[2][3]} * kOneQ16;
   const int64_t w = int64_t{m.m[3][2]} * p.z;
-  return Vec4{saturate_to<int32_t>(shift_round(x, 16)), saturate_to<int32_t>(shift_round(y, 16)),
-              saturate_to<int32_t>(shift_round(z, 16)), saturate_to<int32_t>(shift_round(w, 16))};
+  return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z),
+              round_q16_saturated(w)};
 }
 
 /// Whether `m` is affine in its last row: (0 0 0 s). Model, view and model-view matrices
@@ -164,8 +191,7 @@ constexpr Vec4 affine_transform_point(const Mat4& m, const Vec3& p) {
                     int64_t{m.m[1][3]} * kOneQ16;
   const int64_t z = int64_t{m.m[2][0]} * p.x + int64_t{m.m[2][1]} * p.y + int64_t{m.m[2][2]} * p.z +
                     int64_t{m.m[2][3]} * kOneQ16;
-  return Vec4{saturate_to<int32_t>(shift_round(x, 16)), saturate_to<int32_t>(shift_round(y, 16)),
-              saturate_to<int32_t>(shift_round(z, 16)), m.m[3][3]};
+  return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z), m.m[3][3]};
 }
 
 /// The matrix that carries normals: the cofactor matrix of the upper 3x3 of `m` (the
