@@ -250,7 +250,7 @@ int32_t random_coefficient(Rng& rng) {
     case 1:
       return fxr::kOneQ16;
     default:
-      return static_cast<int32_t>(rng.uniform(0, 2 * fxr::kOneQ16));
+      return static_cast<int32_t>(rng.uniform(0, int64_t{2} * fxr::kOneQ16));
   }
 }
 
@@ -274,7 +274,7 @@ TEST(VertexStage, CachedLightingEqualsUncached) {
       }
     }
     fxr::LightingModel model;
-    model.lights = lights;
+    model.lights = &lights[0];
     model.light_count = count;
     model.specular = rng.coin() ? fxr::SpecularModel::kBlinn : fxr::SpecularModel::kPhong;
     model.viewer_at_infinity = rng.percent(70);
@@ -299,9 +299,9 @@ TEST(VertexStage, CachedLightingEqualsUncached) {
       fxr::ChannelQ8_8 want[3];
       fxr::ChannelQ8_8 got[3];
       fxr::ChannelQ8_8 got_half[3];
-      fxr::light_vertex(model, mat, p, n, want);
-      fxr::light_vertex(model, mat, p, n, got, &cache);
-      fxr::light_vertex(model, mat, p, n, got_half, &half_only);
+      fxr::light_vertex(model, mat, p, n, &want[0]);
+      fxr::light_vertex(model, mat, p, n, &got[0], &cache);
+      fxr::light_vertex(model, mat, p, n, &got_half[0], &half_only);
       for (int c = 0; c < 3; ++c) {
         lit_channels += want[c] != 0 ? 1 : 0;
         ASSERT_EQ(got[c], want[c]) << "case " << i << "." << k << " channel " << c;
