@@ -127,6 +127,33 @@ constexpr Mat4 mat4_orthographic(Q16_16 left, Q16_16 right, Q16_16 bottom, Q16_1
   return m;
 }
 
+namespace detail {
+
+/// saturate_to<int32_t>(shift_round(acc, 16)) for |acc| < 2^62 from 32-bit words:
+/// (acc + 2^15) >> 16 fits int32 exactly when the high word of acc + 2^15 is in
+/// [-2^15, 2^15), one compare of a word instead of two of 64-bit values; otherwise that
+/// word's sign picks the limit.
+constexpr int32_t round_q16_saturated_by_words(int64_t acc) {
+  const int64_t r = acc + (int64_t{1} << 15);
+  const int32_t hi = static_cast<int32_t>(r >> 32);
+  if (static_cast<uint32_t>(hi) + 0x8000u < 0x10000u) {
+    return static_cast<int32_t>(r >> 16);
+  }
+  return hi < 0 ? INT32_MIN : INT32_MAX;
+}
+
+}  // namespace detail
+
+/// A matrix row's sum rounded to Q16.16 and saturated: saturate_to<int32_t>(shift_round(acc,
+/// 16)), the word form on 32-bit cores (where it is cheaper), the 64-bit compares elsewhere.
+constexpr int32_t round_q16_saturated(int64_t acc) {
+  if constexpr (sizeof(void*) < 8) {
+    return detail::round_q16_saturated_by_words(acc);
+  } else {
+    return saturate_to<int32_t>(shift_round(acc, 16));
+  }
+}
+
 /// Whether `m` has the zeros of a perspective projection (mat4_perspective, also off-centre
 /// or with a shear of x and y by z): rows (a 0 b 0), (0 c d 0), (0 0 e f), (0 0 g 0).
 constexpr bool mat4_is_perspective_shaped(const Mat4& m) {
@@ -142,8 +169,29 @@ constexpr Vec4 perspective_transform_point(const Mat4& m, const Vec3& p) {
   const int64_t y = int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z;
   const int64_t z = int64_t{m.m[2][2]} * p.z + int64_t{m.m[2][3]} * kOneQ16;
   const int64_t w = int64_t{m.m[3][2]} * p.z;
-  return Vec4{saturate_to<int32_t>(shift_round(x, 16)), saturate_to<int32_t>(shift_round(y, 16)),
-              saturate_to<int32_t>(shift_round(z, 16)), saturate_to<int32_t>(shift_round(w, 16))};
+  return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z),
+              round_q16_saturated(w)};
+}
+
+/// Whether `m` is affine in its last row: (0 0 0 s). Model, view and model-view matrices
+/// built from translations, rotations and scales are (mat4_mul keeps (0 0 0 1) exact).
+constexpr bool mat4_is_affine(const Mat4& m) {
+  return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0;
+}
+
+/// mat4_transform_point for an affine `m` (mat4_is_affine): the same integers with 12
+/// products instead of 16. The w row is only m33 * 2^16, which shift_round(., 16) maps
+/// back to m33 exactly; the translation column's product with 1.0 is a shift.
+constexpr Vec4 affine_transform_point(const Mat4& m, const Vec3& p) {
+  // Each row: three products < 2^62 only at the format's extremes, the sum as in
+  // mat4_transform_point (same terms, same order, so the same 64-bit value).
+  const int64_t x = int64_t{m.m[0][0]} * p.x + int64_t{m.m[0][1]} * p.y + int64_t{m.m[0][2]} * p.z +
+                    int64_t{m.m[0][3]} * kOneQ16;
+  const int64_t y = int64_t{m.m[1][0]} * p.x + int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z +
+                    int64_t{m.m[1][3]} * kOneQ16;
+  const int64_t z = int64_t{m.m[2][0]} * p.x + int64_t{m.m[2][1]} * p.y + int64_t{m.m[2][2]} * p.z +
+                    int64_t{m.m[2][3]} * kOneQ16;
+  return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z), m.m[3][3]};
 }
 
 /// The matrix that carries normals: the cofactor matrix of the upper 3x3 of `m` (the
@@ -175,12 +223,13 @@ constexpr Mat4 mat4_normal_matrix(const Mat4& m) {
 
 /// A normal (Q1.30 unit) through the normal matrix, renormalized.
 constexpr Unit3 transform_normal(const Mat4& normal_matrix, const Unit3& n) {
-  int64_t out[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    out[i] = int64_t{normal_matrix.m[i][0]} * n.x + int64_t{normal_matrix.m[i][1]} * n.y +
-             int64_t{normal_matrix.m[i][2]} * n.z;
-  }
-  return normalize_raw(out[0], out[1], out[2]);
+  // Written out row by row (GCC kept the loop rolled on Cortex-M). Each product < 2^61,
+  // each sum < 2^63.
+  const Mat4& m = normal_matrix;
+  return normalize_raw(
+      int64_t{m.m[0][0]} * n.x + int64_t{m.m[0][1]} * n.y + int64_t{m.m[0][2]} * n.z,
+      int64_t{m.m[1][0]} * n.x + int64_t{m.m[1][1]} * n.y + int64_t{m.m[1][2]} * n.z,
+      int64_t{m.m[2][0]} * n.x + int64_t{m.m[2][1]} * n.y + int64_t{m.m[2][2]} * n.z);
 }
 
 }  // namespace fxr

@@ -1,0 +1,316 @@
+// The vertex stage's shortcuts (transform.hpp, clipping.hpp, lighting.hpp) against the
+// general code they stand in for: each must give the same integers on every input, the
+// extremes and the saturating cases included, so frames stay byte-identical (contract 9).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <limits>
+
+#include "fxr/clipping.hpp"
+#include "fxr/lighting.hpp"
+#include "fxr/transform.hpp"
+#include "raster_test_support.hpp"
+
+namespace fxr_test {
+namespace {
+
+using fxr::ClipVertex;
+using fxr::Mat4;
+using fxr::Unit3;
+using fxr::Vec3;
+using fxr::Vec4;
+using fxr::Viewport;
+
+constexpr int32_t kI32Min = std::numeric_limits<int32_t>::min();
+constexpr int32_t kI32Max = std::numeric_limits<int32_t>::max();
+
+/// Any int32: every magnitude, the extremes now and then.
+int32_t random_i32(Rng& rng) {
+  switch (rng.uniform(0, 15)) {
+    case 0:
+      return kI32Min;
+    case 1:
+      return kI32Max;
+    case 2:
+      return static_cast<int32_t>(rng.uniform(-2, 2));
+    default:
+      return static_cast<int32_t>(rng.log_uniform(31, true));
+  }
+}
+
+/// A matrix element of at most `bits` magnitude bits (Q16.16: 20 bits is |e| < 16; 24 bits
+/// makes products with large coordinates saturate).
+int32_t random_element(Rng& rng, int bits) {
+  return static_cast<int32_t>(rng.log_uniform(bits, true));
+}
+
+Mat4 random_affine(Rng& rng, int bits) {
+  Mat4 m{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      m.m[r][c] = random_element(rng, bits);
+    }
+  }
+  m.m[3][3] = rng.percent(80) ? fxr::kOneQ16 : random_i32(rng);
+  return m;
+}
+
+// --- model-view transform ---------------------------------------------------------------------
+
+TEST(VertexStage, RowRoundingEqualsShiftRoundThenSaturate) {
+  Rng rng(900);
+  const int64_t edges[] = {0,
+                           1,
+                           -1,
+                           32767,
+                           32768,
+                           -32768,
+                           -32769,
+                           (int64_t{1} << 47) - 32769,
+                           (int64_t{1} << 47) - 32768,
+                           -(int64_t{1} << 47) - 32768,
+                           -(int64_t{1} << 47) - 32769,
+                           (int64_t{1} << 62) - 1,
+                           -(int64_t{1} << 62) + 1};
+  for (const int64_t acc : edges) {
+    const int32_t want = fxr::saturate_to<int32_t>(fxr::shift_round(acc, 16));
+    ASSERT_EQ(fxr::detail::round_q16_saturated_by_words(acc), want) << "acc " << acc;
+    ASSERT_EQ(fxr::round_q16_saturated(acc), want) << "acc " << acc;
+  }
+  for (int i = 0; i < 100000; ++i) {
+    const int64_t acc = rng.log_uniform(61, true);
+    const int32_t want = fxr::saturate_to<int32_t>(fxr::shift_round(acc, 16));
+    ASSERT_EQ(fxr::detail::round_q16_saturated_by_words(acc), want) << "acc " << acc;
+    ASSERT_EQ(fxr::round_q16_saturated(acc), want) << "acc " << acc;
+  }
+}
+
+TEST(VertexStage, AffineTransformEqualsTheGeneralProduct) {
+  Rng rng(901);
+  int saturated = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Up to 2^24 raw elements (|e| < 256) keeps each row's sum inside int64 for any int32
+    // coordinates; above 2^20 the results saturate often.
+    const Mat4 m = random_affine(rng, i % 2 == 0 ? 20 : 24);
+    const Vec3 p{random_i32(rng), random_i32(rng), random_i32(rng)};
+    ASSERT_TRUE(fxr::mat4_is_affine(m));
+    const Vec4 want = fxr::mat4_transform_point(m, p);
+    const Vec4 got = fxr::affine_transform_point(m, p);
+    saturated += want.x == kI32Max || want.x == kI32Min ? 1 : 0;
+    ASSERT_EQ(got.x, want.x) << "case " << i;
+    ASSERT_EQ(got.y, want.y) << "case " << i;
+    ASSERT_EQ(got.z, want.z) << "case " << i;
+    ASSERT_EQ(got.w, want.w) << "case " << i << " m33 " << m.m[3][3];
+  }
+  EXPECT_GT(saturated, 100) << "the saturating cases were not exercised";
+}
+
+TEST(VertexStage, ModelViewMatricesAreAffineProjectionsAreNot) {
+  const Mat4 view =
+      fxr::mat4_look_at(Vec3{1 << 16, 2 << 16, 3 << 16}, Vec3{0, 0, 0}, Vec3{0, fxr::kOneQ16, 0});
+  const Mat4 model =
+      fxr::mat4_mul(fxr::mat4_translate(Vec3{-5000, 7000, 123}),
+                    fxr::mat4_mul(fxr::mat4_scale(Vec3{90000, 90000, 90000}),
+                                  fxr::mat4_mul(fxr::mat4_rotate_y(fxr::Angle{0x12345678u}),
+                                                fxr::mat4_rotate_x(fxr::Angle{0x0FEDCBA9u}))));
+  const Mat4 mv = fxr::mat4_mul(view, model);
+  EXPECT_TRUE(fxr::mat4_is_affine(mv));
+  EXPECT_EQ(mv.m[3][3], fxr::kOneQ16);
+  const Mat4 proj =
+      fxr::mat4_perspective(fxr::Angle{0x2AAAAAAAu}, 320, 240, fxr::Q16_16::from_raw(6554),
+                            fxr::Q16_16::from_raw(10 << 16));
+  EXPECT_FALSE(fxr::mat4_is_affine(proj));
+  Mat4 almost = mv;
+  almost.m[3][1] = 1;
+  EXPECT_FALSE(fxr::mat4_is_affine(almost));
+}
+
+/// transform_normal's products as the loop over rows it replaced.
+Unit3 transform_normal_by_rows(const Mat4& m, const Unit3& n) {
+  int64_t out[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    out[i] = int64_t{m.m[i][0]} * n.x + int64_t{m.m[i][1]} * n.y + int64_t{m.m[i][2]} * n.z;
+  }
+  return fxr::normalize_raw(out[0], out[1], out[2]);
+}
+
+TEST(VertexStage, NormalTransformEqualsTheRowLoop) {
+  Rng rng(902);
+  for (int i = 0; i < 5000; ++i) {
+    Mat4 m{};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        m.m[r][c] = random_i32(rng);
+      }
+    }
+    const Unit3 n{static_cast<int32_t>(rng.log_uniform(30, true)),
+                  static_cast<int32_t>(rng.log_uniform(30, true)),
+                  static_cast<int32_t>(rng.log_uniform(30, true))};
+    const Unit3 want = transform_normal_by_rows(m, n);
+    const Unit3 got = fxr::transform_normal(m, n);
+    ASSERT_EQ(got.x, want.x) << "case " << i;
+    ASSERT_EQ(got.y, want.y) << "case " << i;
+    ASSERT_EQ(got.z, want.z) << "case " << i;
+  }
+}
+
+// --- outcodes ---------------------------------------------------------------------------------
+
+/// The outcode as one plane_distance sign per plane plus the view volume's sides (the
+/// definition clip_outcode's direct compares must match).
+uint16_t outcode_by_planes(const ClipVertex& v, const Viewport& vp) {
+  uint32_t code = 0;
+  for (int p = 0; p < fxr::kClipPlaneCount; ++p) {
+    code |= fxr::plane_distance(v, vp, p) < 0 ? 1u << p : 0u;
+  }
+  const int64_t w = v.w;
+  code |= int64_t{v.x} < -w ? uint32_t{fxr::kOutsideLeft} : 0u;
+  code |= int64_t{v.x} > w ? uint32_t{fxr::kOutsideRight} : 0u;
+  code |= int64_t{v.y} < -w ? uint32_t{fxr::kOutsideBottom} : 0u;
+  code |= int64_t{v.y} > w ? uint32_t{fxr::kOutsideTop} : 0u;
+  return static_cast<uint16_t>(code);
+}
+
+TEST(VertexStage, OutcodeEqualsThePlaneDistances) {
+  Rng rng(903);
+  const Viewport viewports[] = {fxr::make_viewport(320, 240), fxr::make_viewport(240, 240),
+                                fxr::make_viewport(1, 4079), fxr::make_viewport(4080, 17),
+                                Viewport{100, 100, kI32Max, kI32Min}};
+  uint32_t seen = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const Viewport& vp = viewports[i % 5];
+    ClipVertex v{};
+    v.w = random_i32(rng);
+    // Near the planes as often as anywhere: coordinates around +-w and +-g w.
+    auto coordinate = [&](int32_t guard) {
+      const int64_t gw = fxr::shift_round(int64_t{guard} * v.w, 16);
+      const int64_t around[] = {v.w, -int64_t{v.w}, gw, -gw};
+      const int64_t c = around[rng.uniform(0, 3)] + rng.uniform(-2, 2);
+      return rng.percent(50) || c < kI32Min || c > kI32Max ? random_i32(rng)
+                                                           : static_cast<int32_t>(c);
+    };
+    v.x = coordinate(vp.guard_x);
+    v.y = coordinate(vp.guard_y);
+    v.z = coordinate(0);  // around +-w: near and far
+    const uint16_t want = outcode_by_planes(v, vp);
+    const uint16_t got = fxr::clip_outcode(v, vp);
+    seen |= want;
+    ASSERT_EQ(got, want) << "case " << i << " x " << v.x << " y " << v.y << " z " << v.z << " w "
+                         << v.w << " guard " << vp.guard_x << "," << vp.guard_y;
+  }
+  EXPECT_EQ(seen, 0x3FFu) << "some plane never tested as outside";
+}
+
+// --- lighting ---------------------------------------------------------------------------------
+
+/// x^n by squaring with every product rounded, 1.0 times the first factor included (the
+/// definition pow_unit's skipped first product must match).
+int64_t pow_unit_all_products(int64_t x, uint32_t n) {
+  int64_t result = fxr::kOneQ30;
+  int64_t base = x;
+  while (n != 0) {
+    if ((n & 1u) != 0) {
+      result = fxr::shift_round(result * base, 30);
+    }
+    n >>= 1;
+    if (n != 0) {
+      base = fxr::shift_round(base * base, 30);
+    }
+  }
+  return result;
+}
+
+TEST(VertexStage, PowerEqualsTheFullProductChain) {
+  Rng rng(904);
+  for (int i = 0; i < 20000; ++i) {
+    // Dot products of unit vectors: [0, 1] plus the few LSB above 1 that rounding gives.
+    const int64_t x =
+        rng.percent(10) ? fxr::kOneQ30 + rng.uniform(-3, 3) : rng.log_uniform(30, false);
+    const uint32_t n =
+        static_cast<uint32_t>(rng.percent(50) ? rng.uniform(0, 64) : rng.uniform(0, 65535));
+    ASSERT_EQ(fxr::pow_unit(x, n), pow_unit_all_products(x, n)) << "x " << x << " n " << n;
+  }
+}
+
+Unit3 random_unit(Rng& rng) {
+  for (;;) {
+    const Unit3 u = fxr::normalize_raw(rng.log_uniform(30, true), rng.log_uniform(30, true),
+                                       rng.log_uniform(30, true));
+    if (u.x != 0 || u.y != 0 || u.z != 0) {
+      return u;
+    }
+  }
+}
+
+/// A coefficient or intensity in [0, 2] (Q16.16), sometimes exactly 0 or 1.
+int32_t random_coefficient(Rng& rng) {
+  switch (rng.uniform(0, 7)) {
+    case 0:
+      return 0;
+    case 1:
+      return fxr::kOneQ16;
+    default:
+      return static_cast<int32_t>(rng.uniform(0, int64_t{2} * fxr::kOneQ16));
+  }
+}
+
+TEST(VertexStage, CachedLightingEqualsUncached) {
+  Rng rng(905);
+  int lit_channels = 0;
+  for (int i = 0; i < 4000; ++i) {
+    fxr::Light lights[3];
+    const uint32_t count = static_cast<uint32_t>(rng.uniform(0, 3));
+    for (fxr::Light& l : lights) {
+      l.type = static_cast<fxr::LightType>(rng.uniform(0, 2));
+      l.to_light = random_unit(rng);
+      l.position = Vec3{static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true))};
+      l.spot_direction = random_unit(rng);
+      l.spot_cos_cutoff = static_cast<int32_t>(rng.uniform(-fxr::kOneQ30, fxr::kOneQ30));
+      l.spot_falloff = static_cast<uint16_t>(rng.uniform(0, 40));
+      for (int32_t& c : l.intensity) {
+        c = random_coefficient(rng);
+      }
+    }
+    fxr::LightingModel model;
+    model.lights = &lights[0];
+    model.light_count = count;
+    model.specular = rng.coin() ? fxr::SpecularModel::kBlinn : fxr::SpecularModel::kPhong;
+    model.viewer_at_infinity = rng.percent(70);
+    for (int32_t& c : model.ambient_intensity) {
+      c = random_coefficient(rng);
+    }
+    fxr::Material mat;
+    for (int c = 0; c < 3; ++c) {
+      mat.ambient[c] = random_coefficient(rng);
+      mat.diffuse[c] = random_coefficient(rng);
+      mat.specular[c] = random_coefficient(rng);
+    }
+    mat.shininess =
+        static_cast<uint16_t>(rng.percent(50) ? rng.uniform(0, 128) : rng.uniform(0, 65535));
+    const fxr::LightingCache cache = fxr::make_lighting_cache(model, &mat);
+    const fxr::LightingCache half_only = fxr::make_lighting_cache(model);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 p{static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true))};
+      const Unit3 n = random_unit(rng);
+      fxr::ChannelQ8_8 want[3];
+      fxr::ChannelQ8_8 got[3];
+      fxr::ChannelQ8_8 got_half[3];
+      fxr::light_vertex(model, mat, p, n, &want[0]);
+      fxr::light_vertex(model, mat, p, n, &got[0], &cache);
+      fxr::light_vertex(model, mat, p, n, &got_half[0], &half_only);
+      for (int c = 0; c < 3; ++c) {
+        lit_channels += want[c] != 0 ? 1 : 0;
+        ASSERT_EQ(got[c], want[c]) << "case " << i << "." << k << " channel " << c;
+        ASSERT_EQ(got_half[c], want[c]) << "case " << i << "." << k << " channel " << c;
+      }
+    }
+  }
+  EXPECT_GT(lit_channels, 40000) << "too few lit vertices to compare";
+}
+
+}  // namespace
+}  // namespace fxr_test
