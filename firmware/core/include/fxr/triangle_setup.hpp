@@ -192,7 +192,9 @@ template <int S>
   auto small = [](int64_t g) {
     return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
   };
-  p.direct = small(p.ddx) & small(p.ddy);
+  const bool ddx_small = small(p.ddx);
+  const bool ddy_small = small(p.ddy);
+  p.direct = ddx_small && ddy_small;
   return p;
 }
 
