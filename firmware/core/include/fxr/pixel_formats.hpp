@@ -54,20 +54,19 @@ constexpr uint32_t threshold_at(int32_t x, int32_t wy) {
 }
 
 /// RGB565's undithered fields of every 8-bit channel value, already shifted into place
-/// (field 0 red, 1 green, 2 blue): a pixel is three loads and two ORs (1.5 KB of flash).
-template <int kField>
+/// (v[0] red, v[1] green, v[2] blue): a pixel is three loads and two ORs (1.5 KB of
+/// flash), all from one base address.
 struct Rgb565FieldTable {
-  uint16_t v[256];
+  uint16_t v[3][256];
   constexpr Rgb565FieldTable() : v{} {
     for (uint32_t c = 0; c < 256; ++c) {
-      v[c] = static_cast<uint16_t>(kField == 0   ? quantize_channel<5>(c, kRoundThreshold) << 11
-                                   : kField == 1 ? quantize_channel<6>(c, kRoundThreshold) << 5
-                                                 : quantize_channel<5>(c, kRoundThreshold));
+      v[0][c] = static_cast<uint16_t>(quantize_channel<5>(c, kRoundThreshold) << 11);
+      v[1][c] = static_cast<uint16_t>(quantize_channel<6>(c, kRoundThreshold) << 5);
+      v[2][c] = static_cast<uint16_t>(quantize_channel<5>(c, kRoundThreshold));
     }
   }
 };
-template <int kField>
-inline constexpr Rgb565FieldTable<kField> kRgb565Field{};
+inline constexpr Rgb565FieldTable kRgb565Field{};
 
 }  // namespace detail
 
@@ -92,8 +91,8 @@ struct FormatRgb565 {
       v = pack(r, g, b, dither_threshold(x, wy));
     } else {
       // Three loads of pre-shifted fields (1.5 KB of tables): pack(r, g, b, 127) exactly.
-      v = detail::kRgb565Field<0>.v[r & 255u] | detail::kRgb565Field<1>.v[g & 255u] |
-          detail::kRgb565Field<2>.v[b & 255u];
+      v = detail::kRgb565Field.v[0][r & 255u] | detail::kRgb565Field.v[1][g & 255u] |
+          detail::kRgb565Field.v[2][b & 255u];
     }
     detail::put_u16(rows.row[0] + 2 * x, v, kBigEndian);
   }

@@ -249,22 +249,38 @@ bool scan_span_fast(const RasterState& state, const Shading& shading, const Attr
 /// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r. A left
 /// edge (a > 0) bounds the span's first column by -q, a right edge (a < 0) its last by q.
 /// begin() sets every member (no initializers: they would cost a copy per triangle).
+///
+/// `T` is int64_t, or int32_t when the bound is only stepped over rows whose centres lie
+/// within its edge's vertical extent (plus the one step past the last): the edge then
+/// crosses the row inside the guard band, so |q| < 2^12 + 2, and r, d < 2^28, |dq| <= 2^20
+/// (|b 2^S| <= 2^28, d >= 2^S), |dr| < d. That is every bound of the split at the middle
+/// vertex (scan_triangle_unclamped), where 32-bit steps halve a 32-bit core's work.
+template <class T>
 struct ColumnBound {
-  int64_t q;
-  int64_t r;
-  int64_t d;
-  int64_t dq;
-  int64_t dr;
+  T q;
+  T r;
+  T d;
+  T dq;
+  T dr;
   template <int S>
   void begin(const EdgeFunction& e, int64_t first_y) {
     const int64_t half = int64_t{1} << (S - 1);
     const int64_t e0 = e.a * half + e.b * first_y + e.c - e.bias;
     const int64_t de0 = e.b * (int64_t{1} << S);
-    d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
-    floor_divmod_pos(e0, d, &q, &r);
-    floor_divmod_pos(de0, d, &dq, &dr);
+    const int64_t d64 = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
+    int64_t q64 = 0;
+    int64_t r64 = 0;
+    int64_t dq64 = 0;
+    int64_t dr64 = 0;
+    floor_divmod_pos(e0, d64, &q64, &r64);
+    floor_divmod_pos(de0, d64, &dq64, &dr64);
+    q = static_cast<T>(q64);
+    r = static_cast<T>(r64);
+    d = static_cast<T>(d64);
+    dq = static_cast<T>(dq64);
+    dr = static_cast<T>(dr64);
   }
-  void next_row() {
+  [[gnu::always_inline]] void next_row() {
     q += dq;
     r += dr;
     if (r >= d) {
@@ -352,28 +368,33 @@ inline bool narrow_rows_to_edge(int64_t e0, int64_t de0, int32_t* first, int32_t
   return true;
 }
 
-/// Which edges bound the rows a scan_rows_unclamped call runs over: a left and a right one,
-/// plus, on the one row through the middle vertex, the other edge of its side.
+/// Which edges bound the rows a walk_rows call runs over: a left and a right one, plus the
+/// other edge of a side that has two (on the row through the middle vertex, or on every
+/// row where the rows are not split there).
 enum class ThirdBound { kNone, kLeft, kRight };
 
-/// Rows [row_first, row_last] of a triangle on the unclamped path. Edges were classified
-/// once: `left` bounds the first column, `right` the last, `third` (kLeft or kRight) too,
-/// so a row is at most two maxima, two minima and three bound steps, with no test of the
-/// edge kinds. Each bound is on row_first on entry and is stepped past row_last.
-template <int S, ThirdBound kThird, int kRamps, class Format, class Depth>
-[[gnu::always_inline]] inline void scan_rows_unclamped(
-    const RenderTarget<Format, Depth>& target, ColumnBound& left, ColumnBound& right,
-    ColumnBound& third, const SpanStartRamp (&ramp)[kRamps > 0 ? kRamps : 1],
-    const uint32_t (&constant)[3], int32_t row_first, int32_t row_last, int32_t col_first,
-    int32_t col_last, uint32_t* fragments_out, uint32_t* written_out) {
-  constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
-  constexpr bool kColourRamps = kRamps > kColour0;
-  using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+/// Rows [row_first, row_last] of a triangle on the unclamped path: per row the exact span
+/// [lo, hi] from the stepped column bounds, clipped to [col_first, col_last], handed to
+/// span(lo, hi, iy) when it is not empty (it returns the pixels it wrote). Edges were
+/// classified once: `left` bounds the first column, `right` the last, `third` (kLeft or
+/// kRight) too, so a row is at most two maxima, two minima and three bound steps, with no
+/// test of the edge kinds. Each bound is on row_first on entry and is stepped past
+/// row_last. The bounds and counts are kept in locals for the loop (registers, not memory
+/// behind the references).
+template <ThirdBound kThird, class T, class Span>
+[[gnu::always_inline]] inline void walk_rows(ColumnBound<T>& left_bound,
+                                             ColumnBound<T>& right_bound,
+                                             ColumnBound<T>& third_bound, int32_t row_first,
+                                             int32_t row_last, T col_first, T col_last,
+                                             const Span& span, RasterStats& counts) {
+  ColumnBound<T>& left = left_bound;
+  ColumnBound<T>& right = right_bound;
+  ColumnBound<T>& third = third_bound;
   uint32_t fragments = 0;
   uint32_t written = 0;
   for (int32_t iy = row_first; iy <= row_last; ++iy) {
-    int64_t l = -left.q;
-    int64_t h = right.q;
+    T l = -left.q;
+    T h = right.q;
     if constexpr (kThird == ThirdBound::kLeft) {
       l = -third.q > l ? -third.q : l;
     } else if constexpr (kThird == ThirdBound::kRight) {
@@ -387,62 +408,12 @@ template <int S, ThirdBound kThird, int kRamps, class Format, class Depth>
       third.next_row();
     }
     if (l <= h) {
-      const int32_t lo = static_cast<int32_t>(l);
-      const int32_t hi = static_cast<int32_t>(h);
-      const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
-      PlaneRows rows{};
-#pragma GCC unroll 3
-      for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
-        rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
-      }
-      fragments += static_cast<uint32_t>(hi - lo + 1);
-      // Biased Q.16 colour, < 2^24, kept times 2^8 so the channel is the top byte (one
-      // shift, no mask): uint32_t steps are exact (modular, the values stay in range); a
-      // flat triangle keeps its constants with zero steps.
-      uint32_t r = constant[0] << 8;
-      uint32_t g = constant[1] << 8;
-      uint32_t b = constant[2] << 8;
-      uint32_t dr = 0;
-      uint32_t dg = 0;
-      uint32_t db = 0;
-      if constexpr (kColourRamps) {
-        r = ramp[kColour0].template start<uint32_t>(lo, iy) << 8;
-        g = ramp[kColour0 + 1].template start<uint32_t>(lo, iy) << 8;
-        b = ramp[kColour0 + 2].template start<uint32_t>(lo, iy) << 8;
-        dr = static_cast<uint32_t>(ramp[kColour0].ddx) << 8;
-        dg = static_cast<uint32_t>(ramp[kColour0 + 1].ddx) << 8;
-        db = static_cast<uint32_t>(ramp[kColour0 + 2].ddx) << 8;
-      }
-      if constexpr (Depth::kEnabled) {
-        typename Depth::value_type* depth_row =
-            target.depth + band_row * static_cast<uint32_t>(target.frame_width);
-        DepthInt z = ramp[0].template start<DepthInt>(lo, iy);
-        const DepthInt dz = static_cast<DepthInt>(ramp[0].ddx);
-        for (int32_t ix = lo; ix <= hi; ++ix) {
-          const uint32_t zi = static_cast<uint32_t>(z >> 16);
-          if (zi < depth_row[ix]) {
-            depth_row[ix] = static_cast<typename Depth::value_type>(zi);
-            Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
-            ++written;
-          }
-          z += dz;
-          r += dr;
-          g += dg;
-          b += db;
-        }
-      } else {
-        for (int32_t ix = lo; ix <= hi; ++ix) {
-          Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
-          r += dr;
-          g += dg;
-          b += db;
-        }
-        written += static_cast<uint32_t>(hi - lo + 1);
-      }
+      fragments += static_cast<uint32_t>(h - l + 1);
+      written += span(static_cast<int32_t>(l), static_cast<int32_t>(h), iy);
     }
   }
-  *fragments_out += fragments;
-  *written_out += written;
+  counts.fragments += fragments;
+  counts.written += written;
 }
 
 /// A ThirdBound as a type, to pass it through a generic lambda.
@@ -451,11 +422,245 @@ struct ThirdKind {
   static constexpr ThirdBound kKind = K;
 };
 
+/// The rows of a triangle on the unclamped path, handed span by span to `span`: the edges
+/// are classified once (left a > 0, right a < 0, horizontal a = 0, which only narrows the
+/// rows; a triangle of positive area has at least one left and one right edge) and walked
+/// with ColumnBound<T>. kSplit: rows are split at the middle vertex so every bound stays
+/// within its edge's rows (required for T = int32_t).
+template <int S, bool kSplit, class T, class Span>
+[[gnu::always_inline]] inline void walk_triangle_rows(const TriangleSetup& t, int32_t row_first,
+                                                      int32_t row_last, int32_t col_first,
+                                                      int32_t col_last, const Span& span,
+                                                      RasterStats& counts) {
+  static_assert(kSplit || sizeof(T) == 8, "32-bit bounds need the split at the middle vertex");
+  const int64_t half = int64_t{1} << (S - 1);
+  int left[2] = {0, 0};
+  int right[2] = {0, 0};
+  int lefts = 0;
+  int rights = 0;
+  for (int k = 0; k < 3; ++k) {
+    const EdgeFunction& e = t.edge[k];
+    if (e.a > 0) {
+      left[lefts++] = k;
+    } else if (e.a < 0) {
+      right[rights++] = k;
+    } else {
+      const int64_t e0 = e.b * ((int64_t{row_first} << S) + half) + e.c - e.bias;
+      if (!narrow_rows_to_edge(e0, e.b * (int64_t{1} << S), &row_first, &row_last)) {
+        return;  // no covered row
+      }
+    }
+  }
+  if (row_first > row_last) {
+    return;
+  }
+  const int64_t first_y = (int64_t{row_first} << S) + half;
+  const T lo = static_cast<T>(col_first);
+  const T hi = static_cast<T>(col_last);
+  auto rows = [&](auto third_kind, ColumnBound<T>& l, ColumnBound<T>& r, ColumnBound<T>& third,
+                  int32_t first, int32_t last) {
+    walk_rows<decltype(third_kind)::kKind>(l, r, third, first, last, lo, hi, span, counts);
+  };
+  ColumnBound<T> side[2];  // the two edges of one side (or one), then the opposite edge
+  ColumnBound<T> opposite;
+  if (lefts + rights == 2) {  // a horizontal edge narrowed the rows: one left, one right
+    side[0].template begin<S>(t.edge[left[0]], first_y);
+    opposite.template begin<S>(t.edge[right[0]], first_y);
+    rows(ThirdKind<ThirdBound::kNone>{}, side[0], opposite, side[0], row_first, row_last);
+    return;
+  }
+  if constexpr (!kSplit) {  // every row takes all three edges
+    side[0].template begin<S>(t.edge[left[0]], first_y);
+    opposite.template begin<S>(t.edge[right[0]], first_y);
+    if (lefts == 2) {
+      side[1].template begin<S>(t.edge[left[1]], first_y);
+      rows(ThirdKind<ThirdBound::kLeft>{}, side[0], opposite, side[1], row_first, row_last);
+    } else {
+      side[1].template begin<S>(t.edge[right[1]], first_y);
+      rows(ThirdKind<ThirdBound::kRight>{}, side[0], opposite, side[1], row_first, row_last);
+    }
+  } else {
+    // Two edges on one side meet at the middle vertex m. On rows whose centre is above m
+    // only the upper one bounds the span, below m only the lower one: by convexity the
+    // other's line lies strictly outside there, where its integer edge value is >= 1 >=
+    // bias. The row through m itself, if any, takes both.
+    const bool two_left = lefts == 2;
+    const int i = two_left ? left[0] : right[0];
+    const int j = two_left ? left[1] : right[1];
+    const int m = 3 - i - j;
+    // Vertex y from v0 and the edges (edge[2] runs v0 -> v1, edge[1] v2 -> v0; a = -dy).
+    const int64_t vy[3] = {t.y0, t.y0 - t.edge[2].a, t.y0 + t.edge[1].a};
+    const int upper = vy[j] < vy[i] ? i : j;  // edge i joins m and j, edge j joins m and i
+    const int lower = upper == i ? j : i;
+    side[0].template begin<S>(t.edge[upper], first_y);
+    opposite.template begin<S>(t.edge[two_left ? right[0] : left[0]], first_y);
+    // Rows with centre iy 2^S + 2^(S-1) < y_m: iy <= floor((y_m - 2^(S-1) - 1) / 2^S).
+    const int64_t last_above = (vy[m] - half - 1) >> S;  // floor: arithmetic shift
+    const int32_t above_end = last_above < row_last ? static_cast<int32_t>(last_above) : row_last;
+    ColumnBound<T>& l0 = two_left ? side[0] : opposite;
+    ColumnBound<T>& r0 = two_left ? opposite : side[0];
+    if (above_end >= row_first) {
+      rows(ThirdKind<ThirdBound::kNone>{}, l0, r0, l0, row_first, above_end);
+    }
+    int32_t below_first = above_end >= row_first ? above_end + 1 : row_first;
+    if (below_first <= row_last) {
+      const int64_t y = (int64_t{below_first} << S) + half;
+      side[1].template begin<S>(t.edge[lower], y);
+      ColumnBound<T>& l1 = two_left ? side[1] : opposite;
+      ColumnBound<T>& r1 = two_left ? opposite : side[1];
+      if (y == vy[m]) {  // the row through m: both edges of the side
+        if (two_left) {
+          rows(ThirdKind<ThirdBound::kLeft>{}, l1, r1, side[0], below_first, below_first);
+        } else {
+          rows(ThirdKind<ThirdBound::kRight>{}, l1, r1, side[0], below_first, below_first);
+        }
+        ++below_first;
+      }
+      if (below_first <= row_last) {
+        rows(ThirdKind<ThirdBound::kNone>{}, l1, r1, l1, below_first, row_last);
+      }
+    }
+  }
+}
+
+/// Two attributes of the unclamped path in one 64-bit word, hi 2^40 + lo 2^k, for 64-bit
+/// hosts: the word is affine in the pixel position like each value, so stepping it is
+/// exact modulo 2^64, and where both values are in range (hi < 2^24, lo 2^k < 2^40: a
+/// covered pixel's biased colour or D16 depth) it holds them side by side. Then one add
+/// steps two attributes and the pixel loop needs half the registers.
+struct PackedRamp {
+  uint64_t c;
+  uint64_t ddx;
+  uint64_t ddy;
+  static PackedRamp pack(const SpanStartRamp& hi, const SpanStartRamp& lo, int lo_shift) {
+    auto word = [lo_shift](int64_t h, int64_t l) {
+      return (static_cast<uint64_t>(h) << 40) + (static_cast<uint64_t>(l) << lo_shift);
+    };
+    return PackedRamp{word(hi.c, lo.c), word(hi.ddx, lo.ddx), word(hi.ddy, lo.ddy)};
+  }
+  uint64_t start(int32_t l, int32_t iy) const {
+    return c + ddx * static_cast<uint64_t>(l) + ddy * static_cast<uint64_t>(iy);
+  }
+};
+
+/// Span fill of the unclamped path on 64-bit hosts (D16 or no depth): red and green in one
+/// PackedRamp (r 2^40 + g 2^8), blue and depth in the other (b 2^40 + z). A channel is the
+/// top byte of its lane: r = word >> 56, g = low half >> 24; z is the low half >> 16.
+template <class Format, class Depth, bool kColourRamps>
+struct PackedSpans {
+  const RenderTarget<Format, Depth>& target;
+  PackedRamp rg;
+  PackedRamp bz;
+  /// Fills row iy's span [lo, hi]; returns the pixels written.
+  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
+    const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+    PlaneRows rows{};
+#pragma GCC unroll 3
+    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
+      rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
+    }
+    uint32_t written = 0;
+    uint64_t a = kColourRamps ? rg.start(lo, iy) : rg.c;
+    const uint64_t da = rg.ddx;
+    uint64_t b = bz.start(lo, iy);
+    const uint64_t db = bz.ddx;
+    if constexpr (Depth::kEnabled) {
+      typename Depth::value_type* depth_row =
+          target.depth + band_row * static_cast<uint32_t>(target.frame_width);
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        const uint32_t zi = static_cast<uint32_t>(b) >> 16;
+        if (zi < depth_row[ix]) {
+          depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+          Format::store(rows, ix, iy, static_cast<uint32_t>(a >> 56),
+                        static_cast<uint32_t>(a) >> 24, static_cast<uint32_t>(b >> 56));
+          ++written;
+        }
+        a += da;
+        b += db;
+      }
+    } else {
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        Format::store(rows, ix, iy, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
+                      static_cast<uint32_t>(b >> 56));
+        a += da;
+        b += db;
+      }
+      written = static_cast<uint32_t>(hi - lo + 1);
+    }
+    return written;
+  }
+};
+
+/// Span fill of the unclamped path where a 64-bit add costs two (32-bit cores) or depth
+/// does not fit a lane (D24): each channel its own uint32_t ramp, scaled by 2^8 so the
+/// channel is the top byte (one shift, no mask), and depth its own DepthInt ramp.
+template <class Format, class Depth, bool kColourRamps>
+struct ChannelSpans {
+  using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+  const RenderTarget<Format, Depth>& target;
+  uint32_t c[3];  ///< modulo 2^32, as every term of a colour start
+  uint32_t ddx[3];
+  uint32_t ddy[3];
+  DepthInt zc;
+  DepthInt zdx;
+  DepthInt zdy;
+  /// Fills row iy's span [lo, hi]; returns the pixels written.
+  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
+    const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+    PlaneRows rows{};
+#pragma GCC unroll 3
+    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
+      rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
+    }
+    uint32_t written = 0;
+    const uint32_t ulo = static_cast<uint32_t>(lo);
+    const uint32_t uiy = static_cast<uint32_t>(iy);
+    uint32_t r = c[0];
+    uint32_t g = c[1];
+    uint32_t b = c[2];
+    if constexpr (kColourRamps) {
+      r += ddx[0] * ulo + ddy[0] * uiy;
+      g += ddx[1] * ulo + ddy[1] * uiy;
+      b += ddx[2] * ulo + ddy[2] * uiy;
+    }
+    const uint32_t dr = kColourRamps ? ddx[0] : 0;
+    const uint32_t dg = kColourRamps ? ddx[1] : 0;
+    const uint32_t db = kColourRamps ? ddx[2] : 0;
+    if constexpr (Depth::kEnabled) {
+      typename Depth::value_type* depth_row =
+          target.depth + band_row * static_cast<uint32_t>(target.frame_width);
+      DepthInt z = zc + zdx * static_cast<DepthInt>(ulo) + zdy * static_cast<DepthInt>(uiy);
+      const DepthInt dz = zdx;
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        const uint32_t zi = static_cast<uint32_t>(z >> 16);
+        if (zi < depth_row[ix]) {
+          depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+          Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
+          ++written;
+        }
+        z += dz;
+        r += dr;
+        g += dg;
+        b += db;
+      }
+    } else {
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
+        r += dr;
+        g += dg;
+        b += db;
+      }
+      written = static_cast<uint32_t>(hi - lo + 1);
+    }
+    return written;
+  }
+};
+
 /// The scan loop of a triangle whose values never need clamping (checked once from its
 /// vertices), for affine colour and depth test LESS with writes (or no depth): per row the
 /// exact span from incrementally stepped column bounds and the four planes at its start;
-/// per pixel one compare, the store and four adds. Same bytes as the general loop. Returns
-/// false, having drawn nothing, when the triangle does not qualify.
+/// per pixel one compare, the store and the ramp adds. Same bytes as the general loop.
+/// Returns false, having drawn nothing, when the triangle does not qualify.
 template <int S, class Shading, class Format, class Depth>
 bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
@@ -473,130 +678,67 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
       }
     }
   }
-  int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
-  int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
+  const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
+  const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
   const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
   const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
-  const int64_t half = int64_t{1} << (S - 1);
-  // Classify the edges once: left (a > 0), right (a < 0), horizontal (a = 0, which only
-  // narrows the rows). A triangle of positive area has at least one left and one right edge.
-  int left[2] = {0, 0};
-  int right[2] = {0, 0};
-  int lefts = 0;
-  int rights = 0;
-  for (int k = 0; k < 3; ++k) {
-    const EdgeFunction& e = t.edge[k];
-    if (e.a > 0) {
-      left[lefts++] = k;
-    } else if (e.a < 0) {
-      right[rights++] = k;
-    } else {
-      const int64_t e0 = e.b * ((int64_t{row_first} << S) + half) + e.c - e.bias;
-      if (!narrow_rows_to_edge(e0, e.b * (int64_t{1} << S), &row_first, &row_last)) {
-        return true;  // no covered row: nothing drawn, nothing counted
-      }
-    }
-  }
   if (row_first > row_last) {
-    return true;
+    return true;  // nothing drawn, nothing counted
   }
-  const int64_t first_y = (int64_t{row_first} << S) + half;
-  constexpr int kRamps = (Depth::kEnabled ? 1 : 0) + (Shading::kInterpolatesColour ? 3 : 0);
-  constexpr int kColour0 = Depth::kEnabled ? 1 : 0;
-  SpanStartRamp ramp[kRamps > 0 ? kRamps : 1];
+  constexpr bool kColourRamps = Shading::kInterpolatesColour;
+  // Depth (zero when disabled), then the colour channels: interpolated ones as planes at
+  // their span starts, flat ones as constant ramps (biased Q.16 < 2^24).
+  SpanStartRamp ramp[4];
   if constexpr (Depth::kEnabled) {
     ramp[0].template begin<S>(t.z, t.x0, t.y0);
+  } else {
+    ramp[0] = SpanStartRamp{0, 0, 0};
   }
-  if constexpr (Shading::kInterpolatesColour) {
-#pragma GCC unroll 3
-    for (int c = 0; c < 3; ++c) {
-      ramp[kColour0 + c].template begin<S>(*shading.plane(c), t.x0, t.y0);
-    }
-  }
-  uint32_t constant[3] = {0, 0, 0};
 #pragma GCC unroll 3
   for (int c = 0; c < 3; ++c) {
-    // Flat colour biased by 1/2 as a Q.16 value < 2^24 (0 for interpolated colour).
-    constant[c] = static_cast<uint32_t>(shading.constant(c) + (int64_t{1} << 15));
+    if constexpr (kColourRamps) {
+      ramp[1 + c].template begin<S>(*shading.plane(c), t.x0, t.y0);
+    } else {
+      ramp[1 + c] = SpanStartRamp{shading.constant(c) + (int64_t{1} << 15), 0, 0};
+    }
   }
-  uint32_t fragments = 0;
-  uint32_t written = 0;
-  auto rows = [&](auto third_kind, ColumnBound& l, ColumnBound& r, ColumnBound& third,
-                  int32_t first, int32_t last) {
-    scan_rows_unclamped<S, decltype(third_kind)::kKind, kRamps>(target, l, r, third, ramp, constant,
-                                                                first, last, col_first, col_last,
-                                                                &fragments, &written);
-  };
-  // Where a 64-bit bound step is a few instructions (64-bit hosts), one loop over every row
+  // On 64-bit hosts a 64-bit bound step is a few instructions, and one loop over every row
   // with all three edges costs less than the split at the middle vertex's row (more loop
-  // entries per triangle); on 32-bit cores the third 64-bit step per row costs more. Both
+  // entries per triangle); on 32-bit cores the split lets every bound step be 32-bit. Both
   // give the same spans (the boards' golden hashes and the 32-bit builds' tests check it).
 #if UINTPTR_MAX > 0xFFFFFFFFu
-  constexpr bool kSplitAtMiddleVertex = false;
+  constexpr bool kWide = true;
 #else
-  constexpr bool kSplitAtMiddleVertex = true;
+  constexpr bool kWide = false;
 #endif
-  ColumnBound side[2];  // the two edges of one side (or one), then the opposite edge
-  ColumnBound opposite;
-  if (lefts + rights == 2) {  // a horizontal edge narrowed the rows: one left, one right
-    side[0].begin<S>(t.edge[left[0]], first_y);
-    opposite.begin<S>(t.edge[right[0]], first_y);
-    rows(ThirdKind<ThirdBound::kNone>{}, side[0], opposite, side[0], row_first, row_last);
-  } else if (!kSplitAtMiddleVertex) {  // every row takes all three edges
-    side[0].begin<S>(t.edge[left[0]], first_y);
-    opposite.begin<S>(t.edge[right[0]], first_y);
-    if (lefts == 2) {
-      side[1].begin<S>(t.edge[left[1]], first_y);
-      rows(ThirdKind<ThirdBound::kLeft>{}, side[0], opposite, side[1], row_first, row_last);
-    } else {
-      side[1].begin<S>(t.edge[right[1]], first_y);
-      rows(ThirdKind<ThirdBound::kRight>{}, side[0], opposite, side[1], row_first, row_last);
-    }
+  RasterStats counts;  // fragments and written
+  if constexpr (kWide && (!Depth::kEnabled || Depth::kMax <= 0xFFFFu)) {
+    const PackedSpans<Format, Depth, kColourRamps> spans{
+        target, PackedRamp::pack(ramp[1], ramp[2], 8), PackedRamp::pack(ramp[3], ramp[0], 0)};
+    walk_triangle_rows<S, false, int64_t>(t, row_first, row_last, col_first, col_last, spans,
+                                          counts);
   } else {
-    // Two edges on one side meet at the middle vertex m. On rows whose centre is above m
-    // only the upper one bounds the span, below m only the lower one: by convexity the
-    // other's line lies strictly outside there, where its integer edge value is >= 1 >=
-    // bias. The row through m itself, if any, takes both.
-    const bool two_left = lefts == 2;
-    const int i = two_left ? left[0] : right[0];
-    const int j = two_left ? left[1] : right[1];
-    const int m = 3 - i - j;
-    // Vertex y from v0 and the edges (edge[2] runs v0 -> v1, edge[1] v2 -> v0; a = -dy).
-    const int64_t vy[3] = {t.y0, t.y0 - t.edge[2].a, t.y0 + t.edge[1].a};
-    const int upper = vy[j] < vy[i] ? i : j;  // edge i joins m and j, edge j joins m and i
-    const int lower = upper == i ? j : i;
-    side[0].begin<S>(t.edge[upper], first_y);
-    opposite.begin<S>(t.edge[two_left ? right[0] : left[0]], first_y);
-    // Rows with centre iy 2^S + 2^(S-1) < y_m: iy <= floor((y_m - 2^(S-1) - 1) / 2^S).
-    const int64_t last_above = (vy[m] - half - 1) >> S;  // floor: arithmetic shift
-    const int32_t above_end = last_above < row_last ? static_cast<int32_t>(last_above) : row_last;
-    ColumnBound& l0 = two_left ? side[0] : opposite;
-    ColumnBound& r0 = two_left ? opposite : side[0];
-    if (above_end >= row_first) {
-      rows(ThirdKind<ThirdBound::kNone>{}, l0, r0, l0, row_first, above_end);
-    }
-    int32_t below_first = above_end >= row_first ? above_end + 1 : row_first;
-    if (below_first <= row_last) {
-      const int64_t y = (int64_t{below_first} << S) + half;
-      side[1].begin<S>(t.edge[lower], y);
-      ColumnBound& l1 = two_left ? side[1] : opposite;
-      ColumnBound& r1 = two_left ? opposite : side[1];
-      if (y == vy[m]) {  // the row through m: both edges of the side
-        if (two_left) {
-          rows(ThirdKind<ThirdBound::kLeft>{}, l1, r1, side[0], below_first, below_first);
-        } else {
-          rows(ThirdKind<ThirdBound::kRight>{}, l1, r1, side[0], below_first, below_first);
-        }
-        ++below_first;
-      }
-      if (below_first <= row_last) {
-        rows(ThirdKind<ThirdBound::kNone>{}, l1, r1, l1, below_first, row_last);
-      }
+    using DepthInt = typename ChannelSpans<Format, Depth, kColourRamps>::DepthInt;
+    auto u32 = [](int64_t v) { return static_cast<uint32_t>(v); };
+    const ChannelSpans<Format, Depth, kColourRamps> spans{
+        target,
+        {u32(ramp[1].c) << 8, u32(ramp[2].c) << 8, u32(ramp[3].c) << 8},
+        {u32(ramp[1].ddx) << 8, u32(ramp[2].ddx) << 8, u32(ramp[3].ddx) << 8},
+        {u32(ramp[1].ddy) << 8, u32(ramp[2].ddy) << 8, u32(ramp[3].ddy) << 8},
+        static_cast<DepthInt>(ramp[0].c),
+        static_cast<DepthInt>(ramp[0].ddx),
+        static_cast<DepthInt>(ramp[0].ddy)};
+    if constexpr (kWide) {
+      walk_triangle_rows<S, false, int64_t>(t, row_first, row_last, col_first, col_last, spans,
+                                            counts);
+    } else {
+      walk_triangle_rows<S, true, int32_t>(t, row_first, row_last, col_first, col_last, spans,
+                                           counts);
     }
   }
   if (stats != nullptr) {
-    stats->fragments += fragments;
-    stats->written += written;
+    stats->fragments += counts.fragments;
+    stats->written += counts.written;
   }
   return true;
 }
