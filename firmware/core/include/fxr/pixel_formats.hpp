@@ -76,6 +76,7 @@ inline constexpr Rgb565FieldTable kRgb565Field{};
 template <ByteOrder kOrder = ByteOrder::kNative, bool kDither = false>
 struct FormatRgb565 {
   static constexpr int kPlanes = 1;
+  static constexpr bool kRowInvariant = !kDither;  ///< a row's bytes do not depend on wy
   static constexpr bool kBigEndian = kOrder == ByteOrder::kBigEndian || !detail::kHostLittleEndian;
   static constexpr uint32_t row_bytes(int32_t width, int /*plane*/) {
     return 2u * static_cast<uint32_t>(width);
@@ -128,6 +129,7 @@ struct FormatRgb666 {
 /// RGB888: bytes R, G, B.
 struct FormatRgb888 {
   static constexpr int kPlanes = 1;
+  static constexpr bool kRowInvariant = true;
   static constexpr uint32_t row_bytes(int32_t width, int /*plane*/) {
     return 3u * static_cast<uint32_t>(width);
   }

@@ -59,27 +59,26 @@ struct RenderTarget {
 
 namespace detail {
 
-/// Copy n bytes in 8-byte words (the compiler turns each fixed-size copy into loads and
-/// stores, or byte moves where unaligned words are not allowed; never a libc call at -O2
-/// on x86-64), then the tail.
+/// Copy n bytes (distinct rows) in fixed-size blocks, which the compiler turns into
+/// loads and stores (16-byte vector moves on x86-64, word moves on a microcontroller, byte
+/// moves where unaligned words are not allowed; never a libc call at -O2 on x86-64), then
+/// the tail.
 inline void copy_bytes_wordwise(uint8_t* dst, const uint8_t* src, uint32_t n) {
   uint32_t i = 0;
-  for (; i + 32 <= n; i += 32) {  // four words per iteration: the loop overhead once
-    uint64_t w[4];
-    __builtin_memcpy(w, src + i, 32);
-    __builtin_memcpy(dst + i, w, 32);
+  for (; i + 64 <= n; i += 64) {  // 64 bytes per iteration: the loop overhead once
+    __builtin_memcpy(dst + i, src + i, 64);
   }
   for (; i + 8 <= n; i += 8) {
-    uint64_t w;
-    __builtin_memcpy(&w, src + i, 8);
-    __builtin_memcpy(dst + i, &w, 8);
+    __builtin_memcpy(dst + i, src + i, 8);
   }
   for (; i < n; ++i) {
     dst[i] = src[i];
   }
 }
 
-/// Set n values to v, four 16-bit or two 32-bit values per 8-byte store.
+/// Set n values to v, four 16-bit or two 32-bit values per 8-byte word, 32 bytes per
+/// fixed-size copy (two 16-byte vector stores on x86-64 and aarch64, word stores on a
+/// microcontroller; never a libc call), then the tail.
 template <typename T>
 void fill_values_wordwise(T* dst, uint32_t n, T v) {
   static_assert(8 % sizeof(T) == 0, "value size must divide 8");
@@ -90,12 +89,11 @@ void fill_values_wordwise(T* dst, uint32_t n, T v) {
   }
   uint64_t w;
   __builtin_memcpy(&w, pattern, 8);
+  const uint64_t block[4] = {w, w, w, w};
   uint32_t i = 0;
-  for (; i + 4 * kPerWord <= n; i += 4 * kPerWord) {  // four words per iteration
-    __builtin_memcpy(dst + i, &w, 8);
-    __builtin_memcpy(dst + i + kPerWord, &w, 8);
-    __builtin_memcpy(dst + i + 2 * kPerWord, &w, 8);
-    __builtin_memcpy(dst + i + 3 * kPerWord, &w, 8);
+  for (; i + 8 * kPerWord <= n; i += 8 * kPerWord) {  // two blocks per iteration
+    __builtin_memcpy(dst + i, block, 32);
+    __builtin_memcpy(dst + i + 4 * kPerWord, block, 32);
   }
   for (; i + kPerWord <= n; i += kPerWord) {
     __builtin_memcpy(dst + i, &w, 8);
@@ -105,26 +103,42 @@ void fill_values_wordwise(T* dst, uint32_t n, T v) {
   }
 }
 
+/// Rows after which a format's cleared band repeats: 8 (the dither matrix's period) unless
+/// the format declares kRowInvariant (every row of one colour holds the same bytes).
+template <class...>
+struct make_void {
+  using type = void;
+};
+template <class Format, class = void>
+struct clear_period {
+  static constexpr int32_t value = 8;
+};
+template <class Format>
+struct clear_period<Format, typename make_void<decltype(Format::kRowInvariant)>::type> {
+  static constexpr int32_t value = Format::kRowInvariant ? 1 : 8;
+};
+
 }  // namespace detail
 
 /// Fill the band with one colour (through the format, so dithering applies by position)
 /// and set every depth value to `depth_clear` (the far value kMax by default).
 /// How: a pixel's bytes depend on its window row only through the 8x8 dither matrix
-/// (wy & 7), so the band's first 8 rows are stored pixel by pixel through the format and
-/// every later row is a copy of the row 8 above it, in 8-byte words; depth is filled with
-/// 8-byte words holding 4 (D16) or 2 (D24) values. Cost: 8 rows of per-pixel stores, then
-/// about one load and one store per 8 bytes.
+/// (wy & 7), so the band's first 8 rows (1 for a format without dithering,
+/// clear_period) are stored pixel by pixel through the format and every later row is a
+/// copy of the row that many above it, in 8-byte words; depth is filled with 8-byte words
+/// holding 4 (D16) or 2 (D24) values. Cost: 8 rows (or 1) of per-pixel stores, then about
+/// one load and one store per 8 bytes (16 on 64-bit hosts).
 template <class Format, class Depth>
 void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
                   uint32_t depth_clear = Depth::kMax) {
   if (!t.valid()) {
     return;
   }
-  constexpr int32_t kDitherPeriod = 8;
+  constexpr int32_t kPeriod = detail::clear_period<Format>::value;
   for (int32_t row = 0; row < t.band_rows; ++row) {
     const PlaneRows rows = t.rows_at(row);
-    if (row >= kDitherPeriod) {
-      const PlaneRows above = t.rows_at(row - kDitherPeriod);
+    if (row >= kPeriod) {
+      const PlaneRows above = t.rows_at(row - kPeriod);
       for (int p = 0; p < Format::kPlanes; ++p) {
         detail::copy_bytes_wordwise(rows.row[p], above.row[p], Format::row_bytes(t.frame_width, p));
       }

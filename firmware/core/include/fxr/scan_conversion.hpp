@@ -244,6 +244,27 @@ bool scan_span_fast(const RasterState& state, const Shading& shading, const Attr
   return true;
 }
 
+/// q = floor(n / d), r = n - q d in [0, d) for 0 < d < 2^31. On 32-bit cores one 32-bit
+/// divide when n fits int32_t (a hardware instruction on M3/M4/M7); else, and on 64-bit
+/// hosts (one 64-bit divide), floor_divmod_pos.
+inline void floor_divmod_small(int64_t n, int32_t d, int64_t* q, int64_t* r) {
+#if UINTPTR_MAX <= 0xFFFFFFFFu
+  if (n >= -INT32_MAX && n <= INT32_MAX) {
+    const int32_t n32 = static_cast<int32_t>(n);
+    int32_t quotient = n32 / d;  // truncates toward zero; the remainder has the sign of n
+    int32_t rest = n32 - quotient * d;
+    if (rest < 0) {
+      --quotient;
+      rest += d;
+    }
+    *q = quotient;
+    *r = rest;
+    return;
+  }
+#endif
+  floor_divmod_pos(n, d, q, r);
+}
+
 /// One edge's column bound along the rows of a triangle: q = floor(e0 / d), r = e0 - q d
 /// for d = |a| 2^S, where e0 is E - bias at the centre of column 0 of the current row; a
 /// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r. A left
@@ -262,21 +283,32 @@ struct ColumnBound {
   T d;
   T dq;
   T dr;
+  /// The bound on the row whose centre is first_y. With 32-bit bounds E is evaluated at the
+  /// centre of column box_col (the first of the triangle's box), not column 0: there it is small
+  /// for all but large triangles, so the quotient usually takes one 32-bit divide; moving
+  /// it to column 0 is an exact shift of q by col0 (E changes by a 2^S = +-d per column).
   template <int S>
-  void begin(const EdgeFunction& e, int64_t first_y) {
+  void begin(const EdgeFunction& e, int64_t first_y, int32_t box_col) {
+    // 64-bit hosts divide in 64 bits anyway: they start from column 0 (no shift of q).
+    const int32_t col0 = sizeof(T) == 4 ? box_col : 0;
     const int64_t half = int64_t{1} << (S - 1);
-    const int64_t e0 = e.a * half + e.b * first_y + e.c - e.bias;
-    const int64_t de0 = e.b * (int64_t{1} << S);
-    const int64_t d64 = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);
+    // |a|, |b| <= 2^20 and both centres < 2^20 in the guard band: 32x32 -> 64-bit products.
+    const int64_t x0 = (int64_t{col0} << S) + half;
+    const int64_t e_col0 = int64_t{static_cast<int32_t>(e.a)} * static_cast<int32_t>(x0) +
+                           int64_t{static_cast<int32_t>(e.b)} * static_cast<int32_t>(first_y) +
+                           e.c - e.bias;
+    const int32_t a = static_cast<int32_t>(e.a);
+    const int32_t d32 = (a > 0 ? a : -a) * (1 << S);  // < 2^28
     int64_t q64 = 0;
     int64_t r64 = 0;
+    floor_divmod_small(e_col0, d32, &q64, &r64);
+    q64 += a > 0 ? -int64_t{col0} : int64_t{col0};
     int64_t dq64 = 0;
     int64_t dr64 = 0;
-    floor_divmod_pos(e0, d64, &q64, &r64);
-    floor_divmod_pos(de0, d64, &dq64, &dr64);
+    floor_divmod_small(int64_t{static_cast<int32_t>(e.b)} * (1 << S), d32, &dq64, &dr64);
     q = static_cast<T>(q64);
     r = static_cast<T>(r64);
-    d = static_cast<T>(d64);
+    d = static_cast<T>(d32);
     dq = static_cast<T>(dq64);
     dr = static_cast<T>(dr64);
   }
@@ -464,19 +496,19 @@ template <int S, bool kSplit, class T, class Span>
   ColumnBound<T> side[2];  // the two edges of one side (or one), then the opposite edge
   ColumnBound<T> opposite;
   if (lefts + rights == 2) {  // a horizontal edge narrowed the rows: one left, one right
-    side[0].template begin<S>(t.edge[left[0]], first_y);
-    opposite.template begin<S>(t.edge[right[0]], first_y);
+    side[0].template begin<S>(t.edge[left[0]], first_y, col_first);
+    opposite.template begin<S>(t.edge[right[0]], first_y, col_first);
     rows(ThirdKind<ThirdBound::kNone>{}, side[0], opposite, side[0], row_first, row_last);
     return;
   }
   if constexpr (!kSplit) {  // every row takes all three edges
-    side[0].template begin<S>(t.edge[left[0]], first_y);
-    opposite.template begin<S>(t.edge[right[0]], first_y);
+    side[0].template begin<S>(t.edge[left[0]], first_y, col_first);
+    opposite.template begin<S>(t.edge[right[0]], first_y, col_first);
     if (lefts == 2) {
-      side[1].template begin<S>(t.edge[left[1]], first_y);
+      side[1].template begin<S>(t.edge[left[1]], first_y, col_first);
       rows(ThirdKind<ThirdBound::kLeft>{}, side[0], opposite, side[1], row_first, row_last);
     } else {
-      side[1].template begin<S>(t.edge[right[1]], first_y);
+      side[1].template begin<S>(t.edge[right[1]], first_y, col_first);
       rows(ThirdKind<ThirdBound::kRight>{}, side[0], opposite, side[1], row_first, row_last);
     }
   } else {
@@ -492,8 +524,8 @@ template <int S, bool kSplit, class T, class Span>
     const int64_t vy[3] = {t.y0, t.y0 - t.edge[2].a, t.y0 + t.edge[1].a};
     const int upper = vy[j] < vy[i] ? i : j;  // edge i joins m and j, edge j joins m and i
     const int lower = upper == i ? j : i;
-    side[0].template begin<S>(t.edge[upper], first_y);
-    opposite.template begin<S>(t.edge[two_left ? right[0] : left[0]], first_y);
+    side[0].template begin<S>(t.edge[upper], first_y, col_first);
+    opposite.template begin<S>(t.edge[two_left ? right[0] : left[0]], first_y, col_first);
     // Rows with centre iy 2^S + 2^(S-1) < y_m: iy <= floor((y_m - 2^(S-1) - 1) / 2^S).
     const int64_t last_above = (vy[m] - half - 1) >> S;  // floor: arithmetic shift
     const int32_t above_end = last_above < row_last ? static_cast<int32_t>(last_above) : row_last;
@@ -505,7 +537,7 @@ template <int S, bool kSplit, class T, class Span>
     int32_t below_first = above_end >= row_first ? above_end + 1 : row_first;
     if (below_first <= row_last) {
       const int64_t y = (int64_t{below_first} << S) + half;
-      side[1].template begin<S>(t.edge[lower], y);
+      side[1].template begin<S>(t.edge[lower], y, col_first);
       ColumnBound<T>& l1 = two_left ? side[1] : opposite;
       ColumnBound<T>& r1 = two_left ? opposite : side[1];
       if (y == vy[m]) {  // the row through m: both edges of the side
