@@ -312,5 +312,89 @@ TEST(VertexStage, CachedLightingEqualsUncached) {
   EXPECT_GT(lit_channels, 40000) << "too few lit vertices to compare";
 }
 
+// --- normalization ----------------------------------------------------------------------------
+
+/// normalize_raw as the plain 64-bit arithmetic states it (the reference for the 32-bit
+/// squares and the reciprocal quotients).
+Unit3 normalize_by_64_bit_steps(int64_t x, int64_t y, int64_t z) {
+  const uint64_t mx = fxr::abs_u64(x) | fxr::abs_u64(y) | fxr::abs_u64(z);
+  if (mx == 0) {
+    return Unit3{0, 0, 0};
+  }
+  const int shift = 30 - fxr::bit_width_u64(mx);
+  auto scale = [shift](int64_t v) {
+    return shift >= 0 ? v * (int64_t{1} << shift) : fxr::shift_round(v, -shift);
+  };
+  const int64_t s[3] = {scale(x), scale(y), scale(z)};
+  const uint64_t len2 = static_cast<uint64_t>(s[0] * s[0]) + static_cast<uint64_t>(s[1] * s[1]) +
+                        static_cast<uint64_t>(s[2] * s[2]);
+  const int64_t len = static_cast<int64_t>(fxr::isqrt_round(len2));
+  if (len == 0) {
+    return Unit3{0, 0, 0};
+  }
+  return Unit3{static_cast<int32_t>(fxr::mul_div_round(s[0], fxr::kOneQ30, len)),
+               static_cast<int32_t>(fxr::mul_div_round(s[1], fxr::kOneQ30, len)),
+               static_cast<int32_t>(fxr::mul_div_round(s[2], fxr::kOneQ30, len))};
+}
+
+TEST(VertexStage, LengthQuotientEqualsTheRoundedDivide) {
+  Rng rng(906);
+  auto check = [](int32_t s, uint32_t d) {
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    const int64_t want = fxr::mul_div_round(s, fxr::kOneQ30, d);
+    ASSERT_EQ(fxr::detail::div_q30_by_length(s, inv), want) << "s " << s << " d " << d;
+  };
+  // The extremes of the domain (2^29 <= d < 2^32, |s| <= min(d, 2^30)) and ties, which
+  // need d >= 2^31: s 2^30 = (k + 1/2) d for d = 2^31, s odd, and d = 3 2^30, s = 3 odd.
+  const uint32_t edges_d[] = {uint32_t{1} << 29,
+                              (uint32_t{1} << 29) + 1,
+                              (uint32_t{1} << 30) - 1,
+                              uint32_t{1} << 30,
+                              (uint32_t{1} << 31) - 1,
+                              uint32_t{1} << 31,
+                              3u << 30,
+                              0xFFFFFFFFu};
+  for (const uint32_t d : edges_d) {
+    const int32_t top = static_cast<int32_t>(d < fxr::kOneQ30 ? d : uint32_t{fxr::kOneQ30});
+    for (const int32_t s : {0, 1, -1, 3, -3, 5, 9, -9, top, -top, top - 1, -(top - 1)}) {
+      check(s, d);
+    }
+  }
+  for (int i = 0; i < 200000; ++i) {
+    const uint32_t d = static_cast<uint32_t>(
+        rng.uniform(int64_t{1} << 29, rng.percent(80) ? (int64_t{1} << 31) : 0xFFFFFFFFll));
+    const int64_t top = d < fxr::kOneQ30 ? int64_t{d} : fxr::kOneQ30;
+    const int32_t s = static_cast<int32_t>(rng.percent(20) ? rng.uniform(-top, top)
+                                                           : rng.log_uniform(30, true) % (top + 1));
+    check(s, d);
+  }
+}
+
+TEST(VertexStage, NormalizationEqualsThe64BitSteps) {
+  Rng rng(907);
+  int checked = 0;
+  for (int i = 0; i < 100000; ++i) {
+    // Every width from tiny to the int64 range (the callers pass Q16.16 vectors, Q46 sums
+    // of the normal matrix, Q32.32 cross products), one component dominant now and then.
+    const int bits = static_cast<int>(rng.uniform(1, 62));
+    int64_t c[3] = {rng.log_uniform(bits, true), rng.log_uniform(bits, true),
+                    rng.log_uniform(bits, true)};
+    if (rng.percent(10)) {
+      c[rng.uniform(0, 2)] = rng.percent(50) ? (int64_t{1} << bits) - 1 : -(int64_t{1} << bits) + 1;
+    }
+    const Unit3 want = normalize_by_64_bit_steps(c[0], c[1], c[2]);
+    for (const Unit3& got : {fxr::normalize_raw(c[0], c[1], c[2]),
+                             fxr::detail::normalize_raw_by<false>(c[0], c[1], c[2]),
+                             fxr::detail::normalize_raw_by<true>(c[0], c[1], c[2])}) {
+      ASSERT_EQ(got.x, want.x) << "case " << i << " (" << c[0] << ", " << c[1] << ", " << c[2]
+                               << ")";
+      ASSERT_EQ(got.y, want.y) << "case " << i;
+      ASSERT_EQ(got.z, want.z) << "case " << i;
+    }
+    checked += want.x != 0 || want.y != 0 || want.z != 0 ? 1 : 0;
+  }
+  EXPECT_GT(checked, 90000) << "too few non-zero vectors";
+}
+
 }  // namespace
 }  // namespace fxr_test

@@ -96,40 +96,71 @@ constexpr int32_t dot_unit(const Unit3& a, const Unit3& b) {
   return saturate_to<int32_t>(shift_round(acc, 30));
 }
 
+namespace detail {
+
+/// round(s 2^30 / inv.d), ties away from zero, for |s| <= inv.d <= 2^32 - 1 and inv.d >= 2^29
+/// (normalize_raw's components over their length): the dividend |s| 2^30 is below d 2^32, so
+/// the quotient (<= 2^30) fits one 32-bit reciprocal step of the prepared divisor, inlined,
+/// instead of div_round_pos_invariant's general 64-bit quotient. The remainder of the
+/// normalized division is r 2^shift, so the rounding test r >= d - r reads the same on it.
+[[gnu::always_inline]] constexpr int32_t div_q30_by_length(int32_t s, const InvariantDivisor& inv) {
+  const uint32_t mag = s < 0 ? 0u - static_cast<uint32_t>(s) : static_cast<uint32_t>(s);
+  // d >= 2^29 gives shift <= 2: |s| 2^(30 + shift) <= 2^62, and its high word < dn.
+  const uint64_t n = static_cast<uint64_t>(mag) << (30 + inv.shift);
+  uint32_t r = 0;
+  uint32_t q =
+      divide_by_invariant_narrow(static_cast<uint32_t>(n >> 32), static_cast<uint32_t>(n), inv, &r);
+  q += r >= inv.dn - r ? 1u : 0u;  // q <= 2^30
+  return s < 0 ? -static_cast<int32_t>(q) : static_cast<int32_t>(q);
+}
+
+/// normalize_raw with the quotients as 64-bit divides (kInParts false) or as reciprocal
+/// steps of the prepared length (true, where detail::kDivideInParts): the same integers.
+template <bool kInParts>
+constexpr Unit3 normalize_raw_by(int64_t x, int64_t y, int64_t z) {
+  const uint64_t mx = abs_u64(x) | abs_u64(y) | abs_u64(z);
+  if (mx == 0) {
+    return Unit3{0, 0, 0};
+  }
+  const int shift = 30 - bit_width_u64(mx);  // after it, every |component| <= 2^30
+  // The scaled components fit int32 (rounding down a shift can reach 2^30, not beyond), so
+  // the squares are 32x32->64 products (one SMULL each on 32-bit cores).
+  auto scale = [shift](int64_t v) {
+    return static_cast<int32_t>(shift >= 0 ? v * (int64_t{1} << shift) : shift_round(v, -shift));
+  };
+  const int32_t sx = scale(x);
+  const int32_t sy = scale(y);
+  const int32_t sz = scale(z);
+  // Each square <= 2^60, the sum < 2^62.
+  const uint64_t len2 = static_cast<uint64_t>(int64_t{sx} * sx) +
+                        static_cast<uint64_t>(int64_t{sy} * sy) +
+                        static_cast<uint64_t>(int64_t{sz} * sz);
+  const int64_t len = static_cast<int64_t>(isqrt_round(len2));
+  if (len == 0) {
+    return Unit3{0, 0, 0};
+  }
+  // |s| <= 2^30, so s * 2^30 <= 2^60: mul_div_round's value with one divide each. In
+  // parts, len (2^29 <= len < 2^31, and len >= |s|) is prepared once for all three, each
+  // quotient one 32-bit reciprocal step.
+  if constexpr (kInParts) {
+    const InvariantDivisor inv = prepare_divisor(static_cast<uint32_t>(len));
+    return Unit3{div_q30_by_length(sx, inv), div_q30_by_length(sy, inv),
+                 div_q30_by_length(sz, inv)};
+  } else {
+    return Unit3{static_cast<int32_t>(div_round_pos(int64_t{sx} * kOneQ30, len)),
+                 static_cast<int32_t>(div_round_pos(int64_t{sy} * kOneQ30, len)),
+                 static_cast<int32_t>(div_round_pos(int64_t{sz} * kOneQ30, len))};
+  }
+}
+
+}  // namespace detail
+
 /// v / |v| as Q1.30 from any raw vector (components in any common fixed format).
 /// The vector is first scaled up by a power of two so the largest component has 30
 /// significant bits; then |v| = isqrt(sum of squares) (< 2^31.8) has relative error
 /// < 2^-30. A zero vector gives (0, 0, 0).
 constexpr Unit3 normalize_raw(int64_t x, int64_t y, int64_t z) {
-  const uint64_t mx = abs_u64(x) | abs_u64(y) | abs_u64(z);
-  if (mx == 0) {
-    return Unit3{0, 0, 0};
-  }
-  const int shift = 30 - bit_width_u64(mx);  // after it, every |component| < 2^30
-  auto scale = [shift](int64_t v) {
-    return shift >= 0 ? v * (int64_t{1} << shift) : shift_round(v, -shift);
-  };
-  const int64_t sx = scale(x);
-  const int64_t sy = scale(y);
-  const int64_t sz = scale(z);
-  // Each square < 2^60, the sum < 2^62.
-  const uint64_t len2 = static_cast<uint64_t>(sx * sx) + static_cast<uint64_t>(sy * sy) +
-                        static_cast<uint64_t>(sz * sz);
-  const int64_t len = static_cast<int64_t>(isqrt_round(len2));
-  if (len == 0) {
-    return Unit3{0, 0, 0};
-  }
-  // |s| < 2^30, so s * 2^30 < 2^60: mul_div_round's value with one divide each. Where
-  // 64-bit divides are done in 32-bit parts, len <= 2^31 is prepared once for all three.
-  if (detail::kDivideInParts) {
-    const detail::InvariantDivisor inv = detail::prepare_divisor(static_cast<uint32_t>(len));
-    return Unit3{static_cast<int32_t>(detail::div_round_pos_invariant(sx * kOneQ30, inv)),
-                 static_cast<int32_t>(detail::div_round_pos_invariant(sy * kOneQ30, inv)),
-                 static_cast<int32_t>(detail::div_round_pos_invariant(sz * kOneQ30, inv))};
-  }
-  return Unit3{static_cast<int32_t>(div_round_pos(sx * kOneQ30, len)),
-               static_cast<int32_t>(div_round_pos(sy * kOneQ30, len)),
-               static_cast<int32_t>(div_round_pos(sz * kOneQ30, len))};
+  return detail::normalize_raw_by<detail::kDivideInParts>(x, y, z);
 }
 
 constexpr Unit3 normalize(const Vec3& v) { return normalize_raw(v.x, v.y, v.z); }
