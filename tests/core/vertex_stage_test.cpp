@@ -396,5 +396,38 @@ TEST(VertexStage, NormalizationEqualsThe64BitSteps) {
   EXPECT_GT(checked, 90000) << "too few non-zero vectors";
 }
 
+// --- projection ---------------------------------------------------------------------------------
+
+TEST(VertexStage, DivideByWEqualsTheRoundedDivide) {
+  Rng rng(908);
+  auto check = [](int64_t n, int64_t d) {
+    const int64_t want = fxr::div_round_half_even(n, d);
+    ASSERT_EQ(fxr::detail::div_round_half_even_by_w<true>(n, d), want) << "n " << n << " d " << d;
+    ASSERT_EQ(fxr::detail::div_round_half_even_by_w<false>(n, d), want) << "n " << n << " d " << d;
+  };
+  // The narrow path's edge (|n| >> 32 just below and at d), ties of both parities, the
+  // extremes of w and of the numerators.
+  for (const int64_t d : {int64_t{1}, int64_t{2}, int64_t{3}, int64_t{65536}, int64_t{kI32Max},
+                          int64_t{kI32Max} - 1, int64_t{1} << 30}) {
+    for (const int64_t n :
+         {int64_t{0}, int64_t{1}, d / 2, d / 2 + 1, d + d / 2, 3 * d + d / 2, d * 4 + 2,
+          (d << 32) - 1, d << 32, (d << 32) + d / 2, (int64_t{1} << 62) - 1}) {
+      check(n, d);
+      check(-n, d);
+    }
+  }
+  for (int i = 0; i < 200000; ++i) {
+    const int64_t d = rng.percent(90) ? rng.log_uniform(31, false) | 1 : rng.uniform(1, 4);
+    int64_t n = rng.log_uniform(62, true);
+    if (rng.percent(30)) {  // a tie: (k + 1/2) d for even d
+      const int64_t even = d & ~int64_t{1};
+      n = even == 0 ? n : (rng.uniform(0, int64_t{1} << 30) * even + even / 2) * (n < 0 ? -1 : 1);
+      check(n, even == 0 ? 2 : even);
+      continue;
+    }
+    check(n, d);
+  }
+}
+
 }  // namespace
 }  // namespace fxr_test

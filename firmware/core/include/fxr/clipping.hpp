@@ -161,6 +161,30 @@ inline int clip_polygon(ClipVertex* poly, int count, uint16_t planes, const View
   return count < 3 ? 0 : count;
 }
 
+namespace detail {
+
+/// div_round_half_even(n, d) for 0 < d < 2^31 and |n| < 2^63. In 32-bit parts (kInParts,
+/// where 64-bit divides are library calls), a quotient below 2^32 (|n| >> 32 < d: every vertex
+/// inside the guard band or the clip volume) is one inlined narrow divide of the magnitude, rounded
+/// half to even and given the sign of n (ties to even is symmetric); other quotients take the
+/// general divide.
+template <bool kInParts = kDivideInParts>
+constexpr int64_t div_round_half_even_by_w(int64_t n, int64_t d) {
+  if constexpr (kInParts) {
+    const uint64_t mag = abs_u64(n);
+    const uint32_t ud = static_cast<uint32_t>(d);
+    if ((mag >> 32) < ud) {
+      uint32_t r = 0;
+      uint64_t q = divide_u64_by_u32_narrow(mag, ud, &r);
+      q += r > ud - r || (r == ud - r && (q & 1u) != 0) ? 1u : 0u;  // q <= 2^32
+      return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+    }
+  }
+  return div_round_half_even(n, d);
+}
+
+}  // namespace detail
+
 /// Perspective divide and viewport mapping: clip coordinates -> snapped screen position
 /// (S subpixel bits, y down) and window depth. X = round_even((x / w + 1) * width / 2 * 2^S),
 /// Y = round_even((1 - y / w) * height / 2 * 2^S), z_w = (z / w + 1) / 2. Requires w > 0.
@@ -170,11 +194,11 @@ constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp
   const int64_t w = v.w;
   RasterVertex out{};
   out.x = static_cast<int32_t>(
-      div_round_half_even((int64_t{v.x} + w) * (int64_t{vp.width} << (S - 1)), w));
+      detail::div_round_half_even_by_w((int64_t{v.x} + w) * (int64_t{vp.width} << (S - 1)), w));
   out.y = static_cast<int32_t>(
-      div_round_half_even((w - int64_t{v.y}) * (int64_t{vp.height} << (S - 1)), w));
-  out.z = WindowDepth::from_raw(
-      static_cast<int32_t>(div_round_half_even((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
+      detail::div_round_half_even_by_w((w - int64_t{v.y}) * (int64_t{vp.height} << (S - 1)), w));
+  out.z = WindowDepth::from_raw(static_cast<int32_t>(
+      detail::div_round_half_even_by_w((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
   auto channel = [](int32_t c) {
     return static_cast<ChannelQ8_8>(c < 0 ? 0 : c > 0xFFFF ? 0xFFFF : c);
   };
