@@ -8,6 +8,7 @@
 
 #include "fxr/clipping.hpp"
 #include "fxr/lighting.hpp"
+#include "fxr/mesh_pipeline.hpp"
 #include "fxr/transform.hpp"
 #include "raster_test_support.hpp"
 
@@ -427,6 +428,59 @@ TEST(VertexStage, DivideByWEqualsTheRoundedDivide) {
     }
     check(n, d);
   }
+}
+
+// --- the mesh loop's early cull ---------------------------------------------------------------
+
+TEST(VertexStage, SnappedCullEqualsThe64BitArea) {
+  Rng rng(909);
+  constexpr int kS = fxr::kDefaultSubpixelBits;
+  constexpr int32_t kLimit = fxr::kGuardBandPx << kS;
+  // Coordinates at the guard band's edges (inside and just outside), small triangles and
+  // anything in between, so zero, positive and negative areas all occur.
+  auto coordinate = [&rng]() -> int32_t {
+    switch (rng.uniform(0, 3)) {
+      case 0:
+        return static_cast<int32_t>(rng.percent(50) ? kLimit - 1 - rng.uniform(0, 2)
+                                                    : -kLimit + rng.uniform(0, 2));
+      case 1:
+        return static_cast<int32_t>(rng.uniform(-4, 4));
+      case 2:
+        return static_cast<int32_t>(rng.percent(50) ? kLimit : -kLimit - 1);
+      default:
+        return static_cast<int32_t>(rng.uniform(-kLimit, kLimit - 1));
+    }
+  };
+  int dropped = 0;
+  int kept = 0;
+  for (int i = 0; i < 200000; ++i) {
+    fxr::RasterVertex v[3] = {};
+    for (fxr::RasterVertex& p : v) {
+      p.x = coordinate();
+      p.y = coordinate();
+    }
+    if (rng.percent(10)) {
+      v[2] = v[rng.uniform(0, 1)];  // a zero area
+    }
+    const auto cull = static_cast<fxr::CullMode>(rng.uniform(0, 2));
+    bool inside = true;
+    for (const fxr::RasterVertex& p : v) {
+      inside = inside && p.x >= -kLimit && p.x < kLimit && p.y >= -kLimit && p.y < kLimit;
+    }
+    const int64_t area2 = (int64_t{v[1].x} - v[0].x) * (int64_t{v[2].y} - v[0].y) -
+                          (int64_t{v[2].x} - v[0].x) * (int64_t{v[1].y} - v[0].y);
+    const bool culled =
+        (cull == fxr::CullMode::kCw && area2 > 0) || (cull == fxr::CullMode::kCcw && area2 < 0);
+    const bool want = inside && (area2 == 0 || culled);
+    fxr::RasterStats stats;
+    const bool got = fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &stats);
+    ASSERT_EQ(got, want) << "case " << i << " area2 " << area2;
+    ASSERT_EQ(stats.degenerate, want && area2 == 0 ? 1u : 0u) << "case " << i;
+    ASSERT_EQ(stats.culled, want && area2 != 0 ? 1u : 0u) << "case " << i;
+    (want ? dropped : kept) += 1;
+  }
+  EXPECT_GT(dropped, 10000) << "kept " << kept;
+  EXPECT_GT(kept, 20000) << "dropped " << dropped;
 }
 
 }  // namespace

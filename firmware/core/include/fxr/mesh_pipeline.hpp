@@ -228,8 +228,14 @@ inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, con
   if (!inside_guard_band<S>(a) || !inside_guard_band<S>(b) || !inside_guard_band<S>(c)) {
     return false;  // setup refuses it; the caller clips
   }
-  const int64_t area2 =
-      (int64_t{b.x} - a.x) * (int64_t{c.y} - a.y) - (int64_t{c.x} - a.x) * (int64_t{b.y} - a.y);
+  // Inside the guard band |x|, |y| < 2048 * 2^S, so each difference fits int32 and each
+  // product is one 32x32->64 multiply (SMULL), the same value as setup_triangle's.
+  static_assert(S <= 18, "guard-band differences must fit int32");
+  const int32_t abx = b.x - a.x;
+  const int32_t aby = b.y - a.y;
+  const int32_t acx = c.x - a.x;
+  const int32_t acy = c.y - a.y;
+  const int64_t area2 = int64_t{abx} * acy - int64_t{acx} * aby;
   const bool culled = (cull == CullMode::kCw && area2 > 0) || (cull == CullMode::kCcw && area2 < 0);
   if (area2 != 0 && !culled) {
     return false;
@@ -300,11 +306,16 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   if (!target.valid()) {
     return;  // every triangle would be refused before setup, and counted nowhere
   }
-  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
-    const uint16_t i0 = mesh.indices[3 * t];
-    const uint16_t i1 = mesh.indices[3 * t + 1];
-    const uint16_t i2 = mesh.indices[3 * t + 2];
-    if (i0 >= mesh.vertex_count || i1 >= mesh.vertex_count || i2 >= mesh.vertex_count) {
+  // Held in locals: the stores through stats and the target could alias the mesh view, so
+  // its fields would be reloaded for every triangle.
+  const uint16_t* const indices = mesh.indices;
+  const uint32_t vertex_count = mesh.vertex_count;
+  const uint32_t triangle_count = mesh.triangle_count;
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    const uint16_t i0 = indices[3 * t];
+    const uint16_t i1 = indices[3 * t + 1];
+    const uint16_t i2 = indices[3 * t + 2];
+    if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) {
       continue;  // an index out of range draws nothing (importers reject such meshes)
     }
     const ShadedVertex& a = shaded[i0];
