@@ -76,13 +76,22 @@ void shade_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
   const Vec3 view{view4.x, view4.y, view4.z};
   const Vec4 clip = setup.perspective ? perspective_transform_point(draw.projection, view)
                                       : mat4_transform_point(draw.projection, view);
-  const Unit3 n = transform_normal(setup.normal_matrix, mesh.normals[i]);
+  // Stored field by field: the normal goes straight to its place, no ClipVertex temporary.
+  ClipVertex& cv = sv.clip;
+  cv.normal = transform_normal(setup.normal_matrix, mesh.normals[i]);
   ChannelQ8_8 colour[3] = {65280, 65280, 65280};
   if (setup.lit && draw.shade == ShadeModel::kGouraud) {
-    light_vertex(*draw.lighting, *draw.material, view, n, colour, &setup.cache);
+    light_vertex(*draw.lighting, *draw.material, view, cv.normal, colour, &setup.cache);
   }
-  sv.clip = ClipVertex{clip.x, clip.y, clip.z, clip.w, colour[0], colour[1], colour[2], n, view};
-  sv.outcode = clip_outcode(sv.clip, vp);
+  cv.x = clip.x;
+  cv.y = clip.y;
+  cv.z = clip.z;
+  cv.w = clip.w;
+  cv.r = colour[0];
+  cv.g = colour[1];
+  cv.b = colour[2];
+  cv.view = view;
+  sv.outcode = clip_outcode(cv, vp);
   sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_to_screen<S>(sv.clip, vp)
                                                                  : RasterVertex{};
 }
