@@ -164,10 +164,10 @@ inline int clip_polygon(ClipVertex* poly, int count, uint16_t planes, const View
 namespace detail {
 
 /// div_round_half_even(n, d) for 0 < d < 2^31 and |n| < 2^63. In 32-bit parts (kInParts,
-/// where 64-bit divides are library calls), a quotient below 2^32 (|n| >> 32 < d: every vertex
-/// inside the guard band or the clip volume) is one inlined narrow divide of the magnitude, rounded
-/// half to even and given the sign of n (ties to even is symmetric); other quotients take the
-/// general divide.
+/// where 64-bit divides are library calls), a quotient below 2^32 (|n| >> 32 < d: every
+/// vertex inside the guard band or the clip volume) is one narrow divide of the magnitude
+/// (no 64-bit quotient, no call), rounded half to even and given the sign of n (ties to even
+/// is symmetric); other quotients take the general divide.
 template <bool kInParts = kDivideInParts>
 constexpr int64_t div_round_half_even_by_w(int64_t n, int64_t d) {
   if constexpr (kInParts) {
