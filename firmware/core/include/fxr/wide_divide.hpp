@@ -142,9 +142,11 @@ constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31}
 [[gnu::always_inline]] constexpr uint32_t divide_by_invariant_narrow(uint32_t u1, uint32_t u0,
                                                                      const InvariantDivisor& inv,
                                                                      uint32_t* rem) {
-  // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes.
-  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + ((static_cast<uint64_t>(u1) << 32) | u0);
-  uint32_t q = static_cast<uint32_t>(p >> 32) + 1u;
+  // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes. v u1 + u0
+  // <= (2^32 - 1)^2 + 2^32 - 1 < 2^64 is one multiply-accumulate (UMLAL); u1 then joins the
+  // high word, where the sum wraps modulo 2^32.
+  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + u0;
+  uint32_t q = static_cast<uint32_t>(p >> 32) + u1 + 1u;
   const uint32_t q_low = static_cast<uint32_t>(p);
   uint32_t r = u0 - q * inv.dn;  // modulo 2^32
   if (r > q_low) {
@@ -180,6 +182,32 @@ constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31}
   const uint32_t q_lo = divide_by_invariant_narrow(w1, w0, inv, &r);
   *rem = r >> s;
   return (static_cast<uint64_t>(q_hi) << 32) | q_lo;
+}
+
+/// The wide case of quotient_by_invariant (a quotient of 2^32 or more, e.g. a sliver's
+/// gradient): rare, so kept out of line.
+[[gnu::noinline]] constexpr uint64_t quotient_by_invariant_wide(uint64_t n,
+                                                                const InvariantDivisor& inv) {
+  uint64_t rem = 0;
+  return divmod_u64_invariant(n, inv, &rem);
+}
+
+/// n / inv.d for every 64-bit n, without the remainder. When the quotient fits in 32 bits
+/// (n >> 32 < d, the common case), n << shift has two words and one reciprocal step gives it
+/// (about 20 instructions on Cortex-M4); else quotient_by_invariant_wide.
+[[gnu::always_inline]] constexpr uint64_t quotient_by_invariant(uint64_t n,
+                                                                const InvariantDivisor& inv) {
+  const uint32_t n_hi = static_cast<uint32_t>(n >> 32);
+  if (n_hi >= inv.d) {
+    return quotient_by_invariant_wide(n, inv);
+  }
+  const int s = inv.shift;
+  const uint32_t n_lo = static_cast<uint32_t>(n);
+  // n < d 2^32, so n << s < dn 2^32: its top word u1 < dn, as the step requires.
+  // (x >> 1) >> (31 - s) is x >> (32 - s), also for s = 0.
+  const uint32_t u1 = (n_hi << s) | ((n_lo >> 1) >> (31 - s));
+  uint32_t rem = 0;
+  return divide_by_invariant_narrow(u1, n_lo << s, inv, &rem);
 }
 
 }  // namespace detail

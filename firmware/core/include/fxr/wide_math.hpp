@@ -110,14 +110,22 @@ constexpr int64_t mul_div_round_magnitude(uint64_t ua, uint64_t ub, uint64_t ud,
 
 namespace detail {
 
+/// |n| + floor(d / 2) for d > 0: its floor quotient by d is |n| / d rounded half up, since
+/// the remainder r of |n| carries over exactly when r >= d - floor(d / 2) = ceil(d / 2), i.e.
+/// 2r >= d. Rounding this way needs no remainder. |n| < 2^62 and d < 2^63: no overflow.
+constexpr uint64_t half_up_numerator(int64_t n, uint64_t d) { return abs_u64(n) + (d >> 1); }
+
+/// The magnitude q <= 2^63 with the sign of a negative or non-negative numerator.
+constexpr int64_t with_sign_of(uint64_t q, bool negative) {
+  return negative ? static_cast<int64_t>(uint64_t{0} - q) : static_cast<int64_t>(q);
+}
+
 /// div_round_pos's value (d > 0, |n| < 2^62) from the magnitudes: |n| / d rounded half up,
 /// then the sign of n. One divmod_u64_in_parts.
 constexpr int64_t div_round_pos_in_parts(int64_t n, int64_t d) {
   const uint64_t ud = static_cast<uint64_t>(d);
   uint64_t r = 0;
-  uint64_t q = divmod_u64_in_parts(abs_u64(n), ud, &r);
-  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  return with_sign_of(divmod_u64_in_parts(half_up_numerator(n, ud), ud, &r), n < 0);
 }
 
 /// div_round_half_even's value (d > 0, |n| < 2^63) from the magnitudes: ties to even is
@@ -129,16 +137,14 @@ constexpr int64_t div_round_half_even_in_parts(int64_t n, int64_t d) {
   if (r > ud - r || (r == ud - r && (q & 1u) != 0)) {
     q += 1;  // r > 0 needs d >= 2, so q <= |n| / 2 < 2^62
   }
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  return with_sign_of(q, n < 0);
 }
 
-/// div_round_pos_in_parts's value (|n| < 2^62) for the prepared divisor inv.d.
-constexpr int64_t div_round_pos_invariant(int64_t n, const InvariantDivisor& inv) {
-  const uint64_t ud = inv.d;
-  uint64_t r = 0;
-  uint64_t q = divmod_u64_invariant(abs_u64(n), inv, &r);
-  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+/// div_round_pos_in_parts's value (|n| < 2^62) for the prepared divisor inv.d: one
+/// reciprocal step when the quotient fits in 32 bits (quotient_by_invariant).
+[[gnu::always_inline]] constexpr int64_t div_round_pos_invariant(int64_t n,
+                                                                 const InvariantDivisor& inv) {
+  return with_sign_of(quotient_by_invariant(half_up_numerator(n, inv.d), inv), n < 0);
 }
 
 }  // namespace detail
