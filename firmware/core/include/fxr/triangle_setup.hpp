@@ -113,19 +113,24 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 #endif
 }
 
+/// The edge through (xj, yj) and (xk, yk), inside the guard band: the differences fit in 21
+/// bits and each product of c in 40, so the arithmetic is 32-bit but for two 32x32->64
+/// multiplies (one each on a 32-bit core, where int64 products take three).
 [[gnu::always_inline]] inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk,
                                                      int32_t yk) {
-  const int64_t dx = int64_t{xk} - xj;
-  const int64_t dy = int64_t{yk} - yj;
+  const int32_t dx = xk - xj;
+  const int32_t dy = yk - yj;
   // E(X, Y) = dx * (Y - yj) - dy * (X - xj); > 0 on the interior side for area2 > 0.
   EdgeFunction e{};
   e.a = -dy;
   e.b = dx;
-  e.c = dy * xj - dx * yj;
+  e.c = int64_t{dy} * xj - int64_t{dx} * yj;
   // Top edge: horizontal with the interior below (dx > 0). Left edge: interior to the
   // right, i.e. E grows with X (dy < 0).
   // bias = not top-left, without branches (an edge is set up three times a triangle).
-  e.bias = static_cast<int64_t>((dy > 0) | ((dy == 0) & (dx <= 0)));
+  const bool rising = dy > 0;
+  const bool flat_leftward = (dy == 0) & (dx <= 0);
+  e.bias = static_cast<int64_t>(rising | flat_leftward);
   return e;
 }
 
@@ -155,20 +160,41 @@ template <int S>
   return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
 }
 
-/// round(num * 2^S / area2): one divide when |num * 2^S| < 2^62 (every colour and depth
-/// plane of a triangle inside the guard band but the steepest), whose quotient is then below
-/// 2^62 already (area2 >= 1); else steep_gradient's exact 128-bit path. Both give
-/// mul_div_round's value.
+/// round(num * 2^S / area2) for |num| < 2^(62-S): one divide, whose quotient is then below
+/// 2^62 already (area2 >= 1); by the prepared reciprocal where kDivideInParts.
+template <int S>
+[[gnu::always_inline]] inline int64_t plane_gradient_in_range(int64_t num,
+                                                              const AreaDivisor& area) {
+  const int64_t n = num * (int64_t{1} << S);
+  // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
+  return kDivideInParts && area.prepared ? div_round_pos_invariant(n, area.inv)
+                                         : div_round_pos(n, area.area2);
+}
+
+/// round(num * 2^S / area2): plane_gradient_in_range when |num * 2^S| < 2^62 (every colour
+/// and depth plane of a triangle inside the guard band but the steepest), else
+/// steep_gradient's exact 128-bit path. Both give mul_div_round's value.
 template <int S>
 [[gnu::always_inline]] inline int64_t plane_gradient(int64_t num, const AreaDivisor& area) {
   constexpr int64_t kFast = int64_t{1} << (62 - S);
   if (num > -kFast && num < kFast) {
-    const int64_t n = num * (int64_t{1} << S);
-    // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
-    return kDivideInParts && area.prepared ? div_round_pos_invariant(n, area.inv)
-                                           : div_round_pos(n, area.area2);
+    return plane_gradient_in_range<S>(num, area);
   }
   return steep_gradient<S>(num, area.area2);
+}
+
+/// The plane's `direct` flag from its gradients. Direct evaluation multiplies a gradient by a
+/// distance < 2^(12+S) subpixels: with |gradient| < 2^40 the two products stay < 2^60 and
+/// their sum < 2^61.
+[[gnu::always_inline]] inline bool direct_gradients(int64_t ddx, int64_t ddy) {
+  // -2^40 < g < 2^40 as one unsigned compare: g + 2^40 - 1 in [0, 2^41 - 1).
+  constexpr uint64_t kDirectLimit = uint64_t{1} << 40;
+  auto small = [](int64_t g) {
+    return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
+  };
+  const bool ddx_small = small(ddx);
+  const bool ddy_small = small(ddy);
+  return ddx_small && ddy_small;
 }
 
 template <int S>
@@ -185,16 +211,31 @@ template <int S>
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
   p.ddx = plane_gradient<S>(p.d1 * e1.a + p.d2 * e2.a, area);
   p.ddy = plane_gradient<S>(p.d1 * e1.b + p.d2 * e2.b, area);
-  // Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels: with
-  // |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
-  // -2^40 < g < 2^40 as one unsigned compare: g + 2^40 - 1 in [0, 2^41 - 1).
-  constexpr uint64_t kDirectLimit = uint64_t{1} << 40;
-  auto small = [](int64_t g) {
-    return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
-  };
-  const bool ddx_small = small(p.ddx);
-  const bool ddy_small = small(p.ddy);
-  p.direct = ddx_small && ddy_small;
+  p.direct = direct_gradients(p.ddx, p.ddy);
+  return p;
+}
+
+/// make_plane for values below 2^24 (a colour channel in Q8.16): the differences fit in 25
+/// bits and the edge coefficients in 21 (guard band), so the gradient numerators are two
+/// 32x32->64 multiply-accumulates, |num| < 2^46 < 2^(62-S): always in range.
+template <int S>
+[[gnu::always_inline]] inline AttributePlane make_colour_plane(int32_t a0, int32_t a1, int32_t a2,
+                                                               const EdgeFunction& e1,
+                                                               const EdgeFunction& e2,
+                                                               const AreaDivisor& area) {
+  const int32_t d1 = a1 - a0;
+  const int32_t d2 = a2 - a0;
+  const auto e1a = static_cast<int32_t>(e1.a);
+  const auto e1b = static_cast<int32_t>(e1.b);
+  const auto e2a = static_cast<int32_t>(e2.a);
+  const auto e2b = static_cast<int32_t>(e2.b);
+  AttributePlane p;  // every member is set below
+  p.at_v0 = a0;
+  p.d1 = d1;
+  p.d2 = d2;
+  p.ddx = plane_gradient_in_range<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
+  p.ddy = plane_gradient_in_range<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
+  p.direct = direct_gradients(p.ddx, p.ddy);
   return p;
 }
 
@@ -288,13 +329,13 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   const EdgeFunction& e2 = t.edge[2];
   const detail::AreaDivisor area = detail::prepare_area_divisor(t.area2);
   t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
-  // Colour Q8.8 -> Q8.16.
-  t.r = detail::make_plane<S>(int64_t{v0.r} << 8, int64_t{v1.r} << 8, int64_t{v2.r} << 8, e1, e2,
-                              area);
-  t.g = detail::make_plane<S>(int64_t{v0.g} << 8, int64_t{v1.g} << 8, int64_t{v2.g} << 8, e1, e2,
-                              area);
-  t.b = detail::make_plane<S>(int64_t{v0.b} << 8, int64_t{v1.b} << 8, int64_t{v2.b} << 8, e1, e2,
-                              area);
+  // Colour Q8.8 -> Q8.16 (< 2^24).
+  t.r = detail::make_colour_plane<S>(int32_t{v0.r} << 8, int32_t{v1.r} << 8, int32_t{v2.r} << 8,
+                                     e1, e2, area);
+  t.g = detail::make_colour_plane<S>(int32_t{v0.g} << 8, int32_t{v1.g} << 8, int32_t{v2.g} << 8,
+                                     e1, e2, area);
+  t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8,
+                                     e1, e2, area);
   return TriangleResult::kDrawn;
 }
 
