@@ -282,8 +282,9 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
       !detail::inside_guard_band<S>(in2)) {
     return TriangleResult::kOutsideGuardBand;
   }
-  const int64_t area2 = (int64_t{in1.x} - in0.x) * (int64_t{in2.y} - in0.y) -
-                        (int64_t{in2.x} - in0.x) * (int64_t{in1.y} - in0.y);
+  // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products.
+  const int64_t area2 = int64_t{in1.x - in0.x} * (in2.y - in0.y) -
+                        int64_t{in2.x - in0.x} * (in1.y - in0.y);
   if (area2 == 0) {
     return TriangleResult::kDegenerate;
   }
