@@ -256,6 +256,108 @@ TEST(WideDivide, InvariantDivisorRandom) {
   }
 }
 
+/// How far the reciprocal step's first candidate for (u1 2^32 + u0) / dn (u1 < dn) is above
+/// the true quotient: +1 when the first correction applies, -1 when the rare second one does,
+/// 0 when neither. Models the method from its definition (not the header's code).
+int invariant_step_excess(uint32_t u1, uint32_t u0, const fxr::detail::InvariantDivisor& inv) {
+  const uint64_t p = uint64_t{inv.v} * u1 + u0;  // < 2^64
+  const uint32_t candidate = static_cast<uint32_t>(p >> 32) + u1 + 1u;
+  const uint64_t want = ((uint64_t{u1} << 32) | u0) / inv.dn;  // < 2^32 since u1 < dn
+  return static_cast<int32_t>(candidate - static_cast<uint32_t>(want));
+}
+
+/// Checks quotient_by_invariant(n) against `/`, and the two-word step divide_by_invariant_narrow
+/// on n << shift against `/` and `%` when the quotient fits in 32 bits.
+bool quotient_matches(uint64_t n, const fxr::detail::InvariantDivisor& inv) {
+  const uint64_t q = fxr::detail::quotient_by_invariant(n, inv);
+  bool ok = q == n / inv.d;
+  uint32_t step_q = 0;
+  uint32_t step_r = 0;
+  if ((n >> 32) < inv.d) {
+    const uint64_t nn = n << inv.shift;  // no bit lost: n < d 2^32
+    step_q = fxr::detail::divide_by_invariant_narrow(static_cast<uint32_t>(nn >> 32),
+                                                     static_cast<uint32_t>(nn), inv, &step_r);
+    ok = ok && step_q == nn / inv.dn && step_r == nn % inv.dn;
+  }
+  if (ok) {
+    return true;
+  }
+  ADD_FAILURE() << "quotient_by_invariant(" << n << ", " << inv.d << ") = " << q << ", step "
+                << step_q << " rem " << step_r << ", expected " << n / inv.d << " rem " << n % inv.d
+                << " (reciprocal " << inv.v << ")";
+  return false;
+}
+
+TEST(WideDivide, QuotientByInvariantAtTheOneStepBoundary) {
+  for (const uint32_t d : edge_divisors()) {
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    const uint64_t dd = d;
+    // Quotients 2^32 - 1 (the last one-step value) and 2^32 (the first wide one) with
+    // remainders 0, 1 and d - 1, and their neighbours; then small and the largest numerators.
+    std::vector<uint64_t> numerators = {0, 1, dd - 1, dd, kU64Max};
+    for (const uint64_t q : {kU32Max - 1, kU32Max, kU32Max + 1}) {
+      if (q > kU64Max / dd || q * dd > kU64Max - (dd - 1)) {
+        continue;  // q d + d - 1 would not fit in 64 bits
+      }
+      for (const uint64_t r : {uint64_t{0}, uint64_t{1}, dd / 2, dd - 1}) {
+        if (r < dd) {
+          numerators.push_back(q * dd + r);
+        }
+      }
+    }
+    for (const uint64_t n : numerators) {
+      ASSERT_TRUE(quotient_matches(n, inv));
+    }
+  }
+}
+
+TEST(WideDivide, QuotientByInvariantRandomReachesBothCorrections) {
+  Rng rng(97);
+  int excess_seen[3] = {0, 0, 0};  // candidates 1 below, equal to, 1 above the quotient
+  for (int i = 0; i < 20000; ++i) {
+    const int width = static_cast<int>(rng.uniform(1, 32));
+    const uint32_t d =
+        static_cast<uint32_t>((rng.bits() >> (64 - width)) | (uint64_t{1} << (width - 1)));
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    for (int k = 0; k < 25; ++k) {
+      // Mostly one-step numerators (n < d 2^32), some wide ones.
+      const uint64_t n = k % 5 == 0 ? random_width_u64(rng) : rng.bits() % (uint64_t{d} << 32);
+      ASSERT_TRUE(quotient_matches(n, inv));
+      if ((n >> 32) < d) {
+        const uint64_t nn = n << inv.shift;
+        const int excess =
+            invariant_step_excess(static_cast<uint32_t>(nn >> 32), static_cast<uint32_t>(nn), inv);
+        ASSERT_TRUE(excess >= -1 && excess <= 1) << "n = " << n << ", d = " << d;
+        ++excess_seen[excess + 1];
+      }
+    }
+  }
+  EXPECT_GT(excess_seen[0], 0) << "the second correction was never needed";
+  EXPECT_GT(excess_seen[1], 0);
+  EXPECT_GT(excess_seen[2], 0) << "the first correction was never needed";
+}
+
+TEST(WideDivide, DivRoundPosInvariantAroundThe32BitQuotient) {
+  // Rounded quotients 2^32 - 1 and 2^32 sit on both sides of the one-step test, which looks at
+  // |n| + floor(d / 2): remainders just below, at and above the tie move the result across it.
+  for (const uint32_t d : edge_divisors()) {
+    if (d > (uint32_t{1} << 29)) {
+      continue;  // keeps |n| < 2^62
+    }
+    const fxr::detail::InvariantDivisor inv = fxr::detail::prepare_divisor(d);
+    const int64_t dd = d;
+    for (const int64_t q : {int64_t{kU32Max} - 1, int64_t{kU32Max}, int64_t{kU32Max} + 1}) {
+      for (const int64_t r : {int64_t{0}, (dd - 1) / 2, dd / 2, (dd + 1) / 2, dd - 1}) {
+        for (const int64_t sign : {int64_t{1}, int64_t{-1}}) {
+          const int64_t n = sign * (q * dd + r);
+          ASSERT_EQ(fxr::detail::div_round_pos_invariant(n, inv), reference_div_round_pos(n, dd))
+              << "n = " << n << ", d = " << d;
+        }
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The signed wrappers, against the int64 formulas the core uses where a 64-bit divide is
 // cheap (64-bit hosts): truncating `/` and `%` and a fix-up.

@@ -283,8 +283,8 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
     return TriangleResult::kOutsideGuardBand;
   }
   // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products.
-  const int64_t area2 = int64_t{in1.x - in0.x} * (in2.y - in0.y) -
-                        int64_t{in2.x - in0.x} * (in1.y - in0.y);
+  const int64_t area2 =
+      int64_t{in1.x - in0.x} * (in2.y - in0.y) - int64_t{in2.x - in0.x} * (in1.y - in0.y);
   if (area2 == 0) {
     return TriangleResult::kDegenerate;
   }
@@ -331,12 +331,12 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   const detail::AreaDivisor area = detail::prepare_area_divisor(t.area2);
   t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16 (< 2^24).
-  t.r = detail::make_colour_plane<S>(int32_t{v0.r} << 8, int32_t{v1.r} << 8, int32_t{v2.r} << 8,
-                                     e1, e2, area);
-  t.g = detail::make_colour_plane<S>(int32_t{v0.g} << 8, int32_t{v1.g} << 8, int32_t{v2.g} << 8,
-                                     e1, e2, area);
-  t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8,
-                                     e1, e2, area);
+  t.r = detail::make_colour_plane<S>(int32_t{v0.r} << 8, int32_t{v1.r} << 8, int32_t{v2.r} << 8, e1,
+                                     e2, area);
+  t.g = detail::make_colour_plane<S>(int32_t{v0.g} << 8, int32_t{v1.g} << 8, int32_t{v2.g} << 8, e1,
+                                     e2, area);
+  t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8, e1,
+                                     e2, area);
   return TriangleResult::kDrawn;
 }
 
