@@ -358,6 +358,87 @@ TEST(WideDivide, DivRoundPosInvariantAroundThe32BitQuotient) {
   }
 }
 
+/// Checks div_round_scaled_in_limit(num, prepare_scaled_divisor<K>(d)) against
+/// reference_div_round_pos(num 2^K, d) for |num| 2^K < 2^62 below the limit, and that the limit
+/// is exact: the rounded quotient of |num| = limit - 1 fits in 32 bits, that of limit does not.
+template <int K>
+bool scaled_matches(int64_t num, uint32_t d) {
+  const fxr::detail::ScaledInvariantDivisor sd = fxr::detail::prepare_scaled_divisor<K>(d);
+  const uint64_t mag = fxr::abs_u64(num);
+  if (mag >= sd.limit) {
+    ADD_FAILURE() << "num = " << num << " is not below the limit " << sd.limit << ", d = " << d;
+    return false;
+  }
+  const int64_t got = fxr::detail::div_round_scaled_in_limit(num, sd);
+  const int64_t want = reference_div_round_pos(num * (int64_t{1} << K), d);
+  if (got == want) {
+    return true;
+  }
+  ADD_FAILURE() << "div_round_scaled_in_limit<" << K << ">(" << num << ", " << d << ") = " << got
+                << ", expected " << want << " (limit " << sd.limit << ", t " << sd.t << ")";
+  return false;
+}
+
+/// The largest |num| below the limit whose num 2^K stays under 2^62 (div_round_pos's range).
+template <int K>
+uint64_t largest_scaled_numerator(const fxr::detail::ScaledInvariantDivisor& sd) {
+  const uint64_t range = (uint64_t{1} << (62 - K)) - 1;
+  return sd.limit - 1 < range ? sd.limit - 1 : range;
+}
+
+template <int K>
+void check_scaled_edges() {
+  for (const uint32_t d : edge_divisors()) {
+    const fxr::detail::ScaledInvariantDivisor sd = fxr::detail::prepare_scaled_divisor<K>(d);
+    if (K + __builtin_clz(d) >= 32) {
+      EXPECT_EQ(sd.limit, 0u) << "d = " << d << ": t >= 32 must leave the one-step path unused";
+      continue;
+    }
+    // The limit is exact: (limit - 1) 2^K + floor(d / 2) < d 2^32 <= limit 2^K + floor(d / 2).
+    const uint64_t h = d / 2;
+    EXPECT_LT((sd.limit - 1) * (uint64_t{1} << K) + h, uint64_t{d} << 32) << "d = " << d;
+    EXPECT_GE(sd.limit * (uint64_t{1} << K) + h, uint64_t{d} << 32) << "d = " << d;
+    const uint64_t top = largest_scaled_numerator<K>(sd);
+    for (const uint64_t m :
+         {uint64_t{0}, uint64_t{1}, uint64_t{d} / 2, uint64_t{d} - 1, uint64_t{d}, top - 1, top}) {
+      if (m > top) {
+        continue;
+      }
+      ASSERT_TRUE(scaled_matches<K>(static_cast<int64_t>(m), d));
+      ASSERT_TRUE(scaled_matches<K>(-static_cast<int64_t>(m), d));
+    }
+  }
+}
+
+TEST(WideDivide, ScaledDivisorEdgeCases) {
+  check_scaled_edges<4>();
+  check_scaled_edges<8>();
+}
+
+TEST(WideDivide, ScaledDivisorRandom) {
+  Rng rng(98);
+  for (int i = 0; i < 4000; ++i) {
+    const int width = static_cast<int>(rng.uniform(24, 32));  // t = 8 + clz(d) < 32
+    const uint32_t d =
+        static_cast<uint32_t>((rng.bits() >> (64 - width)) | (uint64_t{1} << (width - 1)));
+    const fxr::detail::ScaledInvariantDivisor sd = fxr::detail::prepare_scaled_divisor<8>(d);
+    const uint64_t top = largest_scaled_numerator<8>(sd);
+    for (int k = 0; k < 25; ++k) {
+      const uint64_t mag = (k % 2 == 0 ? rng.bits() : random_width_u64(rng)) % (top + 1);
+      const int64_t num = rng.coin() ? -static_cast<int64_t>(mag) : static_cast<int64_t>(mag);
+      ASSERT_TRUE(scaled_matches<8>(num, d));
+      // An exact tie, num 2^8 = q dt + dt / 2, needs dt / 2 to be a multiple of 2^8.
+      const uint32_t dt = (d & ~uint32_t{511}) | 512u;
+      const uint64_t q = (mag << 8) / dt;  // mag 2^8 < 2^62
+      const uint64_t tie = (q * dt + dt / 2) / 256;
+      if (tie <= largest_scaled_numerator<8>(fxr::detail::prepare_scaled_divisor<8>(dt))) {
+        ASSERT_TRUE(scaled_matches<8>(static_cast<int64_t>(tie), dt));
+        ASSERT_TRUE(scaled_matches<8>(-static_cast<int64_t>(tie), dt));
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The signed wrappers, against the int64 formulas the core uses where a 64-bit divide is
 // cheap (64-bit hosts): truncating `/` and `%` and a fix-up.

@@ -136,19 +136,20 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
 
 /// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts
 /// and area2 < 2^32 (every triangle but the largest), prepared once for the eight gradient
-/// divides of a triangle's four planes (wide_divide.hpp, InvariantDivisor).
+/// divides of a triangle's four planes (wide_divide.hpp, ScaledInvariantDivisor with k = S).
 struct AreaDivisor {
   int64_t area2;  ///< > 0
-  bool prepared;  ///< inv is valid
-  InvariantDivisor inv;
+  bool prepared;  ///< scaled is valid; else its limit is 0
+  ScaledInvariantDivisor scaled;
 };
 
+template <int S>
 inline AreaDivisor prepare_area_divisor(int64_t area2) {
   // Built field by field: a zero-initialized aggregate costs a memset call at -Os.
   const bool prepared = kDivideInParts && area2 <= int64_t{0xFFFFFFFF};
-  return AreaDivisor{
-      area2, prepared,
-      prepared ? prepare_divisor(static_cast<uint32_t>(area2)) : kInvariantDivisorOne};
+  return AreaDivisor{area2, prepared,
+                     prepared ? prepare_scaled_divisor<S>(static_cast<uint32_t>(area2))
+                              : ScaledInvariantDivisor{kInvariantDivisorOne, 0, 0, 31}};
 }
 
 /// mul_div_round(num, 2^S, area2) clamped to +-2^62 for the steep planes make_plane's one
@@ -160,15 +161,26 @@ template <int S>
   return g > kGradientLimit ? kGradientLimit : g < -kGradientLimit ? -kGradientLimit : g;
 }
 
+/// plane_gradient_in_range's value where the reciprocal's one step does not apply (a gradient
+/// of 2^32 or more, a tiny or an unprepared area): kept out of line, it is rare.
+template <int S>
+[[gnu::noinline]] int64_t gradient_beyond_limit(int64_t num, const AreaDivisor& area) {
+  const int64_t n = num * (int64_t{1} << S);
+  return area.prepared ? div_round_pos_invariant(n, area.scaled.inv) : div_round_pos(n, area.area2);
+}
+
 /// round(num * 2^S / area2) for |num| < 2^(62-S): one divide, whose quotient is then below
-/// 2^62 already (area2 >= 1); by the prepared reciprocal where kDivideInParts.
+/// 2^62 already (area2 >= 1). Where kDivideInParts, one reciprocal step when the quotient
+/// fits in 32 bits (|num| below the prepared limit), else gradient_beyond_limit.
 template <int S>
 [[gnu::always_inline]] inline int64_t plane_gradient_in_range(int64_t num,
                                                               const AreaDivisor& area) {
-  const int64_t n = num * (int64_t{1} << S);
   // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
-  return kDivideInParts && area.prepared ? div_round_pos_invariant(n, area.inv)
-                                         : div_round_pos(n, area.area2);
+  if (kDivideInParts) {
+    return abs_u64(num) < area.scaled.limit ? div_round_scaled_in_limit(num, area.scaled)
+                                            : gradient_beyond_limit<S>(num, area);
+  }
+  return div_round_pos(num * (int64_t{1} << S), area.area2);
 }
 
 /// round(num * 2^S / area2): plane_gradient_in_range when |num * 2^S| < 2^62 (every colour
@@ -328,7 +340,7 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   };
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
-  const detail::AreaDivisor area = detail::prepare_area_divisor(t.area2);
+  const detail::AreaDivisor area = detail::prepare_area_divisor<S>(t.area2);
   t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16 (< 2^24).
   t.r = detail::make_colour_plane<S>(int32_t{v0.r} << 8, int32_t{v1.r} << 8, int32_t{v2.r} << 8, e1,
@@ -346,7 +358,7 @@ template <int S>
 inline AttributePlane make_attribute_plane(const TriangleSetup& t, int64_t a0, int64_t a1,
                                            int64_t a2) {
   return detail::make_plane<S>(a0, t.swapped ? a2 : a1, t.swapped ? a1 : a2, t.edge[1], t.edge[2],
-                               detail::prepare_area_divisor(t.area2));
+                               detail::prepare_area_divisor<S>(t.area2));
 }
 
 }  // namespace fxr

@@ -137,6 +137,30 @@ constexpr InvariantDivisor prepare_divisor(uint32_t d) {
 /// prepare_divisor(1), for callers that need an InvariantDivisor value they will not use.
 constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31};
 
+/// A divisor 0 < d < 2^32 prepared for round(num 2^k / d) with a fixed k in [1, 31] (the
+/// gradients' divide: k = S, triangle_setup.hpp). Rounding half up adds h = floor(d / 2) to
+/// |num| 2^k (see half_up_numerator), and the normalized numerator (|num| 2^k + h) << shift is
+/// |num| << t plus `half_shifted`, t = k + shift: one 64-bit shift by t < 32 instead of the
+/// scaling and normalizing shifts. The quotient fits in 32 bits exactly when |num| < `limit`
+/// (0 when t >= 32, d < 2^(32-k), so no numerator takes the one-step path then).
+struct ScaledInvariantDivisor {
+  InvariantDivisor inv;
+  uint64_t half_shifted;  ///< floor(d / 2) << shift, < 2^63
+  uint64_t limit;         ///< floor((d 2^32 - h - 1) / 2^k) + 1, or 0
+  int t;                  ///< k + shift when below 32
+};
+
+template <int K>
+constexpr ScaledInvariantDivisor prepare_scaled_divisor(uint32_t d) {
+  static_assert(K >= 1 && K <= 31, "the scale 2^K must be in [2, 2^31]");
+  const InvariantDivisor inv = prepare_divisor(d);
+  const uint64_t h = d >> 1;
+  const int t = K + inv.shift;
+  // |num| 2^K + h < d 2^32 <=> |num| 2^K <= d 2^32 - h - 1 (>= 2^32 - 1 > 0).
+  const uint64_t limit = t < 32 ? (((uint64_t{d} << 32) - h - 1) >> K) + 1 : 0;
+  return ScaledInvariantDivisor{inv, h << inv.shift, limit, t < 32 ? t : 31};
+}
+
 /// (u1 2^32 + u0) / dn for u1 < dn (a 32-bit quotient); *rem receives the remainder. The
 /// reciprocal's product gives a candidate quotient that is exact or one too large or small.
 [[gnu::always_inline]] constexpr uint32_t divide_by_invariant_narrow(uint32_t u1, uint32_t u0,

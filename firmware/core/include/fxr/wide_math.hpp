@@ -147,6 +147,23 @@ constexpr int64_t div_round_half_even_in_parts(int64_t n, int64_t d) {
   return with_sign_of(quotient_by_invariant(half_up_numerator(n, inv.d), inv), n < 0);
 }
 
+/// div_round_pos(num 2^K, sd.inv.d) for |num| < sd.limit (then the rounded quotient is below
+/// 2^32): one shift, one add and one reciprocal step, no normalization (ScaledInvariantDivisor).
+[[gnu::always_inline]] constexpr int64_t div_round_scaled_in_limit(
+    int64_t num, const ScaledInvariantDivisor& sd) {
+  const uint64_t mag = abs_u64(num);
+  const int t = sd.t;  // 1 <= t <= 31: neither shift below is by 32
+  const uint32_t mag_lo = static_cast<uint32_t>(mag);
+  const uint32_t mag_hi = static_cast<uint32_t>(mag >> 32);
+  // (|num| 2^K + h) << shift < dn 2^32 < 2^64, since |num| < limit.
+  const uint64_t u =
+      ((uint64_t{(mag_hi << t) | (mag_lo >> (32 - t))} << 32) | (mag_lo << t)) + sd.half_shifted;
+  uint32_t rem = 0;
+  const uint32_t q = divide_by_invariant_narrow(static_cast<uint32_t>(u >> 32),
+                                                static_cast<uint32_t>(u), sd.inv, &rem);
+  return with_sign_of(q, num < 0);
+}
+
 }  // namespace detail
 
 /// round(a * b / d), ties away from zero, saturated to the int64 range. Exact for every
