@@ -137,14 +137,40 @@ constexpr InvariantDivisor prepare_divisor(uint32_t d) {
 /// prepare_divisor(1), for callers that need an InvariantDivisor value they will not use.
 constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31};
 
+/// A divisor 0 < d < 2^32 prepared for round(num 2^k / d) with a fixed k in [1, 31] (the
+/// gradients' divide: k = S, triangle_setup.hpp). Rounding half up adds h = floor(d / 2) to
+/// |num| 2^k (see half_up_numerator), and the normalized numerator (|num| 2^k + h) << shift is
+/// |num| << t plus `half_shifted`, t = k + shift: one 64-bit shift by t < 32 instead of the
+/// scaling and normalizing shifts. The quotient fits in 32 bits exactly when |num| < `limit`
+/// (0 when t >= 32, d < 2^(32-k), so no numerator takes the one-step path then).
+struct ScaledInvariantDivisor {
+  InvariantDivisor inv;
+  uint64_t half_shifted;  ///< floor(d / 2) << shift, < 2^63
+  uint64_t limit;         ///< floor((d 2^32 - h - 1) / 2^k) + 1, or 0
+  int t;                  ///< k + shift when below 32
+};
+
+template <int K>
+constexpr ScaledInvariantDivisor prepare_scaled_divisor(uint32_t d) {
+  static_assert(K >= 1 && K <= 31, "the scale 2^K must be in [2, 2^31]");
+  const InvariantDivisor inv = prepare_divisor(d);
+  const uint64_t h = d >> 1;
+  const int t = K + inv.shift;
+  // |num| 2^K + h < d 2^32 <=> |num| 2^K <= d 2^32 - h - 1 (>= 2^32 - 1 > 0).
+  const uint64_t limit = t < 32 ? (((uint64_t{d} << 32) - h - 1) >> K) + 1 : 0;
+  return ScaledInvariantDivisor{inv, h << inv.shift, limit, t < 32 ? t : 31};
+}
+
 /// (u1 2^32 + u0) / dn for u1 < dn (a 32-bit quotient); *rem receives the remainder. The
 /// reciprocal's product gives a candidate quotient that is exact or one too large or small.
 [[gnu::always_inline]] constexpr uint32_t divide_by_invariant_narrow(uint32_t u1, uint32_t u0,
                                                                      const InvariantDivisor& inv,
                                                                      uint32_t* rem) {
-  // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes.
-  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + ((static_cast<uint64_t>(u1) << 32) | u0);
-  uint32_t q = static_cast<uint32_t>(p >> 32) + 1u;
+  // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes. v u1 + u0
+  // <= (2^32 - 1)^2 + 2^32 - 1 < 2^64 is one multiply-accumulate (UMLAL); u1 then joins the
+  // high word, where the sum wraps modulo 2^32.
+  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + u0;
+  uint32_t q = static_cast<uint32_t>(p >> 32) + u1 + 1u;
   const uint32_t q_low = static_cast<uint32_t>(p);
   uint32_t r = u0 - q * inv.dn;  // modulo 2^32
   if (r > q_low) {
@@ -180,6 +206,32 @@ constexpr InvariantDivisor kInvariantDivisorOne{1, 0x80000000u, 0xFFFFFFFFu, 31}
   const uint32_t q_lo = divide_by_invariant_narrow(w1, w0, inv, &r);
   *rem = r >> s;
   return (static_cast<uint64_t>(q_hi) << 32) | q_lo;
+}
+
+/// The wide case of quotient_by_invariant (a quotient of 2^32 or more, e.g. a sliver's
+/// gradient): rare, so kept out of line.
+[[gnu::noinline]] constexpr uint64_t quotient_by_invariant_wide(uint64_t n,
+                                                                const InvariantDivisor& inv) {
+  uint64_t rem = 0;
+  return divmod_u64_invariant(n, inv, &rem);
+}
+
+/// n / inv.d for every 64-bit n, without the remainder. When the quotient fits in 32 bits
+/// (n >> 32 < d, the common case), n << shift has two words and one reciprocal step gives it
+/// (about 20 instructions on Cortex-M4); else quotient_by_invariant_wide.
+[[gnu::always_inline]] constexpr uint64_t quotient_by_invariant(uint64_t n,
+                                                                const InvariantDivisor& inv) {
+  const uint32_t n_hi = static_cast<uint32_t>(n >> 32);
+  if (n_hi >= inv.d) {
+    return quotient_by_invariant_wide(n, inv);
+  }
+  const int s = inv.shift;
+  const uint32_t n_lo = static_cast<uint32_t>(n);
+  // n < d 2^32, so n << s < dn 2^32: its top word u1 < dn, as the step requires.
+  // (x >> 1) >> (31 - s) is x >> (32 - s), also for s = 0.
+  const uint32_t u1 = (n_hi << s) | ((n_lo >> 1) >> (31 - s));
+  uint32_t rem = 0;
+  return divide_by_invariant_narrow(u1, n_lo << s, inv, &rem);
 }
 
 }  // namespace detail

@@ -110,14 +110,22 @@ constexpr int64_t mul_div_round_magnitude(uint64_t ua, uint64_t ub, uint64_t ud,
 
 namespace detail {
 
+/// |n| + floor(d / 2) for d > 0: its floor quotient by d is |n| / d rounded half up, since
+/// the remainder r of |n| carries over exactly when r >= d - floor(d / 2) = ceil(d / 2), i.e.
+/// 2r >= d. Rounding this way needs no remainder. |n| < 2^62 and d < 2^63: no overflow.
+constexpr uint64_t half_up_numerator(int64_t n, uint64_t d) { return abs_u64(n) + (d >> 1); }
+
+/// The magnitude q <= 2^63 with the sign of a negative or non-negative numerator.
+constexpr int64_t with_sign_of(uint64_t q, bool negative) {
+  return negative ? static_cast<int64_t>(uint64_t{0} - q) : static_cast<int64_t>(q);
+}
+
 /// div_round_pos's value (d > 0, |n| < 2^62) from the magnitudes: |n| / d rounded half up,
 /// then the sign of n. One divmod_u64_in_parts.
 constexpr int64_t div_round_pos_in_parts(int64_t n, int64_t d) {
   const uint64_t ud = static_cast<uint64_t>(d);
   uint64_t r = 0;
-  uint64_t q = divmod_u64_in_parts(abs_u64(n), ud, &r);
-  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  return with_sign_of(divmod_u64_in_parts(half_up_numerator(n, ud), ud, &r), n < 0);
 }
 
 /// div_round_half_even's value (d > 0, |n| < 2^63) from the magnitudes: ties to even is
@@ -129,16 +137,31 @@ constexpr int64_t div_round_half_even_in_parts(int64_t n, int64_t d) {
   if (r > ud - r || (r == ud - r && (q & 1u) != 0)) {
     q += 1;  // r > 0 needs d >= 2, so q <= |n| / 2 < 2^62
   }
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  return with_sign_of(q, n < 0);
 }
 
-/// div_round_pos_in_parts's value (|n| < 2^62) for the prepared divisor inv.d.
-constexpr int64_t div_round_pos_invariant(int64_t n, const InvariantDivisor& inv) {
-  const uint64_t ud = inv.d;
-  uint64_t r = 0;
-  uint64_t q = divmod_u64_invariant(abs_u64(n), inv, &r);
-  q += r >= ud - r ? 1u : 0u;  // q <= 2^62: the sign change below cannot overflow
-  return n < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+/// div_round_pos_in_parts's value (|n| < 2^62) for the prepared divisor inv.d: one
+/// reciprocal step when the quotient fits in 32 bits (quotient_by_invariant).
+[[gnu::always_inline]] constexpr int64_t div_round_pos_invariant(int64_t n,
+                                                                 const InvariantDivisor& inv) {
+  return with_sign_of(quotient_by_invariant(half_up_numerator(n, inv.d), inv), n < 0);
+}
+
+/// div_round_pos(num 2^K, sd.inv.d) for |num| < sd.limit (then the rounded quotient is below
+/// 2^32): one shift, one add and one reciprocal step, no normalization (ScaledInvariantDivisor).
+[[gnu::always_inline]] constexpr int64_t div_round_scaled_in_limit(
+    int64_t num, const ScaledInvariantDivisor& sd) {
+  const uint64_t mag = abs_u64(num);
+  const int t = sd.t;  // 1 <= t <= 31: neither shift below is by 32
+  const uint32_t mag_lo = static_cast<uint32_t>(mag);
+  const uint32_t mag_hi = static_cast<uint32_t>(mag >> 32);
+  // (|num| 2^K + h) << shift < dn 2^32 < 2^64, since |num| < limit.
+  const uint64_t u =
+      ((uint64_t{(mag_hi << t) | (mag_lo >> (32 - t))} << 32) | (mag_lo << t)) + sd.half_shifted;
+  uint32_t rem = 0;
+  const uint32_t q = divide_by_invariant_narrow(static_cast<uint32_t>(u >> 32),
+                                                static_cast<uint32_t>(u), sd.inv, &rem);
+  return with_sign_of(q, num < 0);
 }
 
 }  // namespace detail
