@@ -575,6 +575,19 @@ struct PackedRamp {
   }
 };
 
+/// The plane starts of band row `band_row` of a valid target (no plane is null, so no test
+/// per plane as in RenderTarget::rows_at).
+template <class Format, class Depth>
+[[gnu::always_inline]] inline PlaneRows valid_rows_at(const RenderTarget<Format, Depth>& target,
+                                                      uint32_t band_row) {
+  PlaneRows rows{};
+#pragma GCC unroll 3
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
+  }
+  return rows;
+}
+
 /// Span fill of the unclamped path on 64-bit hosts (D16 or no depth): red and green in one
 /// PackedRamp (r 2^40 + g 2^8), blue and depth in the other (b 2^40 + z). A channel is the
 /// top byte of its lane: r = word >> 56, g = low half >> 24; z is the low half >> 16.
@@ -586,11 +599,7 @@ struct PackedSpans {
   /// Fills row iy's span [lo, hi]; returns the pixels written.
   [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
-    PlaneRows rows{};
-#pragma GCC unroll 3
-    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
-      rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
-    }
+    const PlaneRows rows = valid_rows_at(target, band_row);
     uint32_t written = 0;
     uint64_t a = kColourRamps ? rg.start(lo, iy) : rg.c;
     const uint64_t da = rg.ddx;
@@ -639,11 +648,7 @@ struct ChannelSpans {
   /// Fills row iy's span [lo, hi]; returns the pixels written.
   [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
-    PlaneRows rows{};
-#pragma GCC unroll 3
-    for (int p = 0; p < Format::kPlanes; ++p) {  // the target is valid: no plane is null
-      rows.row[p] = target.plane[p] + band_row * target.plane_stride[p];
-    }
+    const PlaneRows rows = valid_rows_at(target, band_row);
     uint32_t written = 0;
     const uint32_t ulo = static_cast<uint32_t>(lo);
     const uint32_t uiy = static_cast<uint32_t>(iy);
