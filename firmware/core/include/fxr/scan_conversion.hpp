@@ -331,8 +331,8 @@ struct ColumnBound {
 ///   k = (ddx + ddy) 2^(S-1) - ddx x0 - ddy y0 + 2^(S-1),
 /// the same integer as evaluate_attribute, and an empty row costs nothing. With |gradient| <
 /// 2^40, coordinates in the guard band and columns and rows < 2^11, each term is < 2^60.
-/// The scan keeps colour and D16 depth modulo 2^32 (a covered pixel's value lies in [0,
-/// 2^32)), so a span start is two 32-bit multiply-adds there (start<uint32_t>).
+/// The span fills keep colour and D16 depth modulo 2^32 or 2^64 (a covered pixel's value
+/// lies in [0, 2^32)), so a span start is two multiply-adds (ChannelSpans, PackedRamp).
 ///
 /// No member initializers: begin() sets every member, and zeroing the four ramps of each
 /// triangle first is a memset on a microcontroller.
@@ -347,12 +347,6 @@ struct SpanStartRamp {
     c = p.at_v0 + (int64_t{1} << 15) + (k >> S);  // >> is floor (arithmetic shift)
     ddx = p.ddx;
     ddy = p.ddy;
-  }
-  /// value(l, iy) modulo 2^bits(T), T unsigned: exact when the value fits T.
-  template <class T>
-  T start(int32_t l, int32_t iy) const {
-    return static_cast<T>(static_cast<T>(c) + static_cast<T>(ddx) * static_cast<T>(l) +
-                          static_cast<T>(ddy) * static_cast<T>(iy));
   }
 };
 
@@ -411,17 +405,12 @@ enum class ThirdBound { kNone, kLeft, kRight };
 /// classified once: `left` bounds the first column, `right` the last, `third` (kLeft or
 /// kRight) too, so a row is at most two maxima, two minima and three bound steps, with no
 /// test of the edge kinds. Each bound is on row_first on entry and is stepped past
-/// row_last. The bounds and counts are kept in locals for the loop (registers, not memory
-/// behind the references).
+/// row_last. The counts are kept in locals for the loop and added to `counts` at the end.
 template <ThirdBound kThird, class T, class Span>
-[[gnu::always_inline]] inline void walk_rows(ColumnBound<T>& left_bound,
-                                             ColumnBound<T>& right_bound,
-                                             ColumnBound<T>& third_bound, int32_t row_first,
+[[gnu::always_inline]] inline void walk_rows(ColumnBound<T>& left, ColumnBound<T>& right,
+                                             ColumnBound<T>& third, int32_t row_first,
                                              int32_t row_last, T col_first, T col_last,
                                              const Span& span, RasterStats& counts) {
-  ColumnBound<T>& left = left_bound;
-  ColumnBound<T>& right = right_bound;
-  ColumnBound<T>& third = third_bound;
   uint32_t fragments = 0;
   uint32_t written = 0;
   for (int32_t iy = row_first; iy <= row_last; ++iy) {
