@@ -281,6 +281,148 @@ TEST(BandedMesh, ShadingModelsAndCullModesEqualTheFullFrame) {
   }
 }
 
+/// The full-frame pipeline by hand in bands of `band_rows`: the vertex stage eager
+/// (shade_vertices) or lazy (place_vertices, finished by draw_shaded_mesh); `vertices` gets
+/// the vertex stage's output after the last band.
+FrameBytes render_stage(const scene::FixedScene& fixed, uint32_t frame, int32_t band_rows,
+                        bool lazy, std::vector<std::vector<ShadedVertex>>* vertices) {
+  using Format = FormatRgb565<>;
+  const int32_t w = fixed.desc().width;
+  const int32_t h = fixed.desc().height;
+  const uint32_t stride = Format::row_bytes(w, 0);
+  FrameBytes out;
+  out.colour.assign(std::size_t{stride} * h, 0);
+  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  scene::FramePlan plan;
+  fixed.plan_frame(frame, &plan);
+  const Viewport vp = fixed.viewport();
+  vertices->assign(fixed.objects().size(), {});
+  for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
+    const MeshView mesh = fixed.objects()[o].mesh.view();
+    (*vertices)[o].resize(mesh.vertex_count);
+    if (lazy) {
+      place_vertices<kS>(mesh, plan.draws[o], vp, (*vertices)[o].data());
+    } else {
+      shade_vertices<kS>(mesh, plan.draws[o], vp, (*vertices)[o].data());
+    }
+  }
+  const auto& bg = fixed.desc().clear_colour;
+  for (int32_t y0 = 0; y0 < h; y0 += band_rows) {
+    RenderTarget<Format, DepthD16> t;
+    t.frame_width = w;
+    t.frame_height = h;
+    t.band_y0 = y0;
+    t.band_rows = std::min(band_rows, h - y0);
+    t.plane[0] = out.colour.data() + std::size_t{stride} * y0;
+    t.plane_stride[0] = stride;
+    t.depth = out.depth.data() + static_cast<std::size_t>(w) * y0;
+    clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
+    for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
+      draw_shaded_mesh<kS>(t, RasterState{}, fixed.objects()[o].mesh.view(), plan.draws[o], vp,
+                           (*vertices)[o].data(), &out.stats);
+    }
+  }
+  return out;
+}
+
+bool same_vertex(const ShadedVertex& a, const ShadedVertex& b) {
+  const ClipVertex& p = a.clip;
+  const ClipVertex& q = b.clip;
+  return p.x == q.x && p.y == q.y && p.z == q.z && p.w == q.w && p.r == q.r && p.g == q.g &&
+         p.b == q.b && p.normal.x == q.normal.x && p.normal.y == q.normal.y &&
+         p.normal.z == q.normal.z && p.view.x == q.view.x && p.view.y == q.view.y &&
+         p.view.z == q.view.z && a.outcode == b.outcode && a.screen.x == b.screen.x &&
+         a.screen.y == b.screen.y && a.screen.z.raw() == b.screen.z.raw() &&
+         a.screen.r == b.screen.r && a.screen.g == b.screen.g && a.screen.b == b.screen.b;
+}
+
+/// Vertices a triangle that reaches setup or clipping uses, from the eager stage's output:
+/// not all outside one plane, and not (unclipped, in the guard band, zero area or culled).
+std::vector<bool> vertices_of_drawn_triangles(const MeshView& mesh, bool cull,
+                                              const std::vector<ShadedVertex>& v) {
+  std::vector<bool> used(mesh.vertex_count, false);
+  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
+    const uint16_t* i = mesh.indices + std::size_t{3} * t;
+    const ShadedVertex& a = v[i[0]];
+    const ShadedVertex& b = v[i[1]];
+    const ShadedVertex& c = v[i[2]];
+    if ((a.outcode & b.outcode & c.outcode) != 0) {
+      continue;
+    }
+    if (((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0 &&
+        detail::inside_guard_band<kS>(a.screen) && detail::inside_guard_band<kS>(b.screen) &&
+        detail::inside_guard_band<kS>(c.screen)) {
+      const int64_t area2 =
+          (int64_t{b.screen.x} - a.screen.x) * (int64_t{c.screen.y} - a.screen.y) -
+          (int64_t{c.screen.x} - a.screen.x) * (int64_t{b.screen.y} - a.screen.y);
+      if (area2 == 0 || (cull && area2 > 0)) {
+        continue;  // dropped: clockwise on the screen is a back face
+      }
+    }
+    used[i[0]] = used[i[1]] = used[i[2]] = true;
+  }
+  return used;
+}
+
+TEST(PlacedVertices, DrawingFinishesExactlyTheVerticesOfDrawnTrianglesWithTheSameBytes) {
+  struct Case {
+    const char* scene;
+    ShadeModel shade;
+    bool cull;
+    bool perspective;
+  };
+  const Case cases[] = {{"torus-2304", ShadeModel::kGouraud, true, false},
+                        {"torus-2304", ShadeModel::kGouraud, false, true},
+                        {"torus-2304", ShadeModel::kFlat, true, false},
+                        {"torus-2304", ShadeModel::kPhong, true, false},
+                        {"demo", ShadeModel::kGouraud, true, false}};
+  for (const Case& c : cases) {
+    scene::Scene desc = builtin(c.scene);
+    if (std::string(c.scene) != "demo") {
+      desc.shading = c.shade;
+      desc.cull_back_faces = c.cull;
+      desc.perspective_correct = c.perspective;
+    }
+    const scene::FixedScene fixed = load(desc);
+    for (uint32_t frame : {0u, 5u}) {
+      for (const int32_t rows : {16, 240}) {
+        const std::string what = std::string(c.scene) + " shade " +
+                                 std::to_string(static_cast<int>(c.shade)) + " cull " +
+                                 (c.cull ? "on" : "off") + " frame " + std::to_string(frame) +
+                                 " bands of " + std::to_string(rows);
+        std::vector<std::vector<ShadedVertex>> eager;
+        std::vector<std::vector<ShadedVertex>> lazy;
+        const FrameBytes full = render_stage(fixed, frame, rows, false, &eager);
+        const FrameBytes placed = render_stage(fixed, frame, rows, true, &lazy);
+        expect_same_frame(full, placed, what, fixed.desc().width);
+        EXPECT_EQ(placed.stats.drawn, full.stats.drawn) << what;
+        EXPECT_EQ(placed.stats.culled, full.stats.culled) << what;
+        scene::FramePlan plan;
+        fixed.plan_frame(frame, &plan);
+        for (std::size_t o = 0; o < eager.size(); ++o) {
+          const MeshView mesh = fixed.objects()[o].mesh.view();
+          const bool cull = plan.draws[o].cull_back_faces;
+          const std::vector<bool> used = vertices_of_drawn_triangles(mesh, cull, eager[o]);
+          uint32_t finished = 0;
+          uint32_t wrong = 0;
+          for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
+            EXPECT_TRUE(eager[o][i].finished);
+            finished += lazy[o][i].finished ? 1u : 0u;
+            const bool ok = lazy[o][i].finished == used[i] &&
+                            (!used[i] || same_vertex(lazy[o][i], eager[o][i]));
+            wrong += ok ? 0u : 1u;
+          }
+          EXPECT_EQ(wrong, 0u) << what << ": vertices finished wrongly or not as shade_vertex";
+          if (cull && mesh.vertex_count > 100) {  // a closed mesh shows about half of them
+            EXPECT_LT(finished, mesh.vertex_count * 3 / 4)
+                << what << ": " << finished << " of " << mesh.vertex_count << " lit";
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(BandedMesh, TinyCachesWithSharedSlotsStillGiveTheSameBytes) {
   // One entry: the three vertices of every triangle evict each other; three entries: some
   // triangles map two vertices to one slot.

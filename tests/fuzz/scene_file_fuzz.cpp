@@ -25,7 +25,7 @@ using Depth = fxr::DepthD16;
 
 /// Render rows [y0, y0 + rows) of frame 0 into `frame` (the whole frame's bytes), with a
 /// canary before and after the band's buffers.
-void render_band(const fxr::scene::SceneRenderer& renderer, int32_t w, int32_t h, int32_t y0,
+void render_band(fxr::scene::SceneRenderer& renderer, int32_t w, int32_t h, int32_t y0,
                  int32_t rows, std::vector<uint8_t>* frame) {
   const uint32_t stride = Format::row_bytes(w, 0);
   std::vector<uint8_t> colour(kGuard * 2 + size_t{stride} * rows, kCanary);

@@ -133,10 +133,11 @@ ClipCensus census(const PipelineSetup& s) {
 void draw_mesh(const PipelineSetup& s, Counts* counts) {
   fxr::MeshDraw d = s.draw;
   const fxr::RasterState state;
+  std::vector<fxr::ShadedVertex> shaded = s.shaded;  // drawing may finish vertices
   d.cull_back_faces = true;
-  fxr::draw_shaded_mesh<kS>(target(&counts->front), state, s.mesh, d, s.vp, s.shaded.data());
+  fxr::draw_shaded_mesh<kS>(target(&counts->front), state, s.mesh, d, s.vp, shaded.data());
   d.cull_back_faces = false;
-  fxr::draw_shaded_mesh<kS>(target(&counts->all), state, s.mesh, d, s.vp, s.shaded.data());
+  fxr::draw_shaded_mesh<kS>(target(&counts->all), state, s.mesh, d, s.vp, shaded.data());
 }
 
 bool same_vertex(const fxr::ClipVertex& a, const fxr::ClipVertex& b) {

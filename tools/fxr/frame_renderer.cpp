@@ -76,7 +76,7 @@ class TriangleListDrawer {
 /// Draws a prepared scene frame into each band (the scene clears to its background).
 class SceneDrawer {
  public:
-  explicit SceneDrawer(const scene::SceneRenderer& renderer) : renderer_(renderer) {}
+  explicit SceneDrawer(scene::SceneRenderer& renderer) : renderer_(renderer) {}
 
   template <class Format>
   void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
@@ -86,7 +86,7 @@ class SceneDrawer {
   void finish(RasterStats* /*stats*/) const {}
 
  private:
-  const scene::SceneRenderer& renderer_;
+  scene::SceneRenderer& renderer_;
 };
 
 /// The frame in bands of `band_height` rows (<= 0: whole), each drawn by `drawer`, then

@@ -43,8 +43,8 @@ Status render_frame(const RenderRequest& request, RenderedFrame* out);
 
 /// A frame of a scene whose vertex stage has run (SceneRenderer::prepare), band by band.
 struct SceneRenderRequest {
-  const scene::SceneRenderer* renderer = nullptr;
-  int32_t width = 0;  ///< the scene's frame size
+  scene::SceneRenderer* renderer = nullptr;  ///< prepared; drawing finishes its vertices
+  int32_t width = 0;                         ///< the scene's frame size
   int32_t height = 0;
   FormatId format = FormatId::kRgb565;
   bool dither = false;

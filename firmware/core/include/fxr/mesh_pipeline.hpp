@@ -31,9 +31,12 @@ struct MeshView {
 };
 
 /// What the vertex stage leaves per vertex (caller-owned array of vertex_count entries).
+/// place_vertices leaves the normal and the colour to draw_shaded_mesh (`finished` false):
+/// only vertices of triangles that reach setup or clipping are then lit.
 struct ShadedVertex {
   ClipVertex clip;      ///< clip coordinates, lit colour, view-space normal and position
   uint16_t outcode;     ///< ClipPlaneBit mask
+  bool finished;        ///< clip.normal, clip.r/g/b and screen.r/g/b are set
   RasterVertex screen;  ///< projected and snapped, valid when (outcode & kClipMustClip) == 0
 };
 
@@ -65,35 +68,60 @@ inline VertexStageSetup make_vertex_stage(const MeshDraw& draw) {
       mat4_is_perspective_shaped(draw.projection), mat4_is_affine(draw.model_view)};
 }
 
-/// The vertex stage of vertex i: transform, light it (Gouraud), outcode and, when it needs
-/// no clipping, its snapped screen position. Cost: two matrix-vector products, one
-/// normalization, the lighting model (Gouraud only), three divides.
+/// The vertex stage's geometry for vertex i: view and clip position, outcode and, when it
+/// needs no clipping, its snapped screen position. Leaves the vertex unfinished.
 template <int S>
-void shade_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                   const VertexStageSetup& setup, uint32_t i, ShadedVertex& sv) {
   const Vec4 view4 = setup.affine ? affine_transform_point(draw.model_view, mesh.positions[i])
                                   : mat4_transform_point(draw.model_view, mesh.positions[i]);
   const Vec3 view{view4.x, view4.y, view4.z};
   const Vec4 clip = setup.perspective ? perspective_transform_point(draw.projection, view)
                                       : mat4_transform_point(draw.projection, view);
-  // Stored field by field: the normal goes straight to its place, no ClipVertex temporary.
+  // Stored field by field: no ClipVertex temporary.
   ClipVertex& cv = sv.clip;
-  cv.normal = transform_normal(setup.normal_matrix, mesh.normals[i]);
-  ChannelQ8_8 colour[3] = {65280, 65280, 65280};
-  if (setup.lit && draw.shade == ShadeModel::kGouraud) {
-    light_vertex(*draw.lighting, *draw.material, view, cv.normal, colour, &setup.cache);
-  }
   cv.x = clip.x;
   cv.y = clip.y;
   cv.z = clip.z;
   cv.w = clip.w;
+  cv.view = view;
+  sv.outcode = clip_outcode(cv, vp);
+  sv.finished = false;
+  // The colour is not known yet: projection copies it, finish_vertex fills it in.
+  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_to_screen<S>(sv.clip, vp)
+                                                                 : RasterVertex{};
+}
+
+/// The rest of the vertex stage for vertex i after place_vertex: the view-space normal and
+/// (Gouraud) the lighting model, into the clip and the screen vertex.
+inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const VertexStageSetup& setup,
+                          uint32_t i, ShadedVertex& sv) {
+  ClipVertex& cv = sv.clip;
+  cv.normal = transform_normal(setup.normal_matrix, mesh.normals[i]);
+  ChannelQ8_8 colour[3] = {65280, 65280, 65280};
+  if (setup.lit && draw.shade == ShadeModel::kGouraud) {
+    light_vertex(*draw.lighting, *draw.material, cv.view, cv.normal, colour, &setup.cache);
+  }
   cv.r = colour[0];
   cv.g = colour[1];
   cv.b = colour[2];
-  cv.view = view;
-  sv.outcode = clip_outcode(cv, vp);
-  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_to_screen<S>(sv.clip, vp)
-                                                                 : RasterVertex{};
+  if ((sv.outcode & kClipMustClip) == 0 && cv.w > 0) {  // place_vertex projected it
+    // As project_to_screen copies them (a Q8.8 channel is at most 65280: no clamping).
+    sv.screen.r = colour[0];
+    sv.screen.g = colour[1];
+    sv.screen.b = colour[2];
+  }
+  sv.finished = true;
+}
+
+/// The whole vertex stage of vertex i: transform, light it (Gouraud), outcode and, when it
+/// needs no clipping, its snapped screen position. Cost: two matrix-vector products, one
+/// normalization, the lighting model (Gouraud only), three divides.
+template <int S>
+void shade_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                  const VertexStageSetup& setup, uint32_t i, ShadedVertex& sv) {
+  place_vertex<S>(mesh, draw, vp, setup, i, sv);
+  finish_vertex(mesh, draw, setup, i, sv);
 }
 
 /// Vertex stage: shade_vertex for every vertex of the mesh.
@@ -103,6 +131,19 @@ void shade_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
   const VertexStageSetup setup = make_vertex_stage(draw);
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     shade_vertex<S>(mesh, draw, vp, setup, i, out[i]);
+  }
+}
+
+/// Vertex stage without lighting: place_vertex for every vertex of the mesh. draw_shaded_mesh
+/// finishes each vertex the first time a triangle that reaches setup or clipping uses it,
+/// so vertices only of back faces and rejected triangles are never lit (about half of a
+/// closed mesh). The bytes drawn are those of shade_vertices.
+template <int S>
+void place_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                    ShadedVertex* out) {
+  const VertexStageSetup setup = make_vertex_stage(draw);
+  for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
+    place_vertex<S>(mesh, draw, vp, setup, i, out[i]);
   }
 }
 
@@ -300,13 +341,15 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
 
 }  // namespace detail
 
-/// Draw the mesh's triangles from the vertex stage's output into the target (a frame or
-/// one band). Triangles entirely outside one side of the view volume are skipped; those
-/// crossing the near, far or guard-band planes are clipped and drawn as a fan.
+/// Draw the mesh's triangles from the vertex stage's output (shade_vertices, or
+/// place_vertices: unfinished vertices are finished here when first needed, once for all
+/// bands) into the target (a frame or one band). Triangles entirely outside one side of
+/// the view volume are skipped; those crossing the near, far or guard-band planes are
+/// clipped and drawn as a fan.
 template <int S = kDefaultSubpixelBits, class Format, class Depth>
 void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterState& base_state,
                       const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
-                      const ShadedVertex* shaded, RasterStats* stats = nullptr) {
+                      ShadedVertex* shaded, RasterStats* stats = nullptr) {
   RasterState state = base_state;
   // A front face, counter-clockwise in y-up clip space, still looks counter-clockwise on the
   // screen (y down, shown top row first); back faces look clockwise.
@@ -320,6 +363,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   const uint16_t* const indices = mesh.indices;
   const uint32_t vertex_count = mesh.vertex_count;
   const uint32_t triangle_count = mesh.triangle_count;
+  const VertexStageSetup setup = make_vertex_stage(draw);  // for unfinished vertices
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
@@ -327,9 +371,9 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) {
       continue;  // an index out of range draws nothing (importers reject such meshes)
     }
-    const ShadedVertex& a = shaded[i0];
-    const ShadedVertex& b = shaded[i1];
-    const ShadedVertex& c = shaded[i2];
+    ShadedVertex& a = shaded[i0];
+    ShadedVertex& b = shaded[i1];
+    ShadedVertex& c = shaded[i2];
     if ((a.outcode & b.outcode & c.outcode) != 0) {
       continue;  // all three outside the same plane
     }
@@ -337,6 +381,17 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     if (unclipped &&
         detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats)) {
       continue;
+    }
+    if (!(a.finished & b.finished & c.finished)) {
+      if (!a.finished) {
+        finish_vertex(mesh, draw, setup, i0, a);
+      }
+      if (!b.finished) {
+        finish_vertex(mesh, draw, setup, i1, b);
+      }
+      if (!c.finished) {
+        finish_vertex(mesh, draw, setup, i2, c);
+      }
     }
     detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, stats);
   }

@@ -66,7 +66,7 @@ bool render_compiled_frame(const CompiledFrame& frame,
     if (offset + obj.mesh.vertex_count > frame.vertex_count) {
       return false;  // the table's vertex_count is wrong
     }
-    shade_vertices<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
+    place_vertices<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
     offset += obj.mesh.vertex_count;
   }
   const RasterState state;  // LESS, depth writes on; cull and shading come from each draw

@@ -14,7 +14,8 @@ class SceneRenderer {
  public:
   explicit SceneRenderer(const FixedScene& scene) : scene_(scene) {}
 
-  /// The vertex stage of frame k for every object.
+  /// The vertex stage of frame k for every object: geometry now, normals and lighting by
+  /// the first band that draws the vertex (place_vertices).
   void prepare(uint32_t frame) {
     scene_.plan_frame(frame, &plan_);
     shaded_.resize(scene_.objects().size());
@@ -22,13 +23,14 @@ class SceneRenderer {
     for (size_t o = 0; o < scene_.objects().size(); ++o) {
       const MeshView mesh = scene_.objects()[o].mesh.view();
       shaded_[o].resize(mesh.vertex_count);
-      shade_vertices<kDefaultSubpixelBits>(mesh, plan_.draws[o], vp, shaded_[o].data());
+      place_vertices<kDefaultSubpixelBits>(mesh, plan_.draws[o], vp, shaded_[o].data());
     }
   }
 
-  /// Clear the band to the scene's background and far depth, then draw every object.
+  /// Clear the band to the scene's background and far depth, then draw every object
+  /// (finishing the vertices it is the first to use).
   template <class Format, class Depth>
-  void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) const {
+  void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
     const auto& bg = scene_.desc().clear_colour;
     clear_target(band, Rgb8{bg[0], bg[1], bg[2]});
     const RasterState state;  // LESS, depth writes on; cull and shading come from the draw
