@@ -187,5 +187,89 @@ TEST(Ycgco420Bands, EncoderFedFromRgb888BandsGivesTheWholeFramesPlanes) {
   }
 }
 
+/// clear_target into one buffer layout: planes at `offset` bytes into their buffers, rows
+/// `pad` bytes longer than the pixels (filled with a canary that must survive), a band of
+/// `rows` rows at window row y0; compared with every pixel stored through the format.
+template <class Format, class Depth>
+void expect_clear_equals_pixel_stores(int32_t width, int32_t y0, int32_t rows, uint32_t offset,
+                                      uint32_t pad) {
+  constexpr uint8_t kCanary = 0x5A;
+  const fxr::Rgb8 colour{201, 87, 14};
+  std::vector<uint8_t> planes[3];
+  std::vector<uint8_t> expected[3];
+  fxr::RenderTarget<Format, Depth> cleared;
+  fxr::RenderTarget<Format, Depth> stored;
+  for (auto* t : {&cleared, &stored}) {
+    t->frame_width = width;
+    t->frame_height = y0 + rows;
+    t->band_y0 = y0;
+    t->band_rows = rows;
+  }
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    const uint32_t stride = Format::row_bytes(width, p) + pad;
+    planes[p].assign(offset + size_t{stride} * rows, kCanary);
+    expected[p].assign(planes[p].size(), kCanary);
+    cleared.plane[p] = planes[p].data() + offset;
+    stored.plane[p] = expected[p].data() + offset;
+    cleared.plane_stride[p] = stored.plane_stride[p] = stride;
+  }
+  std::vector<typename Depth::value_type> depth(size_t(width) * rows + 3, 7);
+  cleared.depth = depth.data() + 1;  // never 4-byte aligned for D16 when the vector is
+  std::vector<typename Depth::value_type> no_depth(size_t(width) * rows, 0);
+  stored.depth = no_depth.data();
+  fxr::clear_target(cleared, colour, 0xABCDu);
+  for (int32_t row = 0; row < rows; ++row) {
+    const fxr::PlaneRows r = stored.rows_at(row);
+    for (int32_t x = 0; x < width; ++x) {
+      Format::store(r, x, y0 + row, colour.r, colour.g, colour.b);
+    }
+    if (Format::row_bytes(width + 1, 0) == Format::row_bytes(width, 0)) {
+      Format::store(r, width, y0 + row, colour.r, colour.g, colour.b);  // Gray4's pad pixel
+    }
+  }
+  const std::string what = "width " + std::to_string(width) + " band " + std::to_string(y0) + "+" +
+                           std::to_string(rows) + " offset " + std::to_string(offset) + " pad " +
+                           std::to_string(pad);
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    const auto diff = std::mismatch(planes[p].begin(), planes[p].end(), expected[p].begin());
+    EXPECT_TRUE(diff.first == planes[p].end())
+        << what << ": plane " << p << " differs first at byte " << (diff.first - planes[p].begin())
+        << ", " << int{*diff.first} << " instead of " << int{*diff.second};
+  }
+  if constexpr (Depth::kEnabled) {
+    const size_t n = size_t(width) * rows;
+    const size_t wrong = static_cast<size_t>(std::count_if(depth.begin() + 1,
+                                                           depth.begin() + 1 + static_cast<long>(n),
+                                                           [](auto d) { return d != 0xABCDu; }));
+    EXPECT_EQ(wrong, 0u) << what << ": depth values not cleared";
+    EXPECT_EQ(depth.front(), 7u) << what << ": depth before the band";
+    EXPECT_EQ(depth[n + 1], 7u) << what << ": depth after the band";
+  }
+}
+
+TEST(ClearTarget, EveryLayoutEqualsStoringEachPixel) {
+  // Widths from one pixel (rows shorter than one 32-byte block) to a panel's; bands of one
+  // row to many; planes word-aligned or not; rows adjacent or padded (the padding must keep
+  // its bytes: it may belong to a wider framebuffer).
+  for (const int32_t width : {1, 2, 3, 7, 17, 64, 320}) {
+    for (const int32_t rows : {1, 2, 8, 9, 37}) {
+      for (const uint32_t offset : {0u, 1u, 2u}) {
+        for (const uint32_t pad : {0u, 1u, 4u}) {
+          expect_clear_equals_pixel_stores<fxr::FormatRgb565<>, fxr::DepthD16>(width, 3, rows,
+                                                                               offset, pad);
+          expect_clear_equals_pixel_stores<fxr::FormatRgb565<ByteOrder::kBigEndian, true>,
+                                           fxr::DepthD16>(width, 5, rows, offset, pad);
+          expect_clear_equals_pixel_stores<fxr::FormatRgb888, fxr::DepthD24>(width, 0, rows, offset,
+                                                                             pad);
+          expect_clear_equals_pixel_stores<fxr::FormatGray4<true>, fxr::DepthNone>(width, 1, rows,
+                                                                                   offset, pad);
+          expect_clear_equals_pixel_stores<fxr::FormatYcgco444, fxr::DepthD16>(width, 2, rows,
+                                                                               offset, pad);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fxr_test

@@ -59,47 +59,59 @@ struct RenderTarget {
 
 namespace detail {
 
-/// Copy n bytes (distinct rows) in fixed-size blocks, which the compiler turns into
-/// loads and stores (16-byte vector moves on x86-64, word moves on a microcontroller, byte
-/// moves where unaligned words are not allowed; never a libc call at -O2 on x86-64), then
-/// the tail.
-inline void copy_bytes_wordwise(uint8_t* dst, const uint8_t* src, uint32_t n) {
+/// 32 bytes as eight words. Copies of it between word-aligned addresses are load- and
+/// store-multiple instructions on a Cortex-M (4 words each), 16-byte vector moves on
+/// x86-64 and aarch64. may_alias: it moves the bytes of colour and depth buffers.
+struct __attribute__((may_alias)) WordBlock {
+  uint32_t w[8];
+};
+
+/// Copy n bytes from src to dst in increasing address order, 32 bytes at a time (whole
+/// words when both are word-aligned), then the tail byte by byte; never a libc call. dst
+/// may also lie 32 or more bytes after src: the copy then repeats the first dst - src
+/// bytes of src, which is how clear_target replicates its first rows and depth values.
+inline void copy_forward(uint8_t* dst, const uint8_t* src, uint32_t n) {
   uint32_t i = 0;
-  for (; i + 64 <= n; i += 64) {  // 64 bytes per iteration: the loop overhead once
-    __builtin_memcpy(dst + i, src + i, 64);
-  }
-  for (; i + 8 <= n; i += 8) {
-    __builtin_memcpy(dst + i, src + i, 8);
+  if (((reinterpret_cast<uintptr_t>(dst) | reinterpret_cast<uintptr_t>(src)) & 3u) == 0) {
+    // Through void*: both addresses were just checked to be word-aligned.
+    WordBlock* d = static_cast<WordBlock*>(static_cast<void*>(dst));
+    const WordBlock* s = static_cast<const WordBlock*>(static_cast<const void*>(src));
+    for (; i + 32 <= n; i += 32) {
+#if defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)
+      // One load- and one store-multiple of eight words (gcc splits the block copy into
+      // single-word moves). r7 stays out of the list: it may be the frame pointer.
+      __asm__ volatile(
+          "ldmia %1!, {r4, r5, r6, r8, r9, r10, r11, r12}\n\t"
+          "stmia %0!, {r4, r5, r6, r8, r9, r10, r11, r12}"
+          : "+r"(d), "+r"(s)
+          :
+          : "r4", "r5", "r6", "r8", "r9", "r10", "r11", "r12", "memory");
+#else
+      *d++ = *s++;  // two distinct blocks: dst - src is 0 or at least 32
+#endif
+    }
+  } else {
+    for (; i + 32 <= n; i += 32) {
+      __builtin_memcpy(dst + i, src + i, 32);
+    }
   }
   for (; i < n; ++i) {
     dst[i] = src[i];
   }
 }
 
-/// Set n values to v, four 16-bit or two 32-bit values per 8-byte word, 32 bytes per
-/// fixed-size copy (two 16-byte vector stores on x86-64 and aarch64, word stores on a
-/// microcontroller; never a libc call), then the tail.
+/// Set n values to v: the first 32 bytes value by value, the rest by copy_forward from 32
+/// bytes before (each block a copy of the one just written).
 template <typename T>
-void fill_values_wordwise(T* dst, uint32_t n, T v) {
-  static_assert(8 % sizeof(T) == 0, "value size must divide 8");
-  constexpr uint32_t kPerWord = 8 / sizeof(T);
-  T pattern[kPerWord];
-  for (uint32_t k = 0; k < kPerWord; ++k) {
-    pattern[k] = v;
-  }
-  uint64_t w;
-  __builtin_memcpy(&w, pattern, 8);
-  const uint64_t block[4] = {w, w, w, w};
-  uint32_t i = 0;
-  for (; i + 8 * kPerWord <= n; i += 8 * kPerWord) {  // two blocks per iteration
-    __builtin_memcpy(dst + i, block, 32);
-    __builtin_memcpy(dst + i + 4 * kPerWord, block, 32);
-  }
-  for (; i + kPerWord <= n; i += kPerWord) {
-    __builtin_memcpy(dst + i, &w, 8);
-  }
-  for (; i < n; ++i) {
+void fill_values(T* dst, uint32_t n, T v) {
+  constexpr uint32_t kFirst = 32 / sizeof(T);
+  const uint32_t first = n < kFirst ? n : kFirst;
+  for (uint32_t i = 0; i < first; ++i) {
     dst[i] = v;
+  }
+  if (n > kFirst) {
+    uint8_t* bytes = static_cast<uint8_t*>(static_cast<void*>(dst));
+    copy_forward(bytes + 32, bytes, (n - kFirst) * static_cast<uint32_t>(sizeof(T)));
   }
 }
 
@@ -125,9 +137,11 @@ struct clear_period<Format, typename make_void<decltype(Format::kRowInvariant)>:
 /// How: a pixel's bytes depend on its window row only through the 8x8 dither matrix
 /// (wy & 7), so the band's first 8 rows (1 for a format without dithering,
 /// clear_period) are stored pixel by pixel through the format and every later row is a
-/// copy of the row that many above it, in 8-byte words; depth is filled with 8-byte words
-/// holding 4 (D16) or 2 (D24) values. Cost: 8 rows (or 1) of per-pixel stores, then about
-/// one load and one store per 8 bytes (16 on 64-bit hosts).
+/// copy of the row that many above it: where rows are adjacent (stride = row bytes) one
+/// forward copy of the whole rest of the plane from those rows, else row by row; depth
+/// is one forward copy of its first 32 bytes. Cost: 8 rows (or 1) of per-pixel stores,
+/// then about one load and one store per 16 bytes (load- and store-multiple of 4 words on
+/// a Cortex-M, vector moves on 64-bit hosts).
 template <class Format, class Depth>
 void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
                   uint32_t depth_clear = Depth::kMax) {
@@ -135,15 +149,9 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
     return;
   }
   constexpr int32_t kPeriod = detail::clear_period<Format>::value;
-  for (int32_t row = 0; row < t.band_rows; ++row) {
+  const int32_t stored = t.band_rows < kPeriod ? t.band_rows : kPeriod;
+  for (int32_t row = 0; row < stored; ++row) {
     const PlaneRows rows = t.rows_at(row);
-    if (row >= kPeriod) {
-      const PlaneRows above = t.rows_at(row - kPeriod);
-      for (int p = 0; p < Format::kPlanes; ++p) {
-        detail::copy_bytes_wordwise(rows.row[p], above.row[p], Format::row_bytes(t.frame_width, p));
-      }
-      continue;
-    }
     const int32_t wy = t.band_y0 + row;
     for (int32_t x = 0; x < t.frame_width; ++x) {
       Format::store(rows, x, wy, colour.r, colour.g, colour.b);
@@ -155,10 +163,25 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
       Format::store(rows, t.frame_width, wy, colour.r, colour.g, colour.b);
     }
   }
+  if (t.band_rows > kPeriod) {
+    const uint32_t copied_rows = static_cast<uint32_t>(t.band_rows - kPeriod);
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      const uint32_t bytes = Format::row_bytes(t.frame_width, p);
+      uint8_t* const first = t.plane[p];
+      if (t.plane_stride[p] == bytes && kPeriod * bytes >= 32) {
+        detail::copy_forward(first + kPeriod * bytes, first, copied_rows * bytes);
+        continue;
+      }
+      for (uint32_t row = kPeriod; row < static_cast<uint32_t>(t.band_rows); ++row) {
+        detail::copy_forward(first + row * t.plane_stride[p],
+                             first + (row - kPeriod) * t.plane_stride[p], bytes);
+      }
+    }
+  }
   if constexpr (Depth::kEnabled) {
-    detail::fill_values_wordwise(
-        t.depth, static_cast<uint32_t>(t.band_rows) * static_cast<uint32_t>(t.frame_width),
-        static_cast<typename Depth::value_type>(depth_clear));
+    detail::fill_values(t.depth,
+                        static_cast<uint32_t>(t.band_rows) * static_cast<uint32_t>(t.frame_width),
+                        static_cast<typename Depth::value_type>(depth_clear));
   }
 }
 
