@@ -434,5 +434,65 @@ TYPED_TEST(RasterLimits, TrianglesOffTheTargetTouchNothing) {
             TriangleResult::kOutsideTarget);
 }
 
+/// floor(n / d) for d > 0, by the definition.
+int64_t floor_quotient(int64_t n, int64_t d) {
+  const int64_t q = n / d;
+  return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+TEST(FixedColumnBound, EqualsTheFloorDivisionOnEveryRowItMayBeUsedFor) {
+  // Edges of every slope and the largest row count fixed_bounds_fit allows for their d
+  // (rows * d = 2^32 where 4096 rows allow it), with the edge crossing exact pixel centres
+  // (remainders 0) and ending just below the next column (remainder d - 1) often.
+  constexpr int kS = 8;
+  Rng rng(912);
+  uint64_t checked = 0;
+  uint32_t wrong = 0;
+  std::ostringstream first;
+  for (int trial = 0; trial < 20000; ++trial) {
+    fxr::EdgeFunction e{};
+    int64_t a = 0;
+    while (a == 0) {
+      a = rng.log_uniform(20, true);
+    }
+    const int64_t d = (a > 0 ? a : -a) << kS;
+    const int64_t rows = std::min<int64_t>(4096, (int64_t{1} << 32) / d);
+    // Row step B = b 2^S with |B / d| * rows < 2^12, so the bound stays in the guard band.
+    const int64_t b_max = std::max<int64_t>(0, ((int64_t{1} << 12) * (a > 0 ? a : -a)) / rows);
+    const int64_t b = rng.uniform(-b_max, b_max);
+    const int64_t q0 = rng.uniform(-4000, 4000);
+    const int64_t r0 = rng.percent(20) ? 0 : rng.percent(20) ? d - 1 : rng.uniform(0, d - 1);
+    e.a = a;
+    e.b = b;
+    e.bias = rng.uniform(0, 1);
+    const int64_t first_y = (rng.uniform(0, 239) << kS) + (int64_t{1} << (kS - 1));
+    // c chosen so that E - bias at column 0's centre of the first row is q0 d + r0.
+    e.c = q0 * d + r0 - (a * (int64_t{1} << (kS - 1)) + b * first_y - e.bias);
+    fxr::detail::FixedColumnBound bound;
+    bound.begin<kS>(e, first_y, 0);
+    for (int64_t k = 0; k < rows; ++k) {
+      const int64_t expected = floor_quotient(q0 * d + r0 + k * (b << kS), d);
+      if (bound.value() != expected && wrong++ == 0) {
+        first << "a " << a << " b " << b << " q0 " << q0 << " r0 " << r0 << " row " << k << ": "
+              << bound.value() << " instead of " << expected;
+      }
+      ++checked;
+      bound.next_row();
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << wrong << " of " << checked << " bounds wrong, first: " << first.str();
+  EXPECT_GT(checked, 1000000u);
+}
+
+TEST(FixedColumnBound, FitsExactlyUpToRowsTimesDOf2To32) {
+  fxr::TriangleSetup t{};
+  t.edge[0].a = 1 << 12;  // d = 2^20 at S = 8
+  t.edge[1].a = -5;
+  t.edge[2].a = 0;
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4095));  // 4096 * 2^20 = 2^32
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4096));
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 100, 100 + 4095));
+}
+
 }  // namespace
 }  // namespace fxr_test

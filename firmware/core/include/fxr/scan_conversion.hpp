@@ -278,11 +278,14 @@ inline void floor_divmod_small(int64_t n, int32_t d, int64_t* q, int64_t* r) {
 /// vertex (scan_triangle_unclamped), where 32-bit steps halve a 32-bit core's work.
 template <class T>
 struct ColumnBound {
+  /// 64-bit bounds are exact on every row of the triangle, 32-bit ones only on their edge's.
+  static constexpr bool kAnyRows = sizeof(T) == 8;
   T q;
   T r;
   T d;
   T dq;
   T dr;
+  [[gnu::always_inline]] T value() const { return q; }
   /// The bound on the row whose centre is first_y. With 32-bit bounds E is evaluated at the
   /// centre of column box_col (the first of the triangle's box), not column 0: there it is small
   /// for all but large triangles, so the quotient usually takes one 32-bit divide; moving
@@ -321,6 +324,55 @@ struct ColumnBound {
     }
   }
 };
+
+/// A column bound on 64-bit hosts as one fixed-point value X ~ (E - bias) / d in Q.32,
+/// approximated from above: X_0 = q_0 2^32 + ceil(r_0 2^32 / d), step D = dq 2^32 +
+/// ceil(dr 2^32 / d), so after k steps X_k - e_k 2^32 / d lies in [0, k + 1). The bound is
+/// floor(e_k / d) = X_k >> 32 exactly while that excess stays below 2^32 / d, the smallest
+/// gap between e_k / d (a fraction of denominator d) and the next integer above it: true
+/// for k + 1 <= 2^32 / d, which fixed_bounds_fit checks for every row of the triangle. A
+/// row step is then one add (and the bound one shift) instead of ColumnBound's add, add,
+/// compare and carry. Used with the split at the middle vertex, so |q| < 2^12 + 2 (see
+/// ColumnBound) and |X| < 2^45.
+struct FixedColumnBound {
+  static constexpr bool kAnyRows = false;
+  int64_t x;
+  int64_t step;
+  template <int S>
+  void begin(const EdgeFunction& e, int64_t first_y, int32_t /*box_col*/) {
+    const int64_t half = int64_t{1} << (S - 1);
+    const int64_t e0 = e.a * half + e.b * first_y + e.c - e.bias;  // at column 0's centre
+    const int64_t d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);  // <= 2^32 (fit check)
+    int64_t q = 0;
+    int64_t r = 0;
+    floor_divmod_pos(e0, d, &q, &r);
+    int64_t dq = 0;
+    int64_t dr = 0;
+    floor_divmod_pos(e.b * (int64_t{1} << S), d, &dq, &dr);
+    // r, dr < d <= 2^32: r 2^32 + d - 1 < 2^64.
+    auto ceil_q32 = [d](int64_t rest) {
+      const uint64_t ud = static_cast<uint64_t>(d);
+      return static_cast<int64_t>(((static_cast<uint64_t>(rest) << 32) + ud - 1) / ud);
+    };
+    x = q * (int64_t{1} << 32) + ceil_q32(r);
+    step = dq * (int64_t{1} << 32) + ceil_q32(dr);
+  }
+  [[gnu::always_inline]] int64_t value() const { return x >> 32; }  // floor: arithmetic
+  [[gnu::always_inline]] void next_row() { x += step; }
+};
+
+/// True when FixedColumnBound is exact for every edge over rows [row_first, row_last]:
+/// each bound takes at most that many values, so (rows) * d <= 2^32 for the largest d.
+template <int S>
+inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
+  int64_t a_max = 0;
+  for (const EdgeFunction& e : t.edge) {
+    const int64_t a = e.a > 0 ? e.a : -e.a;
+    a_max = a > a_max ? a : a_max;
+  }
+  // |a| <= 2^20 and rows <= 2^12: the product < 2^41.
+  return (a_max << S) * (int64_t{row_last} - row_first + 1) <= (int64_t{1} << 32);
+}
 
 /// A plane on the direct path, evaluated at the start of a row's span: at_v0 +
 /// round((ddx * X + ddy * (Y - y0) - ddx * x0) / 2^S) + 1/2 (biased so rounding the pixel is
@@ -406,20 +458,19 @@ enum class ThirdBound { kNone, kLeft, kRight };
 /// kRight) too, so a row is at most two maxima, two minima and three bound steps, with no
 /// test of the edge kinds. Each bound is on row_first on entry and is stepped past
 /// row_last. The counts are kept in locals for the loop and added to `counts` at the end.
-template <ThirdBound kThird, class T, class Span>
-[[gnu::always_inline]] inline void walk_rows(ColumnBound<T>& left, ColumnBound<T>& right,
-                                             ColumnBound<T>& third, int32_t row_first,
-                                             int32_t row_last, T col_first, T col_last,
-                                             const Span& span, RasterStats& counts) {
+template <ThirdBound kThird, class Bound, class T, class Span>
+[[gnu::always_inline]] inline void walk_rows(Bound& left, Bound& right, Bound& third,
+                                             int32_t row_first, int32_t row_last, T col_first,
+                                             T col_last, const Span& span, RasterStats& counts) {
   uint32_t fragments = 0;
   uint32_t written = 0;
   for (int32_t iy = row_first; iy <= row_last; ++iy) {
-    T l = -left.q;
-    T h = right.q;
+    T l = -left.value();
+    T h = right.value();
     if constexpr (kThird == ThirdBound::kLeft) {
-      l = -third.q > l ? -third.q : l;
+      l = -third.value() > l ? -third.value() : l;
     } else if constexpr (kThird == ThirdBound::kRight) {
-      h = third.q < h ? third.q : h;
+      h = third.value() < h ? third.value() : h;
     }
     l = l > col_first ? l : col_first;
     h = h < col_last ? h : col_last;
@@ -446,14 +497,15 @@ struct ThirdKind {
 /// The rows of a triangle on the unclamped path, handed span by span to `span`: the edges
 /// are classified once (left a > 0, right a < 0, horizontal a = 0, which only narrows the
 /// rows; a triangle of positive area has at least one left and one right edge) and walked
-/// with ColumnBound<T>. kSplit: rows are split at the middle vertex so every bound stays
-/// within its edge's rows (required for T = int32_t).
-template <int S, bool kSplit, class T, class Span>
+/// with `Bound` (ColumnBound<T> or FixedColumnBound). kSplit: rows are split at the middle
+/// vertex so every bound stays within its edge's rows (required unless Bound::kAnyRows).
+template <int S, bool kSplit, class Bound, class Span>
 [[gnu::always_inline]] inline void walk_triangle_rows(const TriangleSetup& t, int32_t row_first,
                                                       int32_t row_last, int32_t col_first,
                                                       int32_t col_last, const Span& span,
                                                       RasterStats& counts) {
-  static_assert(kSplit || sizeof(T) == 8, "32-bit bounds need the split at the middle vertex");
+  static_assert(kSplit || Bound::kAnyRows, "these bounds need the split at the middle vertex");
+  using T = decltype(Bound{}.value());
   const int64_t half = int64_t{1} << (S - 1);
   int left[2] = {0, 0};
   int right[2] = {0, 0};
@@ -478,12 +530,11 @@ template <int S, bool kSplit, class T, class Span>
   const int64_t first_y = (int64_t{row_first} << S) + half;
   const T lo = static_cast<T>(col_first);
   const T hi = static_cast<T>(col_last);
-  auto rows = [&](auto third_kind, ColumnBound<T>& l, ColumnBound<T>& r, ColumnBound<T>& third,
-                  int32_t first, int32_t last) {
+  auto rows = [&](auto third_kind, Bound& l, Bound& r, Bound& third, int32_t first, int32_t last) {
     walk_rows<decltype(third_kind)::kKind>(l, r, third, first, last, lo, hi, span, counts);
   };
-  ColumnBound<T> side[2];  // the two edges of one side (or one), then the opposite edge
-  ColumnBound<T> opposite;
+  Bound side[2];  // the two edges of one side (or one), then the opposite edge
+  Bound opposite;
   if (lefts + rights == 2) {  // a horizontal edge narrowed the rows: one left, one right
     side[0].template begin<S>(t.edge[left[0]], first_y, col_first);
     opposite.template begin<S>(t.edge[right[0]], first_y, col_first);
@@ -518,8 +569,8 @@ template <int S, bool kSplit, class T, class Span>
     // Rows with centre iy 2^S + 2^(S-1) < y_m: iy <= floor((y_m - 2^(S-1) - 1) / 2^S).
     const int64_t last_above = (vy[m] - half - 1) >> S;  // floor: arithmetic shift
     const int32_t above_end = last_above < row_last ? static_cast<int32_t>(last_above) : row_last;
-    ColumnBound<T>& l0 = two_left ? side[0] : opposite;
-    ColumnBound<T>& r0 = two_left ? opposite : side[0];
+    Bound& l0 = two_left ? side[0] : opposite;
+    Bound& r0 = two_left ? opposite : side[0];
     if (above_end >= row_first) {
       rows(ThirdKind<ThirdBound::kNone>{}, l0, r0, l0, row_first, above_end);
     }
@@ -527,8 +578,8 @@ template <int S, bool kSplit, class T, class Span>
     if (below_first <= row_last) {
       const int64_t y = (int64_t{below_first} << S) + half;
       side[1].template begin<S>(t.edge[lower], y, col_first);
-      ColumnBound<T>& l1 = two_left ? side[1] : opposite;
-      ColumnBound<T>& r1 = two_left ? opposite : side[1];
+      Bound& l1 = two_left ? side[1] : opposite;
+      Bound& r1 = two_left ? opposite : side[1];
       if (y == vy[m]) {  // the row through m: both edges of the side
         if (two_left) {
           rows(ThirdKind<ThirdBound::kLeft>{}, l1, r1, side[0], below_first, below_first);
@@ -741,8 +792,13 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
   if constexpr (kWide && (!Depth::kEnabled || Depth::kMax <= 0xFFFFu)) {
     const PackedSpans<Format, Depth, kColourRamps> spans{
         target, PackedRamp::pack(ramp[1], ramp[2], 8), PackedRamp::pack(ramp[3], ramp[0], 0)};
-    walk_triangle_rows<S, false, int64_t>(t, row_first, row_last, col_first, col_last, spans,
-                                          counts);
+    if (fixed_bounds_fit<S>(t, row_first, row_last)) {
+      walk_triangle_rows<S, true, FixedColumnBound>(t, row_first, row_last, col_first, col_last,
+                                                    spans, counts);
+    } else {
+      walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
+                                                         col_last, spans, counts);
+    }
   } else {
     using DepthInt = typename ChannelSpans<Format, Depth, kColourRamps>::DepthInt;
     auto u32 = [](int64_t v) { return static_cast<uint32_t>(v); };
@@ -755,11 +811,11 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
         static_cast<DepthInt>(ramp[0].ddx),
         static_cast<DepthInt>(ramp[0].ddy)};
     if constexpr (kWide) {
-      walk_triangle_rows<S, false, int64_t>(t, row_first, row_last, col_first, col_last, spans,
-                                            counts);
+      walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
+                                                         col_last, spans, counts);
     } else {
-      walk_triangle_rows<S, true, int32_t>(t, row_first, row_last, col_first, col_last, spans,
-                                           counts);
+      walk_triangle_rows<S, true, ColumnBound<int32_t>>(t, row_first, row_last, col_first, col_last,
+                                                        spans, counts);
     }
   }
   if (stats != nullptr) {
