@@ -402,6 +402,24 @@ struct SpanStartRamp {
   }
 };
 
+/// SpanStartRamp's c for plane p times 2^8, modulo 2^32 (what ChannelSpans keeps), in
+/// 32-bit arithmetic: c 2^8 mod 2^32 needs c mod 2^24, and with k = h 2^32 + l (0 <= l <
+/// 2^32), floor(k / 2^S) = h 2^(32-S) + floor(l / 2^S), so for S <= 8 it needs only k mod
+/// 2^32: every product of k is taken modulo 2^32 (one 32-bit multiply on a 32-bit core,
+/// where the 64-bit terms cost three each).
+template <int S>
+[[gnu::always_inline]] inline uint32_t span_start_scaled_low(const AttributePlane& p, int32_t x0,
+                                                             int32_t y0) {
+  static_assert(S >= 1 && S <= 8, "floor(k / 2^S) mod 2^24 must depend on k mod 2^32 only");
+  const uint32_t half = uint32_t{1} << (S - 1);
+  const uint32_t ddx = static_cast<uint32_t>(p.ddx);
+  const uint32_t ddy = static_cast<uint32_t>(p.ddy);
+  const uint32_t k = (ddx + ddy) * half - ddx * static_cast<uint32_t>(x0) -
+                     ddy * static_cast<uint32_t>(y0) + half;  // k mod 2^32
+  const uint32_t c = static_cast<uint32_t>(p.at_v0) + (uint32_t{1} << 15) + (k >> S);
+  return c << 8;
+}
+
 /// Largest Q.16 value at a vertex for which no pixel of the triangle needs clamping to
 /// [0, max]: on the direct path a covered centre's value is within 2^12 + 1 units of the
 /// exact plane (gradients rounded to 1/2 unit, |X - x0|, |Y - y0| < 2^12 px; see
@@ -802,9 +820,17 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
   } else {
     using DepthInt = typename ChannelSpans<Format, Depth, kColourRamps>::DepthInt;
     auto u32 = [](int64_t v) { return static_cast<uint32_t>(v); };
+    // Colour starts modulo 2^32 from 32-bit products (the ramps' c is then dead code).
+    auto colour_c = [&](int c) {
+      if constexpr (kColourRamps && S <= 8) {
+        return span_start_scaled_low<S>(*shading.plane(c), t.x0, t.y0);
+      } else {
+        return u32(ramp[1 + c].c) << 8;
+      }
+    };
     const ChannelSpans<Format, Depth, kColourRamps> spans{
         target,
-        {u32(ramp[1].c) << 8, u32(ramp[2].c) << 8, u32(ramp[3].c) << 8},
+        {colour_c(0), colour_c(1), colour_c(2)},
         {u32(ramp[1].ddx) << 8, u32(ramp[2].ddx) << 8, u32(ramp[3].ddx) << 8},
         {u32(ramp[1].ddy) << 8, u32(ramp[2].ddy) << 8, u32(ramp[3].ddy) << 8},
         static_cast<DepthInt>(ramp[0].c),
