@@ -359,5 +359,34 @@ TEST(SteepPlanes, GradientsLeaveHeadroomForOneStepPastASpan) {
   EXPECT_GT(steep, 100) << "the generator should produce gradients beyond 2^60";
 }
 
+TEST(SpanStarts, TheLow32BitConstantEqualsThe64BitOneModulo2To32) {
+  // ChannelSpans keeps a colour start as c 2^8 mod 2^32; span_start_scaled_low computes it
+  // from 32-bit products. Against SpanStartRamp's 64-bit c for gradients up to 2^40 (the
+  // direct path's bound), vertex values of any sign and every guard-band position.
+  Rng rng(2024);
+  uint32_t wrong = 0;
+  std::ostringstream first;
+  for (int trial = 0; trial < 200000; ++trial) {
+    fxr::AttributePlane p{};
+    p.at_v0 = rng.log_uniform(40, true);
+    p.ddx = rng.log_uniform(40, true);
+    p.ddy = rng.log_uniform(40, true);
+    const int32_t x0 = static_cast<int32_t>(rng.uniform(-(2048 << 8), (2048 << 8) - 1));
+    const int32_t y0 = static_cast<int32_t>(rng.uniform(-(2048 << 8), (2048 << 8) - 1));
+    fxr::detail::SpanStartRamp ramp;
+    ramp.begin<8>(p, x0, y0);
+    const uint32_t expected = static_cast<uint32_t>(ramp.c) << 8;
+    const uint32_t got = fxr::detail::span_start_scaled_low<8>(p, x0, y0);
+    const uint32_t got4 = fxr::detail::span_start_scaled_low<4>(p, x0 >> 4, y0 >> 4);
+    fxr::detail::SpanStartRamp ramp4;
+    ramp4.begin<4>(p, x0 >> 4, y0 >> 4);
+    if ((got != expected || got4 != static_cast<uint32_t>(ramp4.c) << 8) && wrong++ == 0) {
+      first << "at_v0 " << p.at_v0 << " ddx " << p.ddx << " ddy " << p.ddy << " x0 " << x0 << " y0 "
+            << y0 << ": " << got << " instead of " << expected;
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << first.str();
+}
+
 }  // namespace
 }  // namespace fxr_test
