@@ -32,6 +32,14 @@ struct FrameBytes {
   RasterStats stats;
 };
 
+/// A w x h frame of zero bytes, rows `stride` bytes long.
+FrameBytes zero_frame(int32_t w, int32_t h, uint32_t stride) {
+  FrameBytes out;
+  out.colour.assign(std::size_t{stride} * h, 0);
+  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  return out;
+}
+
 scene::FixedScene load(const scene::Scene& desc) {
   scene::FixedScene fixed;
   std::string error;
@@ -45,14 +53,28 @@ scene::Scene builtin(const std::string& name) {
   return s.value_or(scene::Scene{});
 }
 
+/// Rows [y0, y0 + rows) of a w x h frame (cut at the frame's end) as a target over the
+/// given colour rows (`stride` bytes apart) and depth values.
+template <class Format>
+RenderTarget<Format, DepthD16> band_target(int32_t w, int32_t h, int32_t y0, int32_t rows,
+                                           uint8_t* colour, uint32_t stride, uint16_t* depth) {
+  RenderTarget<Format, DepthD16> t;
+  t.frame_width = w;
+  t.frame_height = h;
+  t.band_y0 = y0;
+  t.band_rows = std::min(rows, h - y0);
+  t.plane[0] = colour;
+  t.plane_stride[0] = stride;
+  t.depth = depth;
+  return t;
+}
+
 /// The reference: shade_vertices + draw_shaded_mesh over the whole frame (SceneRenderer).
 template <class Format>
 FrameBytes render_full(const scene::FixedScene& fixed, uint32_t frame) {
   const int32_t w = fixed.desc().width;
   const int32_t h = fixed.desc().height;
-  FrameBytes out;
-  out.colour.assign(std::size_t{Format::row_bytes(w, 0)} * h, 0);
-  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  FrameBytes out = zero_frame(w, h, Format::row_bytes(w, 0));
   RenderTarget<Format, DepthD16> t;
   t.frame_width = w;
   t.frame_height = h;
@@ -75,9 +97,7 @@ FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_
   const int32_t w = fixed.desc().width;
   const int32_t h = fixed.desc().height;
   const uint32_t stride = Format::row_bytes(w, 0);
-  FrameBytes out;
-  out.colour.assign(std::size_t{stride} * h, 0);
-  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  FrameBytes out = zero_frame(w, h, stride);
   // Band buffers filled with garbage first: nothing may depend on what they held.
   std::vector<uint8_t> colour(std::size_t{stride} * band_rows, 0xA5);
   std::vector<uint16_t> depth(static_cast<std::size_t>(w) * band_rows, 0x1234);
@@ -106,14 +126,8 @@ FrameBytes render_compact(const scene::FixedScene& fixed, uint32_t frame, int32_
   }
   const auto& bg = fixed.desc().clear_colour;
   for (int32_t y0 = 0; y0 < h; y0 += band_rows) {
-    RenderTarget<Format, DepthD16> t;
-    t.frame_width = w;
-    t.frame_height = h;
-    t.band_y0 = y0;
-    t.band_rows = std::min(band_rows, h - y0);
-    t.plane[0] = colour.data();
-    t.plane_stride[0] = stride;
-    t.depth = depth.data();
+    const RenderTarget<Format, DepthD16> t =
+        band_target<Format>(w, h, y0, band_rows, colour.data(), stride, depth.data());
     clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
     for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
       draw_mesh_band<kS>(t, RasterState{}, fixed.objects()[o].mesh.view(), plan.draws[o], vp,
@@ -290,9 +304,7 @@ FrameBytes render_stage(const scene::FixedScene& fixed, uint32_t frame, int32_t 
   const int32_t w = fixed.desc().width;
   const int32_t h = fixed.desc().height;
   const uint32_t stride = Format::row_bytes(w, 0);
-  FrameBytes out;
-  out.colour.assign(std::size_t{stride} * h, 0);
-  out.depth.assign(static_cast<std::size_t>(w) * h, 0);
+  FrameBytes out = zero_frame(w, h, stride);
   scene::FramePlan plan;
   fixed.plan_frame(frame, &plan);
   const Viewport vp = fixed.viewport();
@@ -308,14 +320,9 @@ FrameBytes render_stage(const scene::FixedScene& fixed, uint32_t frame, int32_t 
   }
   const auto& bg = fixed.desc().clear_colour;
   for (int32_t y0 = 0; y0 < h; y0 += band_rows) {
-    RenderTarget<Format, DepthD16> t;
-    t.frame_width = w;
-    t.frame_height = h;
-    t.band_y0 = y0;
-    t.band_rows = std::min(band_rows, h - y0);
-    t.plane[0] = out.colour.data() + std::size_t{stride} * y0;
-    t.plane_stride[0] = stride;
-    t.depth = out.depth.data() + static_cast<std::size_t>(w) * y0;
+    const RenderTarget<Format, DepthD16> t =
+        band_target<Format>(w, h, y0, band_rows, out.colour.data() + std::size_t{stride} * y0,
+                            stride, out.depth.data() + static_cast<std::size_t>(w) * y0);
     clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
     for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
       draw_shaded_mesh<kS>(t, RasterState{}, fixed.objects()[o].mesh.view(), plan.draws[o], vp,
