@@ -471,7 +471,7 @@ TEST(FixedColumnBound, EqualsTheFloorDivisionOnEveryRowItMayBeUsedFor) {
     fxr::detail::FixedColumnBound bound;
     bound.begin<kS>(e, first_y, 0);
     for (int64_t k = 0; k < rows; ++k) {
-      const int64_t expected = floor_quotient(q0 * d + r0 + k * (b << kS), d);
+      const int64_t expected = floor_quotient(q0 * d + r0 + k * b * (int64_t{1} << kS), d);
       if (bound.value() != expected && wrong++ == 0) {
         first << "a " << a << " b " << b << " q0 " << q0 << " r0 " << r0 << " row " << k << ": "
               << bound.value() << " instead of " << expected;
