@@ -59,9 +59,9 @@ struct RenderTarget {
 
 namespace detail {
 
-/// 32 bytes as eight words. Copies of it between word-aligned addresses are load- and
-/// store-multiple instructions on a Cortex-M (4 words each), 16-byte vector moves on
-/// x86-64 and aarch64. may_alias: it moves the bytes of colour and depth buffers.
+/// 32 bytes as eight words, the unit of copy_forward between word-aligned addresses (one
+/// load- and one store-multiple on Cortex-M3/M4/M7, 16-byte vector moves on x86-64 and
+/// aarch64). may_alias: it moves the bytes of colour and depth buffers.
 struct __attribute__((may_alias)) WordBlock {
   uint32_t w[8];
 };
@@ -140,8 +140,8 @@ struct clear_period<Format, typename make_void<decltype(Format::kRowInvariant)>:
 /// copy of the row that many above it: where rows are adjacent (stride = row bytes) one
 /// forward copy of the whole rest of the plane from those rows, else row by row; depth
 /// is one forward copy of its first 32 bytes. Cost: 8 rows (or 1) of per-pixel stores,
-/// then about one load and one store per 16 bytes (load- and store-multiple of 4 words on
-/// a Cortex-M, vector moves on 64-bit hosts).
+/// then per 32 aligned bytes one load- and one store-multiple on Cortex-M3/M4/M7, two
+/// 16-byte vector loads and stores on 64-bit hosts (word moves elsewhere).
 template <class Format, class Depth>
 void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
                   uint32_t depth_clear = Depth::kMax) {
