@@ -41,6 +41,15 @@ inline uint32_t get_u16(const uint8_t* p, bool big_endian) {
   return big_endian ? (uint32_t{p[0]} << 8) | p[1] : (uint32_t{p[1]} << 8) | p[0];
 }
 
+/// The first byte of pixel x in a row of kBytes-byte pixels. The offset is taken in pointer
+/// width: an int product is sign-extended at every pixel on a 64-bit host, and the span
+/// loop's store address then cannot be stepped with the depth row's index (3 instructions
+/// of about 25 a pixel on x86-64).
+template <int kBytes>
+[[gnu::always_inline]] inline uint8_t* pixel_at(uint8_t* row, int32_t x) {
+  return row + kBytes * static_cast<intptr_t>(x);
+}
+
 /// Expand an n-bit channel back to 8 bits: round(v * 255 / max).
 template <int kBits>
 constexpr uint8_t expand_channel(uint32_t v) {
@@ -95,7 +104,7 @@ struct FormatRgb565 {
       v = detail::kRgb565Field.v[0][r & 255u] | detail::kRgb565Field.v[1][g & 255u] |
           detail::kRgb565Field.v[2][b & 255u];
     }
-    detail::put_u16(rows.row[0] + 2 * x, v, kBigEndian);
+    detail::put_u16(detail::pixel_at<2>(rows.row[0], x), v, kBigEndian);
   }
   static Rgb8 load(const PlaneRows& rows, int32_t x) {
     const uint32_t v = detail::get_u16(rows.row[0] + 2 * x, kBigEndian);
@@ -114,7 +123,7 @@ struct FormatRgb666 {
   static void store(const PlaneRows& rows, int32_t x, int32_t wy, uint32_t r, uint32_t g,
                     uint32_t b) {
     const uint32_t t = detail::threshold_at<kDither>(x, wy);
-    uint8_t* p = rows.row[0] + 3 * x;
+    uint8_t* p = detail::pixel_at<3>(rows.row[0], x);
     p[0] = static_cast<uint8_t>(quantize_channel<6>(r, t) << 2);
     p[1] = static_cast<uint8_t>(quantize_channel<6>(g, t) << 2);
     p[2] = static_cast<uint8_t>(quantize_channel<6>(b, t) << 2);
@@ -135,7 +144,7 @@ struct FormatRgb888 {
   }
   static void store(const PlaneRows& rows, int32_t x, int32_t /*wy*/, uint32_t r, uint32_t g,
                     uint32_t b) {
-    uint8_t* p = rows.row[0] + 3 * x;
+    uint8_t* p = detail::pixel_at<3>(rows.row[0], x);
     p[0] = static_cast<uint8_t>(r);
     p[1] = static_cast<uint8_t>(g);
     p[2] = static_cast<uint8_t>(b);
@@ -156,7 +165,7 @@ struct FormatXrgb8888 {
   static void store(const PlaneRows& rows, int32_t x, int32_t /*wy*/, uint32_t r, uint32_t g,
                     uint32_t b) {
     const uint32_t v = 0xFF000000u | (r << 16) | (g << 8) | b;
-    uint8_t* p = rows.row[0] + 4 * x;
+    uint8_t* p = detail::pixel_at<4>(rows.row[0], x);
     for (int i = 0; i < 4; ++i) {
       const int shift = detail::kHostLittleEndian ? 8 * i : 8 * (3 - i);
       p[i] = static_cast<uint8_t>(v >> shift);
@@ -241,9 +250,9 @@ struct FormatYcgcoR444 {
     const YcgcoR s = rgb_to_ycgco_r<kExtraBits>(static_cast<uint8_t>(r), static_cast<uint8_t>(g),
                                                 static_cast<uint8_t>(b));
     const bool big = !detail::kHostLittleEndian;
-    detail::put_u16(rows.row[0] + 2 * x, s.y, big);
-    detail::put_u16(rows.row[1] + 2 * x, s.cg, big);
-    detail::put_u16(rows.row[2] + 2 * x, s.co, big);
+    detail::put_u16(detail::pixel_at<2>(rows.row[0], x), s.y, big);
+    detail::put_u16(detail::pixel_at<2>(rows.row[1], x), s.cg, big);
+    detail::put_u16(detail::pixel_at<2>(rows.row[2], x), s.co, big);
   }
   static Rgb8 load(const PlaneRows& rows, int32_t x) {
     const bool big = !detail::kHostLittleEndian;
