@@ -271,5 +271,59 @@ TEST(ClearTarget, EveryLayoutEqualsStoringEachPixel) {
   }
 }
 
+TEST(ClassifiedTriangles, DrawTheSameBytesAndCountsAsDrawTriangle) {
+  // The mesh loop classifies a triangle itself and hands the area to
+  // draw_classified_triangle; for every triangle classify_triangle passes, that must give
+  // draw_triangle's bytes and counts (refused ones are counted by the caller, as here).
+  for (const fxr::CullMode cull : {fxr::CullMode::kNone, fxr::CullMode::kCw, fxr::CullMode::kCcw}) {
+    for (const fxr::ShadeModel shade : {fxr::ShadeModel::kGouraud, fxr::ShadeModel::kFlat}) {
+      for (const int32_t band_height : {7, kHeight}) {
+        fxr::RasterState state;
+        state.cull = cull;
+        state.shade = shade;
+        fxr::RasterStats want;
+        fxr::RasterStats got;
+        int classified = 0;
+        for (int32_t y0 = 0; y0 < kHeight; y0 += band_height) {
+          const int32_t rows = std::min(band_height, kHeight - y0);
+          Surface<fxr::FormatRgb565<>, DepthD16> expected(kWidth, kHeight, y0, rows);
+          Surface<fxr::FormatRgb565<>, DepthD16> actual(kWidth, kHeight, y0, rows);
+          fxr::clear_target(expected.target(), kClear);
+          fxr::clear_target(actual.target(), kClear);
+          for (uint32_t i = 0; i < scene_triangles(); ++i) {
+            const RasterVertex* v = &scene()[3 * i];
+            const fxr::TriangleResult w =
+                fxr::draw_triangle<8>(expected.target(), state, v[0], v[1], v[2], &want);
+            int64_t area2 = 0;
+            const fxr::TriangleResult c = fxr::classify_triangle<8>(v[0], v[1], v[2], cull, &area2);
+            if (c != fxr::TriangleResult::kDrawn) {
+              ASSERT_EQ(c, w) << "triangle " << i << " " << describe(Tri{{v[0], v[1], v[2]}});
+              fxr::draw_triangle<8>(actual.target(), state, v[0], v[1], v[2], &got);
+              continue;
+            }
+            ++classified;
+            const fxr::TriangleResult g = fxr::detail::draw_classified_triangle<8>(
+                actual.target(), state, v[0], v[1], v[2], area2, &got);
+            ASSERT_EQ(g, w) << "triangle " << i << " " << describe(Tri{{v[0], v[1], v[2]}});
+          }
+          ASSERT_EQ(actual.plane(0), expected.plane(0)) << "band " << y0 << "+" << rows;
+          ASSERT_EQ(actual.depth(), expected.depth()) << "band " << y0 << "+" << rows;
+        }
+        const std::string what = "cull " + std::to_string(static_cast<int>(cull)) + " shade " +
+                                 std::to_string(static_cast<int>(shade)) + " bands of " +
+                                 std::to_string(band_height);
+        EXPECT_GT(classified, 50) << what;
+        EXPECT_EQ(got.drawn, want.drawn) << what;
+        EXPECT_EQ(got.outside_target, want.outside_target) << what;
+        EXPECT_EQ(got.culled, want.culled) << what;
+        EXPECT_EQ(got.degenerate, want.degenerate) << what;
+        EXPECT_EQ(got.outside_guard_band, want.outside_guard_band) << what;
+        EXPECT_EQ(got.fragments, want.fragments) << what;
+        EXPECT_EQ(got.written, want.written) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fxr_test

@@ -473,8 +473,14 @@ TEST(VertexStage, SnappedCullEqualsThe64BitArea) {
         (cull == fxr::CullMode::kCw && area2 > 0) || (cull == fxr::CullMode::kCcw && area2 < 0);
     const bool want = inside && (area2 == 0 || culled);
     fxr::RasterStats stats;
-    const bool got = fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &stats);
+    int64_t got_area2 = -1;
+    const bool got =
+        fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &stats, &got_area2);
     ASSERT_EQ(got, want) << "case " << i << " area2 " << area2;
+    // Kept inside the guard band: the area that lets setup skip the classification; else 0.
+    if (!got) {
+      ASSERT_EQ(got_area2, inside ? area2 : 0) << "case " << i << " inside " << inside;
+    }
     ASSERT_EQ(stats.degenerate, want && area2 == 0 ? 1u : 0u) << "case " << i;
     ASSERT_EQ(stats.culled, want && area2 != 0 ? 1u : 0u) << "case " << i;
     (want ? dropped : kept) += 1;

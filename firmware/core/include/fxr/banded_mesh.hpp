@@ -236,13 +236,14 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((oa | ob | oc) & kClipMustClip) == 0;
-    if (unclipped && detail::dropped_on_snapped<S>(sa, sb, sc, state.cull, stats)) {
+    int64_t area2 = 0;
+    if (unclipped && detail::dropped_on_snapped<S>(sa, sb, sc, state.cull, stats, &area2)) {
       continue;  // draw_shaded_mesh's cull on the snapped positions, with its counts
     }
     if (unclipped && !needs_full) {
       const RasterVertex* const screen[3] = {&sa, &sb, &sc};
       const ClipVertex* const clip[3] = {nullptr, nullptr, nullptr};  // unused by Gouraud
-      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
       continue;
     }
     ShadedVertex full[3];
@@ -250,7 +251,7 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
     shade_vertex<S>(mesh, draw, vp, setup, i1, full[1]);
     shade_vertex<S>(mesh, draw, vp, setup, i2, full[2]);
     detail::draw_full_triangle<S>(target, state, draw, vp, full[0], full[1], full[2], unclipped,
-                                  stats);
+                                  area2, stats);
   }
 }
 

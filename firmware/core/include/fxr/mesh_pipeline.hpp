@@ -222,10 +222,12 @@ constexpr int32_t weigh(int32_t a, int64_t q) {
 }
 
 /// Draw one (possibly clipped) triangle of the pipeline with the draw's shading model.
+/// `area2` is its twice signed area when the caller classified it (dropped_on_snapped), so
+/// the affine shading models' setup skips the classification; 0 when not.
 template <int S, class Format, class Depth>
 void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                             const MeshDraw& draw, const RasterVertex* const screen[3],
-                            const ClipVertex* const clip[3], RasterStats* stats) {
+                            const ClipVertex* const clip[3], int64_t area2, RasterStats* stats) {
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
   if (draw.shade == ShadeModel::kPhong && lit) {
     if (draw.perspective_correct) {
@@ -266,43 +268,40 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
                              PerspectiveGouraudShader{}, stats);
     return;
   }
+  if (area2 != 0) {
+    draw_classified_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], area2, stats);
+    return;
+  }
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
 }
 
 /// Back faces and zero-area triangles whose unclipped vertices lie in the guard band end
 /// on the snapped positions, before any lighting or setup work: the same decision and count
-/// setup_triangle would make. True when the triangle is dropped.
+/// setup_triangle would make (its classify_triangle). True when the triangle is dropped.
+/// Otherwise *area2 is its twice signed area when setup may skip the classification
+/// (setup_classified_triangle), or 0 when setup must classify it (outside the guard band).
 template <int S>
 inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-                               CullMode cull, RasterStats* stats) {
-  if (!inside_guard_band<S>(a) || !inside_guard_band<S>(b) || !inside_guard_band<S>(c)) {
-    return false;  // setup refuses it; the caller clips
-  }
-  // Inside the guard band |x|, |y| < 2048 * 2^S, so each difference fits int32 and each
-  // product is one 32x32->64 multiply (SMULL), the same value as setup_triangle's.
-  static_assert(S <= 18, "guard-band differences must fit int32");
-  const int32_t abx = b.x - a.x;
-  const int32_t aby = b.y - a.y;
-  const int32_t acx = c.x - a.x;
-  const int32_t acy = c.y - a.y;
-  const int64_t area2 = int64_t{abx} * acy - int64_t{acx} * aby;
-  const bool culled = (cull == CullMode::kCw && area2 > 0) || (cull == CullMode::kCcw && area2 < 0);
-  if (area2 != 0 && !culled) {
-    return false;
+                               CullMode cull, RasterStats* stats, int64_t* area2) {
+  *area2 = 0;
+  const TriangleResult result = classify_triangle<S>(a, b, c, cull, area2);
+  if (result == TriangleResult::kDrawn || result == TriangleResult::kOutsideGuardBand) {
+    return false;  // drawn, or refused by setup (which counts it); the caller clips
   }
   if (stats != nullptr) {
-    stats->degenerate += area2 == 0 ? 1u : 0u;
-    stats->culled += area2 == 0 ? 0u : 1u;
+    stats->degenerate += result == TriangleResult::kDegenerate ? 1u : 0u;
+    stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
   }
   return true;
 }
 
 /// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
-/// colour, then the triangle or its clipped fan. Culling was decided by the caller.
+/// colour, then the triangle or its clipped fan. Culling was decided by the caller, and
+/// `area2` is dropped_on_snapped's (0 when clipped or not classified).
 template <int S, class Format, class Depth>
 void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                         const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
-                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped,
+                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped, int64_t area2,
                         RasterStats* stats) {
   ChannelQ8_8 face[3] = {0, 0, 0};
   if (draw.shade == ShadeModel::kFlat) {
@@ -320,7 +319,7 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
     const RasterVertex first = with_face_colour(a.screen);
     const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
     const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
     return;
   }
   ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
@@ -335,7 +334,7 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   for (int k = 1; ok && k + 1 < n; ++k) {
     const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
     const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, stats);
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, 0, stats);
   }
 }
 
@@ -378,8 +377,9 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
+    int64_t area2 = 0;
     if (unclipped &&
-        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats)) {
+        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2)) {
       continue;
     }
     if (!(a.finished & b.finished & c.finished)) {
@@ -393,7 +393,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
         finish_vertex(mesh, draw, setup, i2, c);
       }
     }
-    detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, stats);
+    detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
   }
 }
 

@@ -920,6 +920,12 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
   }
 }
 
+/// The pixel rows and columns a draw into a valid target may touch.
+template <class Format, class Depth>
+TargetBounds target_bounds(const RenderTarget<Format, Depth>& target) {
+  return TargetBounds{0, target.frame_width - 1, target.band_y0, target.band_end() - 1};
+}
+
 /// Setup shared by the draw calls: bounds of the target, the counters.
 template <int S, class Format, class Depth>
 TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target, const RasterState& state,
@@ -928,8 +934,8 @@ TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target, const
   if (!target.valid()) {
     return TriangleResult::kOutsideTarget;
   }
-  const TargetBounds bounds{0, target.frame_width - 1, target.band_y0, target.band_end() - 1};
-  const TriangleResult result = setup_triangle<S, Depth>(v0, v1, v2, state.cull, bounds, setup);
+  const TriangleResult result =
+      setup_triangle<S, Depth>(v0, v1, v2, state.cull, target_bounds(target), setup);
   if (stats != nullptr) {
     stats->drawn += result == TriangleResult::kDrawn ? 1u : 0u;
     stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
@@ -938,6 +944,22 @@ TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target, const
     stats->outside_target += result == TriangleResult::kOutsideTarget ? 1u : 0u;
   }
   return result;
+}
+
+/// The scan of a set-up triangle with the state's affine shading: Gouraud, or flat in v0's
+/// colour (the provoking vertex).
+template <int S, class Format, class Depth>
+void scan_affine_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                          const TriangleSetup& setup, const RasterVertex& v0, RasterStats* stats) {
+  if (state.shade != ShadeModel::kFlat) {
+    GouraudShading<S> shading{setup};
+    scan_triangle<S>(target, state, setup, shading, stats);
+  } else {
+    FlatShading shading{{round_q16_clamped(int64_t{v0.r} << 8, 255),
+                         round_q16_clamped(int64_t{v0.g} << 8, 255),
+                         round_q16_clamped(int64_t{v0.b} << 8, 255)}};
+    scan_triangle<S>(target, state, setup, shading, stats);
+  }
 }
 
 }  // namespace detail
@@ -955,17 +977,39 @@ TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const Ra
   if (result != TriangleResult::kDrawn) {
     return result;
   }
-  if (state.shade != ShadeModel::kFlat) {
-    detail::GouraudShading<S> shading{setup};
-    detail::scan_triangle<S>(target, state, setup, shading, stats);
-  } else {
-    detail::FlatShading shading{{detail::round_q16_clamped(int64_t{v0.r} << 8, 255),
-                                 detail::round_q16_clamped(int64_t{v0.g} << 8, 255),
-                                 detail::round_q16_clamped(int64_t{v0.b} << 8, 255)}};
-    detail::scan_triangle<S>(target, state, setup, shading, stats);
-  }
+  detail::scan_affine_triangle<S>(target, state, setup, v0, stats);
   return result;
 }
+
+namespace detail {
+
+/// draw_triangle for vertices classify_triangle passed with this `area2` and state.cull (the
+/// mesh loop's early cull): setup skips the guard band, area and facing checks, and only
+/// `drawn` and `outside_target` can be counted. The same bytes and counts as draw_triangle.
+template <int S, class Format, class Depth>
+TriangleResult draw_classified_triangle(const RenderTarget<Format, Depth>& target,
+                                        const RasterState& state, const RasterVertex& v0,
+                                        const RasterVertex& v1, const RasterVertex& v2,
+                                        int64_t area2, RasterStats* stats) {
+  TriangleSetup setup;  // filled by setup when it returns kDrawn, never read otherwise
+  const TriangleResult result =
+      target.valid()
+          ? setup_classified_triangle<S, Depth>(v0, v1, v2, area2, target_bounds(target), &setup)
+          : TriangleResult::kOutsideTarget;
+  if (result != TriangleResult::kDrawn) {
+    if (stats != nullptr) {
+      ++stats->outside_target;
+    }
+    return result;
+  }
+  if (stats != nullptr) {
+    ++stats->drawn;
+  }
+  scan_affine_triangle<S>(target, state, setup, v0, stats);
+  return result;
+}
+
+}  // namespace detail
 
 /// Per-vertex values of N further varyings (raw integers, |value| < 2^31).
 template <int N>

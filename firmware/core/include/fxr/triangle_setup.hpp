@@ -282,28 +282,40 @@ struct TargetBounds {
   int32_t row_last;
 };
 
-/// Set up a triangle on snapped vertices. Returns kDrawn when `out` is ready to scan.
-/// Culled, degenerate and off-target triangles return early, before the edge functions
-/// and attribute planes are built. Cost: a handful of 64-bit multiplies and 8 divides.
-template <int S, class Depth>
-TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
-                              const RasterVertex& in2, CullMode cull, const TargetBounds& bounds,
-                              TriangleSetup* out) {
+/// The first part of setup_triangle: the guard band, twice the signed area and the facing.
+/// Returns kDrawn, with the area in *area2, when the triangle goes on to
+/// setup_classified_triangle; otherwise the reason it is refused.
+template <int S>
+[[gnu::always_inline]] inline TriangleResult classify_triangle(const RasterVertex& v0,
+                                                               const RasterVertex& v1,
+                                                               const RasterVertex& v2,
+                                                               CullMode cull, int64_t* area2) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
-  if (!detail::inside_guard_band<S>(in0) || !detail::inside_guard_band<S>(in1) ||
-      !detail::inside_guard_band<S>(in2)) {
+  if (!detail::inside_guard_band<S>(v0) || !detail::inside_guard_band<S>(v1) ||
+      !detail::inside_guard_band<S>(v2)) {
     return TriangleResult::kOutsideGuardBand;
   }
   // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products.
-  const int64_t area2 =
-      int64_t{in1.x - in0.x} * (in2.y - in0.y) - int64_t{in2.x - in0.x} * (in1.y - in0.y);
-  if (area2 == 0) {
+  const int64_t a = int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y);
+  if (a == 0) {
     return TriangleResult::kDegenerate;
   }
   // area2 > 0: clockwise on the screen (y down).
-  if ((cull == CullMode::kCw && area2 > 0) || (cull == CullMode::kCcw && area2 < 0)) {
+  if ((cull == CullMode::kCw && a > 0) || (cull == CullMode::kCcw && a < 0)) {
     return TriangleResult::kCulled;
   }
+  *area2 = a;
+  return TriangleResult::kDrawn;
+}
+
+/// The rest of setup_triangle, for vertices classify_triangle passed with this `area2`
+/// (a caller that has classified the triangle itself, such as the mesh loop, skips the
+/// repeated checks). Returns kDrawn when `out` is ready to scan, else kOutsideTarget.
+template <int S, class Depth>
+TriangleResult setup_classified_triangle(const RasterVertex& in0, const RasterVertex& in1,
+                                         const RasterVertex& in2, int64_t area2,
+                                         const TargetBounds& bounds, TriangleSetup* out) {
+  static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
   // Order the vertices so area2 > 0; v0 stays first (it is the flat-shading vertex).
   const RasterVertex& v0 = in0;
   const RasterVertex& v1 = area2 > 0 ? in1 : in2;
@@ -350,6 +362,21 @@ TriangleResult setup_triangle(const RasterVertex& in0, const RasterVertex& in1,
   t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8, e1,
                                      e2, area);
   return TriangleResult::kDrawn;
+}
+
+/// Set up a triangle on snapped vertices. Returns kDrawn when `out` is ready to scan.
+/// Culled, degenerate and off-target triangles return early, before the edge functions
+/// and attribute planes are built. Cost: a handful of 64-bit multiplies and 8 divides.
+template <int S, class Depth>
+TriangleResult setup_triangle(const RasterVertex& v0, const RasterVertex& v1,
+                              const RasterVertex& v2, CullMode cull, const TargetBounds& bounds,
+                              TriangleSetup* out) {
+  int64_t area2 = 0;
+  const TriangleResult result = classify_triangle<S>(v0, v1, v2, cull, &area2);
+  if (result != TriangleResult::kDrawn) {
+    return result;
+  }
+  return setup_classified_triangle<S, Depth>(v0, v1, v2, area2, bounds, out);
 }
 
 /// The plane of a further attribute over a set-up triangle, from its values at the caller's
