@@ -457,8 +457,10 @@ TEST(FixedColumnBound, EqualsTheFloorDivisionOnEveryRowItMayBeUsedFor) {
     }
     const int64_t d = (a > 0 ? a : -a) << kS;
     const int64_t rows = std::min<int64_t>(4096, (int64_t{1} << 32) / d);
-    // Row step B = b 2^S with |B / d| * rows < 2^12, so the bound stays in the guard band.
-    const int64_t b_max = std::max<int64_t>(0, ((int64_t{1} << 12) * (a > 0 ? a : -a)) / rows);
+    // Row step B = b 2^S with |B / d| * rows < 2^12, so the bound stays in the guard band,
+    // and |b| <= 2^20 as for every edge of a triangle in the guard band (triangle_setup.hpp).
+    const int64_t b_max = std::min<int64_t>(
+        int64_t{1} << 20, std::max<int64_t>(0, ((int64_t{1} << 12) * (a > 0 ? a : -a)) / rows));
     const int64_t b = rng.uniform(-b_max, b_max);
     const int64_t q0 = rng.uniform(-4000, 4000);
     const int64_t r0 = rng.percent(20) ? 0 : rng.percent(20) ? d - 1 : rng.uniform(0, d - 1);

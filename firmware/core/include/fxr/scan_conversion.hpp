@@ -346,16 +346,15 @@ struct FixedColumnBound {
     int64_t q = 0;
     int64_t r = 0;
     floor_divmod_pos(e0, d, &q, &r);
-    int64_t dq = 0;
-    int64_t dr = 0;
-    floor_divmod_pos(e.b * (int64_t{1} << S), d, &dq, &dr);
-    // r, dr < d <= 2^32: r 2^32 + d - 1 < 2^64.
-    auto ceil_q32 = [d](int64_t rest) {
-      const uint64_t ud = static_cast<uint64_t>(d);
-      return static_cast<int64_t>(((static_cast<uint64_t>(rest) << 32) + ud - 1) / ud);
-    };
-    x = q * (int64_t{1} << 32) + ceil_q32(r);
-    step = dq * (int64_t{1} << 32) + ceil_q32(dr);
+    // r < d <= 2^32: r 2^32 + d - 1 < 2^64.
+    const uint64_t ud = static_cast<uint64_t>(d);
+    x = q * (int64_t{1} << 32) +
+        static_cast<int64_t>(((static_cast<uint64_t>(r) << 32) + ud - 1) / ud);
+    // ceil(b 2^(S+32) / d) = dq 2^32 + ceil(dr 2^32 / d) for b 2^S = dq d + dr, in one
+    // divide: |b 2^S| <= 2^28, so the numerator is below 2^60.
+    const int64_t n = e.b * (int64_t{1} << (S + 32));
+    const int64_t quotient = n / d;  // toward zero: the ceiling unless n > 0 leaves a rest
+    step = quotient + (quotient * d < n ? 1 : 0);
   }
   [[gnu::always_inline]] int64_t value() const { return x >> 32; }  // floor: arithmetic
   [[gnu::always_inline]] void next_row() { x += step; }
