@@ -547,7 +547,10 @@ template <int S, bool kSplit, class Bound, class Span>
   const int64_t first_y = (int64_t{row_first} << S) + half;
   const T lo = static_cast<T>(col_first);
   const T hi = static_cast<T>(col_last);
-  auto rows = [&](auto third_kind, Bound& l, Bound& r, Bound& third, int32_t first, int32_t last) {
+  // The columns by value: the out-of-line walk then reads them from its closure, not
+  // through a pointer to this frame.
+  auto rows = [&span, &counts, lo, hi](auto third_kind, Bound& l, Bound& r, Bound& third,
+                                       int32_t first, int32_t last) {
     walk_rows<decltype(third_kind)::kKind>(l, r, third, first, last, lo, hi, span, counts);
   };
   Bound side[2];  // the two edges of one side (or one), then the opposite edge
