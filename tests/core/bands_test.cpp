@@ -291,7 +291,7 @@ TEST(ClassifiedTriangles, DrawTheSameBytesAndCountsAsDrawTriangle) {
           fxr::clear_target(expected.target(), kClear);
           fxr::clear_target(actual.target(), kClear);
           for (uint32_t i = 0; i < scene_triangles(); ++i) {
-            const RasterVertex* v = &scene()[3 * i];
+            const RasterVertex* v = &scene()[size_t{3} * i];
             const fxr::TriangleResult w =
                 fxr::draw_triangle<8>(expected.target(), state, v[0], v[1], v[2], &want);
             int64_t area2 = 0;
