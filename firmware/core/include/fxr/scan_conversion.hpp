@@ -481,7 +481,9 @@ template <ThirdBound kThird, class Bound, class T, class Span>
                                              T col_last, const Span& span, RasterStats& counts) {
   uint32_t fragments = 0;
   uint32_t written = 0;
-  for (int32_t iy = row_first; iy <= row_last; ++iy) {
+  // The row in the bounds' width too: on 64-bit hosts it then needs no sign extension
+  // (and no second register) where the span start multiplies by it.
+  for (T iy = row_first; iy <= row_last; ++iy) {
     T l = -left.value();
     T h = right.value();
     if constexpr (kThird == ThirdBound::kLeft) {
@@ -630,7 +632,7 @@ struct PackedRamp {
     };
     return PackedRamp{word(hi.c, lo.c), word(hi.ddx, lo.ddx), word(hi.ddy, lo.ddy)};
   }
-  uint64_t start(int32_t l, int32_t iy) const {
+  uint64_t start(int32_t l, int64_t iy) const {
     return c + ddx * static_cast<uint64_t>(l) + ddy * static_cast<uint64_t>(iy);
   }
 };
@@ -657,8 +659,9 @@ struct PackedSpans {
   PackedRamp rg;
   PackedRamp bz;
   /// Fills row iy's span [lo, hi]; returns the pixels written.
-  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
+  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+    const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
     uint32_t written = 0;
     uint64_t a = kColourRamps ? rg.start(lo, iy) : rg.c;
@@ -672,8 +675,8 @@ struct PackedSpans {
         const uint32_t zi = static_cast<uint32_t>(b) >> 16;
         if (zi < depth_row[ix]) {
           depth_row[ix] = static_cast<typename Depth::value_type>(zi);
-          Format::store(rows, ix, iy, static_cast<uint32_t>(a >> 56),
-                        static_cast<uint32_t>(a) >> 24, static_cast<uint32_t>(b >> 56));
+          Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
+                        static_cast<uint32_t>(b >> 56));
           ++written;
         }
         a += da;
@@ -681,7 +684,7 @@ struct PackedSpans {
       }
     } else {
       for (int32_t ix = lo; ix <= hi; ++ix) {
-        Format::store(rows, ix, iy, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
+        Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
                       static_cast<uint32_t>(b >> 56));
         a += da;
         b += db;
@@ -706,8 +709,9 @@ struct ChannelSpans {
   DepthInt zdx;
   DepthInt zdy;
   /// Fills row iy's span [lo, hi]; returns the pixels written.
-  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int32_t iy) const {
+  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+    const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
     uint32_t written = 0;
     const uint32_t ulo = static_cast<uint32_t>(lo);
@@ -732,7 +736,7 @@ struct ChannelSpans {
         const uint32_t zi = static_cast<uint32_t>(z >> 16);
         if (zi < depth_row[ix]) {
           depth_row[ix] = static_cast<typename Depth::value_type>(zi);
-          Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
+          Format::store(rows, ix, y, r >> 24, g >> 24, b >> 24);
           ++written;
         }
         z += dz;
@@ -742,7 +746,7 @@ struct ChannelSpans {
       }
     } else {
       for (int32_t ix = lo; ix <= hi; ++ix) {
-        Format::store(rows, ix, iy, r >> 24, g >> 24, b >> 24);
+        Format::store(rows, ix, y, r >> 24, g >> 24, b >> 24);
         r += dr;
         g += dg;
         b += db;
