@@ -1,6 +1,7 @@
 // The compact banded renderer against the full-frame pipeline: the same colour and depth
 // bytes for every band height, shading model, cull mode and clipping case, the golden
-// hashes through it, and the working memory of its 16 KB configuration.
+// hashes through it, and the working memory of its 16 KB configuration; and the mesh
+// loops' direct draw of classified triangles against the pipeline's dispatch.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -426,6 +427,97 @@ TEST(PlacedVertices, DrawingFinishesExactlyTheVerticesOfDrawnTrianglesWithTheSam
           }
         }
       }
+    }
+  }
+}
+
+/// draw_shaded_mesh as it was before its direct call of draw_classified_triangle: every
+/// triangle it does not drop goes through draw_full_triangle's dispatch (shade_vertices'
+/// output, so no vertex needs finishing). `unlit` draws without a lighting model.
+FrameBytes render_dispatched(const scene::FixedScene& fixed, uint32_t frame, bool unlit,
+                             bool direct) {
+  using Format = FormatRgb565<>;
+  const int32_t w = fixed.desc().width;
+  const int32_t h = fixed.desc().height;
+  FrameBytes out = zero_frame(w, h, Format::row_bytes(w, 0));
+  const RenderTarget<Format, DepthD16> t =
+      band_target<Format>(w, h, 0, h, out.colour.data(), Format::row_bytes(w, 0), out.depth.data());
+  const auto& bg = fixed.desc().clear_colour;
+  clear_target(t, Rgb8{bg[0], bg[1], bg[2]});
+  scene::FramePlan plan;
+  fixed.plan_frame(frame, &plan);
+  const Viewport vp = fixed.viewport();
+  for (std::size_t o = 0; o < fixed.objects().size(); ++o) {
+    const MeshView mesh = fixed.objects()[o].mesh.view();
+    MeshDraw draw = plan.draws[o];
+    if (unlit) {
+      draw.lighting = nullptr;
+    }
+    std::vector<ShadedVertex> v(mesh.vertex_count);
+    shade_vertices<kS>(mesh, draw, vp, v.data());
+    if (direct) {
+      draw_shaded_mesh<kS>(t, RasterState{}, mesh, draw, vp, v.data(), &out.stats);
+      continue;
+    }
+    RasterState state;
+    state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
+    state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
+    for (uint32_t k = 0; k < mesh.triangle_count; ++k) {
+      const uint16_t* i = mesh.indices + std::size_t{3} * k;
+      const ShadedVertex& a = v[i[0]];
+      const ShadedVertex& b = v[i[1]];
+      const ShadedVertex& c = v[i[2]];
+      if ((a.outcode & b.outcode & c.outcode) != 0) {
+        continue;
+      }
+      const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
+      int64_t area2 = 0;
+      if (unclipped && detail::dropped_on_snapped<kS>(a.screen, b.screen, c.screen, state.cull,
+                                                      &out.stats, &area2)) {
+        continue;
+      }
+      detail::draw_full_triangle<kS>(t, state, draw, vp, a, b, c, unclipped, area2, &out.stats);
+    }
+  }
+  return out;
+}
+
+TEST(MeshLoop, DirectClassifiedDrawsEqualThePipelineDispatch) {
+  struct Case {
+    ShadeModel shade;
+    bool perspective;
+    bool unlit;
+    bool direct;  ///< draws_classified_directly's expected answer
+  };
+  const Case cases[] = {
+      {ShadeModel::kGouraud, false, false, true}, {ShadeModel::kGouraud, false, true, true},
+      {ShadeModel::kGouraud, true, false, false}, {ShadeModel::kPhong, false, true, true},
+      {ShadeModel::kPhong, false, false, false},  {ShadeModel::kPhong, true, true, false},
+      {ShadeModel::kFlat, false, false, false},   {ShadeModel::kFlat, false, true, false}};
+  for (const Case& c : cases) {
+    scene::Scene desc = builtin("torus-2304");
+    desc.shading = c.shade;
+    desc.perspective_correct = c.perspective;
+    const scene::FixedScene fixed = load(desc);
+    const std::string what = "shade " + std::to_string(static_cast<int>(c.shade)) +
+                             " perspective " + (c.perspective ? "on" : "off") +
+                             (c.unlit ? " unlit" : " lit");
+    scene::FramePlan plan;
+    fixed.plan_frame(3, &plan);
+    MeshDraw draw = plan.draws[0];
+    if (c.unlit) {
+      draw.lighting = nullptr;
+    }
+    EXPECT_EQ(detail::draws_classified_directly(draw), c.direct) << what;
+    for (uint32_t frame : {0u, 3u}) {
+      const FrameBytes dispatched = render_dispatched(fixed, frame, c.unlit, false);
+      const FrameBytes direct = render_dispatched(fixed, frame, c.unlit, true);
+      const std::string at = what + " frame " + std::to_string(frame);
+      expect_same_frame(dispatched, direct, at, fixed.desc().width);
+      EXPECT_EQ(direct.stats.drawn, dispatched.stats.drawn) << at;
+      EXPECT_EQ(direct.stats.culled, dispatched.stats.culled) << at;
+      EXPECT_EQ(direct.stats.outside_target, dispatched.stats.outside_target) << at;
+      EXPECT_GT(direct.stats.written, 1000u) << at << ": the frame must show the torus";
     }
   }
 }

@@ -241,6 +241,10 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
       continue;  // draw_shaded_mesh's cull on the snapped positions, with its counts
     }
     if (unclipped && !needs_full) {
+      if (area2 != 0) {  // draw_pipeline_triangle's choice for Gouraud, without its dispatch
+        detail::draw_classified_triangle<S>(target, state, sa, sb, sc, area2, stats);
+        continue;
+      }
       const RasterVertex* const screen[3] = {&sa, &sb, &sc};
       const ClipVertex* const clip[3] = {nullptr, nullptr, nullptr};  // unused by Gouraud
       detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);

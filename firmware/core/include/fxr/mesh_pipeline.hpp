@@ -275,6 +275,16 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
 }
 
+/// True when draw_pipeline_triangle draws a classified triangle (area2 != 0) with
+/// draw_classified_triangle on its own screen vertices: affine Gouraud colour, i.e. Gouraud
+/// (or Phong without lighting, which shades as Gouraud) without perspective correction.
+/// The mesh loops then call draw_classified_triangle themselves, skipping the dispatch.
+inline bool draws_classified_directly(const MeshDraw& draw) {
+  const bool lit = draw.lighting != nullptr && draw.material != nullptr;
+  return draw.shade != ShadeModel::kFlat && !draw.perspective_correct &&
+         !(draw.shade == ShadeModel::kPhong && lit);
+}
+
 /// Back faces and zero-area triangles whose unclipped vertices lie in the guard band end
 /// on the snapped positions, before any lighting or setup work: the same decision and count
 /// setup_triangle would make (its classify_triangle). True when the triangle is dropped.
@@ -363,6 +373,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   const uint32_t vertex_count = mesh.vertex_count;
   const uint32_t triangle_count = mesh.triangle_count;
   const VertexStageSetup setup = make_vertex_stage(draw);  // for unfinished vertices
+  const bool direct = detail::draws_classified_directly(draw);
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
@@ -392,6 +403,11 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       if (!c.finished) {
         finish_vertex(mesh, draw, setup, i2, c);
       }
+    }
+    if (direct && area2 != 0) {  // what draw_full_triangle would do, without its dispatch
+      detail::draw_classified_triangle<S>(target, state, a.screen, b.screen, c.screen, area2,
+                                          stats);
+      continue;
     }
     detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
   }
