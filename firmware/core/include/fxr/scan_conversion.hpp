@@ -990,8 +990,9 @@ TriangleResult draw_triangle(const RenderTarget<Format, Depth>& target, const Ra
 namespace detail {
 
 /// draw_triangle for vertices classify_triangle passed with this `area2` and state.cull (the
-/// mesh loop's early cull): setup skips the guard band, area and facing checks, and only
-/// `drawn` and `outside_target` can be counted. The same bytes and counts as draw_triangle.
+/// mesh loop's early cull) into a target the caller has found valid (the mesh loops check
+/// it once): setup skips the guard band, area and facing checks, and only `drawn` and
+/// `outside_target` can be counted. The same bytes and counts as draw_triangle.
 template <int S, class Format, class Depth>
 TriangleResult draw_classified_triangle(const RenderTarget<Format, Depth>& target,
                                         const RasterState& state, const RasterVertex& v0,
@@ -999,9 +1000,7 @@ TriangleResult draw_classified_triangle(const RenderTarget<Format, Depth>& targe
                                         int64_t area2, RasterStats* stats) {
   TriangleSetup setup;  // filled by setup when it returns kDrawn, never read otherwise
   const TriangleResult result =
-      target.valid()
-          ? setup_classified_triangle<S, Depth>(v0, v1, v2, area2, target_bounds(target), &setup)
-          : TriangleResult::kOutsideTarget;
+      setup_classified_triangle<S, Depth>(v0, v1, v2, area2, target_bounds(target), &setup);
   if (result != TriangleResult::kDrawn) {
     if (stats != nullptr) {
       ++stats->outside_target;
@@ -1010,6 +1009,14 @@ TriangleResult draw_classified_triangle(const RenderTarget<Format, Depth>& targe
   }
   if (stats != nullptr) {
     ++stats->drawn;
+  }
+  // Most Gouraud triangles of a mesh take the unclamped loop: tried first here, it skips
+  // two calls of scan_affine_triangle's dispatch (which tries it again if it refuses).
+  if (state.shade != ShadeModel::kFlat) {
+    const GouraudShading<S> shading{setup};
+    if (scan_triangle_unclamped<S>(target, state, setup, shading, stats)) {
+      return result;
+    }
   }
   scan_affine_triangle<S>(target, state, setup, v0, stats);
   return result;
