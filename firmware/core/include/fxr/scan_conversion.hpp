@@ -365,6 +365,7 @@ struct FixedColumnBound {
 template <int S>
 inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
   int64_t a_max = 0;
+#pragma GCC unroll 3
   for (const EdgeFunction& e : t.edge) {
     const int64_t a = e.a > 0 ? e.a : -e.a;
     a_max = a > a_max ? a : a_max;
@@ -530,6 +531,7 @@ template <int S, bool kSplit, class Bound, class Span>
   int right[2] = {0, 0};
   int lefts = 0;
   int rights = 0;
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     const EdgeFunction& e = t.edge[k];
     if (e.a > 0) {
