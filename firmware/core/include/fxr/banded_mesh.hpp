@@ -95,7 +95,7 @@ void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Vie
       continue;
     }
     // Inside the guard band: |y| < 2^(11+S), so the row fits int32 and floors by shifting.
-    const int32_t row = project_to_screen<S>(clip, vp).y >> S;
+    const int32_t row = project_position<S>(clip, vp).y >> S;
     const int32_t clamped = row < 0 ? 0 : row > last_row ? last_row : row;
     bands[i] = static_cast<uint8_t>(clamped / rows);
   }

@@ -185,12 +185,13 @@ constexpr int64_t div_round_half_even_by_w(int64_t n, int64_t d) {
 
 }  // namespace detail
 
-/// Perspective divide and viewport mapping: clip coordinates -> snapped screen position
-/// (S subpixel bits, y down) and window depth. X = round_even((x / w + 1) * width / 2 * 2^S),
-/// Y = round_even((1 - y / w) * height / 2 * 2^S), z_w = (z / w + 1) / 2. Requires w > 0.
-/// Bounds: |x + w| < 2^33 raw, width * 2^(S-1) <= 2^18, so the numerators < 2^51.
+/// Perspective divide and viewport mapping of the position alone: clip coordinates ->
+/// snapped screen position (S subpixel bits, y down) and window depth, colour 0.
+/// X = round_even((x / w + 1) * width / 2 * 2^S), Y = round_even((1 - y / w) * height / 2 *
+/// 2^S), z_w = (z / w + 1) / 2. Requires w > 0. Bounds: |x + w| < 2^33 raw, width * 2^(S-1)
+/// <= 2^18, so the numerators < 2^51.
 template <int S>
-constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp) {
+constexpr RasterVertex project_position(const ClipVertex& v, const Viewport& vp) {
   const int64_t w = v.w;
   RasterVertex out{};
   out.x = static_cast<int32_t>(
@@ -199,6 +200,13 @@ constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp
       detail::div_round_half_even_by_w((w - int64_t{v.y}) * (int64_t{vp.height} << (S - 1)), w));
   out.z = WindowDepth::from_raw(static_cast<int32_t>(
       detail::div_round_half_even_by_w((int64_t{v.z} + w) * (int64_t{1} << 29), w)));
+  return out;
+}
+
+/// project_position with the vertex's colour, each Q8.8 channel clamped to [0, 0xFFFF].
+template <int S>
+constexpr RasterVertex project_to_screen(const ClipVertex& v, const Viewport& vp) {
+  RasterVertex out = project_position<S>(v, vp);
   auto channel = [](int32_t c) {
     return static_cast<ChannelQ8_8>(c < 0 ? 0 : c > 0xFFFF ? 0xFFFF : c);
   };

@@ -87,8 +87,8 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
   cv.view = view;
   sv.outcode = clip_outcode(cv, vp);
   sv.finished = false;
-  // The colour is not known yet: projection copies it, finish_vertex fills it in.
-  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_to_screen<S>(sv.clip, vp)
+  // The colour is not known yet: finish_vertex fills it in.
+  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_position<S>(sv.clip, vp)
                                                                  : RasterVertex{};
 }
 
@@ -106,7 +106,7 @@ inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const Vert
   cv.g = colour[1];
   cv.b = colour[2];
   if ((sv.outcode & kClipMustClip) == 0 && cv.w > 0) {  // place_vertex projected it
-    // As project_to_screen copies them (a Q8.8 channel is at most 65280: no clamping).
+    // As project_to_screen would copy them (a Q8.8 channel is at most 65280: no clamping).
     sv.screen.r = colour[0];
     sv.screen.g = colour[1];
     sv.screen.b = colour[2];
