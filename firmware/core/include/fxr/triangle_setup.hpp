@@ -312,9 +312,9 @@ template <int S>
 /// (a caller that has classified the triangle itself, such as the mesh loop, skips the
 /// repeated checks). Returns kDrawn when `out` is ready to scan, else kOutsideTarget.
 template <int S, class Depth>
-TriangleResult setup_classified_triangle(const RasterVertex& in0, const RasterVertex& in1,
-                                         const RasterVertex& in2, int64_t area2,
-                                         const TargetBounds& bounds, TriangleSetup* out) {
+[[gnu::always_inline]] inline TriangleResult setup_classified_triangle(
+    const RasterVertex& in0, const RasterVertex& in1, const RasterVertex& in2, int64_t area2,
+    const TargetBounds& bounds, TriangleSetup* out) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
   // Order the vertices so area2 > 0; v0 stays first (it is the flat-shading vertex).
   const RasterVertex& v0 = in0;
