@@ -248,10 +248,11 @@ void expect_clear_equals_pixel_stores(int32_t width, int32_t y0, int32_t rows, u
 }
 
 TEST(ClearTarget, EveryLayoutEqualsStoringEachPixel) {
-  // Widths from one pixel (rows shorter than one 32-byte block) to a panel's; bands of one
+  // Widths from one pixel (rows shorter than one 32-byte block) to a panel's, some rows
+  // whole 32-byte blocks (the clear then repeats one block); bands of one
   // row to many; planes word-aligned or not; rows adjacent or padded (the padding must keep
   // its bytes: it may belong to a wider framebuffer).
-  for (const int32_t width : {1, 2, 3, 7, 17, 64, 320}) {
+  for (const int32_t width : {1, 2, 3, 7, 16, 17, 48, 64, 320}) {
     for (const int32_t rows : {1, 2, 8, 9, 37}) {
       for (const uint32_t offset : {0u, 1u, 2u}) {
         for (const uint32_t pad : {0u, 1u, 4u}) {

@@ -100,8 +100,74 @@ inline void copy_forward(uint8_t* dst, const uint8_t* src, uint32_t n) {
   }
 }
 
-/// Set n values to v: the first 32 bytes value by value, the rest by copy_forward from 32
-/// bytes before (each block a copy of the one just written).
+/// The 32 bytes at `block` stored again and again over the n bytes from block + 32 (the
+/// last copy cut short): what copy_forward(block + 32, block, n) leaves, with stores only.
+/// The block is loaded once, into eight registers on Cortex-M3/M4/M7 (then one
+/// store-multiple per 32 bytes) or two vector registers on 64-bit hosts.
+inline void repeat_block(uint8_t* block, uint32_t n) {
+  uint8_t* const dst = block + 32;
+  uint32_t i = 0;
+  if ((reinterpret_cast<uintptr_t>(block) & 3u) == 0) {
+    // Through void*: the address was just checked to be word-aligned.
+    WordBlock* d = static_cast<WordBlock*>(static_cast<void*>(dst));
+#if defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)
+    uint32_t blocks = n / 32;
+    if (blocks != 0) {
+      // r7 stays out of the list: it may be the frame pointer.
+      __asm__ volatile(
+          "ldmia %2, {r4, r5, r6, r8, r9, r10, r11, r12}\n"
+          "1:\n\t"
+          "stmia %0!, {r4, r5, r6, r8, r9, r10, r11, r12}\n\t"
+          "subs %1, %1, #1\n\t"
+          "bne 1b"
+          : "+r"(d), "+r"(blocks)
+          : "r"(block)
+          : "r4", "r5", "r6", "r8", "r9", "r10", "r11", "r12", "cc", "memory");
+    }
+    i = n & ~31u;
+#else
+    const WordBlock b = *static_cast<const WordBlock*>(static_cast<const void*>(block));
+    WordBlock* const end = d + n / 32;
+#pragma GCC unroll 2
+    for (; d != end; ++d) {
+      *d = b;
+    }
+    i = n & ~31u;
+#endif
+  } else {
+    uint8_t b[32];
+    __builtin_memcpy(b, block, 32);
+    for (; i + 32 <= n; i += 32) {
+      __builtin_memcpy(dst + i, b, 32);
+    }
+  }
+  for (; i < n; ++i) {
+    dst[i] = block[i & 31u];
+  }
+}
+
+/// True when the n bytes at p (n >= 32) are their first 32 bytes repeated: compared 32 bits
+/// at a time, and only once per plane and clear (a row's bytes).
+inline bool repeats_first_block(const uint8_t* p, uint32_t n) {
+  uint32_t i = 32;
+  for (; i + 4 <= n; i += 4) {
+    uint32_t a = 0;
+    uint32_t b = 0;
+    __builtin_memcpy(&a, p + i, 4);
+    __builtin_memcpy(&b, p + i - 32, 4);
+    if (a != b) {
+      return false;
+    }
+  }
+  for (; i < n; ++i) {
+    if (p[i] != p[i - 32]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Set n values to v: the first 32 bytes value by value, the rest by repeat_block.
 template <typename T>
 void fill_values(T* dst, uint32_t n, T v) {
   constexpr uint32_t kFirst = 32 / sizeof(T);
@@ -110,8 +176,8 @@ void fill_values(T* dst, uint32_t n, T v) {
     dst[i] = v;
   }
   if (n > kFirst) {
-    uint8_t* bytes = static_cast<uint8_t*>(static_cast<void*>(dst));
-    copy_forward(bytes + 32, bytes, (n - kFirst) * static_cast<uint32_t>(sizeof(T)));
+    repeat_block(static_cast<uint8_t*>(static_cast<void*>(dst)),
+                 (n - kFirst) * static_cast<uint32_t>(sizeof(T)));
   }
 }
 
@@ -138,10 +204,13 @@ struct clear_period<Format, typename make_void<decltype(Format::kRowInvariant)>:
 /// (wy & 7), so the band's first 8 rows (1 for a format without dithering,
 /// clear_period) are stored pixel by pixel through the format and every later row is a
 /// copy of the row that many above it: where rows are adjacent (stride = row bytes) one
-/// forward copy of the whole rest of the plane from those rows, else row by row; depth
-/// is one forward copy of its first 32 bytes. Cost: 8 rows (or 1) of per-pixel stores,
-/// then per 32 aligned bytes one load- and one store-multiple on Cortex-M3/M4/M7, two
-/// 16-byte vector loads and stores on 64-bit hosts (word moves elsewhere).
+/// forward copy of the whole rest of the plane from those rows, else row by row. Where
+/// that row is one 32-byte block repeated (one colour in RGB565, XRGB8888, grey levels,
+/// row bytes a multiple of 32), the plane is that block stored again and again, as is
+/// depth's first 32 bytes. Cost: 8 rows (or 1) of per-pixel stores, then per 32 aligned
+/// bytes one store-multiple (a repeated block) or one load- and one store-multiple (a
+/// copy) on Cortex-M3/M4/M7, two 16-byte vector stores (and loads) on 64-bit hosts, word
+/// moves elsewhere.
 template <class Format, class Depth>
 void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
                   uint32_t depth_clear = Depth::kMax) {
@@ -169,7 +238,13 @@ void clear_target(const RenderTarget<Format, Depth>& t, Rgb8 colour,
       const uint32_t bytes = Format::row_bytes(t.frame_width, p);
       uint8_t* const first = t.plane[p];
       if (t.plane_stride[p] == bytes && kPeriod * bytes >= 32) {
-        detail::copy_forward(first + kPeriod * bytes, first, copied_rows * bytes);
+        // One colour in a format of 1, 2 or 4 bytes a pixel, rows of whole 32-byte blocks:
+        // the stored row is one block repeated, and so is the plane (stores only).
+        if (kPeriod == 1 && bytes % 32 == 0 && detail::repeats_first_block(first, bytes)) {
+          detail::repeat_block(first, (copied_rows + 1) * bytes - 32);
+        } else {
+          detail::copy_forward(first + kPeriod * bytes, first, copied_rows * bytes);
+        }
         continue;
       }
       for (uint32_t row = kPeriod; row < static_cast<uint32_t>(t.band_rows); ++row) {
