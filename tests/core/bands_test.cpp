@@ -247,6 +247,39 @@ void expect_clear_equals_pixel_stores(int32_t width, int32_t y0, int32_t rows, u
   }
 }
 
+TEST(ClearTarget, RepeatedBlockEqualsTheForwardCopyForAnyBlock) {
+  // A block of 32 distinct bytes, so a wrong index into it shows; lengths around whole
+  // blocks, at word-aligned and unaligned starts.
+  for (const uint32_t offset : {0u, 1u, 4u}) {
+    for (const uint32_t n : {0u, 1u, 31u, 32u, 33u, 95u, 100u, 640u}) {
+      std::vector<uint8_t> got(offset + 32 + n + 8, 0xEE);
+      for (uint32_t i = 0; i < 32; ++i) {
+        got[offset + i] = static_cast<uint8_t>(3 * i + 1);
+      }
+      std::vector<uint8_t> want = got;
+      for (uint32_t i = 0; i < n; ++i) {
+        want[offset + 32 + i] = want[offset + i];  // the forward copy, byte by byte
+      }
+      fxr::detail::repeat_block(got.data() + offset, n);
+      const auto diff = std::mismatch(got.begin(), got.end(), want.begin());
+      EXPECT_TRUE(diff.first == got.end())
+          << "offset " << offset << " n " << n << ": differs first at byte "
+          << (diff.first - got.begin()) << ", " << int{*diff.first} << " instead of "
+          << int{*diff.second};
+    }
+  }
+  std::vector<uint8_t> row(96);
+  for (uint32_t i = 0; i < row.size(); ++i) {
+    row[i] = static_cast<uint8_t>(i % 32);
+  }
+  EXPECT_TRUE(fxr::detail::repeats_first_block(row.data(), 96));
+  row[95] = 0;
+  EXPECT_FALSE(fxr::detail::repeats_first_block(row.data(), 96)) << "last byte";
+  row[95] = 31;
+  row[40] = 0;
+  EXPECT_FALSE(fxr::detail::repeats_first_block(row.data(), 96)) << "a middle byte";
+}
+
 TEST(ClearTarget, EveryLayoutEqualsStoringEachPixel) {
   // Widths from one pixel (rows shorter than one 32-byte block) to a panel's, some rows
   // whole 32-byte blocks (the clear then repeats one block); bands of one
