@@ -136,9 +136,9 @@ inline void repeat_block(uint8_t* block, uint32_t n) {
 #endif
   } else {
     uint8_t b[32];
-    __builtin_memcpy(b, block, 32);
+    __builtin_memcpy(&b[0], block, 32);
     for (; i + 32 <= n; i += 32) {
-      __builtin_memcpy(dst + i, b, 32);
+      __builtin_memcpy(dst + i, &b[0], 32);
     }
   }
   for (; i < n; ++i) {
