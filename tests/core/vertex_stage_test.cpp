@@ -483,10 +483,67 @@ TEST(VertexStage, SnappedCullEqualsThe64BitArea) {
     }
     ASSERT_EQ(stats.degenerate, want && area2 == 0 ? 1u : 0u) << "case " << i;
     ASSERT_EQ(stats.culled, want && area2 != 0 ? 1u : 0u) << "case " << i;
+    if (inside) {  // the mesh loop's form, told the vertices lie inside: the same answer
+      fxr::RasterStats known_stats;
+      int64_t known_area2 = -1;
+      ASSERT_EQ(fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &known_stats,
+                                                    &known_area2, true),
+                got)
+          << "case " << i;
+      ASSERT_TRUE(got || known_area2 == got_area2) << "case " << i << ": " << known_area2;
+      ASSERT_EQ(known_stats.degenerate, stats.degenerate) << "case " << i;
+      ASSERT_EQ(known_stats.culled, stats.culled) << "case " << i;
+    }
     (want ? dropped : kept) += 1;
   }
   EXPECT_GT(dropped, 10000) << "kept " << kept;
   EXPECT_GT(kept, 20000) << "dropped " << dropped;
+}
+
+/// place_vertex's in_guard_band: true exactly when it projected the vertex (no must-clip
+/// plane, w > 0) and the snapped position lies in [-2048, 2048) px on both axes. The guard
+/// planes' rounding of g w leaves unclipped vertices that snap beyond the guard band (the
+/// more, the smaller w), so the flag is not implied by the outcode.
+TEST(VertexStage, InGuardBandIsTheSnappedPositionsTest) {
+  constexpr int kS = 8;
+  constexpr int64_t kLimit = int64_t{2048} << kS;
+  const fxr::Viewport vp = fxr::make_viewport(320, 240);
+  fxr::MeshDraw draw;  // identity model-view
+  Rng rng(4711);
+  int inside = 0;
+  int snapped_outside = 0;
+  int not_projected = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int32_t w_scale =
+        static_cast<int32_t>(rng.percent(50) ? rng.uniform(1, 8) : rng.uniform(1, 1 << 17));
+    draw.projection = fxr::mat4_identity();
+    draw.projection.m[3][3] = w_scale;  // clip w = w_scale raw for every point
+    // Clip x, y, z = the position: about the guard planes (|x| <= 12.75 w, |y| <= 16 w at
+    // 320x240) and inside near and far (|z| <= w). Only x/w in about [11.8, 12.75] snaps
+    // beyond the guard band's 2048 px.
+    const int64_t w = w_scale;
+    const int64_t guard_xw = (int64_t{vp.guard_x} * w + (1 << 15)) >> 16;  // the outcode's g w
+    const int64_t x = rng.percent(30) ? guard_xw - rng.uniform(0, 1) : rng.uniform(-14 * w, 14 * w);
+    const fxr::Vec3 position{static_cast<int32_t>(x),
+                             static_cast<int32_t>(rng.uniform(-17 * w, 17 * w)),
+                             static_cast<int32_t>(rng.uniform(-w, w))};
+    const fxr::MeshView mesh{&position, nullptr, 1, nullptr, 0};
+    const fxr::VertexStageSetup setup = fxr::make_vertex_stage(draw);
+    fxr::ShadedVertex sv{};
+    fxr::place_vertex<kS>(mesh, draw, vp, setup, 0, sv);
+    const bool projected = (sv.outcode & fxr::kClipMustClip) == 0 && sv.clip.w > 0;
+    const bool want = projected && sv.screen.x >= -kLimit && sv.screen.x < kLimit &&
+                      sv.screen.y >= -kLimit && sv.screen.y < kLimit;
+    ASSERT_EQ(sv.in_guard_band, want)
+        << "case " << i << ": w " << sv.clip.w << " x " << sv.clip.x << " y " << sv.clip.y
+        << " outcode 0x" << std::hex << sv.outcode << std::dec << " snapped " << sv.screen.x << ", "
+        << sv.screen.y;
+    (want ? inside : projected ? snapped_outside : not_projected) += 1;
+  }
+  // Every kind occurs, the unclipped vertex beyond the guard band too.
+  EXPECT_GT(inside, 1000) << snapped_outside << " " << not_projected;
+  EXPECT_GT(snapped_outside, 500) << inside << " " << not_projected;
+  EXPECT_GT(not_projected, 1000) << inside << " " << snapped_outside;
 }
 
 }  // namespace

@@ -483,7 +483,8 @@ bool wrappers_match(int64_t n, int64_t d) {
       r == n - want_floor * d) {
     return true;
   }
-  ADD_FAILURE() << "n = " << n << ", d = " << d << ": div_round_pos_in_parts " << round << " (want "
+  ADD_FAILURE() << "n = " << n << ", d = " << d << ": div_round_pos_in_parts " << round
+                << ", div_round_pos " << fxr::div_round_pos(n, d) << " (want "
                 << reference_div_round_pos(n, d) << "), div_round_half_even_in_parts " << even
                 << " (want " << reference_div_round_half_even(n, d) << "), floor_div_pos_in_parts "
                 << floor << " (want " << want_floor << "), floor_divmod_pos " << q << " rem " << r;
@@ -529,6 +530,16 @@ TEST(WideDivide, SignedWrappersEdgeCases) {
         for (const int64_t k : {int64_t{0}, int64_t{1}, int64_t{2}, int64_t{12345}}) {
           ASSERT_TRUE(wrappers_match(k * d + d / 2, d));
           ASSERT_TRUE(wrappers_match(-(k * d + d / 2), d));
+        }
+      }
+      // Odd d has no tie: the remainders either side of d / 2, both signs (the step at
+      // r = (d + 1) / 2 of div_round_pos's added floor(d / 2)).
+      if (d % 2 == 1 && d > 1 && d <= (int64_t{1} << 31)) {
+        for (const int64_t k : {int64_t{0}, int64_t{1}, int64_t{12345}}) {
+          for (const int64_t r : {d / 2, d / 2 + 1}) {
+            ASSERT_TRUE(wrappers_match(k * d + r, d));
+            ASSERT_TRUE(wrappers_match(-(k * d + r), d));
+          }
         }
       }
     }

@@ -34,9 +34,12 @@ struct MeshView {
 /// place_vertices leaves the normal and the colour to draw_shaded_mesh (`finished` false):
 /// only vertices of triangles that reach setup or clipping are then lit.
 struct ShadedVertex {
-  ClipVertex clip;      ///< clip coordinates, lit colour, view-space normal and position
-  uint16_t outcode;     ///< ClipPlaneBit mask
-  bool finished;        ///< clip.normal, clip.r/g/b and screen.r/g/b are set
+  ClipVertex clip;   ///< clip coordinates, lit colour, view-space normal and position
+  uint16_t outcode;  ///< ClipPlaneBit mask
+  bool finished;     ///< clip.normal, clip.r/g/b and screen.r/g/b are set
+  /// place_vertex projected `screen` and it lies inside the guard band, so the mesh loop's
+  /// classification skips setup's guard-band test (false, e.g. value-initialized, is safe).
+  bool in_guard_band;
   RasterVertex screen;  ///< projected and snapped, valid when (outcode & kClipMustClip) == 0
 };
 
@@ -88,8 +91,10 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
   sv.outcode = clip_outcode(cv, vp);
   sv.finished = false;
   // The colour is not known yet: finish_vertex fills it in.
-  sv.screen = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0 ? project_position<S>(sv.clip, vp)
-                                                                 : RasterVertex{};
+  const bool projected = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0;
+  sv.screen = projected ? project_position<S>(sv.clip, vp) : RasterVertex{};
+  // Not implied by the outcode: a tiny w can snap an unclipped vertex beyond the guard band.
+  sv.in_guard_band = projected && detail::inside_guard_band<S>(sv.screen);
 }
 
 /// The rest of the vertex stage for vertex i after place_vertex: the view-space normal and
@@ -290,11 +295,14 @@ inline bool draws_classified_directly(const MeshDraw& draw) {
 /// setup_triangle would make (its classify_triangle). True when the triangle is dropped.
 /// Otherwise *area2 is its twice signed area when setup may skip the classification
 /// (setup_classified_triangle), or 0 when setup must classify it (outside the guard band).
+/// `in_guard_band`: the caller knows all three lie inside the guard band (skips that test).
 template <int S>
 inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-                               CullMode cull, RasterStats* stats, int64_t* area2) {
+                               CullMode cull, RasterStats* stats, int64_t* area2,
+                               bool in_guard_band = false) {
   *area2 = 0;
-  const TriangleResult result = classify_triangle<S>(a, b, c, cull, area2);
+  const TriangleResult result = in_guard_band ? classify_in_guard_band<S>(a, b, c, cull, area2)
+                                              : classify_triangle<S>(a, b, c, cull, area2);
   if (result == TriangleResult::kDrawn || result == TriangleResult::kOutsideGuardBand) {
     return false;  // drawn, or refused by setup (which counts it); the caller clips
   }
@@ -390,7 +398,8 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
     int64_t area2 = 0;
     if (unclipped &&
-        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2)) {
+        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2,
+                                      a.in_guard_band & b.in_guard_band & c.in_guard_band)) {
       continue;
     }
     if (!(a.finished & b.finished & c.finished)) {

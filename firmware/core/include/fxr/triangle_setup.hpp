@@ -282,19 +282,14 @@ struct TargetBounds {
   int32_t row_last;
 };
 
-/// The first part of setup_triangle: the guard band, twice the signed area and the facing.
-/// Returns kDrawn, with the area in *area2, when the triangle goes on to
-/// setup_classified_triangle; otherwise the reason it is refused.
+/// classify_triangle for vertices known to lie inside the guard band (the mesh loop checks
+/// each vertex once, ShadedVertex::in_guard_band): twice the signed area and the facing.
 template <int S>
-[[gnu::always_inline]] inline TriangleResult classify_triangle(const RasterVertex& v0,
-                                                               const RasterVertex& v1,
-                                                               const RasterVertex& v2,
-                                                               CullMode cull, int64_t* area2) {
+[[gnu::always_inline]] inline TriangleResult classify_in_guard_band(const RasterVertex& v0,
+                                                                    const RasterVertex& v1,
+                                                                    const RasterVertex& v2,
+                                                                    CullMode cull, int64_t* area2) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
-  if (!detail::inside_guard_band<S>(v0) || !detail::inside_guard_band<S>(v1) ||
-      !detail::inside_guard_band<S>(v2)) {
-    return TriangleResult::kOutsideGuardBand;
-  }
   // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products.
   const int64_t a = int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y);
   if (a == 0) {
@@ -306,6 +301,21 @@ template <int S>
   }
   *area2 = a;
   return TriangleResult::kDrawn;
+}
+
+/// The first part of setup_triangle: the guard band, twice the signed area and the facing.
+/// Returns kDrawn, with the area in *area2, when the triangle goes on to
+/// setup_classified_triangle; otherwise the reason it is refused.
+template <int S>
+[[gnu::always_inline]] inline TriangleResult classify_triangle(const RasterVertex& v0,
+                                                               const RasterVertex& v1,
+                                                               const RasterVertex& v2,
+                                                               CullMode cull, int64_t* area2) {
+  if (!detail::inside_guard_band<S>(v0) || !detail::inside_guard_band<S>(v1) ||
+      !detail::inside_guard_band<S>(v2)) {
+    return TriangleResult::kOutsideGuardBand;
+  }
+  return classify_in_guard_band<S>(v0, v1, v2, cull, area2);
 }
 
 /// The rest of setup_triangle, for vertices classify_triangle passed with this `area2`

@@ -184,11 +184,12 @@ constexpr int64_t div_round_pos(int64_t n, int64_t d) {
   if (detail::kDivideInParts) {
     return detail::div_round_pos_in_parts(n, d);
   }
-  const int64_t q = n / d;  // truncates toward zero
-  const int64_t r = n % d;  // sign of n
-  const int64_t mag = r < 0 ? -r : r;
-  // Half away from zero: |r| >= d - |r| (no overflow), then one more unit away from zero.
-  return mag >= d - mag ? (n < 0 ? q - 1 : q + 1) : q;
+  // Half away from zero is floor((|n| + floor(d / 2)) / d), negated for n < 0: with |n| =
+  // q d + r, the quotient steps to q + 1 exactly when r + floor(d / 2) >= d, i.e. r >= d / 2
+  // for even d and r >= (d + 1) / 2 for odd d. So one truncating divide of n + h (the sign of
+  // n on h = floor(d / 2)) and no fix-up; |n + h| < 2^62 + 2^62 does not overflow.
+  const int64_t h = d >> 1;
+  return (n < 0 ? n - h : n + h) / d;
 }
 
 /// round(n / d), ties away from zero, saturated; d == 0 as in mul_div_round.
