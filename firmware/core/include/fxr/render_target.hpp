@@ -128,7 +128,7 @@ inline void repeat_block(uint8_t* block, uint32_t n) {
 #else
     const WordBlock b = *static_cast<const WordBlock*>(static_cast<const void*>(block));
     WordBlock* const end = d + n / 32;
-#pragma GCC unroll 2
+#pragma GCC unroll 8
     for (; d != end; ++d) {
       *d = b;
     }

@@ -484,6 +484,7 @@ template <ThirdBound kThird, class Bound, class T, class Span>
   uint32_t written = 0;
   // The row in the bounds' width too: on 64-bit hosts it then needs no sign extension
   // (and no second register) where the span start multiplies by it.
+  typename Span::Cursor row = span.first_row(row_first);
   for (T iy = row_first; iy <= row_last; ++iy) {
     T l = -left.value();
     T h = right.value();
@@ -501,8 +502,9 @@ template <ThirdBound kThird, class Bound, class T, class Span>
     }
     if (l <= h) {
       fragments += static_cast<uint32_t>(h - l + 1);
-      written += span(static_cast<int32_t>(l), static_cast<int32_t>(h), iy);
+      written += span.fill(row, static_cast<int32_t>(l), static_cast<int32_t>(h), iy);
     }
+    span.next_row(row);
   }
   counts.fragments += fragments;
   counts.written += written;
@@ -660,19 +662,49 @@ struct PackedSpans {
   const RenderTarget<Format, Depth>& target;
   PackedRamp rg;
   PackedRamp bz;
-  /// Fills row iy's span [lo, hi]; returns the pixels written.
-  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int64_t iy) const {
+  /// Row iy's plane and depth rows and both words at column 0, stepped row by row (the
+  /// sums are those of PackedRamp::start, modulo 2^64).
+  struct Cursor {
+    PlaneRows rows;
+    typename Depth::value_type* depth_row;
+    uint64_t a;
+    uint64_t b;
+  };
+  [[gnu::always_inline]] Cursor first_row(int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
+    Cursor c;
+    c.rows = valid_rows_at(target, band_row);
+    c.depth_row = Depth::kEnabled
+                      ? target.depth + band_row * static_cast<uint32_t>(target.frame_width)
+                      : nullptr;
+    c.a = kColourRamps ? rg.c + rg.ddy * static_cast<uint64_t>(iy) : rg.c;
+    c.b = bz.c + bz.ddy * static_cast<uint64_t>(iy);
+    return c;
+  }
+  [[gnu::always_inline]] void next_row(Cursor& c) const {
+#pragma GCC unroll 3
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      c.rows.row[p] += target.plane_stride[p];
+    }
+    if constexpr (Depth::kEnabled) {
+      c.depth_row += target.frame_width;
+    }
+    if constexpr (kColourRamps) {
+      c.a += rg.ddy;
+    }
+    c.b += bz.ddy;
+  }
+  /// Fills the span [lo, hi] of the cursor's row iy; returns the pixels written.
+  [[gnu::always_inline]] uint32_t fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy) const {
     const auto y = static_cast<int32_t>(iy);
-    const PlaneRows rows = valid_rows_at(target, band_row);
+    const PlaneRows& rows = c.rows;
     uint32_t written = 0;
-    uint64_t a = kColourRamps ? rg.start(lo, iy) : rg.c;
+    uint64_t a = kColourRamps ? c.a + rg.ddx * static_cast<uint64_t>(lo) : c.a;
     const uint64_t da = rg.ddx;
-    uint64_t b = bz.start(lo, iy);
+    uint64_t b = c.b + bz.ddx * static_cast<uint64_t>(lo);
     const uint64_t db = bz.ddx;
     if constexpr (Depth::kEnabled) {
-      typename Depth::value_type* depth_row =
-          target.depth + band_row * static_cast<uint32_t>(target.frame_width);
+      typename Depth::value_type* depth_row = c.depth_row;
       for (int32_t ix = lo; ix <= hi; ++ix) {
         const uint32_t zi = static_cast<uint32_t>(b) >> 16;
         if (zi < depth_row[ix]) {
@@ -710,8 +742,14 @@ struct ChannelSpans {
   DepthInt zc;
   DepthInt zdx;
   DepthInt zdy;
+  /// No state per row: each span start is formed from its row and column (on 32-bit cores
+  /// two multiply-accumulates a channel, cheaper than stepping four more values per row).
+  struct Cursor {};
+  [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
+  [[gnu::always_inline]] void next_row(Cursor& /*c*/) const {}
   /// Fills row iy's span [lo, hi]; returns the pixels written.
-  [[gnu::always_inline]] uint32_t operator()(int32_t lo, int32_t hi, int64_t iy) const {
+  [[gnu::always_inline]] uint32_t fill(const Cursor& /*c*/, int32_t lo, int32_t hi,
+                                       int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
