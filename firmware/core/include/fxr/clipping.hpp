@@ -85,22 +85,27 @@ constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p)
 }
 
 /// The planes a vertex is outside of (ClipPlaneBit mask): bit p is plane_distance(v, vp, p)
-/// < 0, each distance's sign decided by one compare instead of a switch per plane (the
-/// guard products formed once). In 64 bits: -w (2^31 for w = INT32_MIN) and g w (|g| <
-/// 2^31, |w| <= 2^31: the product <= 2^62, after the shift < 2^47); far and the view
-/// volume's right and top compare int32 values directly, as w - z < 0 is z > w.
+/// < 0, each distance's sign read off one 64-bit subtraction instead of a switch per plane
+/// (the guard products formed once; w - z < 0 is z > w). Bounds, for any int32 inputs:
+/// -w <= 2^31 (w = INT32_MIN too), |g w| <= 2^62 and after the shift <= 2^46, so every
+/// difference is below 2^48, far from the int64 limits.
 constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
   const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
   const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
   const int64_t minus_w = -int64_t{v.w};
   const int64_t x = v.x;
   const int64_t y = v.y;
-  const uint32_t code =
-      (v.z < minus_w ? uint32_t{kClipNear} : 0u) | (v.z > v.w ? uint32_t{kClipFar} : 0u) |
-      (x < -gxw ? uint32_t{kClipGuardLeft} : 0u) | (x > gxw ? uint32_t{kClipGuardRight} : 0u) |
-      (y < -gyw ? uint32_t{kClipGuardBottom} : 0u) | (y > gyw ? uint32_t{kClipGuardTop} : 0u) |
-      (x < minus_w ? uint32_t{kOutsideLeft} : 0u) | (v.x > v.w ? uint32_t{kOutsideRight} : 0u) |
-      (y < minus_w ? uint32_t{kOutsideBottom} : 0u) | (v.y > v.w ? uint32_t{kOutsideTop} : 0u);
+  const int64_t z = v.z;
+  const int64_t w = v.w;
+  // a < b as the sign bit of a - b (no overflow: see the bounds above).
+  auto below = [](int64_t a, int64_t b) {
+    return static_cast<uint32_t>(static_cast<uint64_t>(a - b) >> 63);
+  };
+  const uint32_t code = below(z, minus_w) * kClipNear | below(w, z) * kClipFar |
+                        below(x, -gxw) * kClipGuardLeft | below(gxw, x) * kClipGuardRight |
+                        below(y, -gyw) * kClipGuardBottom | below(gyw, y) * kClipGuardTop |
+                        below(x, minus_w) * kOutsideLeft | below(w, x) * kOutsideRight |
+                        below(y, minus_w) * kOutsideBottom | below(w, y) * kOutsideTop;
   return static_cast<uint16_t>(code);
 }
 

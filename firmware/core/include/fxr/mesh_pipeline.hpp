@@ -297,12 +297,17 @@ inline bool draws_classified_directly(const MeshDraw& draw) {
 /// (setup_classified_triangle), or 0 when setup must classify it (outside the guard band).
 /// `in_guard_band`: the caller knows all three lie inside the guard band (skips that test).
 template <int S>
-inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-                               CullMode cull, RasterStats* stats, int64_t* area2,
-                               bool in_guard_band = false) {
+[[gnu::always_inline]] inline bool dropped_on_snapped(const RasterVertex& a, const RasterVertex& b,
+                                                      const RasterVertex& c, CullMode cull,
+                                                      RasterStats* stats, int64_t* area2,
+                                                      bool in_guard_band = false) {
   *area2 = 0;
-  const TriangleResult result = in_guard_band ? classify_in_guard_band<S>(a, b, c, cull, area2)
-                                              : classify_triangle<S>(a, b, c, cull, area2);
+  // classify_triangle, whose guard-band test is skipped when the caller knows the answer.
+  const bool inside =
+      in_guard_band || (detail::inside_guard_band<S>(a) && detail::inside_guard_band<S>(b) &&
+                        detail::inside_guard_band<S>(c));
+  const TriangleResult result =
+      inside ? classify_in_guard_band<S>(a, b, c, cull, area2) : TriangleResult::kOutsideGuardBand;
   if (result == TriangleResult::kDrawn || result == TriangleResult::kOutsideGuardBand) {
     return false;  // drawn, or refused by setup (which counts it); the caller clips
   }
