@@ -338,8 +338,10 @@ struct FixedColumnBound {
   static constexpr bool kAnyRows = false;
   int64_t x;
   int64_t step;
+  // Inlined: left to itself GCC keeps it out of line in large frame loops, a call for
+  // each of a triangle's three edges.
   template <int S>
-  void begin(const EdgeFunction& e, int64_t first_y, int32_t /*box_col*/) {
+  [[gnu::always_inline]] void begin(const EdgeFunction& e, int64_t first_y, int32_t /*box_col*/) {
     const int64_t half = int64_t{1} << (S - 1);
     const int64_t e0 = e.a * half + e.b * first_y + e.c - e.bias;  // at column 0's centre
     const int64_t d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);  // <= 2^32 (fit check)
