@@ -359,6 +359,61 @@ TEST(SteepPlanes, GradientsLeaveHeadroomForOneStepPastASpan) {
   EXPECT_GT(steep, 100) << "the generator should produce gradients beyond 2^60";
 }
 
+/// Vertex colours in [255.0, 255.996] (Q8.8 65280..65535) round to 255 or 256 across the
+/// triangle, so every pixel clamps to 255: the unclamped loop (depth LESS with writes, the
+/// mesh pipeline's state) must refuse such triangles. Drawn over grey with D16 (the packed
+/// span fill on 64-bit hosts) and D24 (one ramp a channel), with depth values from near to
+/// the far plane (the depth plane's own clamp).
+template <class Depth>
+void expect_colours_above_255_clamp(uint32_t seed) {
+  constexpr int S = 8;
+  const int32_t w = 96;
+  const int32_t h = 64;
+  Surface<FormatRgb888, Depth> rgb(w, h, 0, h, 0x80);
+  const fxr::RasterState state;  // LESS with writes
+  Rng rng(seed);
+  fxr::RasterStats stats;
+  for (const Shape shape : kAllShapes) {
+    for (int i = 0; i < 200; ++i) {
+      Tri t = random_triangle<S>(rng, shape, w, h);
+      for (RasterVertex& v : t.v) {
+        v.r = static_cast<uint16_t>(rng.uniform(65280, 65535));
+        v.g = static_cast<uint16_t>(rng.uniform(65280, 65535));
+        v.b = static_cast<uint16_t>(rng.uniform(65280, 65535));
+        if (rng.percent(20)) {
+          v.z = fxr::WindowDepth::from_raw(static_cast<int32_t>(rng.uniform(0, 1 << 30)));
+        }
+      }
+      fxr::draw_triangle<S>(rgb.target(), state, t.v[0], t.v[1], t.v[2], &stats);
+    }
+  }
+  uint32_t white = 0;
+  uint32_t wrong = 0;
+  std::string first;
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      const fxr::Rgb8 c = rgb.load(x, y);
+      const bool is_white = c.r == 255 && c.g == 255 && c.b == 255;
+      const bool untouched = c.r == 0x80 && c.g == 0x80 && c.b == 0x80;
+      white += is_white ? 1u : 0u;
+      if (!is_white && !untouched && wrong++ == 0) {
+        first = "(" + std::to_string(x) + ", " + std::to_string(y) + ") = " + std::to_string(c.r) +
+                "," + std::to_string(c.g) + "," + std::to_string(c.b);
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << wrong << " pixels neither white nor untouched, first " << first;
+  EXPECT_GT(white, 2000u) << "written " << stats.written;
+}
+
+TEST(UnclampedLoop, ColoursAbove255ClampToWhiteWithD16) {
+  expect_colours_above_255_clamp<DepthD16>(331);
+}
+
+TEST(UnclampedLoop, ColoursAbove255ClampToWhiteWithD24) {
+  expect_colours_above_255_clamp<DepthD24>(337);
+}
+
 TEST(SpanStarts, TheLow32BitConstantEqualsThe64BitOneModulo2To32) {
   // ChannelSpans keeps a colour start as c 2^8 mod 2^32; span_start_scaled_low computes it
   // from 32-bit products. Against SpanStartRamp's 64-bit c for gradients up to 2^40 (the

@@ -422,24 +422,6 @@ template <int S>
   return c << 8;
 }
 
-/// Largest Q.16 value at a vertex for which no pixel of the triangle needs clamping to
-/// [0, max]: on the direct path a covered centre's value is within 2^12 + 1 units of the
-/// exact plane (gradients rounded to 1/2 unit, |X - x0|, |Y - y0| < 2^12 px; see
-/// evaluate_attribute), and the exact plane lies between the vertex values; so values in
-/// [0, (max + 1/2) * 2^16 - 2^12 - 2) round without clamping (and 0 - 2^12 - 1 > -2^15).
-constexpr int64_t unclamped_vertex_limit(uint32_t max) {
-  return ((int64_t{max} << 16) + (int64_t{1} << 15)) - (int64_t{1} << 12) - 2;
-}
-
-inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
-  const int64_t a1 = p.at_v0 + p.d1;
-  const int64_t a2 = p.at_v0 + p.d2;
-  // 0 <= v < limit as one unsigned compare (a negative v wraps above the limit).
-  const uint64_t limit = static_cast<uint64_t>(unclamped_vertex_limit(max));
-  return p.direct & (static_cast<uint64_t>(p.at_v0) < limit) & (static_cast<uint64_t>(a1) < limit) &
-         (static_cast<uint64_t>(a2) < limit);
-}
-
 /// Rows [first, last] of a triangle, narrowed to those where a horizontal edge (a = 0:
 /// E - bias is the same for every column of a row) holds; e0 is E - bias on row `first`,
 /// changing by de0 = b 2^S (never 0: b = 0 too would be a degenerate edge) per row.
@@ -473,7 +455,8 @@ enum class ThirdBound { kNone, kLeft, kRight };
 
 /// Rows [row_first, row_last] of a triangle on the unclamped path: per row the exact span
 /// [lo, hi] from the stepped column bounds, clipped to [col_first, col_last], handed to
-/// span(lo, hi, iy) when it is not empty (it returns the pixels it wrote). Edges were
+/// span.fill(cursor, lo, hi, iy) when it is not empty (it returns the pixels it wrote; the
+/// span's cursor is set on row_first and stepped every row). Edges were
 /// classified once: `left` bounds the first column, `right` the last, `third` (kLeft or
 /// kRight) too, so a row is at most two maxima, two minima and three bound steps, with no
 /// test of the edge kinds. Each bound is on row_first on entry and is stepped past
@@ -638,9 +621,6 @@ struct PackedRamp {
     };
     return PackedRamp{word(hi.c, lo.c), word(hi.ddx, lo.ddx), word(hi.ddy, lo.ddy)};
   }
-  uint64_t start(int32_t l, int64_t iy) const {
-    return c + ddx * static_cast<uint64_t>(l) + ddy * static_cast<uint64_t>(iy);
-  }
 };
 
 /// The plane starts of band row `band_row` of a valid target (no plane is null, so no test
@@ -664,8 +644,8 @@ struct PackedSpans {
   const RenderTarget<Format, Depth>& target;
   PackedRamp rg;
   PackedRamp bz;
-  /// Row iy's plane and depth rows and both words at column 0, stepped row by row (the
-  /// sums are those of PackedRamp::start, modulo 2^64).
+  /// Row iy's plane and depth rows and both words at column 0 (c + ddy iy), stepped row by
+  /// row; a span start adds ddx lo. Every sum is exact modulo 2^64, like the words.
   struct Cursor {
     PlaneRows rows;
     typename Depth::value_type* depth_row;
@@ -808,18 +788,13 @@ template <int S, class Shading, class Format, class Depth>
 bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
                              const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
   if constexpr (Depth::kEnabled) {
-    if (state.depth_func != DepthFunc::kLess || !state.depth_write ||
-        !plane_unclamped(t.z, Depth::kMax)) {
+    if (state.depth_func != DepthFunc::kLess || !state.depth_write || !t.z_unclamped) {
       return false;
     }
   }
-  if constexpr (Shading::kInterpolatesColour) {
-#pragma GCC unroll 3
-    for (int c = 0; c < 3; ++c) {  // unrolled, so shading.plane(c) is a constant member
-      if (!plane_unclamped(*shading.plane(c), 255)) {
-        return false;
-      }
-    }
+  // An interpolating (Gouraud) shading's planes are t.r, t.g and t.b.
+  if (Shading::kInterpolatesColour && !t.colour_unclamped) {
+    return false;
   }
   const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
   const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;

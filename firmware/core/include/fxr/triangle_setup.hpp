@@ -54,9 +54,11 @@ struct AttributePlane {
 };
 
 struct TriangleSetup {
-  EdgeFunction edge[3];  ///< edge[k] is the edge opposite vertex k (its barycentric weight)
-  int64_t area2;         ///< twice the signed area, > 0 after setup orders the vertices
-  bool swapped;          ///< setup exchanged vertices 1 and 2 to make area2 positive
+  EdgeFunction edge[3];   ///< edge[k] is the edge opposite vertex k (its barycentric weight)
+  int64_t area2;          ///< twice the signed area, > 0 after setup orders the vertices
+  bool swapped;           ///< setup exchanged vertices 1 and 2 to make area2 positive
+  bool z_unclamped;       ///< detail::plane_unclamped(z, Depth::kMax): set by setup
+  bool colour_unclamped;  ///< detail::plane_unclamped of r, g and b with 255: set by setup
   int32_t x0;
   int32_t y0;
   int32_t ix_min;  ///< inclusive range of pixel columns whose centres the box contains
@@ -251,6 +253,24 @@ template <int S>
   return p;
 }
 
+/// Largest Q.16 value at a vertex for which no pixel of the triangle needs clamping to
+/// [0, max]: on the direct path a covered centre's value is within 2^12 + 1 units of the
+/// exact plane (gradients rounded to 1/2 unit, |X - x0|, |Y - y0| < 2^12 px; see
+/// evaluate_attribute), and the exact plane lies between the vertex values; so values in
+/// [0, (max + 1/2) * 2^16 - 2^12 - 2) round without clamping (and 0 - 2^12 - 1 > -2^15).
+constexpr int64_t unclamped_vertex_limit(uint32_t max) {
+  return ((int64_t{max} << 16) + (int64_t{1} << 15)) - (int64_t{1} << 12) - 2;
+}
+
+inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
+  const int64_t a1 = p.at_v0 + p.d1;
+  const int64_t a2 = p.at_v0 + p.d2;
+  // 0 <= v < limit as one unsigned compare (a negative v wraps above the limit).
+  const uint64_t limit = static_cast<uint64_t>(unclamped_vertex_limit(max));
+  return p.direct & (static_cast<uint64_t>(p.at_v0) < limit) & (static_cast<uint64_t>(a1) < limit) &
+         (static_cast<uint64_t>(a2) < limit);
+}
+
 /// -limit <= x, y < limit, as one unsigned compare each (x + limit in [0, 2 limit)).
 template <int S>
 inline bool inside_guard_band(const RasterVertex& v) {
@@ -371,6 +391,10 @@ template <int S, class Depth>
                                      e2, area);
   t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8, e1,
                                      e2, area);
+  // The unclamped loop's test, made here while the planes are at hand.
+  t.z_unclamped = detail::plane_unclamped(t.z, Depth::kMax);
+  t.colour_unclamped = detail::plane_unclamped(t.r, 255) & detail::plane_unclamped(t.g, 255) &
+                       detail::plane_unclamped(t.b, 255);
   return TriangleResult::kDrawn;
 }
 
