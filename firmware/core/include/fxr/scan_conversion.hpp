@@ -725,7 +725,8 @@ struct ChannelSpans {
   DepthInt zdx;
   DepthInt zdy;
   /// No state per row: each span start is formed from its row and column (on 32-bit cores
-  /// two multiply-accumulates a channel, cheaper than stepping four more values per row).
+  /// two multiply-accumulates a channel; a stepped cursor would carry four more values from
+  /// row to row, and this path has not been measured with one).
   struct Cursor {};
   [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
   [[gnu::always_inline]] void next_row(Cursor& /*c*/) const {}
