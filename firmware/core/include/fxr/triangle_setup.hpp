@@ -391,10 +391,13 @@ template <int S, class Depth>
                                      e2, area);
   t.b = detail::make_colour_plane<S>(int32_t{v0.b} << 8, int32_t{v1.b} << 8, int32_t{v2.b} << 8, e1,
                                      e2, area);
-  // The unclamped loop's test, made here while the planes are at hand.
+  // The unclamped loop's test, made here while the planes are at hand (each channel's result
+  // in a local, so the three combine without branches).
   t.z_unclamped = detail::plane_unclamped(t.z, Depth::kMax);
-  t.colour_unclamped = detail::plane_unclamped(t.r, 255) & detail::plane_unclamped(t.g, 255) &
-                       detail::plane_unclamped(t.b, 255);
+  const bool r_unclamped = detail::plane_unclamped(t.r, 255);
+  const bool g_unclamped = detail::plane_unclamped(t.g, 255);
+  const bool b_unclamped = detail::plane_unclamped(t.b, 255);
+  t.colour_unclamped = r_unclamped & g_unclamped & b_unclamped;
   return TriangleResult::kDrawn;
 }
 
