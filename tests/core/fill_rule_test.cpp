@@ -496,5 +496,41 @@ TEST(FixedColumnBound, FitsExactlyUpToRowsTimesDOf2To32) {
   EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 100, 100 + 4095));
 }
 
+TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle) {
+  // (n + 1) |b| <= 2^30 |a| for the triangle's n rows (not only the walked ones).
+  fxr::TriangleSetup t{};
+  t.edge[0].a = 1;
+  t.edge[0].b = 1 << 20;
+  t.edge[1].a = -5;
+  t.iy_min = 0;
+  t.iy_max = 1022;  // (1023 + 1) * 2^20 = 2^30: fits
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+  t.iy_max = 1023;
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+  t.edge[0].b = -(1 << 20);  // either sign of b
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+}
+
+TEST(FixedColumnBound, ANearlyFlatEdgeAcrossTheGuardBandDrawsABandExactly) {
+  // A band of 16 rows at the bottom of 320 x 240, under a triangle 4087 px tall whose top
+  // edge rises one subpixel over 4094 px. The walk's precision check passes for 16 rows
+  // (16 d <= 2^32), but the top edge's line crosses the band's rows about 2.4e9 columns
+  // away: a Q.32 bound there would wrap. The band is inside the triangle: one hit a pixel.
+  constexpr int S = 8;
+  const int32_t w = 320;
+  const int32_t band_y0 = 224;
+  const int32_t band_rows = 16;
+  const Tri t = make_tri(sub<S>(-2047), sub<S>(-2047), sub<S>(2047), sub<S>(-2047) + 1, sub<S>(0),
+                         sub<S>(2040));
+  for (const Tri& o : orders(t)) {
+    CountSurface band(w, 240, band_y0, band_rows);
+    const fxr::RasterStats stats = draw_all<S>(band, {o});
+    EXPECT_EQ(stats.drawn, 1u);
+    EXPECT_TRUE(CountsMatch(
+        band.plane(0), region(w, band_rows, [](int32_t, int32_t) { return true; }), w, band_rows))
+        << describe(o);
+  }
+}
+
 }  // namespace
 }  // namespace fxr_test

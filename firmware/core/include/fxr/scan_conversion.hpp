@@ -330,12 +330,12 @@ struct ColumnBound {
 /// ceil(dr 2^32 / d), so after k steps X_k - e_k 2^32 / d lies in [0, k + 1). The bound is
 /// floor(e_k / d) = X_k >> 32 exactly while that excess stays below 2^32 / d, the smallest
 /// gap between e_k / d (a fraction of denominator d) and the next integer above it: true
-/// for k + 1 <= 2^32 / d, which fixed_bounds_fit checks for every row of the triangle. A
-/// row step is then one add (and the bound one shift) instead of ColumnBound's add, add,
-/// compare and carry. Used with the split at the middle vertex, so |q| < 2^12 + 2 (see
-/// ColumnBound) and |X| < 2^45.
+/// for k + 1 <= 2^32 / d. A row step is then one add (and the bound one shift) instead of
+/// ColumnBound's add, add, compare and carry. fixed_bounds_fit checks both conditions of
+/// its use for every edge and every row of the triangle, this one and |q| < 2^31 (X in
+/// int64): so a triangle's rows need not be split at its middle vertex.
 struct FixedColumnBound {
-  static constexpr bool kAnyRows = false;
+  static constexpr bool kAnyRows = true;  ///< on every row fixed_bounds_fit was given
   int64_t x;
   int64_t step;
   // Inlined: left to itself GCC keeps it out of line in large frame loops, a call for
@@ -363,17 +363,30 @@ struct FixedColumnBound {
 };
 
 /// True when FixedColumnBound is exact for every edge over rows [row_first, row_last]:
-/// each bound takes at most that many values, so (rows) * d <= 2^32 for the largest d.
+/// - each bound takes at most that many values, so rows * d <= 2^32 for the largest d;
+/// - |q| < 2^31 on every row. q is the column where the edge's line crosses the row, give or
+///   take 2 (bias and floor): E = a (X - X*) for the crossing X*. The line passes through a
+///   vertex (|x| < 2^(11+S)), less than n + 1 rows from every row centre of the triangle
+///   (n = iy_max - iy_min + 1, its rows, not only the band's), and moves |b| / |a| columns
+///   a row; so |q| < 2^11 + 3 + (n + 1) |b| / |a|, below 2^31 when (n + 1) |b| <= 2^30 |a|.
+///   Only an edge with a near zero and a long b fails it (its line leaves the guard band
+///   within the triangle's rows); a horizontal edge (a = 0) is no bound.
 template <int S>
 inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
+  const int64_t rows = int64_t{row_last} - row_first + 1;
+  const int64_t triangle_rows = int64_t{t.iy_max} - t.iy_min + 1;
   int64_t a_max = 0;
+  bool small_slopes = true;
 #pragma GCC unroll 3
   for (const EdgeFunction& e : t.edge) {
     const int64_t a = e.a > 0 ? e.a : -e.a;
+    const int64_t b = e.b > 0 ? e.b : -e.b;
     a_max = a > a_max ? a : a_max;
+    // |b| <= 2^20, triangle rows <= 2^12 + 1: both sides < 2^51.
+    small_slopes = small_slopes & ((a == 0) | ((triangle_rows + 1) * b <= (a << 30)));
   }
   // |a| <= 2^20 and rows <= 2^12: the product < 2^41.
-  return (a_max << S) * (int64_t{row_last} - row_first + 1) <= (int64_t{1} << 32);
+  return small_slopes & ((a_max << S) * rows <= (int64_t{1} << 32));
 }
 
 /// A plane on the direct path, evaluated at the start of a row's span: at_v0 +
@@ -835,8 +848,8 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
     const PackedSpans<Format, Depth, kColourRamps> spans{
         target, PackedRamp::pack(ramp[1], ramp[2], 8), PackedRamp::pack(ramp[3], ramp[0], 0)};
     if (fixed_bounds_fit<S>(t, row_first, row_last)) {
-      walk_triangle_rows<S, true, FixedColumnBound>(t, row_first, row_last, col_first, col_last,
-                                                    spans, counts);
+      walk_triangle_rows<S, false, FixedColumnBound>(t, row_first, row_last, col_first, col_last,
+                                                     spans, counts);
     } else {
       walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
                                                          col_last, spans, counts);
