@@ -76,8 +76,12 @@ if [[ -x $osmesa ]]; then
   "$fxr" bench torus-2304 --frames "$frames" >"$tmp/counts"
   px=$(key covered_px_per_frame "$tmp/counts")
   for driver in llvmpipe softpipe; do
-    # Exported, not through env(1): callgrind does not follow an exec by default.
-    f=$(export GALLIUM_DRIVER=$driver LP_NUM_THREADS=0; per_frame "$osmesa" FRAMES)
+    # Exported, not through env(1): callgrind does not follow an exec by default. Mesa's
+    # on-disk shader cache is off: with it, whichever of the two runs finds the cache cold
+    # compiles llvmpipe's shaders and the other loads them, so their difference (and the
+    # figure, by up to 1 M a frame) depended on what ran on the machine before.
+    f=$(export GALLIUM_DRIVER=$driver LP_NUM_THREADS=0 MESA_SHADER_CACHE_DISABLE=true
+      per_frame "$osmesa" FRAMES)
     awk -v l="mesa $driver torus-2304" -v f="$f" -v t="$tri" -v p="$px" -v x="${fxr_frame[torus-2304]}" 'BEGIN {
       printf "%-24s %12.0f %10.1f %12.1f %10.0f   fxr is %.2fx fewer\n", l, f, f / t, f / p, p, f / x }'
   done
