@@ -4,6 +4,7 @@
 // and D24.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -275,6 +276,45 @@ TYPED_TEST(DepthTest, InterpolatedDepthDecidesVisibilityPerPixel) {
   }
   EXPECT_GT(b_wins, 100) << "overlaps where the second triangle is in front";
   EXPECT_GT(a_wins, 100) << "overlaps where the first stays in front";
+}
+
+TYPED_TEST(DepthTest, StatsCountTheCoveredAndTheWrittenPixelsOfEachDraw) {
+  using Depth = TypeParam;
+  // Random triangles drawn one at a time with LESS: each draw's `fragments` must be the
+  // reference coverage in the frame and its `written` the pixels whose stored depth it
+  // changed (a LESS pass writes a strictly smaller value), whichever scan loop it takes.
+  const int32_t w = 64;
+  const int32_t h = 48;
+  Rng rng(417);
+  Surface<FormatRgb888, Depth> s(w, h);
+  int64_t hidden = 0;
+  int64_t written = 0;
+  const Shape shapes[] = {Shape::kMedium, Shape::kLarge, Shape::kTiny};
+  for (int i = 0; i < 300; ++i) {
+    Tri t = random_triangle<8>(rng, shapes[i % 3], w, h);
+    for (RasterVertex& v : t.v) {
+      random_attributes(rng, &v);
+      if (rng.percent(70)) {  // mostly colours the unclamped loop takes
+        v.r = static_cast<uint16_t>(v.r % (250 << 8));
+        v.g = static_cast<uint16_t>(v.g % (250 << 8));
+        v.b = static_cast<uint16_t>(v.b % (250 << 8));
+      }
+    }
+    const std::vector<typename Depth::value_type> before = s.depth();
+    const fxr::RasterStats stats = draw_all<8>(s, {t});
+    const auto coverage = reference_counts<8>(w, h, {t});
+    const int64_t covered = std::count(coverage.begin(), coverage.end(), 1);
+    int64_t changed = 0;
+    for (size_t k = 0; k < before.size(); ++k) {
+      changed += s.depth()[k] != before[k] ? 1 : 0;
+    }
+    ASSERT_EQ(int64_t{stats.fragments}, covered) << "draw " << i << ": " << describe(t);
+    ASSERT_EQ(int64_t{stats.written}, changed) << "draw " << i << ": " << describe(t);
+    hidden += covered - changed;
+    written += changed;
+  }
+  EXPECT_GT(hidden, 2000) << "draws with pixels behind the buffer's depth";
+  EXPECT_GT(written, 2000) << "and with pixels in front";
 }
 
 }  // namespace

@@ -693,7 +693,7 @@ struct PackedSpans {
   [[gnu::always_inline]] uint32_t fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy) const {
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows& rows = c.rows;
-    uint32_t written = 0;
+    uint32_t written = static_cast<uint32_t>(hi - lo + 1);  // less the hidden pixels
     uint64_t a = kColourRamps ? c.a + rg.ddx * static_cast<uint64_t>(lo) : c.a;
     const uint64_t da = rg.ddx;
     uint64_t b = c.b + bz.ddx * static_cast<uint64_t>(lo);
@@ -702,11 +702,14 @@ struct PackedSpans {
       typename Depth::value_type* depth_row = c.depth_row;
       for (int32_t ix = lo; ix <= hi; ++ix) {
         const uint32_t zi = static_cast<uint32_t>(b) >> 16;
-        if (zi < depth_row[ix]) {
+        // Expected to pass, so the written pixel's path falls through (measured: GCC laid
+        // it out as the branch target otherwise, one jump more a pixel).
+        if (__builtin_expect(zi < depth_row[ix], 1)) {
           depth_row[ix] = static_cast<typename Depth::value_type>(zi);
           Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
                         static_cast<uint32_t>(b >> 56));
-          ++written;
+        } else {
+          --written;  // hidden: most pixels of a mesh pass, so the count is off their path
         }
         a += da;
         b += db;
@@ -718,7 +721,6 @@ struct PackedSpans {
         a += da;
         b += db;
       }
-      written = static_cast<uint32_t>(hi - lo + 1);
     }
     return written;
   }
@@ -749,7 +751,7 @@ struct ChannelSpans {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
-    uint32_t written = 0;
+    uint32_t written = static_cast<uint32_t>(hi - lo + 1);  // less the hidden pixels
     const uint32_t ulo = static_cast<uint32_t>(lo);
     const uint32_t uiy = static_cast<uint32_t>(iy);
     uint32_t r = c[0];
@@ -773,7 +775,8 @@ struct ChannelSpans {
         if (zi < depth_row[ix]) {
           depth_row[ix] = static_cast<typename Depth::value_type>(zi);
           Format::store(rows, ix, y, r >> 24, g >> 24, b >> 24);
-          ++written;
+        } else {
+          --written;  // as in PackedSpans::fill
         }
         z += dz;
         r += dr;
@@ -787,7 +790,6 @@ struct ChannelSpans {
         g += dg;
         b += db;
       }
-      written = static_cast<uint32_t>(hi - lo + 1);
     }
     return written;
   }
