@@ -659,11 +659,15 @@ struct PackedSpans {
   PackedRamp bz;
   /// Row iy's plane and depth rows and both words at column 0 (c + ddy iy), stepped row by
   /// row; a span start adds ddx lo. Every sum is exact modulo 2^64, like the words.
+  /// The row steps are copied from the target: read through it, they would be reloaded
+  /// every row (a pixel store might alias it).
   struct Cursor {
     PlaneRows rows;
     typename Depth::value_type* depth_row;
     uint64_t a;
     uint64_t b;
+    intptr_t plane_step[Format::kPlanes];
+    intptr_t depth_step;  ///< in depth values
   };
   [[gnu::always_inline]] Cursor first_row(int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
@@ -674,15 +678,20 @@ struct PackedSpans {
                       : nullptr;
     c.a = kColourRamps ? rg.c + rg.ddy * static_cast<uint64_t>(iy) : rg.c;
     c.b = bz.c + bz.ddy * static_cast<uint64_t>(iy);
+#pragma GCC unroll 3
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      c.plane_step[p] = static_cast<intptr_t>(target.plane_stride[p]);
+    }
+    c.depth_step = target.frame_width;
     return c;
   }
   [[gnu::always_inline]] void next_row(Cursor& c) const {
 #pragma GCC unroll 3
     for (int p = 0; p < Format::kPlanes; ++p) {
-      c.rows.row[p] += target.plane_stride[p];
+      c.rows.row[p] += c.plane_step[p];
     }
     if constexpr (Depth::kEnabled) {
-      c.depth_row += target.frame_width;
+      c.depth_row += c.depth_step;
     }
     if constexpr (kColourRamps) {
       c.a += rg.ddy;
