@@ -300,7 +300,8 @@ TYPED_TEST(DepthTest, StatsCountTheCoveredAndTheWrittenPixelsOfEachDraw) {
         v.b = static_cast<uint16_t>(v.b % (250 << 8));
       }
     }
-    const std::vector<typename Depth::value_type> before = s.depth();
+    // A copy, not a reference: the buffer as it was before this draw.
+    const std::vector<typename Depth::value_type> before(s.depth().begin(), s.depth().end());
     const fxr::RasterStats stats = draw_all<8>(s, {t});
     const auto coverage = reference_counts<8>(w, h, {t});
     const int64_t covered = std::count(coverage.begin(), coverage.end(), 1);
