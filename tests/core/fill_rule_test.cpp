@@ -513,7 +513,7 @@ TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle
 
 TEST(FixedColumnBound, ANearlyFlatEdgeAcrossTheGuardBandDrawsABandExactly) {
   // A band of 16 rows at the bottom of 320 x 240, under a triangle 4087 px tall whose top
-  // edge rises one subpixel over 4094 px. The walk's precision check passes for 16 rows
+  // edge falls one subpixel over 4094 px. The walk's precision check passes for 16 rows
   // (16 d <= 2^32), but the top edge's line crosses the band's rows about 2.4e9 columns
   // away: a Q.32 bound there would wrap. The band is inside the triangle: one hit a pixel.
   constexpr int S = 8;
