@@ -468,18 +468,22 @@ enum class ThirdBound { kNone, kLeft, kRight };
 
 /// Rows [row_first, row_last] of a triangle on the unclamped path: per row the exact span
 /// [lo, hi] from the stepped column bounds, clipped to [col_first, col_last], handed to
-/// span.fill(cursor, lo, hi, iy) when it is not empty (it returns the pixels it wrote; the
-/// span's cursor is set on row_first and stepped every row). Edges were
-/// classified once: `left` bounds the first column, `right` the last, `third` (kLeft or
-/// kRight) too, so a row is at most two maxima, two minima and three bound steps, with no
-/// test of the edge kinds. Each bound is on row_first on entry and is stepped past
+/// span.fill(cursor, lo, hi, iy, hidden) when it is not empty (it adds the pixels the depth
+/// test hid to `hidden`; the span's cursor is set on row_first and stepped every row).
+/// Edges were classified once: `left` bounds the first column, `right` the last, `third`
+/// (kLeft or kRight) too, so a row is at most two maxima, two minima and three bound steps,
+/// with no test of the edge kinds. Each bound is on row_first on entry and is stepped past
 /// row_last. The counts are kept in locals for the loop and added to `counts` at the end.
-template <ThirdBound kThird, class Bound, class T, class Span>
+/// kClipColumns false: the caller knows [col_first, col_last] holds the triangle's box, so
+/// the clip is skipped (a covered centre lies in the box; an empty span stays empty).
+template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span>
 [[gnu::always_inline]] inline void walk_rows(Bound& left, Bound& right, Bound& third,
                                              int32_t row_first, int32_t row_last, T col_first,
                                              T col_last, const Span& span, RasterStats& counts) {
   uint32_t fragments = 0;
-  uint32_t written = 0;
+  // Hidden pixels, not written ones: a count of the written pixels would take an add a span
+  // (their number), this one an add only where the depth test fails (rare in a mesh).
+  uint32_t hidden = 0;
   // The row in the bounds' width too: on 64-bit hosts it then needs no sign extension
   // (and no second register) where the span start multiplies by it.
   typename Span::Cursor row = span.first_row(row_first);
@@ -491,8 +495,13 @@ template <ThirdBound kThird, class Bound, class T, class Span>
     } else if constexpr (kThird == ThirdBound::kRight) {
       h = third.value() < h ? third.value() : h;
     }
-    l = l > col_first ? l : col_first;
-    h = h < col_last ? h : col_last;
+    if constexpr (kClipColumns) {
+      l = l > col_first ? l : col_first;
+      h = h < col_last ? h : col_last;
+    } else {
+      static_cast<void>(col_first);
+      static_cast<void>(col_last);
+    }
     left.next_row();
     right.next_row();
     if constexpr (kThird != ThirdBound::kNone) {
@@ -500,12 +509,12 @@ template <ThirdBound kThird, class Bound, class T, class Span>
     }
     if (l <= h) {
       fragments += static_cast<uint32_t>(h - l + 1);
-      written += span.fill(row, static_cast<int32_t>(l), static_cast<int32_t>(h), iy);
+      span.fill(row, static_cast<int32_t>(l), static_cast<int32_t>(h), iy, hidden);
     }
     span.next_row(row);
   }
   counts.fragments += fragments;
-  counts.written += written;
+  counts.written += fragments - hidden;
 }
 
 /// A ThirdBound as a type, to pass it through a generic lambda.
@@ -519,7 +528,8 @@ struct ThirdKind {
 /// rows; a triangle of positive area has at least one left and one right edge) and walked
 /// with `Bound` (ColumnBound<T> or FixedColumnBound). kSplit: rows are split at the middle
 /// vertex so every bound stays within its edge's rows (required unless Bound::kAnyRows).
-template <int S, bool kSplit, class Bound, class Span>
+/// kClipColumns: as walk_rows' (false only when the box lies in [col_first, col_last]).
+template <int S, bool kSplit, class Bound, class Span, bool kClipColumns = true>
 [[gnu::always_inline]] inline void walk_triangle_rows(const TriangleSetup& t, int32_t row_first,
                                                       int32_t row_last, int32_t col_first,
                                                       int32_t col_last, const Span& span,
@@ -555,7 +565,8 @@ template <int S, bool kSplit, class Bound, class Span>
   // through a pointer to this frame.
   auto rows = [&span, &counts, lo, hi](auto third_kind, Bound& l, Bound& r, Bound& third,
                                        int32_t first, int32_t last) {
-    walk_rows<decltype(third_kind)::kKind>(l, r, third, first, last, lo, hi, span, counts);
+    walk_rows<decltype(third_kind)::kKind, kClipColumns>(l, r, third, first, last, lo, hi, span,
+                                                         counts);
   };
   Bound side[2];  // the two edges of one side (or one), then the opposite edge
   Bound opposite;
@@ -698,11 +709,11 @@ struct PackedSpans {
     }
     c.b += bz.ddy;
   }
-  /// Fills the span [lo, hi] of the cursor's row iy; returns the pixels written.
-  [[gnu::always_inline]] uint32_t fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy) const {
+  /// Fills the span [lo, hi] of the cursor's row iy; adds the pixels it hides to `hidden`.
+  [[gnu::always_inline]] void fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy,
+                                   uint32_t& hidden) const {
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows& rows = c.rows;
-    uint32_t written = static_cast<uint32_t>(hi - lo + 1);  // less the hidden pixels
     uint64_t a = kColourRamps ? c.a + rg.ddx * static_cast<uint64_t>(lo) : c.a;
     const uint64_t da = rg.ddx;
     uint64_t b = c.b + bz.ddx * static_cast<uint64_t>(lo);
@@ -718,7 +729,7 @@ struct PackedSpans {
           Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
                         static_cast<uint32_t>(b >> 56));
         } else {
-          --written;  // hidden: most pixels of a mesh pass, so the count is off their path
+          ++hidden;  // most pixels of a mesh pass: the count is off their path
         }
         a += da;
         b += db;
@@ -731,7 +742,6 @@ struct PackedSpans {
         b += db;
       }
     }
-    return written;
   }
 };
 
@@ -754,13 +764,12 @@ struct ChannelSpans {
   struct Cursor {};
   [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
   [[gnu::always_inline]] void next_row(Cursor& /*c*/) const {}
-  /// Fills row iy's span [lo, hi]; returns the pixels written.
-  [[gnu::always_inline]] uint32_t fill(const Cursor& /*c*/, int32_t lo, int32_t hi,
-                                       int64_t iy) const {
+  /// Fills row iy's span [lo, hi]; adds the pixels it hides to `hidden`.
+  [[gnu::always_inline]] void fill(const Cursor& /*c*/, int32_t lo, int32_t hi, int64_t iy,
+                                   uint32_t& hidden) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
-    uint32_t written = static_cast<uint32_t>(hi - lo + 1);  // less the hidden pixels
     const uint32_t ulo = static_cast<uint32_t>(lo);
     const uint32_t uiy = static_cast<uint32_t>(iy);
     uint32_t r = c[0];
@@ -785,7 +794,7 @@ struct ChannelSpans {
           depth_row[ix] = static_cast<typename Depth::value_type>(zi);
           Format::store(rows, ix, y, r >> 24, g >> 24, b >> 24);
         } else {
-          --written;  // as in PackedSpans::fill
+          ++hidden;  // as in PackedSpans::fill
         }
         z += dz;
         r += dr;
@@ -800,7 +809,6 @@ struct ChannelSpans {
         b += db;
       }
     }
-    return written;
   }
 };
 
@@ -858,12 +866,17 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
   if constexpr (kWide && (!Depth::kEnabled || Depth::kMax <= 0xFFFFu)) {
     const PackedSpans<Format, Depth, kColourRamps> spans{
         target, PackedRamp::pack(ramp[1], ramp[2], 8), PackedRamp::pack(ramp[3], ramp[0], 0)};
-    if (fixed_bounds_fit<S>(t, row_first, row_last)) {
-      walk_triangle_rows<S, false, FixedColumnBound>(t, row_first, row_last, col_first, col_last,
-                                                     spans, counts);
-    } else {
+    // A triangle within the frame's columns (nearly every one) needs no clip per row.
+    const bool within_columns = t.ix_min >= 0 && t.ix_max < target.frame_width;
+    if (!fixed_bounds_fit<S>(t, row_first, row_last)) {
       walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
                                                          col_last, spans, counts);
+    } else if (within_columns) {
+      walk_triangle_rows<S, false, FixedColumnBound, decltype(spans), false>(
+          t, row_first, row_last, col_first, col_last, spans, counts);
+    } else {
+      walk_triangle_rows<S, false, FixedColumnBound>(t, row_first, row_last, col_first, col_last,
+                                                     spans, counts);
     }
   } else {
     using DepthInt = typename ChannelSpans<Format, Depth, kColourRamps>::DepthInt;
