@@ -487,7 +487,13 @@ template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span
   // The row in the bounds' width too: on 64-bit hosts it then needs no sign extension
   // (and no second register) where the span start multiplies by it.
   typename Span::Cursor row = span.first_row(row_first);
-  for (T iy = row_first; iy <= row_last; ++iy) {
+  // Where the fill ignores the row (PackedSpans with an undithered format), the rows are
+  // counted down and the count is the loop's only induction variable. Where it needs the
+  // row (a dithered store, ChannelSpans' span starts) the count would be a second one
+  // (measured on the M4's board firmware: 1 % more).
+  constexpr bool kCountDown = Span::kRowUnused;
+  T rows_left = T{row_last} - row_first + 1;  // dead unless kCountDown
+  for (T iy = row_first; kCountDown ? rows_left != 0 : iy <= row_last; ++iy, --rows_left) {
     T l = -left.value();
     T h = right.value();
     if constexpr (kThird == ThirdBound::kLeft) {
@@ -665,6 +671,8 @@ template <class Format, class Depth>
 /// top byte of its lane: r = word >> 56, g = low half >> 24; z is the low half >> 16.
 template <class Format, class Depth, bool kColourRamps>
 struct PackedSpans {
+  /// fill() uses the row only for the format's store: unused where the store ignores it.
+  static constexpr bool kRowUnused = row_invariant<Format>::value;
   const RenderTarget<Format, Depth>& target;
   PackedRamp rg;
   PackedRamp bz;
@@ -751,6 +759,7 @@ struct PackedSpans {
 template <class Format, class Depth, bool kColourRamps>
 struct ChannelSpans {
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
+  static constexpr bool kRowUnused = false;  ///< fill() forms each span from its row
   const RenderTarget<Format, Depth>& target;
   uint32_t c[3];  ///< modulo 2^32, as every term of a colour start
   uint32_t ddx[3];
