@@ -491,9 +491,78 @@ TEST(FixedColumnBound, FitsExactlyUpToRowsTimesDOf2To32) {
   t.edge[0].a = 1 << 12;  // d = 2^20 at S = 8
   t.edge[1].a = -5;
   t.edge[2].a = 0;
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4095));  // 4096 * 2^20 = 2^32
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 4095));  // 4096 * 2^20 = 2^32
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 4096));
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 100, 100 + 4095));
+  // fixed_bounds_fit itself, for a triangle this tall (its rows contain the walked ones).
+  t.iy_max = 4200;
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4095));
   EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4096));
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 100, 100 + 4095));
+}
+
+/// setup_triangle's result for a triangle drawn into a 320 x 240 frame.
+template <int S>
+fxr::TriangleSetup set_up(const Tri& t) {
+  fxr::TriangleSetup setup{};
+  const fxr::TargetBounds frame{0, 319, 0, 239};
+  const TriangleResult result = fxr::setup_triangle<S, fxr::DepthD16>(
+      t.v[0], t.v[1], t.v[2], fxr::CullMode::kNone, frame, &setup);
+  EXPECT_EQ(result, TriangleResult::kDrawn) << describe(t);
+  return setup;
+}
+
+template <int S>
+void check_short_triangles_fit_whatever_their_edges() {
+  constexpr int64_t kShort = fxr::detail::short_triangle_rows<S>();
+  const int32_t one = 1 << S;
+  const int32_t half = one / 2;
+  const int32_t edge = (2048 << S) - 1;  // the guard band's last subpixel
+  // The tallest: y from just past the centre of the row above its first to just short of
+  // the one below its last (the largest |a| for its rows), one edge almost flat and across
+  // the whole guard band (the smallest |a| with the largest |b|). At S = 4 that y extent
+  // does not fit in the guard band: the last vertex stops at its edge.
+  const int64_t r0 = S == 8 ? 0 : -2047;
+  const int64_t y_first = r0 * one - half + 1;
+  const int64_t y_last = std::min<int64_t>((r0 + kShort) * one + half - 1, edge);
+  const Tri tallest = make_tri(-edge, y_first, edge, y_first + 1, 0, y_last);
+  const fxr::TriangleSetup t = set_up<S>(tallest);
+  ASSERT_EQ(t.iy_max - t.iy_min + 1, kShort) << describe(tallest);
+  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<S>(t, t.iy_min, t.iy_max));
+  // Random short triangles, with their whole row range walked.
+  Rng rng(7 + S);
+  int checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int64_t y0 = rng.uniform(-(2048 << S), (2048 << S) - 1);
+    const int64_t span = rng.uniform(0, kShort * one);
+    auto x = [&] { return rng.uniform(-(2048 << S), (2048 << S) - 1); };
+    auto y = [&] { return std::clamp<int64_t>(y0 + rng.uniform(0, span), -(2048 << S), edge); };
+    const Tri tri = make_tri(x(), y0, x(), y(), x(), y());
+    fxr::TriangleSetup s{};
+    const fxr::TargetBounds everywhere{-4096, 4096, -4096, 4096};
+    const TriangleResult result = fxr::setup_triangle<S, fxr::DepthD16>(
+        tri.v[0], tri.v[1], tri.v[2], fxr::CullMode::kNone, everywhere, &s);
+    if (result != TriangleResult::kDrawn || s.iy_max - s.iy_min + 1 > kShort) {
+      continue;
+    }
+    ++checked;
+    ASSERT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<S>(s, s.iy_min, s.iy_max)) << describe(tri);
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+TEST(FixedColumnBound, ShortTrianglesFitWhateverTheirEdges) {
+  // fixed_bounds_fit skips the edge checks for triangles of at most short_triangle_rows rows.
+  EXPECT_EQ(fxr::detail::short_triangle_rows<8>(), 255);
+  EXPECT_EQ(fxr::detail::short_triangle_rows<4>(), 4095);
+  check_short_triangles_fit_whatever_their_edges<8>();
+  check_short_triangles_fit_whatever_their_edges<4>();
+  // One row more and the edge checks can fail: 256 rows with |a| = 257 * 2^8 - 2.
+  constexpr int32_t one = 256;
+  const Tri tall =
+      make_tri(0, -one / 2 + 1, 10 * one, 256 * one + one / 2 - 1, 0, 256 * one + one / 2 - 1);
+  const fxr::TriangleSetup t = set_up<8>(tall);
+  ASSERT_EQ(t.iy_max - t.iy_min + 1, 256) << describe(tall);
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, t.iy_min, t.iy_max));
 }
 
 TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle) {
@@ -509,6 +578,7 @@ TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle
   EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
   t.edge[0].b = -(1 << 20);  // either sign of b
   EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 15));
 }
 
 TEST(FixedColumnBound, ANearlyFlatEdgeAcrossTheGuardBandDrawsABandExactly) {

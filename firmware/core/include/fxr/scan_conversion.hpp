@@ -371,8 +371,9 @@ struct FixedColumnBound {
 ///   a row; so |q| < 2^11 + 3 + (n + 1) |b| / |a|, below 2^31 when (n + 1) |b| <= 2^30 |a|.
 ///   Only an edge with a near zero and a long b fails it (its line leaves the guard band
 ///   within the triangle's rows); a horizontal edge (a = 0) is no bound.
+/// Both checked edge by edge here; fixed_bounds_fit skips this for short triangles.
 template <int S>
-inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
+inline bool fixed_bounds_fit_by_edges(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
   const int64_t rows = int64_t{row_last} - row_first + 1;
   const int64_t triangle_rows = int64_t{t.iy_max} - t.iy_min + 1;
   int64_t a_max = 0;
@@ -387,6 +388,33 @@ inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t 
   }
   // |a| <= 2^20 and rows <= 2^12: the product < 2^41.
   return small_slopes & ((a_max << S) * rows <= (int64_t{1} << 32));
+}
+
+/// The most rows n a set-up triangle may span for fixed_bounds_fit to hold without looking
+/// at its edges. Its rows contain the walked ones (rows <= n), and its vertices' y span is
+/// below (n + 1) 2^S (rows iy_min..iy_max are those whose centres it contains), so every
+/// |a| = |dy| < (n + 1) 2^S and rows * |a| 2^S < n (n + 1) 2^(2S) <= 2^32. In the guard band
+/// |b| = |dx| < 2^(12+S), so (n + 1) |b| <= 2^30 <= 2^30 |a| for a != 0 when
+/// n + 1 <= 2^(18-S). (S = 8: 255 rows, S = 4: 4095.)
+template <int S>
+constexpr int64_t short_triangle_rows() {
+  int64_t n = 0;
+  while ((n + 1) * (n + 2) <= (int64_t{1} << (32 - 2 * S)) && n + 2 <= (int64_t{1} << (18 - S))) {
+    ++n;
+  }
+  return n;
+}
+
+/// fixed_bounds_fit_by_edges for a set-up triangle `t` (its edges join its vertices, in the
+/// guard band) and rows within its own: a triangle of at most short_triangle_rows<S>() rows
+/// fits whatever its edges (nearly every triangle of a mesh), so only taller ones are
+/// checked edge by edge.
+template <int S>
+inline bool fixed_bounds_fit(const TriangleSetup& t, int32_t row_first, int32_t row_last) {
+  if (int64_t{t.iy_max} - t.iy_min + 1 <= short_triangle_rows<S>()) {
+    return true;
+  }
+  return fixed_bounds_fit_by_edges<S>(t, row_first, row_last);
 }
 
 /// A plane on the direct path, evaluated at the start of a row's span: at_v0 +
