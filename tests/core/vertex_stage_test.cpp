@@ -178,6 +178,7 @@ TEST(VertexStage, OutcodeEqualsThePlaneDistances) {
                                 fxr::make_viewport(1, 4079), fxr::make_viewport(4080, 17),
                                 Viewport{100, 100, kI32Max, kI32Min}};
   uint32_t seen = 0;
+  int inside = 0;  // clip_outcode's early return
   for (int i = 0; i < 40000; ++i) {
     const Viewport& vp = viewports[i % 5];
     ClipVertex v{};
@@ -196,10 +197,12 @@ TEST(VertexStage, OutcodeEqualsThePlaneDistances) {
     const uint16_t want = outcode_by_planes(v, vp);
     const uint16_t got = fxr::clip_outcode(v, vp);
     seen |= want;
+    inside += want == 0 ? 1 : 0;
     ASSERT_EQ(got, want) << "case " << i << " x " << v.x << " y " << v.y << " z " << v.z << " w "
                          << v.w << " guard " << vp.guard_x << "," << vp.guard_y;
   }
   EXPECT_EQ(seen, 0x3FFu) << "some plane never tested as outside";
+  EXPECT_GT(inside, 1000) << "too few vertices inside the view volume";
 }
 
 // --- lighting ---------------------------------------------------------------------------------

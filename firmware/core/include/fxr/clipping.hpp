@@ -90,6 +90,13 @@ constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p)
 /// -w <= 2^31 (w = INT32_MIN too), |g w| <= 2^62 and after the shift <= 2^46, so every
 /// difference is below 2^48, far from the int64 limits.
 constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
+  // Inside the view volume (most vertices): each of the six differences below is >= 0, and
+  // where g >= 1 also g w >= w (w >= 0 there), so no guard plane can be crossed either.
+  const int64_t inside = (int64_t{v.x} + v.w) | (int64_t{v.w} - v.x) | (int64_t{v.y} + v.w) |
+                         (int64_t{v.w} - v.y) | (int64_t{v.z} + v.w) | (int64_t{v.w} - v.z);
+  if (inside >= 0 && vp.guard_x >= (1 << 16) && vp.guard_y >= (1 << 16)) {
+    return 0;
+  }
   const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
   const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
   const int64_t minus_w = -int64_t{v.w};

@@ -211,11 +211,16 @@ template <int S>
   return ddx_small && ddy_small;
 }
 
-template <int S>
+/// `kMaxValue`: the values lie in [0, kMaxValue]. Where 2 kMaxValue 2^(12+S) <= 2^(62-S)
+/// (D16 depth in Q.16 at S = 8), every gradient numerator is below plane_gradient's fast
+/// limit and its test is left out.
+template <int S, int64_t kMaxValue = (int64_t{1} << 40)>
 [[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
                                                         const EdgeFunction& e1,
                                                         const EdgeFunction& e2,
                                                         const AreaDivisor& area) {
+  static_assert(kMaxValue >= 0 && kMaxValue <= (int64_t{1} << 40), "values up to 2^40");
+  constexpr bool kInRange = kMaxValue <= (int64_t{1} << (49 - 2 * S));
   AttributePlane p;  // every member is set below
   p.at_v0 = a0;
   p.d1 = a1 - a0;
@@ -223,8 +228,10 @@ template <int S>
   // Each product < 2^40 * 2^20; the sums < 2^61 (bounds at the top of the file). A gradient
   // beyond +-2^62 (a sliver of tiny area) is clamped there: such a plane has at most one
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
-  p.ddx = plane_gradient<S>(p.d1 * e1.a + p.d2 * e2.a, area);
-  p.ddy = plane_gradient<S>(p.d1 * e1.b + p.d2 * e2.b, area);
+  const int64_t num_x = p.d1 * e1.a + p.d2 * e2.a;
+  const int64_t num_y = p.d1 * e1.b + p.d2 * e2.b;
+  p.ddx = kInRange ? plane_gradient_in_range<S>(num_x, area) : plane_gradient<S>(num_x, area);
+  p.ddy = kInRange ? plane_gradient_in_range<S>(num_y, area) : plane_gradient<S>(num_y, area);
   p.direct = direct_gradients(p.ddx, p.ddy);
   return p;
 }
@@ -383,7 +390,9 @@ template <int S, class Depth>
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
   const detail::AreaDivisor area = detail::prepare_area_divisor<S>(t.area2);
-  t.z = detail::make_plane<S>(depth_q16(v0.z), depth_q16(v1.z), depth_q16(v2.z), e1, e2, area);
+  // depth_q16 lies in [0, kMax 2^16].
+  t.z = detail::make_plane<S, (int64_t{Depth::kMax} << 16)>(depth_q16(v0.z), depth_q16(v1.z),
+                                                            depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16 (< 2^24).
   t.r = detail::make_colour_plane<S>(int32_t{v0.r} << 8, int32_t{v1.r} << 8, int32_t{v2.r} << 8, e1,
                                      e2, area);
