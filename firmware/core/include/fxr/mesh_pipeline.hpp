@@ -311,9 +311,12 @@ template <int S>
   if (result == TriangleResult::kDrawn || result == TriangleResult::kOutsideGuardBand) {
     return false;  // drawn, or refused by setup (which counts it); the caller clips
   }
-  if (stats != nullptr) {
-    stats->degenerate += result == TriangleResult::kDegenerate ? 1u : 0u;
-    stats->culled += result == TriangleResult::kCulled ? 1u : 0u;
+  if (stats != nullptr) {  // one counter: the two adds of 0 or 1 were two loads and stores
+    if (result == TriangleResult::kCulled) {
+      ++stats->culled;
+    } else {
+      ++stats->degenerate;
+    }
   }
   return true;
 }
