@@ -557,7 +557,7 @@ TEST(FixedColumnBound, ShortTrianglesFitWhateverTheirEdges) {
   check_short_triangles_fit_whatever_their_edges<8>();
   check_short_triangles_fit_whatever_their_edges<4>();
   // One row more and the edge checks can fail: 256 rows with |a| = 257 * 2^8 - 2.
-  constexpr int32_t one = 256;
+  constexpr int64_t one = 256;
   const Tri tall =
       make_tri(0, -one / 2 + 1, 10 * one, 256 * one + one / 2 - 1, 0, 256 * one + one / 2 - 1);
   const fxr::TriangleSetup t = set_up<8>(tall);
