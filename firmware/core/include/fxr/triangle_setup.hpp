@@ -211,16 +211,15 @@ template <int S>
   return ddx_small && ddy_small;
 }
 
-/// `kMaxValue`: the values lie in [0, kMaxValue]. Where 2 kMaxValue 2^(12+S) <= 2^(62-S)
-/// (D16 depth in Q.16 at S = 8), every gradient numerator is below plane_gradient's fast
-/// limit and its test is left out.
-template <int S, int64_t kMaxValue = (int64_t{1} << 40)>
+/// `kMaxDiff` > 0: a bound on |a1 - a0| and |a2 - a0| known at compile time (0: none). Where
+/// 2 kMaxDiff 2^(12+S) <= 2^(62-S) (D16 depth in Q.16 at S = 8), every gradient numerator is
+/// below plane_gradient's fast limit (|e.a|, |e.b| < 2^(12+S)) and its test is left out.
+template <int S, int64_t kMaxDiff = 0>
 [[gnu::always_inline]] inline AttributePlane make_plane(int64_t a0, int64_t a1, int64_t a2,
                                                         const EdgeFunction& e1,
                                                         const EdgeFunction& e2,
                                                         const AreaDivisor& area) {
-  static_assert(kMaxValue >= 0 && kMaxValue <= (int64_t{1} << 40), "values up to 2^40");
-  constexpr bool kInRange = kMaxValue <= (int64_t{1} << (49 - 2 * S));
+  constexpr bool kInRange = kMaxDiff > 0 && kMaxDiff <= (int64_t{1} << (49 - 2 * S));
   AttributePlane p;  // every member is set below
   p.at_v0 = a0;
   p.d1 = a1 - a0;
@@ -390,7 +389,7 @@ template <int S, class Depth>
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
   const detail::AreaDivisor area = detail::prepare_area_divisor<S>(t.area2);
-  // depth_q16 lies in [0, kMax 2^16].
+  // depth_q16 lies in [0, kMax 2^16], and so do the differences' magnitudes.
   t.z = detail::make_plane<S, (int64_t{Depth::kMax} << 16)>(depth_q16(v0.z), depth_q16(v1.z),
                                                             depth_q16(v2.z), e1, e2, area);
   // Colour Q8.8 -> Q8.16 (< 2^24).
