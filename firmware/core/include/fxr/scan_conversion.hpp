@@ -244,6 +244,23 @@ bool scan_span_fast(const RasterState& state, const Shading& shading, const Attr
   return true;
 }
 
+/// Whether an add can take its second operand from memory (x86). The row loops then read
+/// their loop-invariant steps from memory (keep_in_memory): one add a step, where GCC,
+/// short of registers, reloads a spilled step into one first (two instructions).
+#if defined(__x86_64__) || defined(__i386__)
+inline constexpr bool kAddsFromMemory = true;
+#else
+inline constexpr bool kAddsFromMemory = false;
+#endif
+
+/// Publishes v's address to an empty asm: v then lives in memory that any store through a
+/// pointer may alias, so a loop after this reads it where it is used, not from a register.
+/// Emits no instruction.
+template <class T>
+[[gnu::always_inline]] inline void keep_in_memory(const T& v) {
+  asm volatile("" : : "r"(&v) : "memory");
+}
+
 /// q = floor(n / d), r = n - q d in [0, d) for 0 < d < 2^31. On 32-bit cores one 32-bit
 /// divide when n fits int32_t (a hardware instruction on M3/M4/M7); else, and on 64-bit
 /// hosts (one 64-bit divide), floor_divmod_pos.
@@ -286,6 +303,9 @@ struct ColumnBound {
   T dq;
   T dr;
   [[gnu::always_inline]] T value() const { return q; }
+  /// walk_rows' row step: none apart (dq, dr and d stay members).
+  struct Step {};
+  [[gnu::always_inline]] Step row_step() const { return Step{}; }
   /// The bound on the row whose centre is first_y. With 32-bit bounds E is evaluated at the
   /// centre of column box_col (the first of the triangle's box), not column 0: there it is small
   /// for all but large triangles, so the quotient usually takes one 32-bit divide; moving
@@ -323,6 +343,7 @@ struct ColumnBound {
       ++q;
     }
   }
+  [[gnu::always_inline]] void next_row(Step /*step*/) { next_row(); }
 };
 
 /// A column bound on 64-bit hosts as one fixed-point value X ~ (E - bias) / d in Q.32,
@@ -360,6 +381,10 @@ struct FixedColumnBound {
   }
   [[gnu::always_inline]] int64_t value() const { return x >> 32; }  // floor: arithmetic
   [[gnu::always_inline]] void next_row() { x += step; }
+  /// walk_rows' row step, held apart from x (keep_in_memory).
+  using Step = int64_t;
+  [[gnu::always_inline]] Step row_step() const { return step; }
+  [[gnu::always_inline]] void next_row(Step row) { x += row; }
 };
 
 /// True when FixedColumnBound is exact for every edge over rows [row_first, row_last]:
@@ -515,6 +540,13 @@ template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span
   // The row in the bounds' width too: on 64-bit hosts it then needs no sign extension
   // (and no second register) where the span start multiplies by it.
   typename Span::Cursor row = span.first_row(row_first);
+  struct {
+    typename Bound::Step bound[3];
+    typename Span::Steps span;
+  } const step = {{left.row_step(), right.row_step(), third.row_step()}, span.row_steps()};
+  if constexpr (kAddsFromMemory) {
+    keep_in_memory(step);  // x86: each row adds its steps from memory (measured: 7 fewer)
+  }
   // Where the fill ignores the row (PackedSpans with an undithered format), the rows are
   // counted down and the count is the loop's only induction variable. Where it needs the
   // row (a dithered store, ChannelSpans' span starts) the count would be a second one
@@ -536,16 +568,16 @@ template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span
       static_cast<void>(col_first);
       static_cast<void>(col_last);
     }
-    left.next_row();
-    right.next_row();
+    left.next_row(step.bound[0]);
+    right.next_row(step.bound[1]);
     if constexpr (kThird != ThirdBound::kNone) {
-      third.next_row();
+      third.next_row(step.bound[2]);
     }
     if (l <= h) {
       fragments += static_cast<uint32_t>(h - l + 1);
       span.fill(row, static_cast<int32_t>(l), static_cast<int32_t>(h), iy, hidden);
     }
-    span.next_row(row);
+    span.next_row(row, step.span);
   }
   counts.fragments += fragments;
   counts.written += fragments - hidden;
@@ -706,15 +738,19 @@ struct PackedSpans {
   PackedRamp bz;
   /// Row iy's plane and depth rows and both words at column 0 (c + ddy iy), stepped row by
   /// row; a span start adds ddx lo. Every sum is exact modulo 2^64, like the words.
-  /// The row steps are copied from the target: read through it, they would be reloaded
-  /// every row (a pixel store might alias it).
   struct Cursor {
     PlaneRows rows;
     typename Depth::value_type* depth_row;
     uint64_t a;
     uint64_t b;
-    intptr_t plane_step[Format::kPlanes];
-    intptr_t depth_step;  ///< in depth values
+  };
+  /// What next_row adds to a cursor, copied from the target and the ramps (walk_rows keeps
+  /// them in one place, see keep_in_memory).
+  struct Steps {
+    intptr_t plane[Format::kPlanes];
+    intptr_t depth;  ///< in depth values
+    uint64_t a;
+    uint64_t b;
   };
   [[gnu::always_inline]] Cursor first_row(int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
@@ -725,25 +761,31 @@ struct PackedSpans {
                       : nullptr;
     c.a = kColourRamps ? rg.c + rg.ddy * static_cast<uint64_t>(iy) : rg.c;
     c.b = bz.c + bz.ddy * static_cast<uint64_t>(iy);
-#pragma GCC unroll 3
-    for (int p = 0; p < Format::kPlanes; ++p) {
-      c.plane_step[p] = static_cast<intptr_t>(target.plane_stride[p]);
-    }
-    c.depth_step = target.frame_width;
     return c;
   }
-  [[gnu::always_inline]] void next_row(Cursor& c) const {
+  [[gnu::always_inline]] Steps row_steps() const {
+    Steps s;
 #pragma GCC unroll 3
     for (int p = 0; p < Format::kPlanes; ++p) {
-      c.rows.row[p] += c.plane_step[p];
+      s.plane[p] = static_cast<intptr_t>(target.plane_stride[p]);
+    }
+    s.depth = target.frame_width;
+    s.a = rg.ddy;
+    s.b = bz.ddy;
+    return s;
+  }
+  [[gnu::always_inline]] void next_row(Cursor& c, const Steps& s) const {
+#pragma GCC unroll 3
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      c.rows.row[p] += s.plane[p];
     }
     if constexpr (Depth::kEnabled) {
-      c.depth_row += c.depth_step;
+      c.depth_row += s.depth;
     }
     if constexpr (kColourRamps) {
-      c.a += rg.ddy;
+      c.a += s.a;
     }
-    c.b += bz.ddy;
+    c.b += s.b;
   }
   /// Fills the span [lo, hi] of the cursor's row iy; adds the pixels it hides to `hidden`.
   [[gnu::always_inline]] void fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy,
@@ -799,8 +841,10 @@ struct ChannelSpans {
   /// two multiply-accumulates a channel; a stepped cursor would carry four more values from
   /// row to row, and this path has not been measured with one).
   struct Cursor {};
+  struct Steps {};
   [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
-  [[gnu::always_inline]] void next_row(Cursor& /*c*/) const {}
+  [[gnu::always_inline]] Steps row_steps() const { return Steps{}; }
+  [[gnu::always_inline]] void next_row(Cursor& /*c*/, const Steps& /*s*/) const {}
   /// Fills row iy's span [lo, hi]; adds the pixels it hides to `hidden`.
   [[gnu::always_inline]] void fill(const Cursor& /*c*/, int32_t lo, int32_t hi, int64_t iy,
                                    uint32_t& hidden) const {
