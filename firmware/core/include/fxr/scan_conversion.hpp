@@ -344,6 +344,10 @@ struct ColumnBound {
     }
   }
   [[gnu::always_inline]] void next_row(Step /*step*/) { next_row(); }
+  /// The smaller of two bounds' values.
+  [[gnu::always_inline]] static T lower_of(const ColumnBound& u, const ColumnBound& v) {
+    return u.q < v.q ? u.q : v.q;
+  }
 };
 
 /// A column bound on 64-bit hosts as one fixed-point value X ~ (E - bias) / d in Q.32,
@@ -385,6 +389,12 @@ struct FixedColumnBound {
   using Step = int64_t;
   [[gnu::always_inline]] Step row_step() const { return step; }
   [[gnu::always_inline]] void next_row(Step row) { x += row; }
+  /// The smaller of two bounds' values: floor(x / 2^32) is monotone, so the minimum of the
+  /// two x, shifted once (one shift fewer than the two values).
+  [[gnu::always_inline]] static int64_t lower_of(const FixedColumnBound& u,
+                                                 const FixedColumnBound& v) {
+    return (u.x < v.x ? u.x : v.x) >> 32;
+  }
 };
 
 /// True when FixedColumnBound is exact for every edge over rows [row_first, row_last]:
@@ -554,13 +564,9 @@ template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span
   constexpr bool kCountDown = Span::kRowUnused;
   T rows_left = T{row_last} - row_first + 1;  // dead unless kCountDown
   for (T iy = row_first; kCountDown ? rows_left != 0 : iy <= row_last; ++iy, --rows_left) {
-    T l = -left.value();
-    T h = right.value();
-    if constexpr (kThird == ThirdBound::kLeft) {
-      l = -third.value() > l ? -third.value() : l;
-    } else if constexpr (kThird == ThirdBound::kRight) {
-      h = third.value() < h ? third.value() : h;
-    }
+    // Two bounds of a side: the larger of -u and -v is -min(u, v).
+    T l = kThird == ThirdBound::kLeft ? -Bound::lower_of(left, third) : -left.value();
+    T h = kThird == ThirdBound::kRight ? Bound::lower_of(right, third) : right.value();
     if constexpr (kClipColumns) {
       l = l > col_first ? l : col_first;
       h = h < col_last ? h : col_last;
@@ -787,7 +793,9 @@ struct PackedSpans {
     }
     c.b += s.b;
   }
-  /// Fills the span [lo, hi] of the cursor's row iy; adds the pixels it hides to `hidden`.
+  /// Fills the span [lo, hi] of the cursor's row iy, lo <= hi (walk_rows calls it only for
+  /// a span that is not empty: the pixel loops test at their end, not before the first
+  /// pixel); adds the pixels it hides to `hidden`.
   [[gnu::always_inline]] void fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy,
                                    uint32_t& hidden) const {
     const auto y = static_cast<int32_t>(iy);
@@ -798,7 +806,8 @@ struct PackedSpans {
     const uint64_t db = bz.ddx;
     if constexpr (Depth::kEnabled) {
       typename Depth::value_type* depth_row = c.depth_row;
-      for (int32_t ix = lo; ix <= hi; ++ix) {
+      int32_t ix = lo;
+      do {
         const uint32_t zi = static_cast<uint32_t>(b) >> 16;
         // Expected to pass, so the written pixel's path falls through (measured: GCC laid
         // it out as the branch target otherwise, one jump more a pixel).
@@ -811,14 +820,15 @@ struct PackedSpans {
         }
         a += da;
         b += db;
-      }
+      } while (++ix <= hi);
     } else {
-      for (int32_t ix = lo; ix <= hi; ++ix) {
+      int32_t ix = lo;
+      do {
         Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
                       static_cast<uint32_t>(b >> 56));
         a += da;
         b += db;
-      }
+      } while (++ix <= hi);
     }
   }
 };
