@@ -261,6 +261,13 @@ template <class T>
   asm volatile("" : : "r"(&v) : "memory");
 }
 
+/// Makes v opaque to the optimizer at this point (no instruction), so what follows is
+/// computed from v as it stands rather than rewritten into its operands.
+template <class T>
+[[gnu::always_inline]] inline void keep_as_value(T& v) {
+  asm("" : "+r"(v));
+}
+
 /// q = floor(n / d), r = n - q d in [0, d) for 0 < d < 2^31. On 32-bit cores one 32-bit
 /// divide when n fits int32_t (a hardware instruction on M3/M4/M7); else, and on 64-bit
 /// hosts (one 64-bit divide), floor_divmod_pos.
@@ -393,7 +400,9 @@ struct FixedColumnBound {
   /// two x, shifted once (one shift fewer than the two values).
   [[gnu::always_inline]] static int64_t lower_of(const FixedColumnBound& u,
                                                  const FixedColumnBound& v) {
-    return (u.x < v.x ? u.x : v.x) >> 32;
+    int64_t m = u.x < v.x ? u.x : v.x;
+    keep_as_value(m);  // else GCC shifts both and selects (measured: two more a row)
+    return m >> 32;
   }
 };
 
@@ -581,7 +590,7 @@ template <ThirdBound kThird, bool kClipColumns, class Bound, class T, class Span
     }
     if (l <= h) {
       fragments += static_cast<uint32_t>(h - l + 1);
-      span.fill(row, static_cast<int32_t>(l), static_cast<int32_t>(h), iy, hidden);
+      span.fill(row, step.span, static_cast<int32_t>(l), static_cast<int32_t>(h), iy, hidden);
     }
     span.next_row(row, step.span);
   }
@@ -750,13 +759,17 @@ struct PackedSpans {
     uint64_t a;
     uint64_t b;
   };
-  /// What next_row adds to a cursor, copied from the target and the ramps (walk_rows keeps
-  /// them in one place, see keep_in_memory).
+  /// What next_row adds to a cursor, copied from the target and the ramps, and the words'
+  /// steps along a row (walk_rows keeps them in one place, see keep_in_memory: on x86 the
+  /// pixel loop then adds its steps from memory, and the two registers they took keep the
+  /// row loop's values).
   struct Steps {
     intptr_t plane[Format::kPlanes];
-    intptr_t depth;  ///< in depth values
+    intptr_t depth;  ///< in bytes: on x86 one add from memory, no scaling
     uint64_t a;
     uint64_t b;
+    uint64_t da;  ///< per column
+    uint64_t db;
   };
   [[gnu::always_inline]] Cursor first_row(int64_t iy) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
@@ -775,9 +788,11 @@ struct PackedSpans {
     for (int p = 0; p < Format::kPlanes; ++p) {
       s.plane[p] = static_cast<intptr_t>(target.plane_stride[p]);
     }
-    s.depth = target.frame_width;
+    s.depth = static_cast<intptr_t>(sizeof(typename Depth::value_type)) * target.frame_width;
     s.a = rg.ddy;
     s.b = bz.ddy;
+    s.da = rg.ddx;
+    s.db = bz.ddx;
     return s;
   }
   [[gnu::always_inline]] void next_row(Cursor& c, const Steps& s) const {
@@ -786,7 +801,8 @@ struct PackedSpans {
       c.rows.row[p] += s.plane[p];
     }
     if constexpr (Depth::kEnabled) {
-      c.depth_row += s.depth;
+      c.depth_row = reinterpret_cast<typename Depth::value_type*>(
+          reinterpret_cast<uint8_t*>(c.depth_row) + s.depth);
     }
     if constexpr (kColourRamps) {
       c.a += s.a;
@@ -796,14 +812,12 @@ struct PackedSpans {
   /// Fills the span [lo, hi] of the cursor's row iy, lo <= hi (walk_rows calls it only for
   /// a span that is not empty: the pixel loops test at their end, not before the first
   /// pixel); adds the pixels it hides to `hidden`.
-  [[gnu::always_inline]] void fill(const Cursor& c, int32_t lo, int32_t hi, int64_t iy,
-                                   uint32_t& hidden) const {
+  [[gnu::always_inline]] void fill(const Cursor& c, const Steps& s, int32_t lo, int32_t hi,
+                                   int64_t iy, uint32_t& hidden) const {
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows& rows = c.rows;
-    uint64_t a = kColourRamps ? c.a + rg.ddx * static_cast<uint64_t>(lo) : c.a;
-    const uint64_t da = rg.ddx;
-    uint64_t b = c.b + bz.ddx * static_cast<uint64_t>(lo);
-    const uint64_t db = bz.ddx;
+    uint64_t a = kColourRamps ? c.a + s.da * static_cast<uint64_t>(lo) : c.a;
+    uint64_t b = c.b + s.db * static_cast<uint64_t>(lo);
     if constexpr (Depth::kEnabled) {
       typename Depth::value_type* depth_row = c.depth_row;
       int32_t ix = lo;
@@ -818,16 +832,16 @@ struct PackedSpans {
         } else {
           ++hidden;  // most pixels of a mesh pass: the count is off their path
         }
-        a += da;
-        b += db;
+        a += s.da;
+        b += s.db;
       } while (++ix <= hi);
     } else {
       int32_t ix = lo;
       do {
         Format::store(rows, ix, y, static_cast<uint32_t>(a >> 56), static_cast<uint32_t>(a) >> 24,
                       static_cast<uint32_t>(b >> 56));
-        a += da;
-        b += db;
+        a += s.da;
+        b += s.db;
       } while (++ix <= hi);
     }
   }
@@ -856,8 +870,8 @@ struct ChannelSpans {
   [[gnu::always_inline]] Steps row_steps() const { return Steps{}; }
   [[gnu::always_inline]] void next_row(Cursor& /*c*/, const Steps& /*s*/) const {}
   /// Fills row iy's span [lo, hi]; adds the pixels it hides to `hidden`.
-  [[gnu::always_inline]] void fill(const Cursor& /*c*/, int32_t lo, int32_t hi, int64_t iy,
-                                   uint32_t& hidden) const {
+  [[gnu::always_inline]] void fill(const Cursor& /*c*/, const Steps& /*s*/, int32_t lo, int32_t hi,
+                                   int64_t iy, uint32_t& hidden) const {
     const uint32_t band_row = static_cast<uint32_t>(iy - target.band_y0);
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
