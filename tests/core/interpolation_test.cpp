@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -412,6 +413,61 @@ TEST(UnclampedLoop, ColoursAbove255ClampToWhiteWithD16) {
 
 TEST(UnclampedLoop, ColoursAbove255ClampToWhiteWithD24) {
   expect_colours_above_255_clamp<DepthD24>(337);
+}
+
+TEST(UnclampedLoop, LitChannelsNeedOnlyTheGradientTest) {
+  // The mesh loops' setup (kChannelsInRange: every channel at most kChannelFull, as lit
+  // colours are) tests only the colour planes' gradients. Its colour_unclamped must be the
+  // full test's for such channels: on ordinary triangles, and on slivers whose colour
+  // gradients leave the direct range, with some channels constant (a flat channel's plane
+  // stays direct while another's does not).
+  constexpr int S = 8;
+  Rng rng(353);
+  const fxr::TargetBounds bounds{0, 95, 0, 63};
+  int accepted = 0;
+  int refused = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Tri t;
+    if (rng.coin()) {
+      t = random_triangle<S>(rng, kAllShapes[static_cast<size_t>(i) % std::size(kAllShapes)], 96,
+                             64);
+    } else {
+      const int32_t cx = static_cast<int32_t>(rng.uniform(0, 95)) * 256 + 128;
+      const int32_t cy = static_cast<int32_t>(rng.uniform(0, 63)) * 256 + 128;
+      const int32_t len = static_cast<int32_t>(rng.uniform(1, 1 << 18));
+      t = Tri{{vtx(cx, cy, 0), vtx(cx, cy - 1, 0), vtx(cx + 1, cy + len, 0)}};
+      randomize_order(t, rng);
+    }
+    for (int c = 0; c < 3; ++c) {
+      const bool flat = rng.percent(30);
+      const auto shared = static_cast<uint16_t>(rng.uniform(0, fxr::kChannelFull));
+      for (RasterVertex& v : t.v) {
+        const auto value = rng.percent(10)
+                               ? fxr::kChannelFull
+                               : static_cast<uint16_t>(rng.uniform(0, fxr::kChannelFull));
+        (c == 0 ? v.r : c == 1 ? v.g : v.b) = flat ? shared : value;
+      }
+    }
+    int64_t area2 = 0;
+    if (fxr::classify_triangle<S>(t.v[0], t.v[1], t.v[2], fxr::CullMode::kNone, &area2) !=
+        TriangleResult::kDrawn) {
+      continue;
+    }
+    fxr::TriangleSetup full{};
+    fxr::TriangleSetup lit{};
+    const TriangleResult a =
+        fxr::setup_classified_triangle<S, DepthD16>(t.v[0], t.v[1], t.v[2], area2, bounds, &full);
+    const TriangleResult b = fxr::setup_classified_triangle<S, DepthD16, true>(
+        t.v[0], t.v[1], t.v[2], area2, bounds, &lit);
+    ASSERT_EQ(a, b) << describe(t);
+    if (a != TriangleResult::kDrawn) {
+      continue;
+    }
+    ASSERT_EQ(lit.colour_unclamped, full.colour_unclamped) << describe(t);
+    ++(full.colour_unclamped ? accepted : refused);
+  }
+  EXPECT_GT(accepted, 3000) << "refused " << refused;
+  EXPECT_GT(refused, 1000) << "accepted " << accepted << ": slivers must leave the direct range";
 }
 
 TEST(SpanStarts, TheLow32BitConstantEqualsThe64BitOneModulo2To32) {

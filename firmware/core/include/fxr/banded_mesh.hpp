@@ -242,7 +242,7 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
     }
     if (unclipped && !needs_full) {
       if (area2 != 0) {  // draw_pipeline_triangle's choice for Gouraud, without its dispatch
-        detail::draw_classified_triangle<S>(target, state, sa, sb, sc, area2, stats);
+        detail::draw_classified_triangle<S, true>(target, state, sa, sb, sc, area2, stats);
         continue;
       }
       const RasterVertex* const screen[3] = {&sa, &sb, &sc};

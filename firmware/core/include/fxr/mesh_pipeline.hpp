@@ -274,7 +274,9 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
     return;
   }
   if (area2 != 0) {
-    draw_classified_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], area2, stats);
+    // The pipeline's channels are lit colours, at most kChannelFull.
+    draw_classified_triangle<S, true>(target, state, *screen[0], *screen[1], *screen[2], area2,
+                                      stats);
     return;
   }
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
@@ -422,8 +424,8 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       }
     }
     if (direct && area2 != 0) {  // what draw_full_triangle would do, without its dispatch
-      detail::draw_classified_triangle<S>(target, state, a.screen, b.screen, c.screen, area2,
-                                          stats);
+      detail::draw_classified_triangle<S, true>(target, state, a.screen, b.screen, c.screen, area2,
+                                                stats);
       continue;
     }
     detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);

@@ -15,6 +15,9 @@ using WindowDepth = Q1_30;
 /// Colour channel at a vertex: Q8.8, 0 .. 255.0 (raw 0 .. 65280; up to 65535 accepted).
 using ChannelQ8_8 = uint16_t;
 
+/// 255.0, the largest channel the lighting model gives (the mesh pipeline's colours).
+constexpr ChannelQ8_8 kChannelFull = 65280;
+
 /// One vertex as triangle setup takes it: position already snapped to S subpixel bits
 /// (units of 1 / 2^S pixel, origin at the frame's top-left corner, y down).
 struct RasterVertex {

@@ -1153,14 +1153,15 @@ namespace detail {
 /// mesh loop's early cull) into a target the caller has found valid (the mesh loops check
 /// it once): setup skips the guard band, area and facing checks, and only `drawn` and
 /// `outside_target` can be counted. The same bytes and counts as draw_triangle.
-template <int S, class Format, class Depth>
+/// kChannelsInRange: as setup_classified_triangle's (the mesh loops' lit vertices).
+template <int S, bool kChannelsInRange = false, class Format, class Depth>
 TriangleResult draw_classified_triangle(const RenderTarget<Format, Depth>& target,
                                         const RasterState& state, const RasterVertex& v0,
                                         const RasterVertex& v1, const RasterVertex& v2,
                                         int64_t area2, RasterStats* stats) {
   TriangleSetup setup;  // filled by setup when it returns kDrawn, never read otherwise
-  const TriangleResult result =
-      setup_classified_triangle<S, Depth>(v0, v1, v2, area2, target_bounds(target), &setup);
+  const TriangleResult result = setup_classified_triangle<S, Depth, kChannelsInRange>(
+      v0, v1, v2, area2, target_bounds(target), &setup);
   if (result != TriangleResult::kDrawn) {
     if (stats != nullptr) {
       ++stats->outside_target;

@@ -347,7 +347,10 @@ template <int S>
 /// The rest of setup_triangle, for vertices classify_triangle passed with this `area2`
 /// (a caller that has classified the triangle itself, such as the mesh loop, skips the
 /// repeated checks). Returns kDrawn when `out` is ready to scan, else kOutsideTarget.
-template <int S, class Depth>
+/// kChannelsInRange: the caller guarantees every channel of the three vertices is at most
+/// kChannelFull, as the mesh pipeline's lit colours are; the colour planes' vertex values
+/// then lie below the unclamped limit, so only their gradients are tested (the same flag).
+template <int S, class Depth, bool kChannelsInRange = false>
 [[gnu::always_inline]] inline TriangleResult setup_classified_triangle(
     const RasterVertex& in0, const RasterVertex& in1, const RasterVertex& in2, int64_t area2,
     const TargetBounds& bounds, TriangleSetup* out) {
@@ -402,10 +405,17 @@ template <int S, class Depth>
   // The unclamped loop's test, made here while the planes are at hand (each channel's result
   // in a local, so the three combine without branches).
   t.z_unclamped = detail::plane_unclamped(t.z, Depth::kMax);
-  const bool r_unclamped = detail::plane_unclamped(t.r, 255);
-  const bool g_unclamped = detail::plane_unclamped(t.g, 255);
-  const bool b_unclamped = detail::plane_unclamped(t.b, 255);
-  t.colour_unclamped = r_unclamped & g_unclamped & b_unclamped;
+  if constexpr (kChannelsInRange) {
+    // Each vertex value is in [0, kChannelFull 2^8]: plane_unclamped's range tests hold.
+    static_assert((int64_t{kChannelFull} << 8) < detail::unclamped_vertex_limit(255),
+                  "a full channel must need no clamping");
+    t.colour_unclamped = t.r.direct & t.g.direct & t.b.direct;
+  } else {
+    const bool r_unclamped = detail::plane_unclamped(t.r, 255);
+    const bool g_unclamped = detail::plane_unclamped(t.g, 255);
+    const bool b_unclamped = detail::plane_unclamped(t.b, 255);
+    t.colour_unclamped = r_unclamped & g_unclamped & b_unclamped;
+  }
   return TriangleResult::kDrawn;
 }
 
