@@ -917,29 +917,33 @@ struct ChannelSpans {
   }
 };
 
-/// The scan loop of a triangle whose values never need clamping (checked once from its
-/// vertices), for affine colour and depth test LESS with writes (or no depth): per row the
-/// exact span from incrementally stepped column bounds and the four planes at its start;
-/// per pixel one compare, the store and the ramp adds. Same bytes as the general loop.
-/// Returns false, having drawn nothing, when the triangle does not qualify.
-template <int S, class Shading, class Format, class Depth>
-bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
-                             const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
+/// Whether the unclamped loop takes the triangle: affine colour whose values never need
+/// clamping (checked once by setup from its vertices), and depth test LESS with writes (or
+/// no depth).
+template <class Shading, class Depth>
+[[gnu::always_inline]] inline bool unclamped_loop_applies(const RasterState& state,
+                                                          const TriangleSetup& t) {
   if constexpr (Depth::kEnabled) {
     if (state.depth_func != DepthFunc::kLess || !state.depth_write || !t.z_unclamped) {
       return false;
     }
   }
   // An interpolating (Gouraud) shading's planes are t.r, t.g and t.b.
-  if (Shading::kInterpolatesColour && !t.colour_unclamped) {
-    return false;
-  }
+  return !Shading::kInterpolatesColour || t.colour_unclamped;
+}
+
+/// The scan loop of a triangle unclamped_loop_applies to: per row the exact span from
+/// incrementally stepped column bounds and the four planes at its start; per pixel one
+/// compare, the store and the ramp adds. Same bytes as the general loop.
+template <int S, class Shading, class Format, class Depth>
+void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const TriangleSetup& t,
+                             const Shading& shading, RasterStats* stats) {
   const int32_t row_first = t.iy_min > target.band_y0 ? t.iy_min : target.band_y0;
   const int32_t row_last = t.iy_max < target.band_end() - 1 ? t.iy_max : target.band_end() - 1;
   const int32_t col_first = t.ix_min > 0 ? t.ix_min : 0;
   const int32_t col_last = t.ix_max < target.frame_width - 1 ? t.ix_max : target.frame_width - 1;
   if (row_first > row_last) {
-    return true;  // nothing drawn, nothing counted
+    return;  // nothing drawn, nothing counted
   }
   constexpr bool kColourRamps = Shading::kInterpolatesColour;
   // Depth (zero when disabled), then the colour channels: interpolated ones as planes at
@@ -1014,6 +1018,17 @@ bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const Ra
     stats->fragments += counts.fragments;
     stats->written += counts.written;
   }
+}
+
+/// scan_unclamped_triangle when unclamped_loop_applies; returns false, having drawn nothing,
+/// when the triangle does not qualify.
+template <int S, class Shading, class Format, class Depth>
+bool scan_triangle_unclamped(const RenderTarget<Format, Depth>& target, const RasterState& state,
+                             const TriangleSetup& t, const Shading& shading, RasterStats* stats) {
+  if (!unclamped_loop_applies<Shading, Depth>(state, t)) {
+    return false;
+  }
+  scan_unclamped_triangle<S>(target, t, shading, stats);
   return true;
 }
 
