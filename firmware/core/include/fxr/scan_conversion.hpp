@@ -946,6 +946,11 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
     return;  // nothing drawn, nothing counted
   }
   constexpr bool kColourRamps = Shading::kInterpolatesColour;
+  // An interpolating (Gouraud) shading's planes are t's: read from t, not through the
+  // shading's reference to it (one load fewer a plane, and the shading object unused).
+  auto colour_plane = [&t](int c) -> const AttributePlane& {
+    return c == 0 ? t.r : c == 1 ? t.g : t.b;
+  };
   // Depth (zero when disabled), then the colour channels: interpolated ones as planes at
   // their span starts, flat ones as constant ramps (biased Q.16 < 2^24).
   SpanStartRamp ramp[4];
@@ -957,7 +962,7 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
 #pragma GCC unroll 3
   for (int c = 0; c < 3; ++c) {
     if constexpr (kColourRamps) {
-      ramp[1 + c].template begin<S>(*shading.plane(c), t.x0, t.y0);
+      ramp[1 + c].template begin<S>(colour_plane(c), t.x0, t.y0);
     } else {
       ramp[1 + c] = SpanStartRamp{shading.constant(c) + (int64_t{1} << 15), 0, 0};
     }
@@ -993,7 +998,7 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
     // Colour starts modulo 2^32 from 32-bit products (the ramps' c is then dead code).
     auto colour_c = [&](int c) {
       if constexpr (kColourRamps && S <= 8) {
-        return span_start_scaled_low<S>(*shading.plane(c), t.x0, t.y0);
+        return span_start_scaled_low<S>(colour_plane(c), t.x0, t.y0);
       } else {
         return u32(ramp[1 + c].c) << 8;
       }

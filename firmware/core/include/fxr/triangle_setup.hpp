@@ -130,9 +130,16 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
   // Top edge: horizontal with the interior below (dx > 0). Left edge: interior to the
   // right, i.e. E grows with X (dy < 0).
   // bias = not top-left, without branches (an edge is set up three times a triangle).
+#if UINTPTR_MAX > 0xFFFFFFFFu
+  // On 64-bit hosts as one sign: dy 2^32 - dx >= 0 exactly when dy > 0, or dy = 0 and
+  // dx <= 0 (|dx| < 2^21 cannot reach 2^32).
+  const uint64_t key = static_cast<uint64_t>(int64_t{dy} * (int64_t{1} << 32) - dx);
+  e.bias = static_cast<int64_t>(~key >> 63);
+#else
   const bool rising = dy > 0;
   const bool flat_leftward = (dy == 0) & (dx <= 0);
   e.bias = static_cast<int64_t>(rising | flat_leftward);
+#endif
   return e;
 }
 
