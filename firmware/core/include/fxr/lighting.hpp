@@ -47,19 +47,23 @@ struct LightingModel {
   bool viewer_at_infinity = true;  ///< V = (0, 0, 1) instead of normalize(-P)
 };
 
-/// x^n for x in [0, 1] as Q1.30, by squaring (each product rounded to nearest).
+/// x^n for x in [0, 1] as Q1.30, by squaring (each product rounded to nearest): the
+/// squares below n's lowest set bit first, whose power is then the result exactly (the
+/// product 1.0 * base is base: skipped), then a square and, for a set bit, a product.
 constexpr int64_t pow_unit(int64_t x, uint32_t n) {
-  int64_t result = kOneQ30;
-  bool result_is_one = true;  // the first product, 1.0 * base, is base exactly: skipped
+  if (n == 0) {
+    return kOneQ30;
+  }
   int64_t base = x;
-  while (n != 0) {
-    if ((n & 1u) != 0) {
-      result = result_is_one ? base : shift_round(result * base, 30);
-      result_is_one = false;
-    }
+  while ((n & 1u) == 0) {
+    base = shift_round(base * base, 30);
     n >>= 1;
-    if (n != 0) {
-      base = shift_round(base * base, 30);
+  }
+  int64_t result = base;
+  for (n >>= 1; n != 0; n >>= 1) {
+    base = shift_round(base * base, 30);
+    if ((n & 1u) != 0) {
+      result = shift_round(result * base, 30);
     }
   }
   return result;

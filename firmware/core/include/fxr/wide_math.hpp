@@ -272,8 +272,11 @@ constexpr uint64_t isqrt_floor(uint64_t n) {
   if (n < 2) {
     return n;
   }
-  // x0 = 2^ceil(bits / 2) >= sqrt(n); then x_{k+1} = (x_k + n / x_k) / 2 while it shrinks.
-  uint64_t x = uint64_t{1} << ((bit_width_u64(n) + 1) / 2);
+  // x0 = 2^s >= sqrt(n), s = ceil(bits / 2); then x_{k+1} = (x_k + n / x_k) / 2 while it
+  // shrinks. The first step divides by a power of two, a shift, and always shrinks (n / 2^s
+  // < 2^s), so it is taken before the loop.
+  const int s = (bit_width_u64(n) + 1) / 2;
+  uint64_t x = ((uint64_t{1} << s) + (n >> s)) / 2;
   for (;;) {
     const uint64_t y = (x + n / x) / 2;  // x <= 2^32, so x + n / x < 2^34: no overflow
     if (y >= x) {
