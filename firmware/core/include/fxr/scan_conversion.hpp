@@ -783,7 +783,7 @@ struct PackedSpans {
     return c;
   }
   [[gnu::always_inline]] Steps row_steps() const {
-    Steps s;
+    Steps s;  // NOLINT(cppcoreguidelines-pro-type-member-init): every member is set below
 #pragma GCC unroll 3
     for (int p = 0; p < Format::kPlanes; ++p) {
       s.plane[p] = static_cast<intptr_t>(target.plane_stride[p]);
