@@ -103,7 +103,7 @@ inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const Vert
                           uint32_t i, ShadedVertex& sv) {
   ClipVertex& cv = sv.clip;
   cv.normal = transform_normal(setup.normal_matrix, mesh.normals[i]);
-  ChannelQ8_8 colour[3] = {65280, 65280, 65280};
+  ChannelQ8_8 colour[3] = {kChannelFull, kChannelFull, kChannelFull};
   if (setup.lit && draw.shade == ShadeModel::kGouraud) {
     light_vertex(*draw.lighting, *draw.material, cv.view, cv.normal, colour, &setup.cache);
   }
@@ -111,7 +111,7 @@ inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const Vert
   cv.g = colour[1];
   cv.b = colour[2];
   if ((sv.outcode & kClipMustClip) == 0 && cv.w > 0) {  // place_vertex projected it
-    // As project_to_screen would copy them (a Q8.8 channel is at most 65280: no clamping).
+    // As project_to_screen would copy them (a Q8.8 channel is at most kChannelFull: no clamping).
     sv.screen.r = colour[0];
     sv.screen.g = colour[1];
     sv.screen.b = colour[2];
@@ -158,7 +158,7 @@ namespace detail {
 inline void light_face(const MeshDraw& draw, const ClipVertex& a, const ClipVertex& b,
                        const ClipVertex& c, ChannelQ8_8 out[3]) {
   if (draw.lighting == nullptr || draw.material == nullptr) {
-    out[0] = out[1] = out[2] = 65280;
+    out[0] = out[1] = out[2] = kChannelFull;
     return;
   }
   const Cross64 n = cross_raw(vec3_sub(b.view, a.view), vec3_sub(c.view, a.view));
