@@ -53,6 +53,15 @@ add_custom_target(fxr_board_icount_report
           --fw-dir ${fw_dir} --qemu ${FXR_QEMU_SYSTEM_ARM}
   USES_TERMINAL VERBATIM)
 
+# The by-function profile of a frame (qemu_profile.py, a benchmark tool) must add up to the
+# instructions the firmware's SysTick reports for it: two independent counts of one frame.
+add_test(NAME boards.mps2-an386.profile_matches_systick
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_profile.py
+                 --qemu ${FXR_QEMU_SYSTEM_ARM} --elf ${fw_dir}/fxr_fw_mps2_an386_fullframe.elf
+                 --line "golden ambient" --check 0.5 --timeout 60)
+set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS "boards;qemu"
+                     TIMEOUT 90)
+
 # Every firmware ELF: no soft float, heap, stdio or C++ runtime; no start-up constructors.
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe

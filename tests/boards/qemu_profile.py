@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""Benchmark tool (not a test): where one firmware frame's instructions go, by function, on
+QEMU's MPS2 boards.
+
+icount_report.py gives a frame's instructions from SysTick (ticks * 40 under
+`-icount shift=0`); this splits the same frame by function. QEMU runs the ELF twice: once
+plainly, to find the semihosting line that reports the frame (the first matching --line),
+then with `-d in_asm,exec,nochain`, which logs every translated block's instructions and
+every execution of a block. The log is read from a pipe as QEMU writes it (a whole run logs
+gigabytes), split at each executed semihosting call (BKPT 0xAB: one per printed line), and
+the segment that ends with the frame's line is counted instruction by instruction and
+attributed to the ELF's symbols (arm-none-eabi-nm -n).
+
+Functions matching --exclude (default: the golden loop's hashing and the line's formatting,
+which the firmware's `ticks` leaves out) are listed apart. --check PCT compares the rest
+with the line's `ticks` * 40 and fails when they differ by more than PCT % plus one tick:
+the two counts come from different mechanisms (the log's blocks, the SysTick), so their
+agreement checks this script.
+
+  qemu_profile.py --elf ELF --line REGEX [--machine mps2-an386] [--top N] [--check PCT]
+"""
+import argparse
+import bisect
+import collections
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+TICK_INSNS = 40
+DEFAULT_EXCLUDE = r"TimedHash|report_frame|TextOut|hex64|^main$"
+
+
+def qemu_command(qemu, machine, elf):
+    return [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
+            "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
+            "-no-reboot", "-kernel", elf]
+
+
+def find_line(args):
+    """Index of the first printed line matching args.line (= semihosting calls before it)."""
+    r = subprocess.run(qemu_command(args.qemu, args.machine, args.elf), capture_output=True,
+                       text=True, timeout=args.timeout)
+    out = r.stdout + r.stderr  # QEMU writes semihosting output to stderr
+    lines = out.splitlines()
+    if r.returncode != 0 or "fxr: done" not in lines:
+        sys.exit("qemu_profile: %s on %s failed (status %d); its last lines:\n%s" %
+                 (args.elf, args.machine, r.returncode, "\n".join(lines[-5:])))
+    for i, line in enumerate(lines):
+        if re.search(args.line, line):
+            return i, line
+    sys.exit("qemu_profile: no line of %s matches %r" % (args.elf, args.line))
+
+
+def count_segment(args, segment):
+    """Instructions executed per guest address between semihosting calls segment-1 and
+    segment (segment 0 starts at reset)."""
+    blocks = []      # translated block -> its instructions' addresses
+    semihost = []    # translated block -> ends in BKPT 0xAB
+    by_host = {}     # host code address of a translation -> its block
+    runs = collections.Counter()
+    calls = 0
+    pending = None
+    with tempfile.TemporaryDirectory() as tmp:
+        fifo = os.path.join(tmp, "exec.log")
+        os.mkfifo(fifo)
+        cmd = qemu_command(args.qemu, args.machine, args.elf) + [
+            "-d", "in_asm,exec,nochain", "-D", fifo]
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            with open(fifo, "r", errors="replace") as log:
+                for line in log:
+                    if line.startswith("Trace "):
+                        # "Trace 0: 0x7f... [flags/pc/...] symbol": the host address names
+                        # the translation, which in_asm printed just before its first run.
+                        host = line.split()[2]
+                        if pending is not None:
+                            by_host[host] = pending
+                            pending = None
+                        block = by_host[host]
+                        if calls == segment:
+                            runs[block] += 1
+                        if semihost[block]:
+                            calls += 1
+                            if calls > segment:
+                                break
+                    elif line.startswith("0x"):
+                        blocks[-1].append(int(line[2:line.index(":")], 16))
+                        if "bkpt" in line and "0xab" in line:
+                            semihost[-1] = True
+                    elif line.startswith("IN:"):
+                        blocks.append([])
+                        semihost.append(False)
+                        pending = len(blocks) - 1
+        finally:
+            proc.kill()
+            proc.wait()
+    if calls <= segment:
+        sys.exit("qemu_profile: the log ended after %d semihosting calls, before call %d" %
+                 (calls, segment + 1))
+    per_address = collections.Counter()
+    for block, n in runs.items():
+        for address in blocks[block]:
+            per_address[address] += n
+    return per_address
+
+
+def symbols(nm, elf):
+    table = []
+    out = subprocess.run([nm, "-n", "-C", elf], capture_output=True, text=True, check=True)
+    for line in out.stdout.splitlines():
+        parts = line.split(" ", 2)
+        if len(parts) == 3 and parts[1] in "tTwW":
+            table.append((int(parts[0], 16) & ~1, parts[2]))  # Thumb bit cleared
+    return table
+
+
+def short_name(name, width=110):
+    """The function's name with its template and parameter lists elided."""
+    out, depth = [], 0
+    for ch in name:
+        if ch in "<(":
+            if depth == 0:
+                out.append(ch + "..")
+            depth += 1
+        elif ch in ">)":
+            depth -= 1
+            if depth == 0:
+                out.append(ch)
+        elif depth == 0:
+            out.append(ch)
+    s = "".join(out)
+    return s if len(s) <= width else s[:width - 3] + "..."
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--elf", required=True)
+    p.add_argument("--line", required=True, help="regex of the frame's semihosting line")
+    p.add_argument("--machine", default="mps2-an386")
+    p.add_argument("--qemu", default="qemu-system-arm")
+    p.add_argument("--nm", default="arm-none-eabi-nm")
+    p.add_argument("--exclude", default=DEFAULT_EXCLUDE,
+                   help="regex of functions outside the frame's ticks")
+    p.add_argument("--top", type=int, default=25)
+    p.add_argument("--check", type=float, help="fail beyond PCT %% of ticks * 40")
+    p.add_argument("--timeout", type=float, default=300)
+    args = p.parse_args()
+    for tool in (args.qemu, args.nm):
+        if shutil.which(tool) is None:
+            sys.exit("qemu_profile: %s not found (tools/apt-packages.txt lists its package)" %
+                     tool)
+    segment, frame_line = find_line(args)
+    per_address = count_segment(args, segment)
+    table = symbols(args.nm, args.elf)
+    starts = [a for a, _ in table]
+    per_function = collections.Counter()
+    for address, n in per_address.items():
+        i = bisect.bisect_right(starts, address) - 1
+        per_function[table[i][1] if i >= 0 else "?"] += n
+    exclude = re.compile(args.exclude)
+    measured = {f: n for f, n in per_function.items() if not exclude.search(short_name(f))}
+    apart = {f: n for f, n in per_function.items() if f not in measured}
+    total = sum(measured.values())
+    print("%s on %s: %s" % (os.path.basename(args.elf), args.machine, frame_line))
+    print("%12s %6s  %s" % ("instructions", "share", "function"))
+    for f, n in sorted(measured.items(), key=lambda kv: -kv[1])[:args.top]:
+        print("%12d %5.1f%%  %s" % (n, 100.0 * n / total, short_name(f)))
+    print("%12d 100.0%%  in all (%d functions)" % (total, len(measured)))
+    for f, n in sorted(apart.items(), key=lambda kv: -kv[1]):
+        print("%12d  apart: %s" % (n, short_name(f)))
+    ticks = re.search(r" ticks (\d+)", frame_line)
+    if ticks:
+        expected = int(ticks.group(1)) * TICK_INSNS
+        diff = total - expected
+        print("ticks * %d = %d; the profile differs by %+d (%+.3f %%)" %
+              (TICK_INSNS, expected, diff, 100.0 * diff / expected))
+        if args.check is not None and abs(diff) > expected * args.check / 100.0 + TICK_INSNS:
+            sys.exit("qemu_profile: %d profiled against %d from SysTick: more than %.2f %% apart"
+                     % (total, expected, args.check))
+    elif args.check is not None:
+        sys.exit("qemu_profile: the line has no ticks to check against")
+
+
+if __name__ == "__main__":
+    main()
