@@ -27,7 +27,7 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
+import threading
 
 TICK_INSNS = 40
 DEFAULT_EXCLUDE = r"TimedHash|report_frame|TextOut|hex64|^main$"
@@ -63,40 +63,51 @@ def count_segment(args, segment):
     runs = collections.Counter()
     calls = 0
     pending = None
-    with tempfile.TemporaryDirectory() as tmp:
-        fifo = os.path.join(tmp, "exec.log")
-        os.mkfifo(fifo)
-        cmd = qemu_command(args.qemu, args.machine, args.elf) + [
-            "-d", "in_asm,exec,nochain", "-D", fifo]
-        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        try:
-            with open(fifo, "r", errors="replace") as log:
-                for line in log:
-                    if line.startswith("Trace "):
-                        # "Trace 0: 0x7f... [flags/pc/...] symbol": the host address names
-                        # the translation, which in_asm printed just before its first run.
-                        host = line.split()[2]
-                        if pending is not None:
-                            by_host[host] = pending
-                            pending = None
-                        block = by_host[host]
-                        if calls == segment:
-                            runs[block] += 1
-                        if semihost[block]:
-                            calls += 1
-                            if calls > segment:
-                                break
-                    elif line.startswith("0x"):
-                        blocks[-1].append(int(line[2:line.index(":")], 16))
-                        if "bkpt" in line and "0xab" in line:
-                            semihost[-1] = True
-                    elif line.startswith("IN:"):
-                        blocks.append([])
-                        semihost.append(False)
-                        pending = len(blocks) - 1
-        finally:
-            proc.kill()
-            proc.wait()
+    # The log goes to QEMU's stdout, a pipe read as it is written (a whole run logs
+    # gigabytes); the watchdog ends a run that hangs, and its end ends the reading.
+    cmd = qemu_command(args.qemu, args.machine, args.elf) + [
+        "-d", "in_asm,exec,nochain", "-D", "/dev/stdout"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                            errors="replace")
+    timed_out = threading.Event()
+
+    def stop():
+        timed_out.set()
+        proc.kill()
+
+    watchdog = threading.Timer(args.timeout, stop)
+    watchdog.start()
+    try:
+        for line in proc.stdout:
+            if line.startswith("Trace "):
+                # "Trace 0: 0x7f... [flags/pc/...] symbol": the host address names the
+                # translation, which in_asm printed just before its first run.
+                host = line.split()[2]
+                if pending is not None:
+                    by_host[host] = pending
+                    pending = None
+                block = by_host[host]
+                if calls == segment:
+                    runs[block] += 1
+                if semihost[block]:
+                    calls += 1
+                    if calls > segment:
+                        break
+            elif line.startswith("0x"):
+                blocks[-1].append(int(line[2:line.index(":")], 16))
+                if "bkpt" in line and "0xab" in line:
+                    semihost[-1] = True
+            elif line.startswith("IN:"):
+                blocks.append([])
+                semihost.append(False)
+                pending = len(blocks) - 1
+    finally:
+        watchdog.cancel()
+        proc.kill()
+        proc.wait()
+    if timed_out.is_set():
+        sys.exit("qemu_profile: no frame line within %g s (--timeout), after %d semihosting calls"
+                 % (args.timeout, calls))
     if calls <= segment:
         sys.exit("qemu_profile: the log ended after %d semihosting calls, before call %d" %
                  (calls, segment + 1))
