@@ -31,11 +31,17 @@ import sys
 TICK_INSNS = 40
 
 
+def qemu_command(qemu, machine, elf):
+    """The MPS2 firmware under QEMU, one instruction a nanosecond, semihosting on (its
+    output goes to QEMU's stderr). qemu_profile.py runs it the same way."""
+    return [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
+            "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
+            "-no-reboot", "-kernel", elf]
+
+
 def run_board(qemu, machine, elf, timeout):
-    cmd = [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
-           "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
-           "-no-reboot", "-kernel", elf]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    r = subprocess.run(qemu_command(qemu, machine, elf), capture_output=True, text=True,
+                       timeout=timeout)
     out = r.stdout + r.stderr
     if r.returncode != 0 or "fxr: done" not in out:
         sys.exit("%s on %s failed (status %d):\n%s" % (elf, machine, r.returncode, out))

@@ -29,14 +29,9 @@ import subprocess
 import sys
 import threading
 
-TICK_INSNS = 40
+from icount_report import TICK_INSNS, qemu_command
+
 DEFAULT_EXCLUDE = r"TimedHash|report_frame|TextOut|hex64|^main$"
-
-
-def qemu_command(qemu, machine, elf):
-    return [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
-            "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
-            "-no-reboot", "-kernel", elf]
 
 
 def find_line(args):
