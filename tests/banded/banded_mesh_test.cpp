@@ -211,7 +211,7 @@ TEST(BandedMesh, TorusFramesInTheWorkspaceEqualTheFullFrame) {
     classify_vertex_bands<kS>(mesh, plan.draws[0], vp, buckets, ws->buckets);
     classify_triangle_blocks(mesh, ws->buckets, ws->blocks);
     for (int32_t y0 = 0; y0 < 240; y0 += 8) {
-      const RenderTarget<FormatRgb565<>, DepthD16> t = ws->band(320, 240, y0);
+      const RenderTarget<FormatRgb565<>, DepthD16> t = ws->band_buffers(320).band(320, 240, y0);
       ASSERT_TRUE(t.valid());
       clear_target(t, Rgb8{0, 0, 0});
       const auto& bg = fixed.desc().clear_colour;
@@ -563,8 +563,8 @@ TEST(BandedMesh, BucketsOfAnotherFrameHeightDrawNothing) {
   auto ws = std::make_unique<TorusWorkspace>();
   ws->cache.clear();
   RasterStats stats;
-  draw_mesh_band<kS>(ws->band(320, 240, 0), RasterState{}, mesh, plan.draws[0], fixed.viewport(),
-                     buckets, bands.data(), nullptr, 0, &ws->cache, &stats);
+  draw_mesh_band<kS>(ws->band_buffers(320).band(320, 240, 0), RasterState{}, mesh, plan.draws[0],
+                     fixed.viewport(), buckets, bands.data(), nullptr, 0, &ws->cache, &stats);
   EXPECT_EQ(stats.drawn + stats.culled + stats.fragments, 0u);
   EXPECT_EQ(ws->cache.misses, 0u);
 }

@@ -10,16 +10,15 @@
 #include <vector>
 
 #include "fxr/app/demo_frame_loop.hpp"
+#include "fxr/app/frame_hash.hpp"
 
 namespace {
 
+template <class Format>
 struct HashSink {
-  uint32_t row_bytes;
   fxr::app::FrameHash hash;
-  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
-    for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<size_t>(r) * stride, row_bytes);
-    }
+  bool operator()(const fxr::RenderTarget<Format, fxr::app::DemoDepth>& band) {
+    hash.add_band(band);
     return true;
   }
 };
@@ -31,14 +30,12 @@ bool print_hashes(const char* name, int32_t width, int32_t height, uint32_t fram
   std::vector<fxr::app::DemoDepth::value_type> depth(static_cast<size_t>(width) *
                                                      static_cast<size_t>(height));
   std::vector<fxr::RasterVertex> vertices(fxr::app::kDemoMaxVertices);
-  fxr::app::DemoBandBuffers<Format> buffers;
-  buffers.colour = colour.data();
-  buffers.stride = stride;
-  buffers.depth = depth.data();
-  buffers.band_rows = height;
+  fxr::app::DemoFrameBuffers<Format> buffers;
+  buffers.band = fxr::BandBuffers<Format, fxr::app::DemoDepth>::single_plane(colour.data(), stride,
+                                                                             depth.data(), height);
   buffers.vertices = vertices.data();
   for (uint32_t f = 0; f < frames; ++f) {
-    HashSink sink{stride, {}};
+    HashSink<Format> sink{};
     if (!fxr::app::render_demo_frame(f, width, height, buffers, sink)) {
       std::cerr << "fxr_board_frame_hashes: " << name << " frame " << f << " failed\n";
       return false;

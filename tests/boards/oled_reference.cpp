@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fxr/app/demo_frame_loop.hpp"
+#include "fxr/app/frame_hash.hpp"
 #include "fxr/hal/clock.hpp"
 #include "fxr/hal/panels/panel_ssd0323.hpp"
 #include "fxr/hal/pins.hpp"
@@ -58,11 +59,11 @@ class NullClock final : public fxr::hal::Clock {
 struct Sink {
   fxr::hal::PanelSsd0323* panel;
   fxr::app::FrameHash hash;
-  bool operator()(int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride) {
-    for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<size_t>(r) * stride, stride);
-    }
-    return panel->write_rect(fxr::hal::Rect{0, y0, fxr::app::kOledWidth, rows}, colour, stride)
+  bool operator()(const fxr::RenderTarget<fxr::app::DemoOledFormat, fxr::app::DemoDepth>& band) {
+    hash.add_band(band);
+    return panel
+        ->write_rect(fxr::hal::Rect{0, band.band_y0, fxr::app::kOledWidth, band.band_rows},
+                     band.plane[0], band.plane_stride[0])
         .ok();
   }
 };
@@ -99,11 +100,10 @@ int main(int argc, char** argv) {
   std::vector<uint8_t> colour(stride * fxr::app::kOledHeight);
   std::vector<fxr::app::DemoDepth::value_type> depth(fxr::app::kOledWidth * fxr::app::kOledHeight);
   std::vector<fxr::RasterVertex> vertices(fxr::app::kDemoMaxVertices);
-  fxr::app::DemoBandBuffers<Format> buffers;
-  buffers.colour = colour.data();
-  buffers.stride = stride;
-  buffers.depth = depth.data();
-  buffers.band_rows = fxr::app::kOledHeight;  // the whole frame: the firmware uses bands
+  fxr::app::DemoFrameBuffers<Format> buffers;
+  // The whole frame in one band: the firmware uses bands.
+  buffers.band = fxr::BandBuffers<Format, fxr::app::DemoDepth>::single_plane(
+      colour.data(), stride, depth.data(), fxr::app::kOledHeight);
   buffers.vertices = vertices.data();
   for (long f = 0; f < frames; ++f) {
     Sink sink{&panel, {}};

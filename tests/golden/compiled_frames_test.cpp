@@ -6,19 +6,16 @@
 #include <gtest/gtest.h>
 
 #include "fxr/app/compiled_scene.hpp"
-#include "fxr/app/frame_hash64.hpp"
+#include "fxr/app/frame_hash.hpp"
 #include "golden_frames.hpp"
 #include "golden_set.hpp"
 
 namespace {
 
 struct HashSink {
-  uint32_t row_bytes = 0;
   fxr::app::FrameHash64 hash;
-  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
-    for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<size_t>(r) * stride, row_bytes);
-    }
+  bool operator()(const fxr::RenderTarget<fxr::FormatRgb888, fxr::DepthD16>& band) {
+    hash.add_band(band);
     return true;
   }
 };
@@ -42,14 +39,12 @@ TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
     std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
     std::vector<uint16_t> depth(static_cast<size_t>(f.width) * rows);
     std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
-    fxr::app::CompiledBandBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
-    buffers.colour = colour.data();
-    buffers.stride = stride;
-    buffers.depth = depth.data();
-    buffers.band_rows = rows;
+    fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
+    buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
+        colour.data(), stride, depth.data(), rows);
     buffers.shaded = shaded.data();
     buffers.shaded_capacity = f.vertex_count;
-    HashSink sink{stride, {}};
+    HashSink sink{};
     fxr::RasterStats stats;
     ASSERT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
     EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash)) << f.name;

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "fxr/app/frame_hash64.hpp"
+#include "fxr/app/frame_hash.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_file.hpp"
 #include "fxr/scene/scene_renderer.hpp"

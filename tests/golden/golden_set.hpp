@@ -1,6 +1,6 @@
 // The golden-frame set (tests/golden/manifest.txt): which scene frames are golden, how the
 // host renders them (the fixed-point core through SceneRenderer into an RGB888 frame, D16
-// depth) and their FNV-1a 64 hash over the raw RGB888 bytes (fxr/app/frame_hash64.hpp).
+// depth) and their FNV-1a 64 hash over the raw RGB888 bytes (fxr/app/frame_hash.hpp).
 //
 // Manifest lines: `name scene frame WxH hash`, '#' starts a comment. `scene` is a built-in
 // scene's name or a path relative to tests/golden (scenes/*.json); the PNG of an entry is

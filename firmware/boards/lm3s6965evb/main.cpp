@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "fxr/app/demo_frame_loop.hpp"
+#include "fxr/app/frame_hash.hpp"
 #include "fxr/hal/dc_pin_bus.hpp"
 #include "fxr/hal/panels/panel_ssd0323.hpp"
 #include "lm3s6965evb.hpp"
@@ -51,11 +52,10 @@ struct PanelSink {
   fxr::hal::PanelSsd0323* panel;
   fxr::app::FrameHash hash;
   fxr::hal::Status status;
-  bool operator()(int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride) {
-    for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<uint32_t>(r) * stride, kStride);
-    }
-    status = panel->write_rect(fxr::hal::Rect{0, y0, kOledWidth, rows}, colour, stride);
+  bool operator()(const fxr::RenderTarget<Format, fxr::app::DemoDepth>& band) {
+    hash.add_band(band);
+    status = panel->write_rect(fxr::hal::Rect{0, band.band_y0, kOledWidth, band.band_rows},
+                               band.plane[0], band.plane_stride[0]);
     return status.ok();
   }
 };
@@ -96,11 +96,9 @@ int main() {
   // On the stack: RasterVertex's WindowDepth has a non-constexpr constructor, so a global
   // array would need a start-up constructor.
   fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];
-  fxr::app::DemoBandBuffers<Format> buffers;
-  buffers.colour = g_colour;
-  buffers.stride = kStride;
-  buffers.depth = g_depth;
-  buffers.band_rows = kBandRows;
+  fxr::app::DemoFrameBuffers<Format> buffers;
+  buffers.band = fxr::BandBuffers<Format, fxr::app::DemoDepth>::single_plane(g_colour, kStride,
+                                                                             g_depth, kBandRows);
   buffers.vertices = vertices;
   for (uint32_t frame = 0; frame < FXR_FRAMES; ++frame) {
     PanelSink sink{&panel, {}, fxr::hal::kOkStatus};

@@ -10,15 +10,14 @@
 
 namespace fxr::boards {
 
-using GoldenBuffers = app::CompiledBandBuffers<FormatRgb888, DepthD16>;
+using GoldenBuffers = app::CompiledFrameBuffers<FormatRgb888, DepthD16>;
+using GoldenBand = RenderTarget<FormatRgb888, DepthD16>;
 
 /// Called after each band: return false to stop.
 struct GoldenBandSink {
-  bool (*band)(void* context, int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride);
+  bool (*band)(void* context, const GoldenBand& band);
   void* context;
-  bool operator()(int32_t y0, int32_t rows, const uint8_t* colour, uint32_t stride) const {
-    return band(context, y0, rows, colour, stride);
-  }
+  bool operator()(const GoldenBand& b) const { return band(context, b); }
 };
 
 /// render_compiled_frame() for RGB888 + D16.

@@ -25,7 +25,7 @@
 #include "fxr/app/compiled_scene.hpp"
 #include "fxr/app/compiled_scene_banded.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
-#include "fxr/app/frame_hash64.hpp"
+#include "fxr/app/frame_hash.hpp"
 #include "fxr/boards/cortex_m.hpp"
 #include "golden_frames.hpp"
 #include "golden_render.hpp"
@@ -101,27 +101,23 @@ fxr::boards::TextOut<SemihostPut> g_out{};
 }
 
 /// Hashes each band's rows (unpadded) as it is finished.
+template <class Format>
 struct HashSink {
-  uint32_t row_bytes;
   fxr::app::FrameHash hash;
-  bool operator()(int32_t /*y0*/, int32_t rows, const uint8_t* colour, uint32_t stride) {
-    for (int32_t r = 0; r < rows; ++r) {
-      hash.add(colour + static_cast<uint32_t>(r) * stride, row_bytes);
-    }
+  bool operator()(const fxr::RenderTarget<Format, fxr::app::DemoDepth>& band) {
+    hash.add_band(band);
     return true;
   }
 };
 
 template <class Format>
 bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* vertices) {
-  fxr::app::DemoBandBuffers<Format> buffers;
-  buffers.colour = g_colour;
-  buffers.stride = Format::row_bytes(width, 0);
-  buffers.depth = g_depth;
-  buffers.band_rows = kBandRows < height ? kBandRows : height;
+  fxr::app::DemoFrameBuffers<Format> buffers;
+  buffers.band = fxr::BandBuffers<Format, fxr::app::DemoDepth>::single_plane(
+      g_colour, Format::row_bytes(width, 0), g_depth, kBandRows < height ? kBandRows : height);
   buffers.vertices = vertices;
   for (uint32_t frame = 0; frame < FXR_FRAMES; ++frame) {
-    HashSink sink{Format::row_bytes(width, 0), {}};
+    HashSink<Format> sink{};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
     const bool ok = fxr::app::render_demo_frame(frame, width, height, buffers, sink, &stats);
@@ -160,16 +156,12 @@ void hex64(uint64_t v) {
 /// Hashes each band as it is finished and keeps the ticks spent hashing, so the frame's
 /// ticks can be reported without them.
 struct TimedHash {
-  uint32_t row_bytes;
   fxr::app::FrameHash64 hash;
   uint64_t ticks;
-  static bool band(void* context, int32_t /*y0*/, int32_t rows, const uint8_t* colour,
-                   uint32_t stride) {
+  static bool band(void* context, const fxr::boards::GoldenBand& band) {
     TimedHash& self = *static_cast<TimedHash*>(context);
     const uint64_t t0 = g_clock.ticks();
-    for (int32_t r = 0; r < rows; ++r) {
-      self.hash.add(colour + static_cast<uint32_t>(r) * stride, self.row_bytes);
-    }
+    self.hash.add_band(band);
     self.ticks += g_clock.ticks() - t0;
     return true;
   }
@@ -203,13 +195,12 @@ bool run_golden() {
   for (uint32_t i = 0; i < count; ++i) {
     const fxr::app::CompiledFrame& f = frames[i];
     fxr::boards::GoldenBuffers buffers;
-    buffers.colour = g_colour;
-    buffers.stride = Format::row_bytes(f.width, 0);
-    buffers.depth = g_depth;
-    buffers.band_rows = kBandRows < f.height ? kBandRows : f.height;
+    buffers.band = fxr::BandBuffers<Format, fxr::DepthD16>::single_plane(
+        g_colour, Format::row_bytes(f.width, 0), g_depth,
+        kBandRows < f.height ? kBandRows : f.height);
     buffers.shaded = g_shaded;
     buffers.shaded_capacity = kMaxSceneVertices;
-    TimedHash timed{Format::row_bytes(f.width, 0), {}, 0};
+    TimedHash timed{{}, 0};
     const fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
@@ -237,7 +228,7 @@ bool run_compact() {
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
   for (uint32_t i = 0; i < count; ++i) {
     const fxr::app::CompiledFrame& f = frames[i];
-    TimedHash timed{fxr::FormatRgb888::row_bytes(f.width, 0), {}, 0};
+    TimedHash timed{{}, 0};
     fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();

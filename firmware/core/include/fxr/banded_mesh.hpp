@@ -20,6 +20,7 @@
 
 #include <stdint.h>
 
+#include "fxr/band_driver.hpp"
 #include "fxr/mesh_pipeline.hpp"
 #include "fxr/render_target.hpp"
 
@@ -289,21 +290,12 @@ struct BandedMeshWorkspace {
   uint8_t blocks[kBlockBytes];
   VertexCache<kCacheEntries> cache;
 
-  /// The band of rows [y0, y0 + kBandRows) (fewer for the last band) of a width x height
-  /// frame over this workspace's buffers; invalid (valid() false) when width > kMaxWidth.
-  RenderTarget<Format, Depth> band(int32_t width, int32_t height, int32_t y0) {
-    RenderTarget<Format, Depth> t;
-    if (width > kMaxWidth) {
-      return t;
-    }
-    t.frame_width = width;
-    t.frame_height = height;
-    t.band_y0 = y0;
-    t.band_rows = height - y0 < kBandRows ? height - y0 : kBandRows;
-    t.plane[0] = colour;
-    t.plane_stride[0] = Format::row_bytes(width, 0);
-    t.depth = Depth::kEnabled ? depth : nullptr;
-    return t;
+  /// This workspace's colour and depth as the band driver's buffers for a frame `width`
+  /// pixels wide (width <= kMaxWidth: wider frames give invalid targets).
+  BandBuffers<Format, Depth> band_buffers(int32_t width) {
+    return BandBuffers<Format, Depth>::single_plane(
+        colour, Format::row_bytes(width <= kMaxWidth ? width : 0, 0),
+        Depth::kEnabled ? depth : nullptr, kBandRows);
   }
 };
 

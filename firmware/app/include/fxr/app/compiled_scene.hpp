@@ -1,9 +1,9 @@
 // A scene frame compiled into flash: what the host's FixedScene::plan_frame() produces for
 // one frame (meshes in Q16.16 / Q1.30, model-view and projection matrices, view-space
 // lights, materials, shading options) written out as constexpr data by a host tool
-// (tests/golden: `fxr_golden firmware-source`), and the band loop that renders it exactly as
-// the host's SceneRenderer does: the vertex stage once, then per band clear to the
-// background and far depth and draw every object with depth LESS.
+// (tests/golden: `fxr_golden firmware-source`), and its render through the band driver,
+// exactly as the host's SceneRenderer does: the vertex stage once, then per band clear to
+// the background and far depth and draw every object with depth LESS.
 //
 // Freestanding (no heap, no libc, no floating point, no exceptions); the same code renders
 // the frame on the host (tests/golden) and on the MPS2 boards, so their bytes must agree.
@@ -12,6 +12,7 @@
 
 #include <stdint.h>
 
+#include "fxr/band_driver.hpp"
 #include "fxr/mesh_pipeline.hpp"
 #include "fxr/render_target.hpp"
 #include "fxr/scan_conversion.hpp"
@@ -36,27 +37,44 @@ struct CompiledFrame {
   uint32_t vertex_count;  ///< sum over the objects: ShadedVertex entries the renderer needs
 };
 
-/// Caller-owned buffers for one band (band_rows rows of `stride` bytes, band_rows * width
-/// depth values) and the vertex stage's output (at least frame.vertex_count entries).
+/// Caller-owned buffers: one band (fxr::BandBuffers) and the vertex stage's output (at
+/// least frame.vertex_count entries).
 template <class Format, class Depth>
-struct CompiledBandBuffers {
-  uint8_t* colour = nullptr;
-  uint32_t stride = 0;
-  typename Depth::value_type* depth = nullptr;
-  int32_t band_rows = 0;
+struct CompiledFrameBuffers {
+  BandBuffers<Format, Depth> band;
   ShadedVertex* shaded = nullptr;
   uint32_t shaded_capacity = 0;
 };
 
-/// Render `frame` band by band; after each band call sink(band_y0, rows, colour, stride),
-/// which returns false to stop. `stats` (optional) accumulates over the bands. Returns false
-/// on buffers too small or when the sink stopped.
+/// A compiled frame as the band driver draws it, after its vertex stage: each band cleared
+/// to the background and far depth, then every object drawn with depth LESS.
+struct CompiledFrameView {
+  const CompiledFrame& frame;
+  Viewport viewport;
+  ShadedVertex* shaded;  ///< place_vertices' output, the objects' vertices in turn
+
+  template <class Format, class Depth>
+  void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) const {
+    clear_target(band, frame.clear_colour);
+    const RasterState state;  // LESS, depth writes on; cull and shading come from each draw
+    uint32_t offset = 0;
+    for (uint32_t o = 0; o < frame.object_count; ++o) {
+      const CompiledObject& obj = frame.objects[o];
+      draw_shaded_mesh<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport,
+                                             shaded + offset, stats);
+      offset += obj.mesh.vertex_count;
+    }
+  }
+};
+
+/// Render `frame` band by band (render_bands): the vertex stage once, then per band the
+/// view's draw and sink(band), which returns false to stop. `stats` (optional) accumulates
+/// over the bands. Returns false on buffers too small or when the sink stopped.
 template <class Format, class Depth, class Sink>
 bool render_compiled_frame(const CompiledFrame& frame,
-                           const CompiledBandBuffers<Format, Depth>& buffers, Sink& sink,
+                           const CompiledFrameBuffers<Format, Depth>& buffers, Sink& sink,
                            RasterStats* stats = nullptr) {
-  if (buffers.shaded == nullptr || buffers.shaded_capacity < frame.vertex_count ||
-      buffers.band_rows <= 0 || buffers.stride < Format::row_bytes(frame.width, 0)) {
+  if (buffers.shaded == nullptr || buffers.shaded_capacity < frame.vertex_count) {
     return false;
   }
   const Viewport vp = make_viewport(frame.width, frame.height);
@@ -69,32 +87,8 @@ bool render_compiled_frame(const CompiledFrame& frame,
     place_vertices<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
     offset += obj.mesh.vertex_count;
   }
-  const RasterState state;  // LESS, depth writes on; cull and shading come from each draw
-  for (int32_t y0 = 0; y0 < frame.height; y0 += buffers.band_rows) {
-    RenderTarget<Format, Depth> rt;
-    rt.frame_width = frame.width;
-    rt.frame_height = frame.height;
-    rt.band_y0 = y0;
-    rt.band_rows = frame.height - y0 < buffers.band_rows ? frame.height - y0 : buffers.band_rows;
-    rt.plane[0] = buffers.colour;
-    rt.plane_stride[0] = buffers.stride;
-    rt.depth = buffers.depth;
-    if (!rt.valid()) {
-      return false;
-    }
-    clear_target(rt, frame.clear_colour);
-    offset = 0;
-    for (uint32_t o = 0; o < frame.object_count; ++o) {
-      const CompiledObject& obj = frame.objects[o];
-      draw_shaded_mesh<kDefaultSubpixelBits>(rt, state, obj.mesh, obj.draw, vp,
-                                             buffers.shaded + offset, stats);
-      offset += obj.mesh.vertex_count;
-    }
-    if (!sink(y0, rt.band_rows, static_cast<const uint8_t*>(buffers.colour), buffers.stride)) {
-      return false;
-    }
-  }
-  return true;
+  CompiledFrameView view{frame, vp, buffers.shaded};
+  return render_bands(frame.width, frame.height, buffers.band, view, sink, stats);
 }
 
 }  // namespace fxr::app

@@ -13,9 +13,35 @@
 
 namespace fxr::app {
 
-/// Render `frame` band by band in `ws` (a BandedMeshWorkspace); after each band call
-/// sink(band_y0, rows, colour, stride), which returns false to stop. Returns false when the
-/// frame does not fit the workspace (width, vertices, triangles) or the sink stopped.
+/// A compiled frame as the band driver draws it through the compact renderer, after pass 1
+/// (classify_vertex_bands, classify_triangle_blocks) has filled the workspace.
+template <class Workspace>
+struct CompactFrameView {
+  const CompiledFrame& frame;
+  Viewport viewport;
+  BandBuckets buckets;
+  Workspace& ws;
+
+  template <class Format, class Depth>
+  void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) const {
+    clear_target(band, frame.clear_colour);
+    const RasterState state;  // LESS, depth writes on; cull and shading come from each draw
+    uint32_t vertex_base = 0;
+    uint32_t block_base = 0;
+    for (uint32_t o = 0; o < frame.object_count; ++o) {
+      const CompiledObject& obj = frame.objects[o];
+      draw_mesh_band<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport, buckets,
+                                           ws.buckets + vertex_base, ws.blocks + block_base,
+                                           vertex_base, &ws.cache, stats);
+      vertex_base += obj.mesh.vertex_count;
+      block_base += triangle_block_bytes(obj.mesh.triangle_count);
+    }
+  }
+};
+
+/// Render `frame` band by band in `ws` (a BandedMeshWorkspace) through render_bands; after
+/// each band call sink(band), which returns false to stop. Returns false when the frame
+/// does not fit the workspace (width, vertices, triangles) or the sink stopped.
 template <class Workspace, class Sink>
 bool render_compiled_frame_compact(const CompiledFrame& frame, Workspace& ws, Sink& sink,
                                    RasterStats* stats = nullptr) {
@@ -42,28 +68,8 @@ bool render_compiled_frame_compact(const CompiledFrame& frame, Workspace& ws, Si
     vertex_base += obj.mesh.vertex_count;
     block_base += triangle_block_bytes(obj.mesh.triangle_count);
   }
-  const RasterState state;  // LESS, depth writes on; cull and shading come from each draw
-  for (int32_t y0 = 0; y0 < frame.height; y0 += Workspace::kRows) {
-    const auto rt = ws.band(frame.width, frame.height, y0);
-    if (!rt.valid()) {
-      return false;
-    }
-    clear_target(rt, frame.clear_colour);
-    vertex_base = 0;
-    block_base = 0;
-    for (uint32_t o = 0; o < frame.object_count; ++o) {
-      const CompiledObject& obj = frame.objects[o];
-      draw_mesh_band<kDefaultSubpixelBits>(rt, state, obj.mesh, obj.draw, vp, buckets,
-                                           ws.buckets + vertex_base, ws.blocks + block_base,
-                                           vertex_base, &ws.cache, stats);
-      vertex_base += obj.mesh.vertex_count;
-      block_base += triangle_block_bytes(obj.mesh.triangle_count);
-    }
-    if (!sink(y0, rt.band_rows, static_cast<const uint8_t*>(rt.plane[0]), rt.plane_stride[0])) {
-      return false;
-    }
-  }
-  return true;
+  CompactFrameView<Workspace> view{frame, vp, buckets, ws};
+  return render_bands(frame.width, frame.height, ws.band_buffers(frame.width), view, sink, stats);
 }
 
 }  // namespace fxr::app
