@@ -12,6 +12,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(tools)
 add_subdirectory(freestanding)
+add_subdirectory(examples)
 
 foreach(suite hal panels reference scene golden banded linux usb boards fuzz cross_hashes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt

@@ -27,6 +27,7 @@
 #include "fxr/app/demo_frame_loop.hpp"
 #include "fxr/app/frame_hash.hpp"
 #include "fxr/boards/cortex_m.hpp"
+#include "fxr/boards/semihosting.hpp"
 #include "golden_frames.hpp"
 #include "golden_render.hpp"
 
@@ -59,18 +60,8 @@ CompactWorkspace g_compact = {};
 
 fxr::boards::SysTickClock g_clock(25000000u);
 
-/// Semihosting call (BKPT 0xAB): QEMU with -semihosting-config enable=on,target=native.
-uint32_t semihost(uint32_t op, const void* arg) {
-  register uint32_t r0 __asm__("r0") = op;
-  register const void* r1 __asm__("r1") = arg;
-  __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-  return r0;
-}
-
-constexpr uint32_t kSysWrite0 = 0x04;
-constexpr uint32_t kSysExit = 0x18;
-constexpr uint32_t kAdpApplicationExit = 0x20026;  // exit status 0
-constexpr uint32_t kAdpRunTimeError = 0x20023;     // exit status 1
+using fxr::boards::kSysWrite0;
+using fxr::boards::semihost;
 
 /// Characters are collected into a line and written with SYS_WRITE0 at each newline.
 struct LineBuffer {
@@ -93,12 +84,7 @@ struct SemihostPut {
 };
 fxr::boards::TextOut<SemihostPut> g_out{};
 
-[[noreturn]] void exit_qemu(bool ok) {
-  semihost(kSysExit, reinterpret_cast<const void*>(
-                         static_cast<uintptr_t>(ok ? kAdpApplicationExit : kAdpRunTimeError)));
-  for (;;) {
-  }
-}
+[[noreturn]] void exit_qemu(bool ok) { fxr::boards::semihost_exit(ok); }
 
 /// Hashes each band's rows (unpadded) as it is finished.
 template <class Format>

@@ -1,0 +1,33 @@
+// Arm semihosting, as QEMU offers it with -semihosting-config enable=on,target=native: the
+// firmware's text output and its exit status, with no UART. Freestanding, header-only.
+#ifndef FXR_BOARDS_SEMIHOSTING_HPP
+#define FXR_BOARDS_SEMIHOSTING_HPP
+
+#include <stdint.h>
+
+namespace fxr::boards {
+
+constexpr uint32_t kSysWrite0 = 0x04;              ///< write a NUL-terminated string
+constexpr uint32_t kSysExit = 0x18;                ///< stop the target
+constexpr uint32_t kAdpApplicationExit = 0x20026;  ///< SYS_EXIT reason: exit status 0
+constexpr uint32_t kAdpRunTimeError = 0x20023;     ///< SYS_EXIT reason: exit status 1
+
+/// One semihosting call (BKPT 0xAB on M-profile cores): operation in r0, argument in r1.
+inline uint32_t semihost(uint32_t op, const void* arg) {
+  register uint32_t r0 __asm__("r0") = op;
+  register const void* r1 __asm__("r1") = arg;
+  __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+  return r0;
+}
+
+/// Ends the QEMU run with exit status 0 (ok) or 1.
+[[noreturn]] inline void semihost_exit(bool ok) {
+  semihost(kSysExit, reinterpret_cast<const void*>(
+                         static_cast<uintptr_t>(ok ? kAdpApplicationExit : kAdpRunTimeError)));
+  for (;;) {
+  }
+}
+
+}  // namespace fxr::boards
+
+#endif  // FXR_BOARDS_SEMIHOSTING_HPP
