@@ -68,6 +68,7 @@ foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an3
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
+list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)
 add_test(NAME boards.firmware_freestanding
          COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py ${all_elfs})
 set_tests_properties(boards.firmware_freestanding PROPERTIES LABELS "boards;freestanding")
