@@ -1,5 +1,5 @@
 # Benchmarks over the fixed triangle corpus (corpus.hpp); see README.md. Not registered with
-# CTest: speed is measured by running them, not by timed tests (DESIGN.md, quality bars).
+# CTest: speed is measured by running them (instruction counts), not by timed tests.
 find_package(benchmark REQUIRED)
 
 add_library(fxr_bench_common STATIC corpus.cpp)

@@ -1,6 +1,6 @@
-// The benchmark scene torus-2304 (issue 3's definition) through Mesa's OSMesa, OpenGL 1.x
-// fixed function in floating point: the peer that `fxr_bench_report.sh` runs side by side
-// with `fxr bench` under callgrind. Renders N frames into memory (RGB565, 16-bit depth),
+// The benchmark scene torus-2304 (tools/scene/examples/torus-2304.json) through Mesa's OSMesa,
+// OpenGL 1.x fixed function in floating point: the peer that `fxr_bench_report.sh` runs side by
+// side with `fxr bench` under callgrind. Renders N frames into memory (RGB565, 16-bit depth),
 // writes no file, and prints the covered pixels of the last frame.
 //
 //   osmesa_torus N        (GALLIUM_DRIVER=llvmpipe|softpipe, LP_NUM_THREADS=0 single thread)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""boards.firmware_freestanding: every firmware ELF is freestanding as DESIGN.md demands:
+"""boards.firmware_freestanding: every firmware ELF is freestanding (docs/architecture.md):
 no floating-point helper, heap, stdio, exit or C++ runtime symbol anywhere in the link
 (the same refused patterns as tests/freestanding/check_freestanding.sh), and no start-up
 constructors (.init_array / .preinit_array empty).

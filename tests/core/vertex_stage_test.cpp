@@ -1,6 +1,6 @@
 // The vertex stage's shortcuts (transform.hpp, clipping.hpp, lighting.hpp) against the
 // general code they stand in for: each must give the same integers on every input, the
-// extremes and the saturating cases included, so frames stay byte-identical (contract 9).
+// extremes and the saturating cases included, so frames stay byte-identical (contract rule 9).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -1,4 +1,5 @@
-# Freestanding proof of the core (DESIGN.md, "The freestanding core").
+# Freestanding proof of the core: no heap, no libc calls, no floating point, linked with
+# -nostdlib (docs/architecture.md, the core layer).
 #
 # fxr_freestanding_probe: core_probe.cpp built for the host with the normal warnings, so the
 # probe keeps compiling with -Werror in every build.

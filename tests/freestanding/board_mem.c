@@ -1,5 +1,5 @@
-/* memset and memcpy as a board provides them (DESIGN.md, "The freestanding core": memset /
- * memcpy may be provided by the board). GCC may emit calls to them for struct copies and
+/* memset and memcpy as a board provides them (the core links with -nostdlib; a board may
+ * provide memset and memcpy). GCC may emit calls to them for struct copies and
  * zero-initialisation even under -ffreestanding; the probe links with -nostdlib, so no libc
  * is there to supply them.
  *

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Freestanding proof of the fxr core (DESIGN.md, "The freestanding core").
+# Freestanding proof of the fxr core: no heap, no libc calls, no floating point, linked with
+# -nostdlib (docs/architecture.md, the core layer; docs/contract.md rule 9).
 #
 #   check_freestanding.sh <this folder> <core include dir> <work dir>
 #

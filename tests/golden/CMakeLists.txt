@@ -1,6 +1,6 @@
 # The golden-frame set (README.md): committed PNG frames and their hashes (manifest.txt) for
 # scenes that isolate each term of the 3D pipeline, the tool that maintains them, and the
-# tests of issue 3's list: golden frames (hash, PNG, bands, the reference's contract),
+# tests around them: golden frames (hash, PNG, bands, the reference's contract),
 # clipping watertightness, single-vertex lighting against double precision, bad scenes.
 # Registered under the prefix "golden.".
 if(NOT TARGET fxr_scene OR NOT TARGET fxr_compare)

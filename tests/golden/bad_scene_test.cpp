@@ -1,4 +1,4 @@
-// Bad scenes and meshes through `fxr render` (issue 3): a missing scene file, a wrong type,
+// Bad scenes and meshes through `fxr render`: a missing scene file, a wrong type,
 // a NaN coordinate, an empty mesh and an out-of-range index each give a one-line message
 // naming the file (and the key), exit status 1, and write nothing: no output file, no
 // temporary file left in the output folder.

@@ -1,7 +1,7 @@
-// Clipping keeps a closed mesh watertight (issue 3): the mesh pipeline (shade_vertices +
-// draw_shaded_mesh, the core's clipping against the near and guard-band planes) draws closed
-// meshes into a hit-counting target, once with back faces culled (front hits F per pixel)
-// and once without (all hits; back hits B = all - F). A ray through a pixel centre enters a
+// Clipping keeps a closed mesh watertight (contract rules 3 and 10): the mesh pipeline
+// (shade_vertices + draw_shaded_mesh, the core's clipping against the near and guard-band planes)
+// draws closed meshes into a hit-counting target, once with back faces culled (front hits F per
+// pixel) and once without (all hits; back hits B = all - F). A ray through a pixel centre enters a
 // closed surface as often as it leaves it, so every pixel must have F == B; for a convex
 // mesh F, B <= 1. Exact counts, expected 0:
 //   holes       = pixels where one layer is missing (F + B odd, or F != B),

@@ -124,7 +124,8 @@ TEST_P(GoldenFrame, BandsGiveTheSameBytes) {
   }
 }
 
-/// The contract's limits (DESIGN.md; tests/reference/stage_report_test.cpp).
+/// The contract's limits (docs/contract.md rules 3-5 and 10;
+/// tests/reference/stage_report_test.cpp).
 fxr::compare::StageThresholds contract() {
   fxr::compare::StageThresholds t;
   t.raster.max_coverage_mismatches = 0;
@@ -164,7 +165,7 @@ TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
 INSTANTIATE_TEST_SUITE_P(Manifest, GoldenFrame, ::testing::ValuesIn(manifest()), test_name);
 
 TEST(GoldenManifest, CoversEveryTermOfTheIssue) {
-  // The set isolates each term (issue 3): keep these entries.
+  // The set isolates each term of the shading model and the pipeline: keep these entries.
   const std::vector<Entry> entries = manifest();
   for (const char* name :
        {"ambient", "diffuse", "specular-phong", "specular-blinn", "light-directional",

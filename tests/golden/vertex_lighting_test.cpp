@@ -1,5 +1,5 @@
-// Lighting of single vertices (issue 3): the core's light_vertex (fixed point, lighting.hpp)
-// against a double-precision evaluation of the lecture's model (4.6), per channel c:
+// Lighting of single vertices: the core's light_vertex (fixed point, lighting.hpp) against a
+// double-precision evaluation of the model of docs/contract.md rule 11, per channel c:
 //   I_c = k_a,c I_a,c + sum_i s_i I_i,c (k_d,c max(0, L.N) + k_s,c max(0, R.V)^n)   (Phong)
 //   or max(0, N.H)^n with H = (L + V) / |L + V|                                   (Blinn),
 // specular only where L.N > 0, s_i = 1 or max(0, -L.D)^falloff inside a spot's cone and 0
@@ -36,7 +36,7 @@ V3 normalized(const V3& v) {
   return {v[0] / len, v[1] / len, v[2] / len};
 }
 
-/// The lecture's model in double on the core's inputs; 0..255 per channel.
+/// The lighting model (contract rule 11) in double on the core's inputs; 0..255 per channel.
 std::array<double, 3> light_double(const fxr::LightingModel& model, const fxr::Material& m,
                                    const fxr::Vec3& p_fixed, const fxr::Unit3& n_fixed,
                                    double* closest_discontinuity) {

@@ -1,5 +1,5 @@
 // Driver behaviour besides the picture: the orientation tables and offsets against the
-// reference drivers' hand tables (displays-facts.md §2, §5), sleep / display / backlight /
+// reference drivers' hand tables (docs/displays.md §2, §5), sleep / display / backlight /
 // inversion as the glass shows them, argument checks, bus errors, and DcPinBus.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The link figures: the textbook formula fps = f_SCK / (W * H * c), the table values of
-// displays-facts.md §11, and what the simulated link measures for a full frame.
+// docs/displays.md §11, and what the simulated link measures for a full frame.
 #include <gtest/gtest.h>
 
 #include <memory>

@@ -1,5 +1,5 @@
-# The floating-point reference against the fixed-point core (the numeric contract of
-# DESIGN.md), and the comparison library. Registered under the prefix "reference."
+# The floating-point reference against the fixed-point core (the numeric contract,
+# docs/contract.md), and the comparison library. Registered under the prefix "reference."
 # (ctest -R '^reference\.'); the corpus is in corpus.cpp.
 #   compare_library_test    fxr_compare itself: known differences give known counts
 #   reference_self_test     the reference alone: snapping, fill rule, exact attributes, formats

@@ -1,4 +1,4 @@
-// The numeric contract's raster-stage promise (DESIGN.md rules 2-5), core against the exact
+// The numeric contract's raster-stage promise (docs/contract.md rules 2-5), core against the exact
 // reference on IDENTICAL snapped inputs: 0 coverage mismatches, colour within 1 LSB of 8
 // bits, D16 depth within 1 LSB, fragment by fragment (each triangle drawn alone) and in the
 // depth-tested frame (ignoring pixels whose depth decision was within 2 LSB).

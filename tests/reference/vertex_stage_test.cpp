@@ -1,6 +1,6 @@
-// The fixed-point vertex stage against double precision (DESIGN.md: its measured error is
-// documented and reported stage by stage). Over frames 0..99 of every built-in scene, the
-// core's snapped screen positions and lit colours are compared with the reference's
+// The fixed-point vertex stage against double precision (docs/contract.md rule 10: its
+// measured error is documented and reported stage by stage). Over frames 0..99 of every built-in
+// scene, the core's snapped screen positions and lit colours are compared with the reference's
 // unsnapped double values; the bounds below sit just above the measured maxima (printed by
 // the test), so a change that makes the vertex stage less precise fails here.
 #include <gtest/gtest.h>

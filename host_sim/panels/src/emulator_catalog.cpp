@@ -7,7 +7,7 @@ namespace fxr::host_sim {
 
 namespace {
 
-// Vendor registers from displays-facts.md §5 and the controllers' register maps.
+// Vendor registers from docs/displays.md §5 and the controllers' register maps.
 DcsControllerSpec st7789() {
   // RAMCTRL B0, RGBCTRL B1, PORCTRL B2, GCTRL B7, VCOMS BB, LCMCTRL C0, VDVVRHEN C2, VRHS C3,
   // VDVS C4, FRCTRL2 C6, PWCTRL1 D0, gamma E0/E1.

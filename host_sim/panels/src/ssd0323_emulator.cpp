@@ -8,7 +8,7 @@ namespace fxr::host_sim {
 
 namespace {
 
-/// Parameter bytes per opcode (displays-facts.md §5b); -1 = unknown.
+/// Parameter bytes per opcode (docs/displays.md §5b); -1 = unknown.
 // clang-format off
 int ssd0323_params(uint8_t op) {
   switch (op) {

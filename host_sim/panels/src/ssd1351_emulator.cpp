@@ -13,7 +13,7 @@ constexpr int kVariable = -2;
 constexpr int kUnknown = -1;
 constexpr int kPixels = -3;
 
-/// Parameter bytes per opcode (displays-facts.md §5a); kVariable where the count is not
+/// Parameter bytes per opcode (docs/displays.md §5a); kVariable where the count is not
 /// documented there.
 // clang-format off
 int ssd1351_params(uint8_t op) {

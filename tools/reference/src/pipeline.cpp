@@ -423,7 +423,7 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
   options.clear_colour = s.clear_colour;
   // Phong lights every pixel with the interpolated normal (normalized) and view position;
   // the perspective-correct mode interpolates a / w and 1 / w (a Gouraud colour, or Phong's
-  // normal and position) and divides. Depth stays affine in screen space (rule 4).
+  // normal and position) and divides. Depth stays affine in screen space (contract rule 4).
   const bool phong = s.shading == ShadeModel::kPhong;
   const bool perspective = s.perspective_correct && !flat;
   FragmentShader shader;

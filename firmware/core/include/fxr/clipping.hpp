@@ -1,4 +1,4 @@
-// Homogeneous clipping (lecture 4.9): triangles against the near and far planes and the
+// Homogeneous clipping (contract rule 10): triangles against the near and far planes and the
 // guard-band planes, so no triangle handed to setup leaves the guard band, then projection
 // and viewport mapping to snapped screen positions.
 //

@@ -1,4 +1,4 @@
-// Depth formats and the depth test (contract rule 5, lecture 4.4 z-buffer).
+// Depth formats and the depth test of the z-buffer (contract rule 5).
 #ifndef FXR_DEPTH_BUFFER_HPP
 #define FXR_DEPTH_BUFFER_HPP
 

@@ -1,10 +1,10 @@
-// The lecture's lighting model (4.6), per colour channel c:
+// The Phong / Blinn lighting model (contract rule 11), per colour channel c:
 //   I_c = k_a,c * I_a,c + sum over lights i of  s_i * I_i,c * (k_d,c * max(0, L.N)
 //                                                            + k_s,c * max(0, R.V)^n)   (Phong)
 //   or with max(0, N.H)^n, H = (L + V) / |L + V|                                     (Blinn)
 // clamped to [0, 1]; the specular term only where L.N > 0. s_i is 1, or for a spot light
 // max(0, -L.D)^falloff inside the cone (-L.D >= cos cutoff) and 0 outside. Lights carry no
-// distance attenuation (as in the lecture). All vectors are in view space.
+// distance attenuation. All vectors are in view space.
 //
 // Formats: coefficients and intensities Q16.16 (0..1 typical, at most 16), unit vectors and
 // dot products Q1.30, the sum of terms Q2.30 in 64 bits. Shininess n is an integer 0..65535

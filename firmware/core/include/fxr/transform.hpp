@@ -1,4 +1,4 @@
-// Model, view and projection matrices (lecture 4.9's pipeline), in Q16.16.
+// Model, view and projection matrices of the vertex stage (contract rule 10), in Q16.16.
 //
 // Conventions: right-handed world and view space; the camera looks down -z in view space
 // with +y up; clip space as OpenGL's: -w <= x, y, z <= w inside the view volume, window

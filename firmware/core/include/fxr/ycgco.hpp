@@ -1,4 +1,4 @@
-// YCgCo colour transforms (lecture 4.3; ITU-T H.273 MatrixCoefficients 8, 16 and 17).
+// YCgCo colour transforms (contract rule 6; ITU-T H.273 MatrixCoefficients 8, 16 and 17).
 //
 // MatrixCoefficients 8 (YCgCo), full range (VideoFullRangeFlag = 1), 8 bits:
 //   E'Y = 1/4 R + 1/2 G + 1/4 B,  E'Cg = -1/4 R + 1/2 G - 1/4 B,  E'Co = 1/2 R - 1/2 B

@@ -1,10 +1,11 @@
 // The pixel formats panels take on the wire, which are also the layouts a Display accepts in
 // write_rect(): the renderer draws straight into them, so nothing is converted on the way.
-//
-//   kRgb565  2 bytes/pixel, big-endian (R4..R0 G5..G3, G2..G0 B4..B0)  = core
-//   FormatRgb565<kBigEndian> kRgb666  3 bytes/pixel R, G, B, each in the six high bits          =
-//   core FormatRgb666<> kGray4   2 pixels/byte, the left (even x) pixel in the high nibble = core
-//   FormatGray4<>
+// Each format, its layout and the core format that renders it (docs/displays.md §3,
+// docs/contract.md rule 6):
+//  * kRgb565: 2 bytes a pixel, big-endian (R4..R0 G5..G3, then G2..G0 B4..B0);
+//    core FormatRgb565<ByteOrder::kBigEndian>.
+//  * kRgb666: 3 bytes a pixel, R, G, B, each in the six high bits; core FormatRgb666<>.
+//  * kGray4: 2 pixels a byte, the left (even x) pixel in the high nibble; core FormatGray4<>.
 #ifndef FXR_HAL_PIXEL_FORMAT_HPP
 #define FXR_HAL_PIXEL_FORMAT_HPP
 

@@ -1,6 +1,6 @@
 // Stage-by-stage comparison of the fixed-point core against the floating-point reference,
-// so a raster difference is never confused with a vertex difference (DESIGN.md, numeric
-// contract):
+// so a raster difference is never confused with a vertex difference (docs/contract.md
+// rule 10):
 //
 //  1. Vertex stage: the core's shade_vertices() output (snapped screen position, lit
 //     colour, window depth) against the reference's double values before snapping, per

@@ -1,4 +1,4 @@
-// Output pixel formats of the reference, written from DESIGN.md rules 6 and 7 (and ITU-T
+// Output pixel formats of the reference, written from docs/contract.md rules 6 and 7 (and ITU-T
 // H.273 for YCgCo), independently of the core's pixel_formats.hpp:
 //
 //   quantize c (0..255) to n bits, max = 2^n - 1:

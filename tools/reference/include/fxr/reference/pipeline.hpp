@@ -1,6 +1,6 @@
 // The reference pipeline in double precision: the same scene description the core renders
 // (fxr::scene::Scene, read as given, never quantized), through an independent vertex stage
-// (lecture 4.9), homogeneous clipping, culling and the exact rasterizer (raster.hpp).
+// (docs/contract.md rule 10), homogeneous clipping, culling and the exact rasterizer (raster.hpp).
 //
 // Vertex stage, per object and frame k:
 //   model       = T(translation) * S(scale) * R_second(k * deg_second) * R_first(k * deg_first)
@@ -11,7 +11,7 @@
 //                 cofactor matrix times the sign of its determinant), then normalized
 //   viewport    x_s = (x / w + 1) * width / 2, y_s = (1 - y / w) * height / 2 (y down),
 //               z_w = (z / w + 1) / 2
-// Lighting per vertex in view space (lecture 4.6, DESIGN.md "Shading"), per channel c:
+// Lighting per vertex in view space (docs/contract.md rule 11), per channel c:
 //   I_c = k_a,c I_a,c + sum_i s_i I_i,c (k_d,c max(0, L.N) + k_s,c spec),
 //   spec = max(0, N.H)^n with H = (L + V) / |L + V| (Blinn) or max(0, R.V)^n with
 //   R = 2 (L.N) N - L (Phong), only where L.N > 0; s_i = 1, or for a spot light
@@ -29,8 +29,8 @@
 // |x| <= g_x w, |y| <= g_y w with g = (4080 - side) / side: the band's edges lie 2040 px
 // right of and below the frame's origin and 2040 px left of and above its far corner.
 // Then snap, cull back faces (clockwise on the screen), and rasterize with depth LESS.
-// Shading (lecture 4.7): flat lights each face once (above); Gouraud interpolates the vertex
-// colours affinely in screen space; Phong interpolates the view-space normal and position
+// Shading (docs/contract.md rule 11): flat lights each face once (above); Gouraud interpolates the
+// vertex colours affinely in screen space; Phong interpolates the view-space normal and position
 // and lights every pixel centre (the normal normalized first). With perspective_correct,
 // colour (Gouraud) or normal and position (Phong) are interpolated as a / w and 1 / w and
 // divided. Depth is always affine in screen space.

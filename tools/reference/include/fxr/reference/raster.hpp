@@ -1,4 +1,4 @@
-// The reference rasterizer: the numeric contract (DESIGN.md, rules 1-5) evaluated exactly,
+// The reference rasterizer: the numeric contract (docs/contract.md rules 1-5) evaluated exactly,
 // with none of the core's arithmetic.
 //
 //  * Snapping (rule 2): x and y in pixels are snapped to S subpixel bits, round half to

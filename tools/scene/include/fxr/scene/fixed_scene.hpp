@@ -1,6 +1,15 @@
 // A scene quantized for the fixed-point core: meshes as Q16.16 positions and Q1.30 normals
 // with 16-bit indices, materials and lights in the core's formats, and the per-frame
-// matrices. Quantization happens once; every frame is then pure fixed-point work.
+// matrices. Meshes and materials are quantized once, in load().
+//
+// plan_frame() still does a little double-precision work every frame, before anything
+// reaches the core: each object's spin angle (degrees per frame times the frame number,
+// reduced with fmod) is rounded to Q16.16 degrees; each light's direction is normalized
+// (std::sqrt) and rounded to Q1.30, its position rounded to Q16.16, its spot cutoff turned
+// into a cosine with std::cos; the light and ambient intensities are rounded to Q16.16. From
+// those values on (the view transform of the lights, the rotation matrices from the core's
+// fixed_sin / fixed_cos, the matrix products, the vertex stage and the raster) every step is
+// fixed point. A firmware build takes the plan precomputed (fxr/app/compiled_scene.hpp).
 #ifndef FXR_SCENE_FIXED_SCENE_HPP
 #define FXR_SCENE_FIXED_SCENE_HPP
 

@@ -1,4 +1,5 @@
-// Vertex normals from face normals with a crease angle (lecture 4.7, "feature lines").
+// Vertex normals from face normals with a crease angle, keeping "feature lines" sharp
+// (contract rule 11).
 //
 // A vertex normal is the normalized, weighted sum of the unit face normals of the faces
 // around the vertex. Faces are weighted by their corner angle at the vertex (Thuermer and

@@ -1,7 +1,7 @@
 // The GUD protocol (the Linux kernel's drivers/gpu/drm/gud, header include/drm/gud.h) as pure
 // functions: everything a device sends is parsed here and checked before use - lengths,
 // counts, sizes, magic, version, mode bounds - and everything the host sends is encoded here.
-// All structures are packed little-endian on the wire (displays-facts.md section 10).
+// All structures are packed little-endian on the wire (docs/displays.md §10).
 //
 // A parse function takes the bytes a control transfer returned (which may be short: GUD
 // devices may answer less than the host asked for) and fills its output only on success.

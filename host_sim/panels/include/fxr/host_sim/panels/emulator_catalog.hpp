@@ -1,7 +1,7 @@
 // The modules the emulators know, by the names `fxr run --display` takes. Each entry is the
 // controller (RAM size, pixel depths, vendor registers) and the glass (where it sits in RAM,
 // how the module mounts it, its filter order, IPS inversion, round), written from
-// displays-facts.md §5 independently of the drivers' tables.
+// docs/displays.md §5 independently of the drivers' tables.
 //
 // Mounting: a module's mirror flags are those under which the reference drivers' rotation-0
 // orientation shows upright (ILI9341/ILI9488 rotation 0 is MX: columns mirrored; ST7735 is

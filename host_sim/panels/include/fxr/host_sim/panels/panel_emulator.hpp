@@ -1,8 +1,8 @@
 // The base of the panel emulators: a controller model fed with the bytes and pin changes that
 // reach the panel, which shows what the glass would show and reports protocol mistakes.
 //
-// The emulators are written from each controller's documented behaviour (shared/notes/
-// displays-facts.md), never from the drivers, so a driver's mistake is not mirrored by its
+// The emulators are written from each controller's documented behaviour
+// (docs/displays.md), never from the drivers, so a driver's mistake is not mirrored by its
 // emulator. Every byte that reaches the panel has an offset (0, 1, 2 ... in arrival order,
 // whatever its D/C level); each protocol error names the offset of the byte that broke the
 // rule.

@@ -1,4 +1,4 @@
-// Emulator of the Solomon SSD0323 (128x64 visible, 4-bit grey OLED) as displays-facts.md §5b
+// Emulator of the Solomon SSD0323 (128x64 visible, 4-bit grey OLED) as docs/displays.md §5b
 // describes it (the QEMU model's facts, made strict):
 //   * D/C low: opcodes *and their parameters*; D/C high: GDDRAM bytes only, written at the
 //     window pointer (there is no write-RAM opcode).

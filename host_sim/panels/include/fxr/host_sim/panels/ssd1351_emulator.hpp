@@ -1,7 +1,7 @@
 // Emulator of the Solomon SSD1351 (128x128 RGB OLED, 65k colours) behind 4-wire SPI:
 // opcodes with D/C low, their parameters and the pixels after 0x5C with D/C high.
 //
-// Modelled from the command table (displays-facts.md §5a):
+// Modelled from the command table (docs/displays.md §5a):
 //   * RAM 128 x 128 of 16-bit cells, noise after power-on; 0x15 / 0x75 set the column and row
 //     window (start, end), 0x5C restarts the pointer at the window's start; the pointer
 //     advances along the row (remap bit 0 clear) or down the column (bit 0 set), wrapping
