@@ -164,7 +164,7 @@ TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
 
 INSTANTIATE_TEST_SUITE_P(Manifest, GoldenFrame, ::testing::ValuesIn(manifest()), test_name);
 
-TEST(GoldenManifest, CoversEveryTermOfTheIssue) {
+TEST(GoldenManifest, CoversEveryTermOfTheShadingModel) {
   // The set isolates each term of the shading model and the pipeline: keep these entries.
   const std::vector<Entry> entries = manifest();
   for (const char* name :
