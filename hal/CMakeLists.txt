@@ -5,6 +5,8 @@
 #   fxr_hal                 interfaces, DcPinBus, PanelDisplay, DamageTrackingDisplay
 #   fxr_mipi_dbi_firmware   the kernel's panel-mipi-dbi .bin format, on caller buffers
 #   fxr_panels              ST7789, ILI9341, ST7735, GC9A01, ILI9488, SSD1351, SSD0323, generic
+#
+# Host only (std::string, heap): fxr_hal_panel_catalog, the panel drivers by module name.
 add_library(fxr_hal STATIC
   src/status.cpp
   src/dc_pin_bus.cpp
@@ -45,6 +47,13 @@ foreach(lib fxr_hal fxr_mipi_dbi_firmware fxr_panels)
     set_property(GLOBAL APPEND PROPERTY FXR_HAL_FREESTANDING_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${src})
   endforeach()
 endforeach()
+
+# The drivers by module name (`st7789-240x240`), for host code that picks a panel at run time.
+if(NOT FXR_BARE_METAL)
+  add_library(fxr_hal_panel_catalog STATIC panels/src/panel_catalog.cpp)
+  add_library(fxr::hal_panel_catalog ALIAS fxr_hal_panel_catalog)
+  target_link_libraries(fxr_hal_panel_catalog PUBLIC fxr_panels)
+endif()
 
 # Linux backends (spidev + libgpiod, GUD over libusb) live in their own folders.
 if(NOT FXR_BARE_METAL)

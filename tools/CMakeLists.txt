@@ -33,7 +33,8 @@ add_library(fxr_cli STATIC
   fxr/reference_frames.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
-target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)
+target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display
+                                     fxr_hal_panel_catalog fxr_compare)
 # Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb).
 if(TARGET fxr_hal_linux)
   target_sources(fxr_cli PRIVATE fxr/spi_run_display.cpp)

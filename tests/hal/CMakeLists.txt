@@ -17,8 +17,9 @@ add_executable(fxr_hal_tests
   band_streaming_test.cpp
   driver_behaviour_test.cpp
 )
-target_link_libraries(fxr_hal_tests PRIVATE fxr_simulated_display fxr_panel_emulators fxr_panels
-                                            fxr_hal fxr_core GTest::gtest_main)
+target_link_libraries(fxr_hal_tests PRIVATE fxr_simulated_display fxr_panel_emulators
+                                            fxr_hal_panel_catalog fxr_panels fxr_hal fxr_core
+                                            GTest::gtest_main)
 gtest_discover_tests(fxr_hal_tests TEST_PREFIX "hal." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS hal)
 

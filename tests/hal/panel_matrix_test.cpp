@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/emulator_catalog.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/sim_pins.hpp"
 #include "fxr/host_sim/panels/sim_spi_link.hpp"
 #include "hal_test_support.hpp"
@@ -87,11 +87,11 @@ TEST_P(PanelMatrix, GlassEqualsFrame) {
   pins.attach(emulator.get());
 
   hal::PanelOptions options;
-  ASSERT_TRUE(host_sim::default_panel_options(c.module, &options));
+  ASSERT_TRUE(hal::default_panel_options(c.module, &options));
   options.rotation = c.rotation;
   options.colour_order = c.order;
-  std::unique_ptr<host_sim::PanelDriver> driver =
-      host_sim::make_panel_driver(c.module, hal::PanelIo{&link, &pins, &clock}, &options);
+  std::unique_ptr<hal::PanelDriver> driver =
+      hal::make_panel_driver(c.module, hal::PanelIo{&link, &pins, &clock}, &options);
   ASSERT_NE(driver, nullptr);
   hal::Panel& panel = driver->panel();
   ASSERT_HAL_OK(panel.init());
@@ -122,7 +122,7 @@ TEST(PanelMatrixCoverage, DriverAndEmulatorCataloguesMatch) {
   for (const host_sim::EmulatorModule& m : host_sim::emulator_modules()) {
     emulators.push_back(m.name);
   }
-  EXPECT_EQ(host_sim::panel_driver_names(), emulators);
+  EXPECT_EQ(hal::panel_driver_names(), emulators);
   EXPECT_EQ(emulators.size(), 13u);
 }
 
@@ -142,8 +142,8 @@ TEST(PanelMatrixCoverage, MismatchedModuleIsDetected) {
     host_sim::SimSpiLink link(clock, 62'500'000);
     link.attach(emulator.get());
     pins.attach(emulator.get());
-    std::unique_ptr<host_sim::PanelDriver> driver =
-        host_sim::make_panel_driver("st7789-240x240", hal::PanelIo{&link, &pins, &clock});
+    std::unique_ptr<hal::PanelDriver> driver =
+        hal::make_panel_driver("st7789-240x240", hal::PanelIo{&link, &pins, &clock});
     hal::Panel& panel = driver->panel();
     ASSERT_HAL_OK(panel.init());
     const TestFrame f = render_test_frame(panel.pixel_format(), 240, 240, 7);

@@ -28,8 +28,8 @@ add_executable(fxr_linux_tests
 )
 target_include_directories(fxr_linux_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
 target_link_libraries(fxr_linux_tests PRIVATE fxr_hal_linux fxr_simulated_display
-                                              fxr_panel_emulators fxr_panels fxr_hal fxr_core
-                                              fxr_cli PkgConfig::FXR_UMOCKDEV GTest::gtest)
+                                              fxr_panel_emulators fxr_hal_panel_catalog fxr_panels
+                                              fxr_hal fxr_core fxr_cli PkgConfig::FXR_UMOCKDEV GTest::gtest)
 # run_spi_test.cpp also runs the fxr binary itself against the emulation.
 add_dependencies(fxr_linux_tests fxr)
 target_compile_definitions(fxr_linux_tests PRIVATE FXR_CLI_PATH="$<TARGET_FILE:fxr>")
@@ -66,4 +66,5 @@ endif()
 fxr_fault_test(fxr_spi_fault_tests spi_fault_injection_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/hal/hal_test_support.cpp)
 target_link_libraries(fxr_spi_fault_tests PRIVATE fxr_hal_linux fxr_simulated_display
-                                                  fxr_panel_emulators fxr_panels fxr_hal fxr_core)
+                                                  fxr_panel_emulators fxr_hal_panel_catalog fxr_panels fxr_hal
+                                                  fxr_core)

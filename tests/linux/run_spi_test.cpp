@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "fxr/hal/linux/spidev_transport.hpp"
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/panels/emulator_catalog.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr_binary.hpp"
 #include "run_command.hpp"
 #include "spidev_rig.hpp"
@@ -168,8 +168,8 @@ std::string test_name(const testing::TestParamInfo<std::string>& param) {
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryDriver, RunSpiPanel,
-                         testing::ValuesIn(host_sim::panel_driver_names()), test_name);
+INSTANTIATE_TEST_SUITE_P(EveryDriver, RunSpiPanel, testing::ValuesIn(hal::panel_driver_names()),
+                         test_name);
 
 // The fxr binary itself with the README's command line: main.cpp's parsing down to the
 // devices. The child reaches this process's spidev and GPIO chip handlers, but a line handle

@@ -19,8 +19,8 @@
 #include "fxr/hal/linux/linux_clock.hpp"
 #include "fxr/hal/linux/resync_display.hpp"
 #include "fxr/hal/linux/spidev_transport.hpp"
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/emulator_catalog.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "hal_test_support.hpp"
 #include "spidev_rig.hpp"
 
@@ -42,7 +42,7 @@ struct SpiStack {
   hal::linux_backend::GpiodPins pins;
   hal::linux_backend::LinuxClock clock;
   std::unique_ptr<hal::DcPinBus> bus;
-  std::unique_ptr<host_sim::PanelDriver> driver;
+  std::unique_ptr<hal::PanelDriver> driver;
   std::vector<uint8_t> framebuffer;
   std::unique_ptr<hal::DamageTrackingDisplay> tracking;
   std::unique_ptr<hal::linux_backend::ResyncDisplay> display;
@@ -63,10 +63,10 @@ inline void build_stack(SpiStack* s) {
   ASSERT_LINUX_OK(s->pins.open(default_pins()), s->pins.last_error());
   s->bus = std::make_unique<hal::DcPinBus>(s->spi, s->pins);
   hal::PanelOptions options;
-  ASSERT_TRUE(host_sim::default_panel_options("st7789-240x240", &options));
+  ASSERT_TRUE(hal::default_panel_options("st7789-240x240", &options));
   options.rotation = s->rotation;
-  s->driver = host_sim::make_panel_driver(
-      "st7789-240x240", hal::PanelIo{s->bus.get(), &s->pins, &s->clock}, &options);
+  s->driver = hal::make_panel_driver("st7789-240x240",
+                                     hal::PanelIo{s->bus.get(), &s->pins, &s->clock}, &options);
   ASSERT_NE(s->driver, nullptr);
   hal::Panel& panel = s->driver->panel();
   ASSERT_LINUX_OK(panel.init(), s->spi.last_error() + s->pins.last_error());

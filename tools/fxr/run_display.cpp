@@ -1,6 +1,6 @@
 #include "run_display.hpp"
 
-#include "fxr/host_sim/panels/panel_catalog.hpp"
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
 
 namespace fxr::tools {
@@ -34,7 +34,7 @@ class SimulatedRunDisplay final : public RunDisplay {
 }  // namespace
 
 std::string resolve_panel_name(const std::string& name) {
-  const std::vector<std::string> names = host_sim::panel_driver_names();
+  const std::vector<std::string> names = hal::panel_driver_names();
   for (const std::string& n : names) {
     if (n == name) {
       return n;

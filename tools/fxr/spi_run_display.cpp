@@ -12,8 +12,8 @@
 #include "fxr/hal/linux/resync_display.hpp"
 #include "fxr/hal/linux/spidev_ordering.hpp"
 #include "fxr/hal/linux/spidev_transport.hpp"
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/link_budget.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
 #include "run_display.hpp"
 
@@ -71,10 +71,10 @@ class SpiPanelRunDisplay final : public RunDisplay {
     ordered_clock_ = std::make_unique<lb::SpidevOrderedClock>(clock_, spi_);
     bus_ = std::make_unique<hal::DcPinBus>(spi_, *ordered_pins_);
     hal::PanelOptions options;
-    static_cast<void>(host_sim::default_panel_options(panel, &options));
+    static_cast<void>(hal::default_panel_options(panel, &options));
     options.rotation = rotation_of(s.rotate.value_or(0));
     options.backlight_active_low = s.backlight_active_low.value_or(false);
-    driver_ = host_sim::make_panel_driver(
+    driver_ = hal::make_panel_driver(
         panel, hal::PanelIo{bus_.get(), ordered_pins_.get(), ordered_clock_.get()}, &options);
     if (driver_ == nullptr) {
       return Status::error("fxr run: no driver for '" + panel + "'");
@@ -179,7 +179,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
   std::unique_ptr<lb::SpidevOrderedPins> ordered_pins_;
   std::unique_ptr<lb::SpidevOrderedClock> ordered_clock_;
   std::unique_ptr<hal::DcPinBus> bus_;
-  std::unique_ptr<host_sim::PanelDriver> driver_;
+  std::unique_ptr<hal::PanelDriver> driver_;
   std::vector<uint8_t> framebuffer_;
   std::unique_ptr<hal::DamageTrackingDisplay> tracking_;
   std::unique_ptr<lb::ResyncDisplay> display_;
@@ -202,7 +202,7 @@ Status make_spi_panel_display(const std::string& panel, const DisplaySettings& s
   const std::string resolved = resolve_panel_name(panel);
   if (resolved.empty()) {
     std::string known;
-    for (const std::string& n : host_sim::panel_driver_names()) {
+    for (const std::string& n : hal::panel_driver_names()) {
       known += (known.empty() ? "" : ", ") + n;
     }
     return Status::error("fxr run: unknown display '" + panel + "'; known displays: " + known);

@@ -30,7 +30,7 @@ Status SimulatedDisplay::create(const SimulatedDisplayConfig& config,
     sim->emulator_ = make_emulator(*module);
   }
   hal::PanelOptions options;
-  if (module == nullptr || !default_panel_options(config.panel, &options)) {
+  if (module == nullptr || !hal::default_panel_options(config.panel, &options)) {
     std::string known;
     for (const EmulatorModule& m : emulator_modules()) {
       known += (known.empty() ? "" : ", ") + m.name;
@@ -38,8 +38,8 @@ Status SimulatedDisplay::create(const SimulatedDisplayConfig& config,
     return Status::error("unknown display '" + config.panel + "'; known displays: " + known);
   }
   options.rotation = config.rotation;
-  sim->driver_ = make_panel_driver(config.panel,
-                                   hal::PanelIo{&sim->link_, &sim->pins_, &sim->clock_}, &options);
+  sim->driver_ = hal::make_panel_driver(
+      config.panel, hal::PanelIo{&sim->link_, &sim->pins_, &sim->clock_}, &options);
   sim->link_.attach(sim->emulator_.get());
   sim->pins_.attach(sim->emulator_.get());
   hal::Panel& panel = sim->driver_->panel();

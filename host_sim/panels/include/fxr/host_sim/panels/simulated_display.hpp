@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "fxr/hal/damage_tracking_display.hpp"
+#include "fxr/hal/panels/panel_catalog.hpp"
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/panel_emulator.hpp"
 #include "fxr/host_sim/panels/sim_clock.hpp"
 #include "fxr/host_sim/panels/sim_pins.hpp"
@@ -91,7 +91,7 @@ class SimulatedDisplay {
   SimPins pins_;
   SimSpiLink link_;
   std::unique_ptr<PanelEmulator> emulator_;
-  std::unique_ptr<PanelDriver> driver_;
+  std::unique_ptr<hal::PanelDriver> driver_;
   std::vector<uint8_t> framebuffer_;
   std::unique_ptr<hal::DamageTrackingDisplay> display_;
   FrameLink last_;

@@ -1,7 +1,7 @@
 // The panel drivers by module name (the same names as emulator_catalog.hpp), for host code
 // that picks a display at run time (`fxr run --display st7789-240x240`).
-#ifndef FXR_HOST_SIM_PANELS_PANEL_CATALOG_HPP
-#define FXR_HOST_SIM_PANELS_PANEL_CATALOG_HPP
+#ifndef FXR_HAL_PANELS_PANEL_CATALOG_HPP
+#define FXR_HAL_PANELS_PANEL_CATALOG_HPP
 
 #include <memory>
 #include <string>
@@ -9,9 +9,9 @@
 
 #include "fxr/hal/panel.hpp"
 
-namespace fxr::host_sim {
+namespace fxr::hal {
 
-/// Owns one driver (hal::Panel itself is not deleted through its interface).
+/// Owns one driver (Panel itself is not deleted through its interface).
 class PanelDriver {
  public:
   PanelDriver() = default;
@@ -20,20 +20,20 @@ class PanelDriver {
   PanelDriver(PanelDriver&&) = delete;
   PanelDriver& operator=(PanelDriver&&) = delete;
   virtual ~PanelDriver() = default;
-  virtual hal::Panel& panel() = 0;
-  virtual const hal::Panel& panel() const = 0;
+  virtual Panel& panel() = 0;
+  virtual const Panel& panel() const = 0;
 };
 
 std::vector<std::string> panel_driver_names();
 
 /// The module's default options (colour order, inversion) at rotation 0; false if unknown.
-bool default_panel_options(const std::string& name, hal::PanelOptions* options);
+bool default_panel_options(const std::string& name, PanelOptions* options);
 
 /// A driver for module `name` talking through `io`, with `options` (null: the defaults).
 /// Null when the name is unknown.
-std::unique_ptr<PanelDriver> make_panel_driver(const std::string& name, hal::PanelIo io,
-                                               const hal::PanelOptions* options = nullptr);
+std::unique_ptr<PanelDriver> make_panel_driver(const std::string& name, PanelIo io,
+                                               const PanelOptions* options = nullptr);
 
-}  // namespace fxr::host_sim
+}  // namespace fxr::hal
 
-#endif  // FXR_HOST_SIM_PANELS_PANEL_CATALOG_HPP
+#endif  // FXR_HAL_PANELS_PANEL_CATALOG_HPP

@@ -1,0 +1,107 @@
+#include "fxr/hal/panels/panel_catalog.hpp"
+
+#include <functional>
+#include <utility>
+
+#include "fxr/hal/panels/panel_gc9a01.hpp"
+#include "fxr/hal/panels/panel_ili9341.hpp"
+#include "fxr/hal/panels/panel_ili9488.hpp"
+#include "fxr/hal/panels/panel_ssd0323.hpp"
+#include "fxr/hal/panels/panel_ssd1351.hpp"
+#include "fxr/hal/panels/panel_st7735.hpp"
+#include "fxr/hal/panels/panel_st7789.hpp"
+
+namespace fxr::hal {
+
+namespace {
+
+template <class P>
+class Holder final : public PanelDriver {
+ public:
+  template <class... Args>
+  explicit Holder(Args&&... args) : panel_(std::forward<Args>(args)...) {}
+  Panel& panel() override { return panel_; }
+  const Panel& panel() const override { return panel_; }
+
+ private:
+  P panel_;
+};
+
+struct Entry {
+  const char* name;
+  PanelOptions defaults;
+  std::function<std::unique_ptr<PanelDriver>(PanelIo, const PanelOptions&)> make;
+};
+
+template <class P, class... Extra>
+std::function<std::unique_ptr<PanelDriver>(PanelIo, const PanelOptions&)> maker(Extra... extra) {
+  return [=](PanelIo io, const PanelOptions& o) -> std::unique_ptr<PanelDriver> {
+    return std::make_unique<Holder<P>>(io, extra..., o);
+  };
+}
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> list = {
+      {"st7789-240x240", PanelSt7789::default_options(St7789Variant::k240x240),
+       maker<PanelSt7789>(St7789Variant::k240x240)},
+      {"st7789-240x320", PanelSt7789::default_options(St7789Variant::k240x320),
+       maker<PanelSt7789>(St7789Variant::k240x320)},
+      {"st7789-135x240", PanelSt7789::default_options(St7789Variant::k135x240),
+       maker<PanelSt7789>(St7789Variant::k135x240)},
+      {"st7789-172x320", PanelSt7789::default_options(St7789Variant::k172x320),
+       maker<PanelSt7789>(St7789Variant::k172x320)},
+      {"st7789-240x280", PanelSt7789::default_options(St7789Variant::k240x280),
+       maker<PanelSt7789>(St7789Variant::k240x280)},
+      {"ili9341-240x320", PanelIli9341::default_options(), maker<PanelIli9341>()},
+      {"st7735r-128x160", PanelSt7735::default_options(St7735Variant::k128x160),
+       maker<PanelSt7735>(St7735Variant::k128x160)},
+      {"st7735r-128x160-greentab", PanelSt7735::default_options(St7735Variant::k128x160GreenTab),
+       maker<PanelSt7735>(St7735Variant::k128x160GreenTab)},
+      {"st7735s-80x160", PanelSt7735::default_options(St7735Variant::k80x160),
+       maker<PanelSt7735>(St7735Variant::k80x160)},
+      {"gc9a01-240x240", PanelGc9a01::default_options(), maker<PanelGc9a01>()},
+      {"ili9488-320x480", PanelIli9488::default_options(), maker<PanelIli9488>()},
+      {"ssd1351-128x128", PanelSsd1351::default_options(), maker<PanelSsd1351>()},
+      {"ssd0323-128x64", PanelOptions{}, maker<PanelSsd0323>()},
+  };
+  return list;
+}
+
+const Entry* find(const std::string& name) {
+  for (const Entry& e : entries()) {
+    if (name == e.name) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string> panel_driver_names() {
+  std::vector<std::string> names;
+  for (const Entry& e : entries()) {
+    names.emplace_back(e.name);
+  }
+  return names;
+}
+
+bool default_panel_options(const std::string& name, PanelOptions* options) {
+  const Entry* e = find(name);
+  if (e == nullptr) {
+    return false;
+  }
+  *options = e->defaults;
+  return true;
+}
+
+std::unique_ptr<PanelDriver> make_panel_driver(const std::string& name, PanelIo io,
+                                               const PanelOptions* options) {
+  const Entry* e = find(name);
+  if (e == nullptr) {
+    return nullptr;
+  }
+  return e->make(io, options != nullptr ? *options : e->defaults);
+}
+
+}  // namespace fxr::hal
