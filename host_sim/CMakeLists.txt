@@ -3,7 +3,7 @@
 find_package(PNG REQUIRED)
 
 add_library(fxr_host_sim STATIC
-  src/status.cpp
+  src/result.cpp
   src/image.cpp
   src/atomic_file.cpp
   src/pnm_codec.cpp

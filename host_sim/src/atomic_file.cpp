@@ -67,7 +67,7 @@ void sync_directory(const std::string& dir) {
 }
 
 /// Remove the temporary file after a failure, keeping the errno of that failure.
-Status fail_and_remove(const std::string& path, const std::string& tmp, const char* what) {
+Result fail_and_remove(const std::string& path, const std::string& tmp, const char* what) {
   const int errnum = errno;
   static_cast<void>(unlink(tmp.c_str()));
   return os_error(path, what, errnum);
@@ -75,9 +75,9 @@ Status fail_and_remove(const std::string& path, const std::string& tmp, const ch
 
 }  // namespace
 
-Status write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size) {
+Result write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size) {
   if (path.empty() || path.back() == '/') {
-    return Status::error("'" + path + "': not a file name");
+    return Result::error("'" + path + "': not a file name");
   }
   std::string tmp;
   const int fd = create_temporary(path, &tmp);
@@ -103,10 +103,10 @@ Status write_file_atomic(const std::string& path, const uint8_t* data, std::size
     return fail_and_remove(path, tmp, "cannot rename the temporary file into place");
   }
   sync_directory(directory_of(path));
-  return Status();
+  return Result();
 }
 
-Status read_file(const std::string& path, std::vector<uint8_t>* out) {
+Result read_file(const std::string& path, std::vector<uint8_t>* out) {
   // O_NONBLOCK: opening a FIFO must not hang; it is rejected below as not a regular file.
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) {
@@ -120,7 +120,7 @@ Status read_file(const std::string& path, std::vector<uint8_t>* out) {
   }
   if (!S_ISREG(st.st_mode)) {
     static_cast<void>(close(fd));
-    return Status::error(path + ": not a regular file");
+    return Result::error(path + ": not a regular file");
   }
   out->clear();
   out->reserve(static_cast<std::size_t>(st.st_size));
@@ -141,7 +141,7 @@ Status read_file(const std::string& path, std::vector<uint8_t>* out) {
     out->insert(out->end(), buffer, buffer + n);
   }
   static_cast<void>(close(fd));
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::host_sim

@@ -37,11 +37,11 @@ const char* type_name(ImageFileType type) {
   return "?";
 }
 
-Status encode(ImageFileType type, const Image& image, std::vector<uint8_t>* bytes) {
+Result encode(ImageFileType type, const Image& image, std::vector<uint8_t>* bytes) {
   return type == ImageFileType::kPng ? encode_png(image, bytes) : encode_pnm(image, bytes);
 }
 
-Status decode(ImageFileType type, const std::vector<uint8_t>& bytes, const std::string& path,
+Result decode(ImageFileType type, const std::vector<uint8_t>& bytes, const std::string& path,
               Image* image) {
   if (type == ImageFileType::kPng) {
     return decode_png(bytes.data(), bytes.size(), path, image);
@@ -50,7 +50,7 @@ Status decode(ImageFileType type, const std::vector<uint8_t>& bytes, const std::
   const bool want_ppm = type == ImageFileType::kPpm;
   const uint8_t other = want_ppm ? '5' : '6';
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == other) {
-    return Status::error(path + (want_ppm ? ": a .ppm file must hold P6, found P5"
+    return Result::error(path + (want_ppm ? ": a .ppm file must hold P6, found P5"
                                           : ": a .pgm file must hold P5, found P6"));
   }
   return decode_pnm(bytes.data(), bytes.size(), path, image);
@@ -58,7 +58,7 @@ Status decode(ImageFileType type, const std::vector<uint8_t>& bytes, const std::
 
 }  // namespace
 
-Status image_file_type(const std::string& path, ImageFileType* type) {
+Result image_file_type(const std::string& path, ImageFileType* type) {
   const std::string ext = lower_extension(path);
   if (ext == ".ppm") {
     *type = ImageFileType::kPpm;
@@ -67,44 +67,44 @@ Status image_file_type(const std::string& path, ImageFileType* type) {
   } else if (ext == ".png") {
     *type = ImageFileType::kPng;
   } else {
-    return Status::error(path + ": unknown image file extension '" + ext +
+    return Result::error(path + ": unknown image file extension '" + ext +
                          "' (use .ppm, .pgm or .png)");
   }
-  return Status();
+  return Result();
 }
 
 bool file_type_holds(ImageFileType type, int channels) {
   return type == ImageFileType::kPng || (type == ImageFileType::kPpm) == (channels == 3);
 }
 
-Status write_image(const std::string& path, const Image& image) {
+Result write_image(const std::string& path, const Image& image) {
   ImageFileType type{};
-  Status status = image_file_type(path, &type);
+  Result status = image_file_type(path, &type);
   if (!status.ok()) {
     return status;
   }
   if (!image.valid()) {
-    return Status::error(path + ": invalid image (size, channels or bit depth)");
+    return Result::error(path + ": invalid image (size, channels or bit depth)");
   }
   if (!file_type_holds(type, image.channels)) {
-    return Status::error(path + ": a " + type_name(type) + " file cannot hold a" +
+    return Result::error(path + ": a " + type_name(type) + " file cannot hold a" +
                          (image.channels == 1 ? " grey" : "n RGB") + " image");
   }
   try {
     std::vector<uint8_t> bytes;
     status = encode(type, image, &bytes);
     if (!status.ok()) {
-      return Status::error(path + ": " + status.message());
+      return Result::error(path + ": " + status.message());
     }
     return write_file_atomic(path, bytes);
   } catch (const std::bad_alloc&) {
-    return Status::error(path + ": out of memory");
+    return Result::error(path + ": out of memory");
   }
 }
 
-Status read_image(const std::string& path, Image* image) {
+Result read_image(const std::string& path, Image* image) {
   ImageFileType type{};
-  Status status = image_file_type(path, &type);
+  Result status = image_file_type(path, &type);
   if (!status.ok()) {
     return status;
   }
@@ -116,7 +116,7 @@ Status read_image(const std::string& path, Image* image) {
     }
     return decode(type, bytes, path, image);
   } catch (const std::bad_alloc&) {
-    return Status::error(path + ": out of memory");
+    return Result::error(path + ": out of memory");
   }
 }
 

@@ -143,54 +143,54 @@ std::vector<png_bytep> row_pointers(Image* image) {
 
 }  // namespace
 
-Status encode_png(const Image& image, std::vector<uint8_t>* out) {
+Result encode_png(const Image& image, std::vector<uint8_t>* out) {
   if (!image.valid()) {
-    return Status::error("invalid image (size, channels or bit depth)");
+    return Result::error("invalid image (size, channels or bit depth)");
   }
   PngIo io;
   out->clear();
   io.sink = out;
   WriteHandles handles(&io);
   if (handles.info == nullptr) {
-    return Status::error("libpng: cannot create the write structures");
+    return Result::error("libpng: cannot create the write structures");
   }
   // libpng takes non-const row pointers even for writing; it does not modify them.
   Image& pixels = const_cast<Image&>(image);
   std::vector<png_bytep> rows = row_pointers(&pixels);
   if (!write_png_rows(handles.png, handles.info, &io, image, rows.data())) {
-    return Status::error(std::string("libpng: ") + io.error);
+    return Result::error(std::string("libpng: ") + io.error);
   }
-  return Status();
+  return Result();
 }
 
-Status decode_png(const uint8_t* data, std::size_t size, const std::string& name, Image* out) {
+Result decode_png(const uint8_t* data, std::size_t size, const std::string& name, Image* out) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) {
-    return Status::error(name + ": not a PNG file");
+    return Result::error(name + ": not a PNG file");
   }
   PngIo io;
   io.source = data;
   io.source_size = size;
   ReadHandles handles(&io);
   if (handles.info == nullptr) {
-    return Status::error(name + ": libpng: cannot create the read structures");
+    return Result::error(name + ": libpng: cannot create the read structures");
   }
   png_set_read_fn(handles.png, &io, read_bytes);
   PngShape shape;
   if (!read_png_header(handles.png, handles.info, &shape)) {
-    return Status::error(name + ": " + io.error);
+    return Result::error(name + ": " + io.error);
   }
   if ((shape.channels != 1 && shape.channels != 3) ||
       (shape.bit_depth != 8 && shape.bit_depth != 16)) {
-    return Status::error(name + ": unsupported PNG layout");
+    return Result::error(name + ": unsupported PNG layout");
   }
   Image image = Image::make(static_cast<int32_t>(shape.width), static_cast<int32_t>(shape.height),
                             shape.channels, shape.bit_depth);
   std::vector<png_bytep> rows = row_pointers(&image);
   if (!read_png_rows(handles.png, handles.info, rows.data())) {
-    return Status::error(name + ": " + io.error);
+    return Result::error(name + ": " + io.error);
   }
   *out = std::move(image);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::host_sim

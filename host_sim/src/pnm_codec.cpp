@@ -64,21 +64,21 @@ class HeaderReader {
 
 }  // namespace
 
-Status encode_pnm(const Image& image, std::vector<uint8_t>* out) {
+Result encode_pnm(const Image& image, std::vector<uint8_t>* out) {
   if (!image.valid()) {
-    return Status::error("invalid image (size, channels or bit depth)");
+    return Result::error("invalid image (size, channels or bit depth)");
   }
   const std::string header = std::string(image.channels == 1 ? "P5" : "P6") + "\n" +
                              std::to_string(image.width) + " " + std::to_string(image.height) +
                              "\n" + (image.bit_depth == 16 ? "65535" : "255") + "\n";
   out->assign(header.begin(), header.end());
   out->insert(out->end(), image.data.begin(), image.data.end());
-  return Status();
+  return Result();
 }
 
-Status decode_pnm(const uint8_t* data, std::size_t size, const std::string& name, Image* out) {
+Result decode_pnm(const uint8_t* data, std::size_t size, const std::string& name, Image* out) {
   if (size < 2 || data[0] != 'P' || (data[1] != '5' && data[1] != '6')) {
-    return Status::error(name + ": not a binary PGM/PPM file (expected P5 or P6)");
+    return Result::error(name + ": not a binary PGM/PPM file (expected P5 or P6)");
   }
   HeaderReader header(data, size);
   uint32_t width = 0;
@@ -86,27 +86,27 @@ Status decode_pnm(const uint8_t* data, std::size_t size, const std::string& name
   uint32_t maxval = 0;
   const auto side = static_cast<uint32_t>(kMaxImageSide);
   if (!header.read_number(side, &width) || !header.read_number(side, &height)) {
-    return Status::error(name + ": bad width or height (1.." + std::to_string(side) + ")");
+    return Result::error(name + ": bad width or height (1.." + std::to_string(side) + ")");
   }
   if (!header.read_number(65535, &maxval) || !header.end_header()) {
-    return Status::error(name + ": bad maxval");
+    return Result::error(name + ": bad maxval");
   }
   if (maxval != 255 && maxval != 65535) {
-    return Status::error(name + ": unsupported maxval " + std::to_string(maxval) +
+    return Result::error(name + ": unsupported maxval " + std::to_string(maxval) +
                          " (only 255 and 65535)");
   }
   Image image = Image::make(static_cast<int32_t>(width), static_cast<int32_t>(height),
                             data[1] == '5' ? 1 : 3, maxval == 255 ? 8 : 16);
   const std::size_t need = image.data.size();
   if (size - header.position() < need) {
-    return Status::error(name + ": truncated pixel data (" +
+    return Result::error(name + ": truncated pixel data (" +
                          std::to_string(size - header.position()) + " of " + std::to_string(need) +
                          " bytes)");
   }
   const uint8_t* pixels = data + header.position();
   image.data.assign(pixels, pixels + need);
   *out = std::move(image);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::host_sim

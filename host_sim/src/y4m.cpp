@@ -20,18 +20,18 @@ std::size_t Y4mVideo::frame_bytes() const {
   return w * h + 2 * chroma;
 }
 
-Status Y4mVideo::add_frame(const std::vector<uint8_t>& planes) {
+Result Y4mVideo::add_frame(const std::vector<uint8_t>& planes) {
   if (planes.size() != frame_bytes()) {
-    return Status::error("y4m: frame of " + std::to_string(planes.size()) + " bytes, expected " +
+    return Result::error("y4m: frame of " + std::to_string(planes.size()) + " bytes, expected " +
                          std::to_string(frame_bytes()));
   }
   static constexpr char kFrame[] = "FRAME\n";
   bytes_.insert(bytes_.end(), kFrame, kFrame + sizeof(kFrame) - 1);
   bytes_.insert(bytes_.end(), planes.begin(), planes.end());
   ++frames_;
-  return Status();
+  return Result();
 }
 
-Status Y4mVideo::write(const std::string& path) const { return write_file_atomic(path, bytes_); }
+Result Y4mVideo::write(const std::string& path) const { return write_file_atomic(path, bytes_); }
 
 }  // namespace fxr::host_sim

@@ -13,7 +13,7 @@
 namespace fxr::cross {
 namespace {
 
-using host_sim::Status;
+using host_sim::Result;
 using tools::FormatId;
 using tools::RenderedFrame;
 
@@ -67,10 +67,10 @@ struct Lcg {
   }
 };
 
-Status render_scene_case(const FrameCase& c, int band_height, RenderedFrame* out) {
+Result render_scene_case(const FrameCase& c, int band_height, RenderedFrame* out) {
   std::optional<scene::Scene> desc = scene::builtin_scene(c.scene);
   if (!desc) {
-    return Status::error(c.scene + ": not a built-in scene");
+    return Result::error(c.scene + ": not a built-in scene");
   }
   if (c.phong_perspective) {
     desc->shading = ShadeModel::kPhong;
@@ -82,7 +82,7 @@ Status render_scene_case(const FrameCase& c, int band_height, RenderedFrame* out
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(*desc, &error)) {
-    return Status::error(c.scene + ": " + error);
+    return Result::error(c.scene + ": " + error);
   }
   scene::SceneRenderer renderer(fixed);
   renderer.prepare(c.frame);
@@ -96,7 +96,7 @@ Status render_scene_case(const FrameCase& c, int band_height, RenderedFrame* out
   return tools::render_scene_frame(request, out);
 }
 
-Status render_triangles_case(const FrameCase& c, int band_height, RenderedFrame* out) {
+Result render_triangles_case(const FrameCase& c, int band_height, RenderedFrame* out) {
   const std::vector<RasterVertex> v = generated_triangles(c.subpixel_bits);
   if (c.source == Source::kReferenceTriangles) {
     return tools::render_reference_triangles(v, kTrianglesWidth, kTrianglesHeight, c.subpixel_bits,
@@ -114,7 +114,7 @@ Status render_triangles_case(const FrameCase& c, int band_height, RenderedFrame*
   return tools::render_frame(request, out);
 }
 
-Status render_once(const FrameCase& c, int band_height, RenderedFrame* out) {
+Result render_once(const FrameCase& c, int band_height, RenderedFrame* out) {
   const bool scene_source = c.source == Source::kCoreScene || c.source == Source::kReferenceScene;
   return scene_source ? render_scene_case(c, band_height, out)
                       : render_triangles_case(c, band_height, out);
@@ -216,7 +216,7 @@ std::vector<FrameCase> frame_set() {
 FrameHashes render_case(const FrameCase& c) {
   FrameHashes h;
   RenderedFrame whole;
-  Status s = render_once(c, 0, &whole);
+  Result s = render_once(c, 0, &whole);
   if (!s.ok()) {
     h.error = s.message();
     return h;

@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int subpixel_bits = bits_byte < 250 ? 4 + bits_byte % 5 : bits_byte - 250;
   std::istringstream text(in.rest());
   std::vector<RasterVertex> out{RasterVertex{}};  // must be cleared whatever happens
-  const fxr::tools::Status s =
+  const fxr::host_sim::Result s =
       fxr::tools::parse_triangle_list(text, "fuzz.tris", subpixel_bits, &out);
   if (!s.ok()) {
     FXR_FUZZ_CHECK(out.empty(), "an error left " + std::to_string(out.size()) + " vertices");
@@ -69,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   std::istringstream again_text(again);
   std::vector<RasterVertex> reparsed;
-  const fxr::tools::Status s2 =
+  const fxr::host_sim::Result s2 =
       fxr::tools::parse_triangle_list(again_text, "again.tris", subpixel_bits, &reparsed);
   FXR_FUZZ_CHECK(s2.ok(), "printed values do not parse again: " + s2.message());
   FXR_FUZZ_CHECK(reparsed.size() == out.size(), "reparsed count differs");

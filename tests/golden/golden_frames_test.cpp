@@ -62,7 +62,7 @@ std::string explain_mismatch(const Entry& e, const fxr::golden::Frame& f) {
   s << e.name << ": hash " << fxr::golden::hex64(fxr::golden::hash_rgb(f.rgb)) << ", manifest "
     << fxr::golden::hex64(e.hash) << "\n";
   fxr::host_sim::Image golden;
-  const fxr::host_sim::Status read = fxr::host_sim::read_image(png_path(e), &golden);
+  const fxr::host_sim::Result read = fxr::host_sim::read_image(png_path(e), &golden);
   std::filesystem::create_directories(FXR_GOLDEN_OUT_DIR);
   const std::string base = std::string(FXR_GOLDEN_OUT_DIR) + "/" + e.name;
   fxr::host_sim::Image actual = fxr::host_sim::Image::make(f.width, f.height, 3, 8);
@@ -106,7 +106,7 @@ TEST_P(GoldenFrame, HashEqualsTheManifest) {
 TEST_P(GoldenFrame, PngHoldsTheManifestFrame) {
   const Entry& e = GetParam();
   fxr::host_sim::Image png;
-  const fxr::host_sim::Status s = fxr::host_sim::read_image(png_path(e), &png);
+  const fxr::host_sim::Result s = fxr::host_sim::read_image(png_path(e), &png);
   ASSERT_TRUE(s.ok()) << s.message();
   ASSERT_EQ(png.channels, 3);
   ASSERT_EQ(png.bit_depth, 8);

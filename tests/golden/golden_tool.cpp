@@ -75,7 +75,7 @@ int update(const std::string& dir, std::vector<Entry> entries) {
     images.push_back(std::move(img));
   }
   for (size_t i = 0; i < entries.size(); ++i) {
-    const fxr::host_sim::Status s =
+    const fxr::host_sim::Result s =
         fxr::host_sim::write_image(dir + "/frames/" + entries[i].name + ".png", images[i]);
     if (!s.ok()) {
       std::cerr << "fxr_golden: " << s.message() << "\n";
@@ -83,7 +83,7 @@ int update(const std::string& dir, std::vector<Entry> entries) {
     }
   }
   const std::string text = fxr::golden::manifest_text(entries);
-  const fxr::host_sim::Status s = fxr::host_sim::write_file_atomic(
+  const fxr::host_sim::Result s = fxr::host_sim::write_file_atomic(
       dir + "/manifest.txt", reinterpret_cast<const uint8_t*>(text.data()), text.size());
   if (!s.ok()) {
     std::cerr << "fxr_golden: " << s.message() << "\n";
@@ -102,7 +102,7 @@ int firmware_source(const std::string& dir, const std::vector<Entry>& entries,
     return 1;
   }
   const std::string s = text.str();
-  const fxr::host_sim::Status st = fxr::host_sim::write_file_atomic(
+  const fxr::host_sim::Result st = fxr::host_sim::write_file_atomic(
       out_path, reinterpret_cast<const uint8_t*>(s.data()), s.size());
   if (!st.ok()) {
     std::cerr << "fxr_golden: " << st.message() << "\n";

@@ -18,10 +18,10 @@ std::unique_ptr<host_sim::SimulatedDisplay> make_sim(const char* panel, bool dam
   config.panel = panel;
   config.damage_tracking = damage_tracking;
   std::unique_ptr<host_sim::SimulatedDisplay> sim;
-  const host_sim::Status created = host_sim::SimulatedDisplay::create(config, &sim);
+  const host_sim::Result created = host_sim::SimulatedDisplay::create(config, &sim);
   EXPECT_TRUE(created.ok()) << created.message();
   if (sim) {
-    const host_sim::Status init = sim->init();
+    const host_sim::Result init = sim->init();
     EXPECT_TRUE(init.ok()) << init.message();
   }
   return sim;
@@ -37,7 +37,7 @@ std::vector<uint64_t> stream_bands(host_sim::SimulatedDisplay& sim, const TestFr
     EXPECT_TRUE(sim.display()
                     .write_rect(hal::Rect{0, y0, frame.width, n}, frame.at(0, y0), frame.stride)
                     .ok());
-    const host_sim::Status s = sim.present_rows(y0, n);
+    const host_sim::Result s = sim.present_rows(y0, n);
     EXPECT_TRUE(s.ok()) << s.message();
     bytes.push_back(sim.link().counters().bytes - before);
   }
@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(Panels, BandStreaming,
 TEST(BandStreaming, RowsOutsideTheFrameAreAnError) {
   auto sim = make_sim("st7789-240x240", true);
   ASSERT_TRUE(sim);
-  const host_sim::Status s = sim->present_rows(230, 20);
+  const host_sim::Result s = sim->present_rows(230, 20);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("flush failed"), std::string::npos) << s.message();
 }

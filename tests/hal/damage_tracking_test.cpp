@@ -133,9 +133,9 @@ TEST_P(DamageSequences, GlassEqualsLastFrameAndBytesAreBounded) {
   config.panel = seq.panel;
   config.rotation = seq.rotation;
   std::unique_ptr<host_sim::SimulatedDisplay> sim;
-  const host_sim::Status created = host_sim::SimulatedDisplay::create(config, &sim);
+  const host_sim::Result created = host_sim::SimulatedDisplay::create(config, &sim);
   ASSERT_TRUE(created.ok()) << created.message();
-  const host_sim::Status initialised = sim->init();
+  const host_sim::Result initialised = sim->init();
   ASSERT_TRUE(initialised.ok()) << initialised.message();
   hal::Display& display = sim->display();
   hal::Panel& panel = sim->panel();
@@ -172,7 +172,7 @@ TEST_P(DamageSequences, GlassEqualsLastFrameAndBytesAreBounded) {
       written = hal::Rect{0, first_row, frame.width, last_row - first_row + 1};
     }
     ASSERT_HAL_OK(display.write_rect(written, frame.at(0, written.y), frame.stride));
-    const host_sim::Status presented = sim->present();
+    const host_sim::Result presented = sim->present();
     ASSERT_TRUE(presented.ok()) << presented.message();
     const uint64_t bytes = sim->last_frame().link.bytes;
     total += bytes;

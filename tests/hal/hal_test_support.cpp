@@ -227,8 +227,8 @@ Comparison compare_glass(const host_sim::PanelEmulator& emulator, const TestFram
   if (c.mismatched != 0) {
     mkdir("hal-test-output", 0755);
     const std::string base = "hal-test-output/" + label;
-    const host_sim::Status s1 = host_sim::write_image(base + "-glass.png", glass);
-    const host_sim::Status s2 =
+    const host_sim::Result s1 = host_sim::write_image(base + "-glass.png", glass);
+    const host_sim::Result s2 =
         host_sim::write_image(base + "-expected.png", frame_as_glass(emulator, frame, rotation));
     c.first_mismatch += "; images: " + base + "-{glass,expected}.png" +
                         (s1.ok() && s2.ok() ? "" : " (could not write them)");

@@ -140,7 +140,7 @@ TEST(MipiDbiFirmware, TextFormRoundTrips) {
       "command 0x21\n"
       "command 0x29\n";
   std::vector<uint8_t> bin;
-  const host_sim::Status parsed = host_sim::parse_mipi_dbi_text(text, "st7789.txt", &bin);
+  const host_sim::Result parsed = host_sim::parse_mipi_dbi_text(text, "st7789.txt", &bin);
   ASSERT_TRUE(parsed.ok()) << parsed.message();
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
@@ -152,7 +152,7 @@ TEST(MipiDbiFirmware, TextFormRoundTrips) {
   ASSERT_TRUE(host_sim::parse_mipi_dbi_text(back, "back", &again).ok());
   EXPECT_EQ(again, bin);
 
-  const host_sim::Status bad =
+  const host_sim::Result bad =
       host_sim::parse_mipi_dbi_text("command 0x11\ndelay 300\n", "x.txt", &bin);
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("x.txt:2"), std::string::npos) << bad.message();
@@ -167,7 +167,7 @@ TEST(MipiDbiFirmware, LoadFileNamesFileAndOffset) {
     out.write(bytes, sizeof bytes);
   }
   std::vector<uint8_t> bytes;
-  const host_sim::Status s = host_sim::load_mipi_dbi_file(path, &bytes);
+  const host_sim::Result s = host_sim::load_mipi_dbi_file(path, &bytes);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find(path), std::string::npos);
   EXPECT_NE(s.message().find("version"), std::string::npos) << s.message();

@@ -41,7 +41,7 @@ const char* const kBusyScene =
 
 Image read_ok(const std::string& path) {
   Image img;
-  const host_sim::Status s = host_sim::read_image(path, &img);
+  const host_sim::Result s = host_sim::read_image(path, &img);
   EXPECT_TRUE(s.ok()) << s.message();
   return img;
 }

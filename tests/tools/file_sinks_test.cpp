@@ -59,10 +59,10 @@ TEST_P(ImageRoundTrip, WriteThenReadGivesTheSameSamples) {
   test::TempDir dir;
   const std::string path = dir.file(c.name);
   const Image original = pattern(7, 5, c.channels, c.bits);
-  const Status w = write_image(path, original);
+  const Result w = write_image(path, original);
   ASSERT_TRUE(w.ok()) << w.message();
   Image back;
-  const Status r = read_image(path, &back);
+  const Result r = read_image(path, &back);
   ASSERT_TRUE(r.ok()) << r.message();
   expect_same(original, back);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{c.name});  // no temporary left behind
@@ -103,7 +103,7 @@ TEST(FileSinks, Pgm16IsBigEndianWithMaxval65535) {
 TEST(FileSinks, UnknownExtensionIsAnErrorAndWritesNothing) {
   test::TempDir dir;
   for (const char* name : {"a.jpg", "a", "a.ppm.bak", "dir.png/a"}) {
-    const Status s = write_image(dir.file(name), pattern(2, 2, 3, 8));
+    const Result s = write_image(dir.file(name), pattern(2, 2, 3, 8));
     ASSERT_FALSE(s.ok()) << name;
     EXPECT_NE(s.message().find("unknown image file extension"), std::string::npos) << s.message();
   }
@@ -112,7 +112,7 @@ TEST(FileSinks, UnknownExtensionIsAnErrorAndWritesNothing) {
 
 TEST(FileSinks, FileTypeMustHoldTheImage) {
   test::TempDir dir;
-  Status s = write_image(dir.file("grey.ppm"), pattern(2, 2, 1, 8));
+  Result s = write_image(dir.file("grey.ppm"), pattern(2, 2, 1, 8));
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("a PPM file cannot hold a grey image"), std::string::npos);
   s = write_image(dir.file("rgb.pgm"), pattern(2, 2, 3, 8));
@@ -124,7 +124,7 @@ TEST(FileSinks, FileTypeMustHoldTheImage) {
 TEST(FileSinks, MissingDirectoryNamesPathAndOsError) {
   test::TempDir dir;
   const std::string path = dir.file("no/such/dir/out.png");
-  const Status s = write_image(path, pattern(2, 2, 3, 8));
+  const Result s = write_image(path, pattern(2, 2, 3, 8));
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message().rfind(path + ": cannot create a temporary file", 0), 0u) << s.message();
   EXPECT_NE(s.message().find("No such file or directory"), std::string::npos) << s.message();
@@ -138,7 +138,7 @@ TEST(FileSinks, UnwritableDirectoryNamesPathAndOsError) {
   test::TempDir dir;
   const std::string ro = dir.file("ro");
   ASSERT_EQ(mkdir(ro.c_str(), 0555), 0);
-  const Status s = write_image(ro + "/out.ppm", pattern(2, 2, 3, 8));
+  const Result s = write_image(ro + "/out.ppm", pattern(2, 2, 3, 8));
   chmod(ro.c_str(), 0755);  // so that TempDir can clean up
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find(ro + "/out.ppm: cannot create a temporary file"), std::string::npos)
@@ -150,7 +150,7 @@ TEST(FileSinks, UnwritableDirectoryNamesPathAndOsError) {
 TEST(FileSinks, ParentIsAFileIsAnError) {
   test::TempDir dir;
   test::write_text(dir.file("plain"), "x");
-  const Status s = write_image(dir.file("plain/out.ppm"), pattern(2, 2, 3, 8));
+  const Result s = write_image(dir.file("plain/out.ppm"), pattern(2, 2, 3, 8));
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("Not a directory"), std::string::npos) << s.message();
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"plain"});
@@ -160,7 +160,7 @@ TEST(FileSinks, RenameOntoADirectoryFailsAndLeavesNoTemporary) {
   test::TempDir dir;
   test::write_text(dir.file("keep"), "");
   ASSERT_EQ(mkdir(dir.file("target.png").c_str(), 0755), 0);
-  const Status s = write_image(dir.file("target.png"), pattern(2, 2, 3, 8));
+  const Result s = write_image(dir.file("target.png"), pattern(2, 2, 3, 8));
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("cannot rename"), std::string::npos) << s.message();
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"keep", "target.png"}));
@@ -177,7 +177,7 @@ TEST(FileSinks, FailedWriteLeavesNoPartialFile) {
   small.rlim_cur = 1000;
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   const std::vector<uint8_t> bytes(100000, 0xAB);
-  const Status s = write_file_atomic(dir.file("big.bin"), bytes);
+  const Result s = write_file_atomic(dir.file("big.bin"), bytes);
   setrlimit(RLIMIT_FSIZE, &old_limit);
   signal(SIGXFSZ, old_handler);
   ASSERT_FALSE(s.ok());
@@ -207,7 +207,7 @@ TEST(FileSinks, NewFilesFollowTheUmask) {
 
 TEST(FileReaders, MissingFile) {
   Image img;
-  const Status s = read_image("/nonexistent/x.png", &img);
+  const Result s = read_image("/nonexistent/x.png", &img);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(), "/nonexistent/x.png: cannot open: No such file or directory");
 }
@@ -216,12 +216,12 @@ TEST(FileReaders, RejectsADirectory) {
   test::TempDir dir;
   ASSERT_EQ(mkdir(dir.file("d.ppm").c_str(), 0755), 0);
   Image img;
-  const Status s = read_image(dir.file("d.ppm"), &img);
+  const Result s = read_image(dir.file("d.ppm"), &img);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("not a regular file"), std::string::npos) << s.message();
 }
 
-Status decode_text(const std::string& bytes, Image* img) {
+Result decode_text(const std::string& bytes, Image* img) {
   const auto* p = reinterpret_cast<const uint8_t*>(bytes.data());
   return decode_pnm(p, bytes.size(), "t.ppm", img);
 }
@@ -239,7 +239,7 @@ TEST(FileReaders, PnmHeaderVariants) {
 TEST(FileReaders, PnmErrors) {
   Image img;
   auto message = [&](const std::string& bytes) {
-    const Status s = decode_text(bytes, &img);
+    const Result s = decode_text(bytes, &img);
     EXPECT_FALSE(s.ok()) << bytes;
     return s.message();
   };
@@ -257,7 +257,7 @@ TEST(FileReaders, ExtensionMustMatchTheMagic) {
   ASSERT_TRUE(write_image(dir.file("g.pgm"), pattern(2, 2, 1, 8)).ok());
   ASSERT_EQ(rename(dir.file("g.pgm").c_str(), dir.file("g.ppm").c_str()), 0);
   Image img;
-  const Status s = read_image(dir.file("g.ppm"), &img);
+  const Result s = read_image(dir.file("g.ppm"), &img);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("must hold P6, found P5"), std::string::npos) << s.message();
 }
@@ -265,7 +265,7 @@ TEST(FileReaders, ExtensionMustMatchTheMagic) {
 TEST(FileReaders, PngErrors) {
   Image img;
   const std::string junk = "definitely not a png";
-  Status s = decode_png(reinterpret_cast<const uint8_t*>(junk.data()), junk.size(), "j.png", &img);
+  Result s = decode_png(reinterpret_cast<const uint8_t*>(junk.data()), junk.size(), "j.png", &img);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(), "j.png: not a PNG file");
   std::vector<uint8_t> good;

@@ -55,7 +55,7 @@ RenderedFrame render(const std::vector<RasterVertex>& v, int w, int h, FormatId 
   req.band_height = band;
   req.subpixel_bits = s;
   RenderedFrame frame;
-  const Status st = render_frame(req, &frame);
+  const Result st = render_frame(req, &frame);
   EXPECT_TRUE(st.ok()) << st.message();
   return frame;
 }

@@ -28,7 +28,7 @@ using tools::RenderedFrame;
 
 Image read_ok(const std::string& path) {
   Image img;
-  const host_sim::Status s = host_sim::read_image(path, &img);
+  const host_sim::Result s = host_sim::read_image(path, &img);
   EXPECT_TRUE(s.ok()) << s.message();
   return img;
 }
@@ -36,7 +36,7 @@ Image read_ok(const std::string& path) {
 std::vector<RasterVertex> parse(const std::string& text, int subpixel_bits) {
   std::istringstream in(text);
   std::vector<RasterVertex> v;
-  const host_sim::Status s = tools::parse_triangle_list(in, "test", subpixel_bits, &v);
+  const host_sim::Result s = tools::parse_triangle_list(in, "test", subpixel_bits, &v);
   EXPECT_TRUE(s.ok()) << s.message();
   return v;
 }
@@ -52,7 +52,7 @@ RenderedFrame core_frame(const std::vector<RasterVertex>& v, int32_t w, int32_t 
   request.dither = dither;
   request.subpixel_bits = s;
   RenderedFrame frame;
-  const host_sim::Status st = tools::render_frame(request, &frame);
+  const host_sim::Result st = tools::render_frame(request, &frame);
   EXPECT_TRUE(st.ok()) << st.message();
   return frame;
 }
@@ -60,7 +60,7 @@ RenderedFrame core_frame(const std::vector<RasterVertex>& v, int32_t w, int32_t 
 RenderedFrame reference_frame(const std::vector<RasterVertex>& v, int32_t w, int32_t h, int s,
                               FormatId format, bool dither) {
   RenderedFrame frame;
-  const host_sim::Status st = tools::render_reference_triangles(v, w, h, s, format, dither, &frame);
+  const host_sim::Result st = tools::render_reference_triangles(v, w, h, s, format, dither, &frame);
   EXPECT_TRUE(st.ok()) << st.message();
   return frame;
 }

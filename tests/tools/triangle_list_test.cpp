@@ -13,7 +13,7 @@ namespace fxr::tools {
 namespace {
 
 struct Parsed {
-  Status status;
+  Result status;
   std::vector<RasterVertex> vertices;
 };
 
@@ -150,7 +150,7 @@ TEST(TriangleList, GuardBand) {
 
 TEST(TriangleList, LoadReportsMissingFiles) {
   std::vector<RasterVertex> v;
-  const Status s = load_triangle_list("/nonexistent/dir/scene.tris", 8, &v);
+  const Result s = load_triangle_list("/nonexistent/dir/scene.tris", 8, &v);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(), "/nonexistent/dir/scene.tris: cannot open: No such file or directory");
 }
@@ -160,7 +160,7 @@ TEST(TriangleList, LoadUsesThePathInErrors) {
   const std::string path = dir.file("bad.tris");
   test::write_text(path, std::string(kValidLine) + "1 2\n");
   std::vector<RasterVertex> v;
-  const Status s = load_triangle_list(path, 8, &v);
+  const Result s = load_triangle_list(path, 8, &v);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message().rfind(path + ":2: ", 0), 0u) << s.message();
   EXPECT_TRUE(v.empty());

@@ -82,7 +82,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     return fail("unknown format '" + o.format + "'");
   }
   scene::Scene desc;
-  const Status loaded = load_scene_by_name(o.scene, &desc);
+  const Result loaded = load_scene_by_name(o.scene, &desc);
   if (!loaded.ok()) {
     return fail(loaded.message());
   }

@@ -9,12 +9,12 @@
 namespace fxr::tools {
 namespace {
 
-using host_sim::Status;
+using host_sim::Result;
 
 constexpr int kDiffers = 1;
 constexpr int kTrouble = 2;
 
-Status write_text(const std::string& path, const std::string& text) {
+Result write_text(const std::string& path, const std::string& text) {
   return host_sim::write_file_atomic(path, reinterpret_cast<const uint8_t*>(text.data()),
                                      text.size());
 }
@@ -40,7 +40,7 @@ int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream
   outputs.expect(o.heatmap);
   host_sim::Image a;
   host_sim::Image b;
-  Status s = outputs.check_writable();
+  Result s = outputs.check_writable();
   if (s.ok()) {
     s = host_sim::read_image(o.a, &a);
   }
@@ -84,7 +84,7 @@ int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream
 
 int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   scene::Scene desc;
-  Status s = load_scene_by_name(o.scene, &desc);
+  Result s = load_scene_by_name(o.scene, &desc);
   if (!s.ok()) {
     err << s.message() << "\n";
     return kTrouble;

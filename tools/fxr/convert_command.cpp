@@ -39,7 +39,7 @@ int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   const std::string bytes = text.str();
-  const host_sim::Status s = host_sim::write_file_atomic(
+  const host_sim::Result s = host_sim::write_file_atomic(
       o.header, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
   if (!s.ok()) {
     err << s.message() << "\n";

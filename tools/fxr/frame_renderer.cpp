@@ -112,26 +112,26 @@ void render_bands(int32_t width, int32_t height, int32_t band_height, Drawer& dr
   frame.finish(out);
 }
 
-Status check_size(int32_t width, int32_t height) {
+Result check_size(int32_t width, int32_t height) {
   if (width < 1 || width > kMaxFrameSide || height < 1 || height > kMaxFrameSide) {
-    return Status::error("frame size must be 1..2048 on each side, got " + std::to_string(width) +
+    return Result::error("frame size must be 1..2048 on each side, got " + std::to_string(width) +
                          "x" + std::to_string(height));
   }
-  return Status();
+  return Result();
 }
 
 }  // namespace
 
-Status render_frame(const RenderRequest& request, RenderedFrame* out) {
-  Status size = check_size(request.width, request.height);
+Result render_frame(const RenderRequest& request, RenderedFrame* out) {
+  Result size = check_size(request.width, request.height);
   if (!size.ok()) {
     return size;
   }
   if (request.subpixel_bits < 4 || request.subpixel_bits > 8) {
-    return Status::error("subpixel bits must be 4..8");
+    return Result::error("subpixel bits must be 4..8");
   }
   if (request.vertices == nullptr && request.vertex_count != 0) {
-    return Status::error("no vertices");
+    return Result::error("no vertices");
   }
   dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
     dispatch_format(request.format, request.dither, [&](auto tag) {
@@ -139,19 +139,19 @@ Status render_frame(const RenderRequest& request, RenderedFrame* out) {
       render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
     });
   });
-  return Status();
+  return Result();
 }
 
-Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out) {
-  Status size = check_size(request.width, request.height);
+Result render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out) {
+  Result size = check_size(request.width, request.height);
   if (!size.ok() || request.renderer == nullptr) {
-    return size.ok() ? Status::error("no scene") : size;
+    return size.ok() ? Result::error("no scene") : size;
   }
   dispatch_format(request.format, request.dither, [&](auto tag) {
     SceneDrawer drawer(*request.renderer);
     render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
   });
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::tools

@@ -10,14 +10,14 @@
 
 #include "format_dispatch.hpp"
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/scan_conversion.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 
 namespace fxr::tools {
 
-using host_sim::Status;
+using host_sim::Result;
 
 /// Black background, depth cleared to 1.0 (D16), test LESS, no culling, Gouraud.
 struct RenderRequest {
@@ -39,7 +39,7 @@ struct RenderedFrame {
 };
 
 /// Render the request into `out`; fails only on an invalid request.
-Status render_frame(const RenderRequest& request, RenderedFrame* out);
+Result render_frame(const RenderRequest& request, RenderedFrame* out);
 
 /// A frame of a scene whose vertex stage has run (SceneRenderer::prepare), band by band.
 struct SceneRenderRequest {
@@ -52,7 +52,7 @@ struct SceneRenderRequest {
 };
 
 /// Render the prepared scene frame into `out` (stats: fragments summed over the bands).
-Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out);
+Result render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out);
 
 }  // namespace fxr::tools
 

@@ -24,39 +24,39 @@ class GudRunDisplay final : public RunDisplay {
   GudRunDisplay(const gud::GudSelector& selector, const RunDisplayTuning& tuning)
       : selector_(selector), tuning_(tuning) {}
 
-  Status open() {
+  Result open() {
     if (!client_.open(selector_).ok()) {
-      return Status::error("fxr run: " + client_.last_error());
+      return Result::error("fxr run: " + client_.last_error());
     }
     if (!client_.enable().ok()) {
-      return Status::error("fxr run: " + client_.last_error());
+      return Result::error("fxr run: " + client_.last_error());
     }
     // After a replug the device usually has a new address: look for the same ids.
     reconnect_.by_ids = true;
     reconnect_.vendor = client_.device().vendor;
     reconnect_.product = client_.device().product;
     display_ = std::make_unique<gud::GudDisplay>(client_);
-    return Status();
+    return Result();
   }
 
   hal::Display& display() override { return *display_; }
 
-  Status present() override {
+  Result present() override {
     const hal::Status s = display_->flush();
     if (!s.ok()) {
       ++failed_;
-      return Status::error("fxr run: " + client_.last_error());
+      return Result::error("fxr run: " + client_.last_error());
     }
     ++frames_;
     const gud::GudFlushStats& f = display_->last_flush();
     pixels_ += f.rect.area();
     full_frames_ += f.full_frame ? 1u : 0u;
-    return Status();
+    return Result();
   }
 
-  Status recover(std::ostream& err) override {
+  Result recover(std::ostream& err) override {
     if (client_.is_open()) {
-      return Status();  // a failed transfer, device still there: the next frame is whole
+      return Result();  // a failed transfer, device still there: the next frame is whole
     }
     err << "fxr run: waiting up to " << tuning_.reconnect_timeout_ms / 1000u << " s for "
         << ids_text(client_.device()) << " to come back ("
@@ -65,14 +65,14 @@ class GudRunDisplay final : public RunDisplay {
         display_->reconnect(reconnect_, tuning_.reconnect_timeout_ms, tuning_.reconnect_poll_ms);
     if (!s.ok()) {
       if (s.code == hal::StatusCode::kBadFormat) {
-        return Status::error("fxr run: GUD display " + ids_text(client_.device()) +
+        return Result::error("fxr run: GUD display " + ids_text(client_.device()) +
                              " came back with another mode size; restart fxr run");
       }
-      return Status::error("fxr run: " + client_.last_error());
+      return Result::error("fxr run: " + client_.last_error());
     }
     ++reconnects_;
     err << "fxr run: " << ids_text(client_.device()) << " is back; sending a whole frame\n";
-    return Status();
+    return Result();
   }
 
   std::string name() const override { return "GUD display " + ids_text(client_.device()); }
@@ -106,14 +106,14 @@ class GudRunDisplay final : public RunDisplay {
 
 }  // namespace
 
-Status make_gud_display(const DisplaySettings& settings, const RunDisplayTuning& tuning,
+Result make_gud_display(const DisplaySettings& settings, const RunDisplayTuning& tuning,
                         std::unique_ptr<RunDisplay>* out) {
   gud::GudSelector selector;
   if (settings.usb) {
     UsbSelector parsed;
     std::string error;
     if (!parse_usb_selector(*settings.usb, &parsed, &error)) {
-      return Status::error("fxr run: --usb " + error);
+      return Result::error("fxr run: --usb " + error);
     }
     selector.by_ids = parsed.by_ids;
     selector.vendor = parsed.vendor;
@@ -123,12 +123,12 @@ Status make_gud_display(const DisplaySettings& settings, const RunDisplayTuning&
     selector.address = parsed.address;
   }
   auto display = std::make_unique<GudRunDisplay>(selector, tuning);
-  Status s = display->open();
+  Result s = display->open();
   if (!s.ok()) {
     return s;
   }
   *out = std::move(display);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::tools

@@ -17,7 +17,7 @@ void OutputFiles::expect(const std::string& path) {
   outputs_.push_back(Output{path, std::filesystem::exists(path, ec)});
 }
 
-host_sim::Status OutputFiles::check_writable() const {
+host_sim::Result OutputFiles::check_writable() const {
   for (const Output& o : outputs_) {
     std::filesystem::path dir = std::filesystem::path(o.path).parent_path();
     if (dir.empty()) {
@@ -35,11 +35,11 @@ host_sim::Status OutputFiles::check_writable() const {
       err = errno;
     }
     if (err != 0) {
-      return host_sim::Status::error(o.path + ": cannot create a temporary file in '" +
+      return host_sim::Result::error(o.path + ": cannot create a temporary file in '" +
                                      dir.string() + "': " + std::strerror(err));
     }
   }
-  return host_sim::Status();
+  return host_sim::Result();
 }
 
 void OutputFiles::remove_created() const {

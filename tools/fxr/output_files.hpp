@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::tools {
 
@@ -18,7 +18,7 @@ class OutputFiles {
   void expect(const std::string& path);
   /// Before anything is written: every output's folder exists and is writable, so the usual
   /// mistakes (a missing folder, no permission) fail before the first file appears.
-  host_sim::Status check_writable() const;
+  host_sim::Result check_writable() const;
   /// After a failure: remove the outputs this run created. A file that existed before keeps
   /// whatever complete content it has (it is never left partial).
   void remove_created() const;

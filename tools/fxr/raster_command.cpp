@@ -14,46 +14,46 @@ namespace {
 
 /// The image outputs must have an extension whose file type holds the image (RGB for the
 /// frame, grey for depth); checked before rendering so a typo writes nothing.
-Status check_image_output(const std::string& path, int channels, const char* what) {
+Result check_image_output(const std::string& path, int channels, const char* what) {
   host_sim::ImageFileType type{};
-  Status s = host_sim::image_file_type(path, &type);
+  Result s = host_sim::image_file_type(path, &type);
   if (!s.ok()) {
     return s;
   }
   if (!host_sim::file_type_holds(type, channels)) {
-    return Status::error(path + ": the " + std::string(what) + " must be " +
+    return Result::error(path + ": the " + std::string(what) + " must be " +
                          (channels == 3 ? ".ppm or .png" : ".pgm or .png"));
   }
-  return Status();
+  return Result();
 }
 
-Status check_options(const RasterOptions& o) {
+Result check_options(const RasterOptions& o) {
   if (o.subpixel_bits < 4 || o.subpixel_bits > 8) {
-    return Status::error("--subpixel-bits must be 4..8");
+    return Result::error("--subpixel-bits must be 4..8");
   }
   if (o.band_height < 0) {
-    return Status::error("--band-height must be positive");
+    return Result::error("--band-height must be positive");
   }
   if (o.reference) {
-    Status s = check_reference_format(o.format);
+    Result s = check_reference_format(o.format);
     if (!s.ok()) {
       return s;
     }
     if (o.band_height > 0) {
-      return Status::error(
+      return Result::error(
           "--reference draws the whole frame: --band-height does not apply "
           "(bands give the same bytes by the contract)");
     }
   }
-  Status s = check_image_output(o.output, 3, "frame output");
+  Result s = check_image_output(o.output, 3, "frame output");
   if (s.ok() && !o.depth_output.empty()) {
     s = check_image_output(o.depth_output, 1, "depth output");
   }
   return s;
 }
 
-Status write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
-  Status s = host_sim::write_image(o.output, frame.rgb);
+Result write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
+  Result s = host_sim::write_image(o.output, frame.rgb);
   if (s.ok() && !o.depth_output.empty()) {
     s = host_sim::write_image(o.depth_output, frame.depth);
   }
@@ -79,7 +79,7 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
   outputs.expect(options.output);
   outputs.expect(options.depth_output);
   outputs.expect(options.raw_output);
-  Status s = check_options(options);
+  Result s = check_options(options);
   if (s.ok()) {
     s = outputs.check_writable();
   }

@@ -84,20 +84,20 @@ bool reference_format(FormatId id, OutputFormat* out) {
   return false;
 }
 
-Status check_reference_format(FormatId id) {
+Result check_reference_format(FormatId id) {
   OutputFormat f{};
   if (reference_format(id, &f)) {
-    return Status();
+    return Result();
   }
   std::string names;
   for (const FormatPair& p : kReferenceFormats) {
     names += std::string(names.empty() ? "" : ", ") + format_info(p.id).name;
   }
-  return Status::error("--reference: the reference has no " + std::string(format_info(id).name) +
+  return Result::error("--reference: the reference has no " + std::string(format_info(id).name) +
                        " encoder; use one of " + names);
 }
 
-Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
+Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
                                     bool dither, RenderedFrame* out) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
@@ -105,10 +105,10 @@ Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, F
   }
   const reference::SceneFrame rendered = reference::render_scene(scene, frame);
   finish_frame(rendered.raster, f, dither, out);
-  return Status();
+  return Result();
 }
 
-Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
+Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
                                   RenderedFrame* out) {
   OutputFormat f{};
@@ -117,7 +117,7 @@ Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int
   }
   if (width < 1 || height < 1 || width > reference::kMaxFrameSide ||
       height > reference::kMaxFrameSide) {
-    return Status::error("frame size must be 1..2048 on each side");
+    return Result::error("frame size must be 1..2048 on each side");
   }
   std::vector<reference::SnappedTriangle> triangles;
   triangles.reserve(vertices.size() / 3);
@@ -129,7 +129,7 @@ Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int
   options.subpixel_bits = subpixel_bits;
   const reference::RasterFrame frame = reference::render_snapped(triangles, width, height, options);
   finish_frame(frame, f, dither, out);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::tools

@@ -23,18 +23,18 @@ namespace fxr::tools {
 bool reference_format(FormatId id, reference::OutputFormat* out);
 
 /// Fails with a message naming the formats the reference offers when `id` is not one.
-Status check_reference_format(FormatId id);
+Result check_reference_format(FormatId id);
 
 /// Frame k of `scene` through reference::render_scene (S = 8, the core scene path's bits),
 /// encoded in `format` and decoded back to RGB888. The scene must already be valid
 /// (scene::FixedScene::load accepts it): the two renderers take the same inputs.
-Status render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
+Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
                                     bool dither, RenderedFrame* out);
 
 /// `fxr raster` semantics (black, depth 1.0, LESS, no culling, Gouraud) through the
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions
 /// snapped to `subpixel_bits`, z in Q1.30 and colour in Q8.8, all exact in double.
-Status render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
+Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
                                   RenderedFrame* out);
 

@@ -37,7 +37,7 @@ std::string numbered_file_name(const std::string& path, uint32_t frame) {
 }
 
 int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, bool progress) {
-  auto fail = [&err](const Status& s) {
+  auto fail = [&err](const Result& s) {
     err << s.message() << "\n";
     return 1;
   };
@@ -46,39 +46,39 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   const FormatId video_format = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
   const FormatId format = o.format.value_or(video ? video_format : FormatId::kRgb565);
   if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
-    return fail(Status::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
+    return fail(Result::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
                                          "or ycgco444"));
   }
   if (o.reference) {
-    Status s = check_reference_format(format);
+    Result s = check_reference_format(format);
     if (!s.ok()) {
       return fail(s);
     }
     if (o.band_height > 0) {
       return fail(
-          Status::error("--reference draws the whole frame: --band-height does not "
+          Result::error("--reference draws the whole frame: --band-height does not "
                         "apply (bands give the same bytes by the contract)"));
     }
   }
   if (!video) {
     host_sim::ImageFileType type{};
-    Status s = host_sim::image_file_type(o.output, &type);
+    Result s = host_sim::image_file_type(o.output, &type);
     if (!s.ok()) {
       return fail(s);
     }
   }
   if (o.frames == 0) {
-    return fail(Status::error("--frames must be at least 1"));
+    return fail(Result::error("--frames must be at least 1"));
   }
   OutputFiles outputs;
   for (uint32_t i = 0; i < (video ? 1u : o.frames); ++i) {
     outputs.expect(video || o.frames == 1 ? o.output : numbered_file_name(o.output, i));
   }
-  if (const Status writable = outputs.check_writable(); !writable.ok()) {
+  if (const Result writable = outputs.check_writable(); !writable.ok()) {
     return fail(writable);
   }
   scene::Scene desc;
-  Status s = load_scene_by_name(o.scene, &desc);
+  Result s = load_scene_by_name(o.scene, &desc);
   if (!s.ok()) {
     return fail(s);
   }
@@ -86,7 +86,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(desc, &error)) {
-    return fail(Status::error(o.scene + ": " + error));
+    return fail(Result::error(o.scene + ": " + error));
   }
   scene::SceneRenderer renderer(fixed);
   host_sim::Y4mVideo y4m(

@@ -23,27 +23,27 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Status make_directory(const std::string& dir) {
+Result make_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    return Status::error(dir + ": cannot create the directory: " + ec.message());
+    return Result::error(dir + ": cannot create the directory: " + ec.message());
   }
-  return Status();
+  return Result();
 }
 
 /// What is drawn: a 3D scene through the mesh pipeline, or the firmware's screen-space
 /// pinwheel demo (firmware/app), which the bare-metal boards render too.
 class FrameSource {
  public:
-  Status load(const std::string& name, int32_t width, int32_t height) {
+  Result load(const std::string& name, int32_t width, int32_t height) {
     width_ = width;
     height_ = height;
     if (name == "pinwheel") {
-      return Status();
+      return Result();
     }
     scene::Scene desc;
-    Status s = load_scene_by_name(name, &desc);
+    Result s = load_scene_by_name(name, &desc);
     if (!s.ok()) {
       return s;
     }
@@ -52,10 +52,10 @@ class FrameSource {
     std::string error;
     fixed_ = std::make_unique<scene::FixedScene>();
     if (!fixed_->load(desc, &error)) {
-      return Status::error(name + ": " + error);
+      return Result::error(name + ": " + error);
     }
     renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_);
-    return Status();
+    return Result();
   }
 
   void prepare(uint32_t frame) {
@@ -81,7 +81,7 @@ class FrameSource {
   }
 
   /// The whole frame for the `file` display, in any output format.
-  Status render_file_frame(FormatId format, bool dither, int32_t band_height,
+  Result render_file_frame(FormatId format, bool dither, int32_t band_height,
                            RenderedFrame* out) const {
     if (renderer_) {
       SceneRenderRequest r{renderer_.get(), width_, height_, format, dither, band_height};
@@ -137,13 +137,13 @@ std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
 
 /// What happens to a band once it is drawn and written to the display (the simulated panel
 /// sends it at once); null: nothing until present().
-using BandDone = std::function<Status(int32_t y0, int32_t rows, uint32_t fragments)>;
+using BandDone = std::function<Result(int32_t y0, int32_t rows, uint32_t fragments)>;
 
 /// Render into the display's frame buffer, band by band in its wire format, into `buffers`
 /// band buffers in turn, as a firmware does while DMA sends the band before; the depth buffer
 /// is one (it is not on the bus). present() or `done` sends.
 template <class Format>
-Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
+Result render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
                          uint32_t buffers, const BandDone& done, RasterStats* stats) {
   const int32_t w = display.width();
   const int32_t h = display.height();
@@ -168,19 +168,19 @@ Status render_to_display(const FrameSource& source, hal::Display& display, int32
     source.draw_band(band, stats);
     const hal::Status s = display.write_rect(hal::Rect{0, y0, w, band.band_rows}, buffer, stride);
     if (!s.ok()) {
-      return Status::error(host_sim::describe(s, "write_rect"));
+      return Result::error(host_sim::describe(s, "write_rect"));
     }
     if (done) {
-      Status sent = done(y0, band.band_rows, stats->fragments - fragments_before);
+      Result sent = done(y0, band.band_rows, stats->fragments - fragments_before);
       if (!sent.ok()) {
         return sent;
       }
     }
   }
-  return Status();
+  return Result();
 }
 
-Status render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
+Result render_to_display(const FrameSource& source, hal::Display& display, int32_t band_height,
                          bool dither, uint32_t buffers, const BandDone& done, RasterStats* stats) {
   auto run = [&](auto format) {
     using Format = decltype(format);
@@ -201,16 +201,16 @@ Status render_to_display(const FrameSource& source, hal::Display& display, int32
 constexpr uint32_t kMaxFailuresInARow = 3;
 
 /// present(); on failure report it, recover() and send the same frame again (whole).
-Status present_with_recovery(RunDisplay& display, std::ostream& err, uint32_t* failures) {
+Result present_with_recovery(RunDisplay& display, std::ostream& err, uint32_t* failures) {
   for (;;) {
-    Status s = display.present();
+    Result s = display.present();
     if (s.ok()) {
       *failures = 0;
       return s;
     }
     err << s.message() << "\n";
     if (++*failures >= kMaxFailuresInARow) {
-      return Status::error("fxr run: " + display.name() + ": " +
+      return Result::error("fxr run: " + display.name() + ": " +
                            std::to_string(kMaxFailuresInARow) +
                            " failed frames in a row; giving up");
     }
@@ -222,22 +222,22 @@ Status present_with_recovery(RunDisplay& display, std::ostream& err, uint32_t* f
 }
 
 /// The display the settings name (`file` is handled by the caller).
-Status make_display(const std::string& name, const RunOptions& o, const DisplaySettings& settings,
+Result make_display(const std::string& name, const RunOptions& o, const DisplaySettings& settings,
                     std::unique_ptr<RunDisplay>* out) {
   if (name == "gud") {
     if (settings.spi) {
-      return Status::error("fxr run: --spi is for SPI panels, not --display gud");
+      return Result::error("fxr run: --spi is for SPI panels, not --display gud");
     }
     return make_gud_display(settings, o.tuning, out);
   }
   if (settings.usb) {
-    return Status::error("fxr run: --usb selects a GUD display: use it with --display gud");
+    return Result::error("fxr run: --usb selects a GUD display: use it with --display gud");
   }
   if (settings.spi) {
     return make_spi_panel_display(name, settings, o.full_frames, o.tuning, out);
   }
   if (settings.dc || settings.reset || settings.backlight || settings.cs || settings.spi_mode) {
-    return Status::error(
+    return Result::error(
         "fxr run: --dc, --reset, --backlight, --cs and --spi-mode drive a real panel: add "
         "--spi /dev/spidevB.C (without it the panel is simulated)");
   }
@@ -294,7 +294,7 @@ bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std:
 }
 
 int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool progress) {
-  auto fail = [&err](const Status& s) {
+  auto fail = [&err](const Result& s) {
     err << s.message() << "\n";
     return 1;
   };
@@ -302,28 +302,28 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   if (!o.config_file.empty()) {
     std::string error;
     if (!load_display_settings(o.config_file, &settings, &error)) {
-      return fail(Status::error("fxr run: --config " + error));
+      return fail(Result::error("fxr run: --config " + error));
     }
   }
   overlay(o.display, &settings);
   const std::string display_name = settings.display.value_or(kDefaultRunDisplay);
   const bool to_file = display_name == "file";
   if (o.frames == 0 || o.out_dir.empty()) {
-    return fail(Status::error("fxr run: --frames must be at least 1 and --out must name a folder"));
+    return fail(Result::error("fxr run: --frames must be at least 1 and --out must name a folder"));
   }
   if (!to_file && (o.size || o.format)) {
     return fail(
-        Status::error("fxr run: --size and --format apply to --display file; a panel "
+        Result::error("fxr run: --size and --format apply to --display file; a panel "
                       "has its own size and pixel format"));
   }
   if (to_file && (settings.spi || settings.usb)) {
-    return fail(Status::error("fxr run: --display file renders into images: no --spi or --usb"));
+    return fail(Result::error("fxr run: --display file renders into images: no --spi or --usb"));
   }
   std::unique_ptr<RunDisplay> device;
   int32_t width = o.size ? o.size->width : 240;
   int32_t height = o.size ? o.size->height : 240;
   if (!to_file) {
-    Status s = make_display(display_name, o, settings, &device);
+    Result s = make_display(display_name, o, settings, &device);
     if (!s.ok()) {
       return fail(s);
     }
@@ -333,7 +333,7 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   // Images come from files and simulated glass; a real display's glass is out of reach.
   const bool images = to_file || device->glass().has_value();
   FrameSource source;
-  Status s = source.load(o.scene, width, height);
+  Result s = source.load(o.scene, width, height);
   if (!s.ok()) {
     return fail(s);
   }
@@ -358,7 +358,7 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     send_band = [&](int32_t y0, int32_t rows, uint32_t fragments) {
       const Clock::time_point start = Clock::now();
       const uint64_t busy_before = sim->link().counters().busy_ns;
-      Status sent = sim->present_rows(y0, rows);
+      Result sent = sim->present_rows(y0, rows);
       const uint64_t link_ns = sim->link().counters().busy_ns - busy_before;
       const uint64_t pixels = uint64_t{static_cast<uint32_t>(rows)} * static_cast<uint32_t>(width);
       pipeline.add_band(o.render_cost.band_ns(pixels, fragments), link_ns);

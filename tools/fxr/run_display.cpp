@@ -18,9 +18,9 @@ class SimulatedRunDisplay final : public RunDisplay {
   explicit SimulatedRunDisplay(std::unique_ptr<host_sim::SimulatedDisplay> sim)
       : sim_(std::move(sim)) {}
   hal::Display& display() override { return sim_->display(); }
-  Status present() override { return sim_->present(); }
-  Status recover(std::ostream&) override {
-    return Status::error("simulated " + sim_->config().panel + ": the emulator has no recovery");
+  Result present() override { return sim_->present(); }
+  Result recover(std::ostream&) override {
+    return Result::error("simulated " + sim_->config().panel + ": the emulator has no recovery");
   }
   std::optional<host_sim::Image> glass() const override { return sim_->glass(); }
   host_sim::SimulatedDisplay* simulated() override { return sim_.get(); }
@@ -48,7 +48,7 @@ std::string resolve_panel_name(const std::string& name) {
   return std::string();
 }
 
-Status make_simulated_display(const std::string& panel, const DisplaySettings& settings,
+Result make_simulated_display(const std::string& panel, const DisplaySettings& settings,
                               bool full_frames, std::unique_ptr<RunDisplay>* out) {
   host_sim::SimulatedDisplayConfig config;
   const std::string resolved = resolve_panel_name(panel);
@@ -57,31 +57,31 @@ Status make_simulated_display(const std::string& panel, const DisplaySettings& s
   config.rotation = rotation_of(settings.rotate.value_or(0));
   config.damage_tracking = !full_frames;
   std::unique_ptr<host_sim::SimulatedDisplay> sim;
-  Status s = host_sim::SimulatedDisplay::create(config, &sim);
+  Result s = host_sim::SimulatedDisplay::create(config, &sim);
   if (!s.ok()) {
-    return Status::error("fxr run: " + s.message() + "; or --display gud, or --display file");
+    return Result::error("fxr run: " + s.message() + "; or --display gud, or --display file");
   }
   s = sim->init();
   if (!s.ok()) {
     return s;
   }
   *out = std::make_unique<SimulatedRunDisplay>(std::move(sim));
-  return Status();
+  return Result();
 }
 
 #ifndef FXR_HAVE_SPI_PANELS
-Status make_spi_panel_display(const std::string&, const DisplaySettings& settings, bool,
+Result make_spi_panel_display(const std::string&, const DisplaySettings& settings, bool,
                               const RunDisplayTuning&, std::unique_ptr<RunDisplay>*) {
-  return Status::error("fxr run: --spi " + settings.spi.value_or("") +
+  return Result::error("fxr run: --spi " + settings.spi.value_or("") +
                        ": this fxr was built without libgpiod (apt-get install libgpiod-dev "
                        "and rebuild) - no real SPI panels");
 }
 #endif
 
 #ifndef FXR_HAVE_GUD
-Status make_gud_display(const DisplaySettings&, const RunDisplayTuning&,
+Result make_gud_display(const DisplaySettings&, const RunDisplayTuning&,
                         std::unique_ptr<RunDisplay>*) {
-  return Status::error(
+  return Result::error(
       "fxr run: --display gud: this fxr was built without libusb-1.0 and liblz4 "
       "(apt-get install libusb-1.0-0-dev liblz4-dev and rebuild)");
 }

@@ -14,7 +14,7 @@
 
 #include "fxr/hal/display.hpp"
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 #include "run_config.hpp"
 
 namespace fxr::host_sim {
@@ -23,7 +23,7 @@ class SimulatedDisplay;
 
 namespace fxr::tools {
 
-using host_sim::Status;
+using host_sim::Result;
 
 class RunDisplay {
  public:
@@ -34,9 +34,9 @@ class RunDisplay {
 
   virtual hal::Display& display() = 0;
   /// Send what changed since the last present; the message names the device and the fix.
-  virtual Status present() = 0;
+  virtual Result present() = 0;
   /// After a failed present(): make the next one possible (and whole). An error ends the run.
-  virtual Status recover(std::ostream& err) = 0;
+  virtual Result recover(std::ostream& err) = 0;
   /// What the glass shows (simulated panels only).
   virtual std::optional<host_sim::Image> glass() const { return std::nullopt; }
   /// The simulated display behind a simulated panel (null for real ones): the run streams
@@ -60,18 +60,18 @@ struct RunDisplayTuning {
 std::string resolve_panel_name(const std::string& name);
 
 /// A simulated panel (no --spi): errors list the known names.
-Status make_simulated_display(const std::string& panel, const DisplaySettings& settings,
+Result make_simulated_display(const std::string& panel, const DisplaySettings& settings,
                               bool full_frames, std::unique_ptr<RunDisplay>* out);
 
 /// A real panel on settings.spi (+ dc, reset, backlight lines). Errors name the device, line
 /// and fix. Unavailable (an error saying so) when built without libgpiod.
-Status make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
+Result make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
                               bool full_frames, const RunDisplayTuning& tuning,
                               std::unique_ptr<RunDisplay>* out);
 
 /// The first GUD USB display (or the one settings.usb selects). Unavailable (an error saying
 /// so) when built without libusb/liblz4.
-Status make_gud_display(const DisplaySettings& settings, const RunDisplayTuning& tuning,
+Result make_gud_display(const DisplaySettings& settings, const RunDisplayTuning& tuning,
                         std::unique_ptr<RunDisplay>* out);
 
 }  // namespace fxr::tools

@@ -4,13 +4,13 @@
 
 #include <string>
 
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 #include "fxr/scene/scene.hpp"
 
 namespace fxr::tools {
 
 /// `name` is a built-in scene (scene::builtin_scene_names()) or a path ending in .json.
-host_sim::Status load_scene_by_name(const std::string& name, scene::Scene* scene);
+host_sim::Result load_scene_by_name(const std::string& name, scene::Scene* scene);
 
 bool ends_with(const std::string& s, const std::string& suffix);
 

@@ -30,7 +30,7 @@ hal::Rotation rotation_of(uint32_t degrees) {
 
 class SpiPanelRunDisplay final : public RunDisplay {
  public:
-  Status open(const std::string& panel, const DisplaySettings& s, bool full_frames, bool coalesce) {
+  Result open(const std::string& panel, const DisplaySettings& s, bool full_frames, bool coalesce) {
     panel_ = panel;
     lb::GpiodPinsConfig lines;
     lines.consumer = "fxr";
@@ -46,11 +46,11 @@ class SpiPanelRunDisplay final : public RunDisplay {
     for (const Wanted& w : wanted) {
       std::string error;
       if (*w.text && !lb::parse_gpio_line(**w.text, w.line, &error)) {
-        return Status::error(std::string("fxr run: ") + w.option + ": " + error);
+        return Result::error(std::string("fxr run: ") + w.option + ": " + error);
       }
     }
     if (!lines.dc.wired()) {
-      return Status::error("fxr run: " + panel + " on " + *s.spi +
+      return Result::error("fxr run: " + panel + " on " + *s.spi +
                            " needs its D/C line: --dc CHIP:LINE (e.g. "
                            "gpiochip0:24), or dc = ... in the config file");
     }
@@ -59,10 +59,10 @@ class SpiPanelRunDisplay final : public RunDisplay {
     spi.mode = static_cast<uint8_t>(s.spi_mode.value_or(0));
     spi.speed_hz = s.speed_hz.value_or(kDefaultSpeedHz);
     if (!spi_.open(spi).ok()) {
-      return Status::error("fxr run: " + spi_.last_error());
+      return Result::error("fxr run: " + spi_.last_error());
     }
     if (!pins_.open(lines).ok()) {
-      return Status::error("fxr run: " + pins_.last_error());
+      return Result::error("fxr run: " + pins_.last_error());
     }
     if (coalesce) {
       static_cast<void>(spi_.set_coalescing(true));  // cannot fail when switching on
@@ -77,11 +77,11 @@ class SpiPanelRunDisplay final : public RunDisplay {
     driver_ = hal::make_panel_driver(
         panel, hal::PanelIo{bus_.get(), ordered_pins_.get(), ordered_clock_.get()}, &options);
     if (driver_ == nullptr) {
-      return Status::error("fxr run: no driver for '" + panel + "'");
+      return Result::error("fxr run: no driver for '" + panel + "'");
     }
     const hal::Status init = driver_->panel().init();
     if (!init.ok()) {
-      return Status::error(backend_message(init, "panel init"));
+      return Result::error(backend_message(init, "panel init"));
     }
     hal::Panel& p = driver_->panel();
     framebuffer_.assign(hal::DamageTrackingDisplay::required_bytes(p), 0);
@@ -91,17 +91,17 @@ class SpiPanelRunDisplay final : public RunDisplay {
         p, framebuffer_.data(), static_cast<uint32_t>(framebuffer_.size()), damage);
     display_ = std::make_unique<lb::ResyncDisplay>(*tracking_);
     if (!spi_.flush_pending().ok()) {
-      return Status::error(
+      return Result::error(
           backend_message(hal::Status::error(hal::StatusCode::kIoError), "panel init"));
     }
     init_ioctls_ = spi_.transfers();
     init_bytes_ = spi_.bytes_sent();
-    return Status();
+    return Result();
   }
 
   hal::Display& display() override { return *display_; }
 
-  Status present() override {
+  Result present() override {
     spi_.clear_error();
     pins_.clear_error();
     const uint64_t ioctls = spi_.transfers();
@@ -118,7 +118,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
     const uint64_t frame_ioctls = spi_.transfers() - ioctls;
     if (!s.ok()) {
       ++failed_;
-      return Status::error(backend_message(s, "frame"));
+      return Result::error(backend_message(s, "frame"));
     }
     ++frames_;
     frame_bytes_ += spi_.bytes_sent() - bytes;
@@ -126,11 +126,11 @@ class SpiPanelRunDisplay final : public RunDisplay {
     frame_writes_ += spi_.writes() - writes;
     frame_dc_changes_ += bus_->dc_changes() - dc;
     full_frames_ += tracking_->last_flush().full_frame ? 1u : 0u;
-    return Status();
+    return Result();
   }
 
   // The next flush is already a whole frame (ResyncDisplay); nothing else to repair.
-  Status recover(std::ostream&) override { return Status(); }
+  Result recover(std::ostream&) override { return Result(); }
 
   std::string name() const override { return panel_ + " on " + spi_.config().path; }
 
@@ -196,7 +196,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
 
 }  // namespace
 
-Status make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
+Result make_spi_panel_display(const std::string& panel, const DisplaySettings& settings,
                               bool full_frames, const RunDisplayTuning& tuning,
                               std::unique_ptr<RunDisplay>* out) {
   const std::string resolved = resolve_panel_name(panel);
@@ -205,15 +205,15 @@ Status make_spi_panel_display(const std::string& panel, const DisplaySettings& s
     for (const std::string& n : hal::panel_driver_names()) {
       known += (known.empty() ? "" : ", ") + n;
     }
-    return Status::error("fxr run: unknown display '" + panel + "'; known displays: " + known);
+    return Result::error("fxr run: unknown display '" + panel + "'; known displays: " + known);
   }
   auto display = std::make_unique<SpiPanelRunDisplay>();
-  Status s = display->open(resolved, settings, full_frames, tuning.coalesce_spi);
+  Result s = display->open(resolved, settings, full_frames, tuning.coalesce_spi);
   if (!s.ok()) {
     return s;
   }
   *out = std::move(display);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::tools

@@ -55,32 +55,32 @@ class LineParser {
  public:
   explicit LineParser(int subpixel_bits) : subpixel_bits_(subpixel_bits) {}
 
-  Status parse(const std::vector<std::string_view>& tokens, Triangle* out) const {
+  Result parse(const std::vector<std::string_view>& tokens, Triangle* out) const {
     if (tokens.size() != kNumbersPerLine) {
-      return Status::error("expected 18 numbers (3 vertices of x y z r g b), found " +
+      return Result::error("expected 18 numbers (3 vertices of x y z r g b), found " +
                            std::to_string(tokens.size()));
     }
     for (int i = 0; i < kNumbersPerLine; ++i) {
       const auto vertex = static_cast<std::size_t>(i / kNumbersPerVertex);
-      Status s = parse_field(tokens[static_cast<std::size_t>(i)], i, &(*out)[vertex]);
+      Result s = parse_field(tokens[static_cast<std::size_t>(i)], i, &(*out)[vertex]);
       if (!s.ok()) {
         return s;
       }
     }
-    return Status();
+    return Result();
   }
 
  private:
-  Status parse_field(std::string_view token, int index, RasterVertex* v) const {
+  Result parse_field(std::string_view token, int index, RasterVertex* v) const {
     const std::string label = field_label(index) + " = '" + std::string(token) + "'";
     ExactDecimal value;
     switch (parse_exact_decimal(token, &value)) {
       case DecimalError::kOk:
         break;
       case DecimalError::kNanOrInfinity:
-        return Status::error(label + ": NaN and infinity are not allowed");
+        return Result::error(label + ": NaN and infinity are not allowed");
       case DecimalError::kNotANumber:
-        return Status::error(label + " is not a number");
+        return Result::error(label + " is not a number");
     }
     switch (index % kNumbersPerVertex) {
       case 0:
@@ -96,39 +96,39 @@ class LineParser {
 
   /// Round to S subpixel bits; the snapped value must lie in the core's guard band
   /// [-2048, 2048) px, so every accepted triangle is rasterized exactly (never dropped).
-  Status snap_position(const ExactDecimal& value, const std::string& label, int32_t* out) const {
+  Result snap_position(const ExactDecimal& value, const std::string& label, int32_t* out) const {
     const int64_t limit = int64_t{kGuardBandPx} << subpixel_bits_;
     const int64_t snapped =
         value.too_large ? limit : round_half_even_to_fixed(value, subpixel_bits_);
     if (snapped < -limit || snapped >= limit) {
-      return Status::error(label +
+      return Result::error(label +
                            " is outside the guard band: positions must snap into "
                            "[-2048, 2048) px");
     }
     *out = static_cast<int32_t>(snapped);
-    return Status();
+    return Result();
   }
 
   /// z in [0, 1] exactly (the decimal value, before rounding), then Q1.30 half to even.
-  static Status convert_depth(const ExactDecimal& value, const std::string& label,
+  static Result convert_depth(const ExactDecimal& value, const std::string& label,
                               RasterVertex* v) {
     if (compare_with_integer(value, 0) < 0 || compare_with_integer(value, 1) > 0) {
-      return Status::error(label + ": depth must be in [0, 1]");
+      return Result::error(label + ": depth must be in [0, 1]");
     }
     const int64_t raw = round_half_even_to_fixed(value, WindowDepth::kFracBits);
     v->z = WindowDepth::from_raw(static_cast<int32_t>(raw));
-    return Status();
+    return Result();
   }
 
   /// r, g, b in [0, 255] exactly, then Q8.8 half to even (at most 255 * 256 = 65280).
-  static Status convert_channel(const ExactDecimal& value, const std::string& label, int channel,
+  static Result convert_channel(const ExactDecimal& value, const std::string& label, int channel,
                                 RasterVertex* v) {
     if (compare_with_integer(value, 0) < 0 || compare_with_integer(value, 255) > 0) {
-      return Status::error(label + ": colour channels must be in [0, 255]");
+      return Result::error(label + ": colour channels must be in [0, 255]");
     }
     const auto raw = static_cast<ChannelQ8_8>(round_half_even_to_fixed(value, 8));
     (channel == 0 ? v->r : channel == 1 ? v->g : v->b) = raw;
-    return Status();
+    return Result();
   }
 
   int subpixel_bits_;
@@ -136,11 +136,11 @@ class LineParser {
 
 }  // namespace
 
-Status parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
+Result parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
                            std::vector<RasterVertex>* out) {
   out->clear();
   if (subpixel_bits < 4 || subpixel_bits > 8) {
-    return Status::error("subpixel bits must be 4..8, got " + std::to_string(subpixel_bits));
+    return Result::error("subpixel bits must be 4..8, got " + std::to_string(subpixel_bits));
   }
   const LineParser parser(subpixel_bits);
   std::vector<RasterVertex> vertices;
@@ -151,24 +151,24 @@ Status parse_triangle_list(std::istream& in, const std::string& name, int subpix
       continue;  // blank or comment
     }
     Triangle triangle{};
-    Status s = parser.parse(tokens, &triangle);
+    Result s = parser.parse(tokens, &triangle);
     if (!s.ok()) {
-      return Status::error(name + ":" + std::to_string(line_number) + ": " + s.message());
+      return Result::error(name + ":" + std::to_string(line_number) + ": " + s.message());
     }
     vertices.insert(vertices.end(), triangle.begin(), triangle.end());
   }
   if (in.bad()) {
-    return Status::error(name + ": read error");
+    return Result::error(name + ": read error");
   }
   *out = std::move(vertices);
-  return Status();
+  return Result();
 }
 
-Status load_triangle_list(const std::string& path, int subpixel_bits,
+Result load_triangle_list(const std::string& path, int subpixel_bits,
                           std::vector<RasterVertex>* out) {
   out->clear();
   std::vector<uint8_t> bytes;
-  Status s = host_sim::read_file(path, &bytes);  // rejects directories and FIFOs, keeps errno
+  Result s = host_sim::read_file(path, &bytes);  // rejects directories and FIFOs, keeps errno
   if (!s.ok()) {
     return s;
   }

@@ -15,20 +15,20 @@
 #include <string>
 #include <vector>
 
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 #include "fxr/raster_types.hpp"
 
 namespace fxr::tools {
 
-using host_sim::Status;
+using host_sim::Result;
 
 /// Parse a whole list. `name` is the file name used in errors, which read
 /// "<name>:<line>: <what was wrong>". On error `out` is left empty.
-Status parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
+Result parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
                            std::vector<RasterVertex>* out);
 
 /// Open `path` and parse it.
-Status load_triangle_list(const std::string& path, int subpixel_bits,
+Result load_triangle_list(const std::string& path, int subpixel_bits,
                           std::vector<RasterVertex>* out);
 
 }  // namespace fxr::tools

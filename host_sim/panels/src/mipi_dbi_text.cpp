@@ -33,7 +33,7 @@ const char* hex_byte(uint32_t v, char* buf, size_t size) {
 
 }  // namespace
 
-Status parse_mipi_dbi_text(const std::string& text, const std::string& source,
+Result parse_mipi_dbi_text(const std::string& text, const std::string& source,
                            std::vector<uint8_t>* firmware) {
   std::vector<uint8_t> out(hal::kMipiDbiMagic, hal::kMipiDbiMagic + sizeof hal::kMipiDbiMagic);
   out.push_back(hal::kMipiDbiVersion);
@@ -56,7 +56,7 @@ Status parse_mipi_dbi_text(const std::string& text, const std::string& source,
     while (words >> token) {
       uint8_t v = 0;
       if (!parse_byte(token, &v)) {
-        return Status::error(source + ":" + std::to_string(number) + ": '" + token +
+        return Result::error(source + ":" + std::to_string(number) + ": '" + token +
                              "' is not a number from 0 to 255");
       }
       values.push_back(v);
@@ -64,31 +64,31 @@ Status parse_mipi_dbi_text(const std::string& text, const std::string& source,
     const std::string where = source + ":" + std::to_string(number) + ": ";
     if (keyword == "delay") {
       if (values.size() != 1) {
-        return Status::error(where + "'delay' takes one value (milliseconds, 0..255)");
+        return Result::error(where + "'delay' takes one value (milliseconds, 0..255)");
       }
       out.push_back(0x00);
       out.push_back(1);
       out.push_back(values[0]);
     } else if (keyword == "command") {
       if (values.empty() || values.size() > 256) {
-        return Status::error(where + "'command' takes the command byte and up to 255 parameters");
+        return Result::error(where + "'command' takes the command byte and up to 255 parameters");
       }
       if (values[0] == 0x00 && values.size() == 2) {
-        return Status::error(where + "command 0x00 with one parameter would be read as a delay");
+        return Result::error(where + "command 0x00 with one parameter would be read as a delay");
       }
       out.push_back(values[0]);
       out.push_back(static_cast<uint8_t>(values.size() - 1));
       out.insert(out.end(), values.begin() + 1, values.end());
     } else {
-      return Status::error(where + "unknown keyword '" + keyword +
+      return Result::error(where + "unknown keyword '" + keyword +
                            "' (expected 'command' or 'delay')");
     }
   }
   if (out.size() < hal::kMipiDbiMinFileBytes) {
-    return Status::error(source + ": no command or delay (a firmware file needs at least one)");
+    return Result::error(source + ": no command or delay (a firmware file needs at least one)");
   }
   *firmware = std::move(out);
-  return Status();
+  return Result();
 }
 
 std::string format_mipi_dbi_text(const hal::MipiDbiFirmware& firmware) {
@@ -110,7 +110,7 @@ std::string format_mipi_dbi_text(const hal::MipiDbiFirmware& firmware) {
   return out.str();
 }
 
-Status load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes) {
+Result load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return os_error(path, "cannot open the panel-mipi-dbi firmware file", errno);
@@ -126,11 +126,11 @@ Status load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes) 
                       : s.detail < 15                         ? "the magic \"MIPI DBI\" is missing"
                       : s.detail == 15                        ? "unsupported format version"
                                        : "a record runs past the end of the file";
-    return Status::error(path + ": not a panel-mipi-dbi firmware file: " + why + " (byte offset " +
+    return Result::error(path + ": not a panel-mipi-dbi firmware file: " + why + " (byte offset " +
                          std::to_string(s.detail) + ")");
   }
   *bytes = std::move(data);
-  return Status();
+  return Result();
 }
 
 }  // namespace fxr::host_sim

@@ -100,7 +100,7 @@ std::string PanelEmulator::error_report() const {
   return out.str();
 }
 
-Status PanelEmulator::write_glass(const std::string& path) const {
+Result PanelEmulator::write_glass(const std::string& path) const {
   return write_image(path, glass());
 }
 

@@ -22,7 +22,7 @@ SimulatedDisplay::SimulatedDisplay(const SimulatedDisplayConfig& config)
       pins_(clock_, config.reset_pin, true),
       link_(clock_, config.sck_hz, config.max_transfer_bytes) {}
 
-Status SimulatedDisplay::create(const SimulatedDisplayConfig& config,
+Result SimulatedDisplay::create(const SimulatedDisplayConfig& config,
                                 std::unique_ptr<SimulatedDisplay>* out) {
   const EmulatorModule* module = find_emulator_module(config.panel);
   std::unique_ptr<SimulatedDisplay> sim(new SimulatedDisplay(config));
@@ -35,7 +35,7 @@ Status SimulatedDisplay::create(const SimulatedDisplayConfig& config,
     for (const EmulatorModule& m : emulator_modules()) {
       known += (known.empty() ? "" : ", ") + m.name;
     }
-    return Status::error("unknown display '" + config.panel + "'; known displays: " + known);
+    return Result::error("unknown display '" + config.panel + "'; known displays: " + known);
   }
   options.rotation = config.rotation;
   sim->driver_ = hal::make_panel_driver(
@@ -49,21 +49,21 @@ Status SimulatedDisplay::create(const SimulatedDisplayConfig& config,
   sim->display_ = std::make_unique<hal::DamageTrackingDisplay>(
       panel, sim->framebuffer_.data(), static_cast<uint32_t>(sim->framebuffer_.size()), damage);
   *out = std::move(sim);
-  return Status();
+  return Result();
 }
 
-Status SimulatedDisplay::check_protocol(const char* when) const {
+Result SimulatedDisplay::check_protocol(const char* when) const {
   if (emulator_->error_count() == 0) {
-    return Status();
+    return Result();
   }
-  return Status::error(std::string("simulated ") + config_.panel + ": protocol error(s) " + when +
+  return Result::error(std::string("simulated ") + config_.panel + ": protocol error(s) " + when +
                        ":\n" + emulator_->error_report());
 }
 
-Status SimulatedDisplay::init() {
+Result SimulatedDisplay::init() {
   const hal::Status s = driver_->panel().init();
   if (!s.ok()) {
-    return Status::error(describe(s, "simulated " + config_.panel + ": panel init failed"));
+    return Result::error(describe(s, "simulated " + config_.panel + ": panel init failed"));
   }
   display_->invalidate();
   frames_ = 0;
@@ -71,13 +71,13 @@ Status SimulatedDisplay::init() {
   return check_protocol("during init");
 }
 
-Status SimulatedDisplay::present() { return present_rows(0, display_->height()); }
+Result SimulatedDisplay::present() { return present_rows(0, display_->height()); }
 
-Status SimulatedDisplay::present_rows(int32_t y0, int32_t rows) {
+Result SimulatedDisplay::present_rows(int32_t y0, int32_t rows) {
   const LinkCounters before = link_.counters();
   const hal::Status s = display_->flush_rows(y0, rows);
   if (!s.ok()) {
-    return Status::error(describe(s, "simulated " + config_.panel + ": flush failed"));
+    return Result::error(describe(s, "simulated " + config_.panel + ": flush failed"));
   }
   const LinkCounters sent = link_.counters() - before;
   const hal::FlushStats& flush = display_->last_flush();

@@ -10,19 +10,19 @@
 #include <string>
 #include <vector>
 
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
 /// Replace `path` with exactly `size` bytes of `data` (new files get mode 0666 & ~umask).
-Status write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size);
+Result write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size);
 
-inline Status write_file_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
+inline Result write_file_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
   return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
 /// Read the whole of `path` into `out` (regular files only).
-Status read_file(const std::string& path, std::vector<uint8_t>* out);
+Result read_file(const std::string& path, std::vector<uint8_t>* out);
 
 }  // namespace fxr::host_sim
 

@@ -7,24 +7,24 @@
 #include <string>
 
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
 enum class ImageFileType { kPpm, kPgm, kPng };
 
 /// The file type of `path` from its extension, or an error naming the accepted ones.
-Status image_file_type(const std::string& path, ImageFileType* type);
+Result image_file_type(const std::string& path, ImageFileType* type);
 
 /// True when a file of `type` can hold an image with `channels` channels
 /// (PPM: RGB only, PGM: grey only, PNG: both).
 bool file_type_holds(ImageFileType type, int channels);
 
 /// Write `image` to `path` in the format its extension names (atomically).
-Status write_image(const std::string& path, const Image& image);
+Result write_image(const std::string& path, const Image& image);
 
 /// Read `path` in the format its extension names (.ppm must hold P6, .pgm P5).
-Status read_image(const std::string& path, Image* image);
+Result read_image(const std::string& path, Image* image);
 
 }  // namespace fxr::host_sim
 

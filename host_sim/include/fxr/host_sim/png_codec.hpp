@@ -8,15 +8,15 @@
 #include <vector>
 
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
-Status encode_png(const Image& image, std::vector<uint8_t>* out);
+Result encode_png(const Image& image, std::vector<uint8_t>* out);
 
 /// Decode any PNG to grey or RGB: palettes are expanded to RGB, grey below 8 bits to 8,
 /// alpha is dropped, interlacing undone; 8 and 16-bit depths are kept.
-Status decode_png(const uint8_t* data, std::size_t size, const std::string& name, Image* out);
+Result decode_png(const uint8_t* data, std::size_t size, const std::string& name, Image* out);
 
 }  // namespace fxr::host_sim
 

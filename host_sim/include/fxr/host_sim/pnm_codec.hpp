@@ -9,16 +9,16 @@
 #include <vector>
 
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
 /// P5 for a grey image, P6 for an RGB one; maxval 255 or 65535 by bit depth.
-Status encode_pnm(const Image& image, std::vector<uint8_t>* out);
+Result encode_pnm(const Image& image, std::vector<uint8_t>* out);
 
 /// Decode the first image of a P5 or P6 file. Only maxval 255 and 65535 are accepted (the
 /// two the sinks write); `name` is used in error messages.
-Status decode_pnm(const uint8_t* data, std::size_t size, const std::string& name, Image* out);
+Result decode_pnm(const uint8_t* data, std::size_t size, const std::string& name, Image* out);
 
 }  // namespace fxr::host_sim
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
@@ -24,10 +24,10 @@ class Y4mVideo {
   std::size_t frame_bytes() const;
 
   /// Append one frame (exactly frame_bytes() bytes: planes Y, Cg, Co).
-  Status add_frame(const std::vector<uint8_t>& planes);
+  Result add_frame(const std::vector<uint8_t>& planes);
 
   uint32_t frame_count() const { return frames_; }
-  Status write(const std::string& path) const;
+  Result write(const std::string& path) const;
 
  private:
   int32_t width_;

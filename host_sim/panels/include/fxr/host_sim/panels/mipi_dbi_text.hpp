@@ -9,19 +9,19 @@
 #include <vector>
 
 #include "fxr/hal/mipi_dbi_firmware.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
 /// Text to a firmware file (header included). Errors name `source` and the line.
-Status parse_mipi_dbi_text(const std::string& text, const std::string& source,
+Result parse_mipi_dbi_text(const std::string& text, const std::string& source,
                            std::vector<uint8_t>* firmware);
 
 /// A validated firmware file back to text (delays as "delay N", the rest as commands).
 std::string format_mipi_dbi_text(const hal::MipiDbiFirmware& firmware);
 
 /// Read and validate a .bin file; the error names the file and the byte offset.
-Status load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes);
+Result load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes);
 
 }  // namespace fxr::host_sim
 

@@ -21,7 +21,7 @@
 #include "fxr/hal/bus.hpp"
 #include "fxr/hal/pins.hpp"
 #include "fxr/host_sim/image.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
@@ -74,7 +74,7 @@ class PanelEmulator {
   virtual bool visible(int32_t /*gx*/, int32_t /*gy*/) const { return true; }
 
   /// Glass as a PNG, PPM or PGM file (by extension).
-  Status write_glass(const std::string& path) const;
+  Result write_glass(const std::string& path) const;
 
   /// When the backlight pin is wired, the glass is dark until it goes high.
   void set_backlight_wired(bool wired) { backlight_wired_ = wired; }

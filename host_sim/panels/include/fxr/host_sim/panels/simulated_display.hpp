@@ -3,7 +3,7 @@
 // `fxr run --display <name>` renders into; after each frame it reports what the link carried.
 //
 //   std::unique_ptr<SimulatedDisplay> sim;
-//   Status s = SimulatedDisplay::create(config, &sim);   // unknown name -> error naming them
+//   Result s = SimulatedDisplay::create(config, &sim);   // unknown name -> error naming them
 //   s = sim->init();                                     // reset + init through the emulator
 //   sim->display().write_rect(...); s = sim->present();  // flush, check the protocol
 //   sim->glass()  -> what the glass shows;  sim->last_frame(), sim->summary()
@@ -22,7 +22,7 @@
 #include "fxr/host_sim/panels/sim_clock.hpp"
 #include "fxr/host_sim/panels/sim_pins.hpp"
 #include "fxr/host_sim/panels/sim_spi_link.hpp"
-#include "fxr/host_sim/status.hpp"
+#include "fxr/host_sim/result.hpp"
 
 namespace fxr::host_sim {
 
@@ -56,19 +56,19 @@ struct LinkSummary {
 class SimulatedDisplay {
  public:
   /// Errors: an unknown panel name (the message lists the known ones).
-  static Status create(const SimulatedDisplayConfig& config,
+  static Result create(const SimulatedDisplayConfig& config,
                        std::unique_ptr<SimulatedDisplay>* out);
 
   /// Reset and initialise the panel; fails on a driver error or any protocol error.
-  Status init();
+  Result init();
   /// What the renderer writes into (rotated size, the panel's wire format).
   hal::Display& display() { return *display_; }
   /// Flush the damage to the panel; fails on a driver error or any protocol error.
-  Status present();
+  Result present();
   /// Band streaming: flush rows [y0, y0 + rows) as soon as that band is drawn (see
   /// DamageTrackingDisplay::flush_rows); the frame is complete, and counted, when its last
   /// band has gone out. present() is present_rows(0, height).
-  Status present_rows(int32_t y0, int32_t rows);
+  Result present_rows(int32_t y0, int32_t rows);
 
   Image glass() const { return emulator_->glass(); }
   const PanelEmulator& emulator() const { return *emulator_; }
@@ -84,7 +84,7 @@ class SimulatedDisplay {
 
  private:
   explicit SimulatedDisplay(const SimulatedDisplayConfig& config);
-  Status check_protocol(const char* when) const;
+  Result check_protocol(const char* when) const;
 
   SimulatedDisplayConfig config_;
   SimClock clock_;

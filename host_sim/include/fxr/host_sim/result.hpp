@@ -1,20 +1,20 @@
 // The result of a host-side operation: ok, or an error carrying a complete message for the
 // user (it names the file and the OS error). Host code returns these instead of throwing.
-#ifndef FXR_HOST_SIM_STATUS_HPP
-#define FXR_HOST_SIM_STATUS_HPP
+#ifndef FXR_HOST_SIM_RESULT_HPP
+#define FXR_HOST_SIM_RESULT_HPP
 
 #include <string>
 #include <utility>
 
 namespace fxr::host_sim {
 
-class [[nodiscard]] Status {
+class [[nodiscard]] Result {
  public:
-  /// The ok status.
-  Status() = default;
+  /// The ok result.
+  Result() = default;
 
-  static Status error(std::string message) {
-    Status s;
+  static Result error(std::string message) {
+    Result s;
     s.failed_ = true;
     s.message_ = std::move(message);
     return s;
@@ -29,8 +29,8 @@ class [[nodiscard]] Status {
 };
 
 /// "<path>: <what>: <strerror(errnum)>", the shape of every file error.
-Status os_error(const std::string& path, const std::string& what, int errnum);
+Result os_error(const std::string& path, const std::string& what, int errnum);
 
 }  // namespace fxr::host_sim
 
-#endif  // FXR_HOST_SIM_STATUS_HPP
+#endif  // FXR_HOST_SIM_RESULT_HPP
