@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "exact_reference.hpp"
+#include "fxr/reference/raster.hpp"
 #include "raster_test_support.hpp"
 
 namespace fxr_test {
@@ -44,29 +45,6 @@ const char* func_name(DepthFunc f) {
       return "ALWAYS";
   }
   return "?";
-}
-
-/// The compare functions as OpenGL defines them: incoming passes against stored when ...
-bool passes(DepthFunc f, uint32_t incoming, uint32_t stored) {
-  switch (f) {
-    case DepthFunc::kNever:
-      return false;
-    case DepthFunc::kLess:
-      return incoming < stored;
-    case DepthFunc::kEqual:
-      return incoming == stored;
-    case DepthFunc::kLequal:
-      return incoming <= stored;
-    case DepthFunc::kGreater:
-      return incoming > stored;
-    case DepthFunc::kNotequal:
-      return incoming != stored;
-    case DepthFunc::kGequal:
-      return incoming >= stored;
-    case DepthFunc::kAlways:
-      return true;
-  }
-  return false;
 }
 
 /// round(z * max) with z = raw / 2^30, halves rounding up (a constant-depth triangle's value).
@@ -175,7 +153,7 @@ TYPED_TEST(DepthTest, AllEightCompareFunctionsDecideWhichTriangleWins) {
               colour = red;
             }
             uint32_t after = before;
-            if (x >= 5 && x < 15 && passes(func, db, before)) {
+            if (x >= 5 && x < 15 && fxr::reference::depth_passes(func, db, before)) {
               colour = green;
               after = write ? db : before;
             }
@@ -197,7 +175,8 @@ TEST(DepthFunctions, MaskEncodingMatchesTheOpenGlDefinitions) {
   for (const DepthFunc f : kAllFuncs) {
     for (const uint32_t stored : {0u, 1u, 1000u, 0xFFFFu, 0xFFFFFFu}) {
       for (const uint32_t in : {stored - 1, stored, stored + 1}) {
-        EXPECT_EQ(fxr::depth_test_passes(f, in, stored), passes(f, in, stored))
+        EXPECT_EQ(fxr::depth_test_passes(f, in, stored),
+                  fxr::reference::depth_passes(f, in, stored))
             << func_name(f) << " " << in << " vs " << stored;
       }
     }

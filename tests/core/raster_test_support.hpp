@@ -1,12 +1,13 @@
 // Shared helpers of the core's raster tests: a hit-counting pixel format, buffers that own a
-// frame or band, an independent reference for coverage and attributes written from the
-// numeric contract (DESIGN.md), random triangle and mesh generators, and comparison reports
-// that print coordinates and numbers.
+// frame or band, the reference library's coverage and attributes on the core's vertices
+// (tools/reference, written from the numeric contract (DESIGN.md) independently of the core),
+// random triangle and mesh generators, and comparison reports that print coordinates and
+// numbers.
 //
-// The references here deliberately do not reuse the core's formulation: coverage decides the
-// top-left rule from the contract's words (horizontal edge with the triangle below it, or a
-// non-horizontal edge with the triangle to its right), and attributes are evaluated from the
-// exact integer barycentric weights in double.
+// The reference does not reuse the core's formulation: coverage decides the top-left rule
+// from the contract's words (horizontal edge with the triangle below it, or a non-horizontal
+// edge with the triangle to its right), and attributes are evaluated from the exact integer
+// barycentric weights in double.
 #ifndef FXR_TESTS_CORE_RASTER_TEST_SUPPORT_HPP
 #define FXR_TESTS_CORE_RASTER_TEST_SUPPORT_HPP
 
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "fxr/core.hpp"
+#include "fxr/reference/raster.hpp"
 
 namespace fxr_test {
 
@@ -216,124 +218,60 @@ inline void randomize_order(Tri& t, Rng& rng) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Reference coverage and attributes, from the contract.
+// Reference coverage and attributes: the reference library's (tools/reference, written from
+// the contract independently of the core) on the core's vertices.
+
+/// A core vertex on the reference's snapped grid: x and y are already subpixels; depth in
+/// [0, 1] (raw / 2^30), colour in 0..255 (Q8.8 / 256).
+inline fxr::reference::SnappedVertex snapped(const RasterVertex& v) {
+  return fxr::reference::SnappedVertex{v.x,         v.y,         v.z.raw() / 1073741824.0,
+                                       v.r / 256.0, v.g / 256.0, v.b / 256.0};
+}
+inline fxr::reference::SnappedTriangle snapped(const RasterVertex& a, const RasterVertex& b,
+                                               const RasterVertex& c) {
+  return fxr::reference::SnappedTriangle{snapped(a), snapped(b), snapped(c)};
+}
 
 class ReferenceTriangle {
  public:
   ReferenceTriangle(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
                     int subpixel_bits)
-      : s_(subpixel_bits) {
-    p_[0] = P{a.x, a.y};
-    p_[1] = P{b.x, b.y};
-    p_[2] = P{c.x, c.y};
-    area2_ = cross(p_[0], p_[1], p_[2]);
-    for (int k = 0; k < 3; ++k) {
-      top_left_[k] = is_top_or_left(p_[(k + 1) % 3], p_[(k + 2) % 3], p_[k]);
-    }
-  }
+      : t_(snapped(a, b, c)), s_(subpixel_bits) {}
   explicit ReferenceTriangle(const Tri& t, int subpixel_bits)
       : ReferenceTriangle(t.v[0], t.v[1], t.v[2], subpixel_bits) {}
 
-  bool degenerate() const { return area2_ == 0; }
+  bool degenerate() const { return area2() == 0; }
   /// Twice the signed area; > 0 when the vertices run clockwise on the screen (y down).
-  int64_t area2() const { return area2_; }
-  int64_t centre(int32_t i) const { return (int64_t{i} << s_) + (int64_t{1} << (s_ - 1)); }
+  int64_t area2() const { return fxr::reference::twice_area(t_); }
 
-  /// Rule 3: a point is covered when it is inside, or on an edge that is a top edge
-  /// (horizontal, triangle below) or a left edge (not horizontal, triangle to its right).
-  bool covers(int64_t X, int64_t Y) const {
-    if (area2_ == 0) {
-      return false;
-    }
-    const P c{X, Y};
-    for (int k = 0; k < 3; ++k) {
-      int64_t side = cross(p_[(k + 1) % 3], p_[(k + 2) % 3], c);
-      side = area2_ > 0 ? side : -side;  // > 0: same side as the opposite vertex
-      if (side < 0 || (side == 0 && !top_left_[k])) {
-        return false;
-      }
-    }
-    return true;
+  /// Rule 3 at pixel (ix, iy)'s centre: inside, or on a top or left edge.
+  bool covers_pixel(int32_t ix, int32_t iy) const {
+    return fxr::reference::covers_pixel(t_, s_, ix, iy);
   }
-  bool covers_pixel(int32_t ix, int32_t iy) const { return covers(centre(ix), centre(iy)); }
 
-  /// The affine function through (vertex k, a[k]) evaluated at pixel (ix, iy)'s centre from
-  /// the exact integer barycentric weights (sum of non-negative terms inside: no
-  /// cancellation, relative error ~2^-51).
+  /// The affine function through (vertex k, a[k]) at pixel (ix, iy)'s centre, from the exact
+  /// integer barycentric weights.
   double interpolate(int32_t ix, int32_t iy, const double a[3]) const {
-    const P c{centre(ix), centre(iy)};
-    double num = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const int64_t w = cross(p_[(k + 1) % 3], p_[(k + 2) % 3], c);
-      num += a[k] * static_cast<double>(area2_ > 0 ? w : -w);
-    }
-    return num / static_cast<double>(area2_ > 0 ? area2_ : -area2_);
-  }
-
-  /// Inclusive pixel range whose centres the bounding box holds, clipped to the frame.
-  void pixel_box(int32_t w, int32_t h, int32_t* x0, int32_t* y0, int32_t* x1, int32_t* y1) const {
-    int64_t lo[2] = {p_[0].x, p_[0].y};
-    int64_t hi[2] = {p_[0].x, p_[0].y};
-    for (const P& p : p_) {
-      lo[0] = std::min(lo[0], p.x);
-      lo[1] = std::min(lo[1], p.y);
-      hi[0] = std::max(hi[0], p.x);
-      hi[1] = std::max(hi[1], p.y);
-    }
-    const int64_t one = int64_t{1} << s_;
-    // Pixel i is possible when centre(i) >= lo - one and <= hi + one (a margin, then clip).
-    *x0 = static_cast<int32_t>(std::max<int64_t>(0, lo[0] / one - 2));
-    *y0 = static_cast<int32_t>(std::max<int64_t>(0, lo[1] / one - 2));
-    *x1 = static_cast<int32_t>(std::min<int64_t>(w - 1, hi[0] / one + 2));
-    *y1 = static_cast<int32_t>(std::min<int64_t>(h - 1, hi[1] / one + 2));
+    return fxr::reference::interpolate_at_pixel(t_, s_, ix, iy, a);
   }
 
  private:
-  struct P {
-    int64_t x;
-    int64_t y;
-  };
-  /// (q - p) x (r - p): > 0 when r lies to the right of p -> q on the screen (y down).
-  static int64_t cross(P p, P q, P r) {
-    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-  }
-  /// Edge p -> q with the third vertex r.
-  static bool is_top_or_left(P p, P q, P r) {
-    if (p.y == q.y) {
-      return r.y > p.y;  // top: exactly horizontal with the triangle below it (y down)
-    }
-    // Left: the triangle lies to the right, i.e. r is right of the edge's line at r's row:
-    // r.x > p.x + (r.y - p.y) * (q.x - p.x) / (q.y - p.y).
-    const int64_t lhs = (r.x - p.x) * (q.y - p.y);
-    const int64_t rhs = (r.y - p.y) * (q.x - p.x);
-    return q.y > p.y ? lhs > rhs : lhs < rhs;
-  }
-
-  P p_[3]{};
-  int64_t area2_ = 0;
-  bool top_left_[3]{};
+  fxr::reference::SnappedTriangle t_;
   int s_;
 };
 
-/// Reference hit counts of a list of triangles on a w x h frame.
+/// Reference hit counts of a list of triangles on a w x h frame (no culling).
 template <int S>
 std::vector<uint8_t> reference_counts(int32_t w, int32_t h, const std::vector<Tri>& tris) {
   std::vector<uint8_t> counts(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+  std::vector<fxr::reference::Fragment> fragments;
   for (const Tri& t : tris) {
-    const ReferenceTriangle ref(t, S);
-    int32_t x0 = 0;
-    int32_t y0 = 0;
-    int32_t x1 = 0;
-    int32_t y1 = 0;
-    ref.pixel_box(w, h, &x0, &y0, &x1, &y1);
-    for (int32_t y = y0; y <= y1; ++y) {
-      for (int32_t x = x0; x <= x1; ++x) {
-        if (ref.covers_pixel(x, y)) {
-          uint8_t& c =
-              counts[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
-          c = c == 255 ? c : static_cast<uint8_t>(c + 1);
-        }
-      }
+    fxr::reference::rasterize_triangle(snapped(t.v[0], t.v[1], t.v[2]), S, w, h,
+                                       fxr::CullMode::kNone, fxr::ShadeModel::kGouraud, &fragments);
+    for (const fxr::reference::Fragment& f : fragments) {
+      uint8_t& c =
+          counts[static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x)];
+      c = c == 255 ? c : static_cast<uint8_t>(c + 1);
     }
   }
   return counts;

@@ -247,6 +247,48 @@ TEST(ReferenceRaster, DepthTestAndAmbiguity) {
   EXPECT_EQ(frame.depth_ambiguous[0], 1);
 }
 
+TEST(ReferenceRaster, PointQueriesAgreeWithTheRasterizer) {
+  // covers_pixel and interpolate_at_pixel at every centre of a 24 x 20 frame: covered exactly
+  // where rasterize_triangle gives a fragment, with the fragment's barycentric weights.
+  const SnappedTriangle tris[] = {
+      {px(0, 0), px(8, 0), px(0, 8)},                    // axis-aligned edges through no centre
+      {px(0.5, 0.5), px(10.5, 0.5), px(0.5, 10.5)},      // edges through centres: top-left rule
+      {px(3.25, 17.5), px(20.75, 2.5), px(12.5, 19.5)},  // counter-clockwise
+      {px(1, 1), px(5, 5), px(9, 9)},                    // zero area
+  };
+  const double values[3] = {10.0, -3.0, 200.0};
+  int64_t covered = 0;
+  for (const SnappedTriangle& t : tris) {
+    const std::vector<Fragment> f = raster(t, 24, 20);
+    std::vector<int> hit(24 * 20, -1);
+    for (size_t i = 0; i < f.size(); ++i) {
+      hit[static_cast<size_t>(f[i].y * 24 + f[i].x)] = static_cast<int>(i);
+    }
+    for (int32_t y = 0; y < 20; ++y) {
+      for (int32_t x = 0; x < 24; ++x) {
+        const int at = hit[static_cast<size_t>(y * 24 + x)];
+        ASSERT_EQ(fxr::reference::covers_pixel(t, 8, x, y), at >= 0) << x << "," << y;
+        if (at < 0) {
+          continue;
+        }
+        ++covered;
+        const Fragment& fr = f[static_cast<size_t>(at)];
+        const double expected =
+            values[0] * fr.weight[0] + values[1] * fr.weight[1] + values[2] * fr.weight[2];
+        EXPECT_NEAR(fxr::reference::interpolate_at_pixel(t, 8, x, y, values), expected, 1e-9)
+            << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(covered, 150);
+  // The samples themselves: exact edge values, zero area covers nothing.
+  const fxr::reference::PointSample p = fxr::reference::sample_point(tris[0], 128, 128);
+  EXPECT_TRUE(p.covered);
+  EXPECT_EQ(p.area, 2048 * 2048);
+  EXPECT_EQ(p.edge[0] + p.edge[1] + p.edge[2], p.area);
+  EXPECT_FALSE(fxr::reference::sample_point(tris[3], 5 * 256, 5 * 256).covered);
+}
+
 TEST(ReferenceTriangleList, FxrRasterSemantics) {
   // Black background, depth cleared to 1.0, LESS, no culling.
   std::vector<fxr::reference::ScreenTriangle> list;

@@ -57,6 +57,22 @@ Edge make_edge(const SnappedVertex& a, const SnappedVertex& b, int64_t sign) {
   return e;
 }
 
+/// Edge k is opposite vertex k, so E_k / area is vertex k's barycentric weight.
+void make_edges(const SnappedTriangle& t, int64_t sign, Edge edges[3]) {
+  edges[0] = make_edge(t[1], t[2], sign);
+  edges[1] = make_edge(t[2], t[0], sign);
+  edges[2] = make_edge(t[0], t[1], sign);
+}
+
+/// Rule 3 for one edge value: inside, or on an edge the triangle owns.
+bool edge_admits(const Edge& edge, int64_t value) {
+  return value > 0 || (value == 0 && edge.owns_boundary);
+}
+
+int64_t pixel_centre(int32_t i, int subpixel_bits) {
+  return int64_t{i} * (int64_t{1} << subpixel_bits) + (int64_t{1} << subpixel_bits) / 2;
+}
+
 uint8_t clamp_u8(int64_t v) { return static_cast<uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); }
 uint16_t clamp_u16(int64_t v) { return static_cast<uint16_t>(v < 0 ? 0 : v > 65535 ? 65535 : v); }
 
@@ -118,6 +134,42 @@ PixelBox pixel_box(const SnappedTriangle& t, int subpixel_bits, int32_t width, i
   return box;
 }
 
+PointSample sample_point(const SnappedTriangle& t, int64_t px, int64_t py) {
+  PointSample p;
+  const int64_t area2 = twice_area(t);
+  if (area2 == 0) {
+    return p;
+  }
+  const int64_t sign = area2 > 0 ? 1 : -1;
+  p.area = area2 * sign;
+  Edge edges[3];
+  make_edges(t, sign, edges);
+  p.covered = true;
+  for (int k = 0; k < 3; ++k) {
+    p.edge[k] = edges[k].value(px, py);
+    p.covered = p.covered && edge_admits(edges[k], p.edge[k]);
+  }
+  return p;
+}
+
+bool covers_pixel(const SnappedTriangle& t, int subpixel_bits, int32_t x, int32_t y) {
+  return sample_point(t, pixel_centre(x, subpixel_bits), pixel_centre(y, subpixel_bits)).covered;
+}
+
+double interpolate_at_pixel(const SnappedTriangle& t, int subpixel_bits, int32_t x, int32_t y,
+                            const double values[3]) {
+  const PointSample p =
+      sample_point(t, pixel_centre(x, subpixel_bits), pixel_centre(y, subpixel_bits));
+  if (p.area == 0) {
+    return 0.0;
+  }
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    sum += values[k] * static_cast<double>(p.edge[k]);
+  }
+  return sum / static_cast<double>(p.area);
+}
+
 Outcome rasterize_triangle(const SnappedTriangle& t, int subpixel_bits, int32_t width,
                            int32_t height, CullMode cull, ShadeModel shade,
                            std::vector<Fragment>* fragments) {
@@ -135,9 +187,8 @@ Outcome rasterize_triangle(const SnappedTriangle& t, int subpixel_bits, int32_t 
   }
   const int64_t sign = area2 > 0 ? 1 : -1;
   const int64_t area = area2 * sign;
-  // Edge k is opposite vertex k, so E_k / area is vertex k's barycentric weight.
-  const Edge edges[3] = {make_edge(t[1], t[2], sign), make_edge(t[2], t[0], sign),
-                         make_edge(t[0], t[1], sign)};
+  Edge edges[3];
+  make_edges(t, sign, edges);
   int64_t z[3];
   int64_t c[3][3];
   for (int k = 0; k < 3; ++k) {
@@ -165,7 +216,7 @@ Outcome rasterize_triangle(const SnappedTriangle& t, int subpixel_bits, int32_t 
       bool inside = true;
       for (int k = 0; k < 3 && inside; ++k) {
         e[k] = edges[k].value(px, py);
-        inside = e[k] > 0 || (e[k] == 0 && edges[k].owns_boundary);
+        inside = edge_admits(edges[k], e[k]);
       }
       if (!inside) {
         continue;

@@ -100,6 +100,28 @@ PixelBox pixel_box(const SnappedTriangle& t, int subpixel_bits, int32_t width, i
 /// Twice the signed area on the snapped grid (subpixel^2); > 0 is clockwise on the screen.
 int64_t twice_area(const SnappedTriangle& t);
 
+/// One sample point against the snapped triangle, by the coverage rule above: what
+/// rasterize_triangle decides at each pixel centre, for callers that ask about one point.
+struct PointSample {
+  bool covered = false;
+  /// E_k(P), exact: vertex k's barycentric weight times `area` (> 0 inside).
+  int64_t edge[3] = {0, 0, 0};
+  int64_t area = 0;  ///< |twice_area|; 0 for a zero-area triangle, which covers nothing
+};
+/// P = (px, py) in units of 2^-S pixel; P and the vertices inside the guard band (the edge
+/// values are exact there).
+PointSample sample_point(const SnappedTriangle& t, int64_t px, int64_t py);
+
+/// Whether the centre of pixel (x, y) is covered.
+bool covers_pixel(const SnappedTriangle& t, int subpixel_bits, int32_t x, int32_t y);
+
+/// The affine function through (vertex k, values[k]) at the centre of pixel (x, y), from the
+/// exact weights in double: sum_k E_k values[k] / area (inside the triangle a sum of
+/// non-negative terms, relative error about 2^-51). Any values, in any unit: the caller's
+/// exact expectation for an attribute (not the rounded output a Fragment carries).
+double interpolate_at_pixel(const SnappedTriangle& t, int subpixel_bits, int32_t x, int32_t y,
+                            const double values[3]);
+
 /// The fragments of one triangle in a width x height frame (row by row, left to right).
 /// `fragments` is cleared first.
 Outcome rasterize_triangle(const SnappedTriangle& t, int subpixel_bits, int32_t width,
