@@ -57,9 +57,6 @@ endif()
 
 # Linux backends (spidev + libgpiod, GUD over libusb) live in their own folders.
 if(NOT FXR_BARE_METAL)
-  foreach(backend linux usb)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${backend}/CMakeLists.txt)
-      add_subdirectory(${backend})
-    endif()
-  endforeach()
+  add_subdirectory(linux)
+  add_subdirectory(usb)
 endif()

@@ -13,9 +13,8 @@ add_subdirectory(core)
 add_subdirectory(tools)
 add_subdirectory(freestanding)
 
-foreach(suite hal panels reference scene golden banded linux usb boards fuzz cross_hashes)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt
-     AND NOT suite IN_LIST FXR_CROSS_SKIPPED_SUITES)
+foreach(suite hal reference scene golden banded linux usb boards fuzz cross_hashes)
+  if(NOT suite IN_LIST FXR_CROSS_SKIPPED_SUITES)
     add_subdirectory(${suite})
   endif()
 endforeach()

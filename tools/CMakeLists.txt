@@ -6,11 +6,8 @@ find_package(CLI11 CONFIG REQUIRED)
 # Host libraries the commands stand on: scenes and meshes, the floating-point reference,
 # comparison reports.
 add_subdirectory(scene)
-foreach(lib reference compare)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
-  endif()
-endforeach()
+add_subdirectory(reference)
+add_subdirectory(compare)
 
 configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tools/version.hpp
                @ONLY)
