@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "oled_address.hpp"
+
 namespace fxr::host_sim {
 
 namespace {
@@ -158,19 +160,8 @@ void Ssd0323Emulator::data_byte(uint8_t byte, uint64_t offset) {
     return;
   }
   ram_[static_cast<size_t>(row_) * 64u + col_] = byte;
-  if ((remap_ & 0x04u) == 0) {
-    if (++col_ > col_end_) {
-      col_ = col_start_;
-      if (++row_ > row_end_) {
-        row_ = row_start_;
-      }
-    }
-  } else if (++row_ > row_end_) {
-    row_ = row_start_;
-    if (++col_ > col_end_) {
-      col_ = col_start_;
-    }
-  }
+  advance_oled_address((remap_ & 0x04u) != 0, col_start_, col_end_, row_start_, row_end_, &col_,
+                       &row_);
 }
 
 Image Ssd0323Emulator::glass() const {

@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "oled_address.hpp"
+
 namespace fxr::host_sim {
 
 namespace {
@@ -250,19 +252,8 @@ void Ssd1351Emulator::pixel_byte(uint8_t byte, uint64_t offset) {
   }
   have_hi_ = false;
   ram_[static_cast<size_t>(row_) * 128u + col_] = static_cast<uint16_t>((pixel_hi_ << 8) | byte);
-  if ((remap_ & 0x01u) == 0) {
-    if (++col_ > col_end_) {
-      col_ = col_start_;
-      if (++row_ > row_end_) {
-        row_ = row_start_;
-      }
-    }
-  } else if (++row_ > row_end_) {
-    row_ = row_start_;
-    if (++col_ > col_end_) {
-      col_ = col_start_;
-    }
-  }
+  advance_oled_address((remap_ & 0x01u) != 0, col_start_, col_end_, row_start_, row_end_, &col_,
+                       &row_);
 }
 
 Image Ssd1351Emulator::glass() const {
