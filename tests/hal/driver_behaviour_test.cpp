@@ -24,19 +24,6 @@
 namespace fxr::hal_test {
 namespace {
 
-struct Bench {
-  std::unique_ptr<host_sim::PanelEmulator> emulator;
-  host_sim::SimClock clock;
-  host_sim::SimPins pins{clock};
-  host_sim::SimSpiLink link{clock, 62'500'000};
-  explicit Bench(const char* module)
-      : emulator(host_sim::make_emulator(*host_sim::find_emulator_module(module))) {
-    link.attach(emulator.get());
-    pins.attach(emulator.get());
-  }
-  hal::PanelIo io() { return hal::PanelIo{&link, &pins, &clock}; }
-};
-
 template <class P>
 std::vector<uint32_t> madctl_table(P& panel) {
   std::vector<uint32_t> t;
@@ -93,7 +80,7 @@ TEST(DriverOrientation, OffsetsDerivedFromRamSizeEqualTheHandTables) {
 }
 
 TEST(DriverState, SleepDisplayBacklightAndInversionOnTheGlass) {
-  Bench b("st7789-240x240");
+  EmulatorBench b("st7789-240x240");
   hal::PanelSt7789 panel(b.io());
   ASSERT_HAL_OK(panel.init());
   const TestFrame f = render_test_frame(hal::PixelFormat::kRgb565, 240, 240, 1);
@@ -128,7 +115,7 @@ TEST(DriverState, SleepDisplayBacklightAndInversionOnTheGlass) {
 }
 
 TEST(DriverState, ActiveLowBacklight) {
-  Bench b("ili9341-240x320");
+  EmulatorBench b("ili9341-240x320");
   hal::PanelOptions o = hal::PanelIli9341::default_options();
   o.backlight_active_low = true;
   hal::PanelIli9341 panel(b.io(), o);
@@ -137,7 +124,7 @@ TEST(DriverState, ActiveLowBacklight) {
 }
 
 TEST(DriverArguments, RectanglesAreChecked) {
-  Bench b("ssd0323-128x64");
+  EmulatorBench b("ssd0323-128x64");
   hal::PanelSsd0323 panel(b.io());
   uint8_t px[64 * 128] = {};
   EXPECT_EQ(panel.write_rect(hal::Rect{0, 0, 2, 2}, px, 64).code, hal::StatusCode::kNotInitialized);
@@ -163,7 +150,7 @@ TEST(DriverArguments, RectanglesAreChecked) {
 }
 
 TEST(DriverErrors, BusErrorsReachTheCallerAndDamageIsKept) {
-  Bench b("st7789-240x240");
+  EmulatorBench b("st7789-240x240");
   hal::PanelSt7789 panel(b.io());
   ASSERT_HAL_OK(panel.init());
   std::vector<uint8_t> fb(hal::DamageTrackingDisplay::required_bytes(panel));
@@ -184,7 +171,7 @@ TEST(DriverErrors, BusErrorsReachTheCallerAndDamageIsKept) {
 }
 
 TEST(DriverDisplay, PanelDisplayStreamsBands) {
-  Bench b("gc9a01-240x240");
+  EmulatorBench b("gc9a01-240x240");
   hal::PanelGc9a01 panel(b.io());
   ASSERT_HAL_OK(panel.init());
   hal::PanelDisplay display(panel);

@@ -1,20 +1,26 @@
 // Shared by the HAL tests: frames rendered by the core in a panel's wire format, the
 // expected glass for a rotation (the rule of hal/geometry.hpp, restated here on purpose),
-// a pixel-by-pixel comparison that writes both images on failure, and a byte feeder for
-// hand-made streams.
+// a pixel-by-pixel comparison that writes both images on failure, a byte feeder for
+// hand-made streams, and an emulator bench for a driver.
 #ifndef FXR_TESTS_HAL_TEST_SUPPORT_HPP
 #define FXR_TESTS_HAL_TEST_SUPPORT_HPP
 
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "fxr/hal/geometry.hpp"
+#include "fxr/hal/panel.hpp"
 #include "fxr/hal/pixel_format.hpp"
 #include "fxr/hal/status.hpp"
 #include "fxr/host_sim/image.hpp"
+#include "fxr/host_sim/panels/emulator_catalog.hpp"
 #include "fxr/host_sim/panels/panel_emulator.hpp"
+#include "fxr/host_sim/panels/sim_clock.hpp"
+#include "fxr/host_sim/panels/sim_pins.hpp"
+#include "fxr/host_sim/panels/sim_spi_link.hpp"
 
 namespace fxr::hal_test {
 
@@ -78,6 +84,21 @@ class Feeder {
  private:
   host_sim::PanelEmulator* e_;
   uint64_t t_ns_ = 1'000'000'000;  // power-on long ago
+};
+
+/// A module's emulator behind a simulated clock, pins and a 62.5 MHz SPI link: what a driver
+/// under test talks to through io().
+struct EmulatorBench {
+  std::unique_ptr<host_sim::PanelEmulator> emulator;
+  host_sim::SimClock clock;
+  host_sim::SimPins pins{clock};
+  host_sim::SimSpiLink link{clock, 62'500'000};
+  explicit EmulatorBench(const char* module)
+      : emulator(host_sim::make_emulator(*host_sim::find_emulator_module(module))) {
+    link.attach(emulator.get());
+    pins.attach(emulator.get());
+  }
+  hal::PanelIo io() { return hal::PanelIo{&link, &pins, &clock}; }
 };
 
 std::string status_text(const hal::Status& s);

@@ -175,19 +175,6 @@ TEST(MipiDbiFirmware, LoadFileNamesFileAndOffset) {
   std::remove(path.c_str());
 }
 
-struct Bench {
-  std::unique_ptr<host_sim::PanelEmulator> emulator;
-  host_sim::SimClock clock;
-  host_sim::SimPins pins{clock};
-  host_sim::SimSpiLink link{clock, 62'500'000};
-  explicit Bench(const char* module)
-      : emulator(host_sim::make_emulator(*host_sim::find_emulator_module(module))) {
-    link.attach(emulator.get());
-    pins.attach(emulator.get());
-  }
-  hal::PanelIo io() { return hal::PanelIo{&link, &pins, &clock}; }
-};
-
 // A user's kernel file for a 240x240 ST7789 module, set up for 90 degrees: the driver adopts
 // its rotation and inversion, and the glass shows the frame turned clockwise.
 TEST(MipiDbiFirmware, St7789DriverRunsAKernelFileUnchanged) {
@@ -199,7 +186,7 @@ TEST(MipiDbiFirmware, St7789DriverRunsAKernelFileUnchanged) {
                   .ok());
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
-  Bench bench("st7789-240x240");
+  EmulatorBench bench("st7789-240x240");
   hal::PanelSt7789 panel(bench.io(), hal::St7789Variant::k240x240, hal::PanelOptions{});
   ASSERT_HAL_OK(panel.use_firmware(fw));
   EXPECT_EQ(panel.rotation(), hal::Rotation::k90);
@@ -226,7 +213,7 @@ TEST(MipiDbiFirmware, GenericPanelTakesOrientationFromTheFile) {
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
   for (int r = 0; r < 4; ++r) {
-    Bench bench("ili9341-240x320");
+    EmulatorBench bench("ili9341-240x320");
     hal::PanelMipiDbi panel(bench.io(), hal::PixelFormat::kRgb565,
                             hal::PanelGeometry{240, 320, 240, 320, 0, 0});
     EXPECT_EQ(panel.init().code, hal::StatusCode::kNotInitialized);  // no file yet
@@ -252,7 +239,7 @@ TEST(MipiDbiFirmware, DriverRefusesAFileForAnotherPixelFormat) {
           .ok());
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
-  Bench bench("ili9341-240x320");
+  EmulatorBench bench("ili9341-240x320");
   hal::PanelIli9341 panel(bench.io());
   const hal::Status s = panel.use_firmware(fw);
   EXPECT_EQ(s.code, hal::StatusCode::kNotSupported);
