@@ -7,30 +7,24 @@ namespace fxr::hal {
 // No built-in records: everything comes from the file. Waits as the kernel's.
 namespace {
 
-constexpr DcsModel kModelRgb565 = {
-    "panel-mipi-dbi",      // name
-    PixelFormat::kRgb565,  // pixel format
-    dcs::kColmod16,        // COLMOD
-    0x00,                  // MADCTL at rotation 0
-    nullptr,               // built-in init records
-    0,                     // their size
-    120,                   // ms after reset
-    120,                   // ms after SWRESET
-    120,                   // ms after SLPOUT
-    0,                     // ms after DISPON
-};
-constexpr DcsModel kModelRgb666 = {
-    "panel-mipi-dbi",      // name
-    PixelFormat::kRgb666,  // pixel format
-    dcs::kColmod18,        // COLMOD
-    0x00,                  // MADCTL at rotation 0
-    nullptr,               // built-in init records
-    0,                     // their size
-    120,                   // ms after reset
-    120,                   // ms after SWRESET
-    120,                   // ms after SLPOUT
-    0,                     // ms after DISPON
-};
+/// The same model in either pixel format: only the format and its COLMOD differ.
+constexpr DcsModel generic_model(PixelFormat format, uint8_t colmod) {
+  return DcsModel{
+      "panel-mipi-dbi",  // name
+      format,            // pixel format
+      colmod,            // COLMOD
+      0x00,              // MADCTL at rotation 0
+      nullptr,           // built-in init records
+      0,                 // their size
+      120,               // ms after reset
+      120,               // ms after SWRESET
+      120,               // ms after SLPOUT
+      0,                 // ms after DISPON
+  };
+}
+
+constexpr DcsModel kModelRgb565 = generic_model(PixelFormat::kRgb565, dcs::kColmod16);
+constexpr DcsModel kModelRgb666 = generic_model(PixelFormat::kRgb666, dcs::kColmod18);
 
 }  // namespace
 
