@@ -6,11 +6,8 @@ find_package(CLI11 CONFIG REQUIRED)
 # Host libraries the commands stand on: scenes and meshes, the floating-point reference,
 # comparison reports.
 add_subdirectory(scene)
-foreach(lib reference compare)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
-  endif()
-endforeach()
+add_subdirectory(reference)
+add_subdirectory(compare)
 
 configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tools/version.hpp
                @ONLY)
@@ -33,7 +30,8 @@ add_library(fxr_cli STATIC
   fxr/reference_frames.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
-target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)
+target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display
+                                     fxr_hal_panel_catalog fxr_compare)
 # Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb).
 if(TARGET fxr_hal_linux)
   target_sources(fxr_cli PRIVATE fxr/spi_run_display.cpp)

@@ -140,7 +140,7 @@ TEST(MipiDbiFirmware, TextFormRoundTrips) {
       "command 0x21\n"
       "command 0x29\n";
   std::vector<uint8_t> bin;
-  const host_sim::Status parsed = host_sim::parse_mipi_dbi_text(text, "st7789.txt", &bin);
+  const host_sim::Result parsed = host_sim::parse_mipi_dbi_text(text, "st7789.txt", &bin);
   ASSERT_TRUE(parsed.ok()) << parsed.message();
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
@@ -152,7 +152,7 @@ TEST(MipiDbiFirmware, TextFormRoundTrips) {
   ASSERT_TRUE(host_sim::parse_mipi_dbi_text(back, "back", &again).ok());
   EXPECT_EQ(again, bin);
 
-  const host_sim::Status bad =
+  const host_sim::Result bad =
       host_sim::parse_mipi_dbi_text("command 0x11\ndelay 300\n", "x.txt", &bin);
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("x.txt:2"), std::string::npos) << bad.message();
@@ -167,26 +167,13 @@ TEST(MipiDbiFirmware, LoadFileNamesFileAndOffset) {
     out.write(bytes, sizeof bytes);
   }
   std::vector<uint8_t> bytes;
-  const host_sim::Status s = host_sim::load_mipi_dbi_file(path, &bytes);
+  const host_sim::Result s = host_sim::load_mipi_dbi_file(path, &bytes);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find(path), std::string::npos);
   EXPECT_NE(s.message().find("version"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("15"), std::string::npos) << s.message();
   std::remove(path.c_str());
 }
-
-struct Bench {
-  std::unique_ptr<host_sim::PanelEmulator> emulator;
-  host_sim::SimClock clock;
-  host_sim::SimPins pins{clock};
-  host_sim::SimSpiLink link{clock, 62'500'000};
-  explicit Bench(const char* module)
-      : emulator(host_sim::make_emulator(*host_sim::find_emulator_module(module))) {
-    link.attach(emulator.get());
-    pins.attach(emulator.get());
-  }
-  hal::PanelIo io() { return hal::PanelIo{&link, &pins, &clock}; }
-};
 
 // A user's kernel file for a 240x240 ST7789 module, set up for 90 degrees: the driver adopts
 // its rotation and inversion, and the glass shows the frame turned clockwise.
@@ -199,7 +186,7 @@ TEST(MipiDbiFirmware, St7789DriverRunsAKernelFileUnchanged) {
                   .ok());
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
-  Bench bench("st7789-240x240");
+  EmulatorBench bench("st7789-240x240");
   hal::PanelSt7789 panel(bench.io(), hal::St7789Variant::k240x240, hal::PanelOptions{});
   ASSERT_HAL_OK(panel.use_firmware(fw));
   EXPECT_EQ(panel.rotation(), hal::Rotation::k90);
@@ -226,7 +213,7 @@ TEST(MipiDbiFirmware, GenericPanelTakesOrientationFromTheFile) {
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
   for (int r = 0; r < 4; ++r) {
-    Bench bench("ili9341-240x320");
+    EmulatorBench bench("ili9341-240x320");
     hal::PanelMipiDbi panel(bench.io(), hal::PixelFormat::kRgb565,
                             hal::PanelGeometry{240, 320, 240, 320, 0, 0});
     EXPECT_EQ(panel.init().code, hal::StatusCode::kNotInitialized);  // no file yet
@@ -252,7 +239,7 @@ TEST(MipiDbiFirmware, DriverRefusesAFileForAnotherPixelFormat) {
           .ok());
   hal::MipiDbiFirmware fw;
   ASSERT_HAL_OK(hal::MipiDbiFirmware::parse(bin.data(), bin.size(), &fw));
-  Bench bench("ili9341-240x320");
+  EmulatorBench bench("ili9341-240x320");
   hal::PanelIli9341 panel(bench.io());
   const hal::Status s = panel.use_firmware(fw);
   EXPECT_EQ(s.code, hal::StatusCode::kNotSupported);
