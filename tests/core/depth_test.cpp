@@ -1,4 +1,4 @@
-// The z-buffer (contract rule 5, lecture 4.4): all eight compare functions with two
+// The z-buffer (contract rule 5): all eight compare functions with two
 // overlapping triangles at known depths, the depth write mask, clearing to the far value, the
 // stored value round(z * kMax), and interpolated depths deciding visibility per pixel; on D16
 // and D24.

@@ -1,6 +1,6 @@
 // Shared helpers of the core's raster tests: a hit-counting pixel format, buffers that own a
 // frame or band, the reference library's coverage and attributes on the core's vertices
-// (tools/reference, written from the numeric contract (DESIGN.md) independently of the core),
+// (tools/reference, written from the numeric contract (docs/contract.md) independently of the core),
 // random triangle and mesh generators, and comparison reports that print coordinates and
 // numbers.
 //
