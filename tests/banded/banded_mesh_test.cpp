@@ -358,8 +358,8 @@ std::vector<bool> vertices_of_drawn_triangles(const MeshView& mesh, bool cull,
       continue;
     }
     if (((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0 &&
-        detail::inside_guard_band<kS>(a.screen) && detail::inside_guard_band<kS>(b.screen) &&
-        detail::inside_guard_band<kS>(c.screen)) {
+        inside_guard_band<kS>(a.screen) && inside_guard_band<kS>(b.screen) &&
+        inside_guard_band<kS>(c.screen)) {
       const int64_t area2 =
           (int64_t{b.screen.x} - a.screen.x) * (int64_t{c.screen.y} - a.screen.y) -
           (int64_t{c.screen.x} - a.screen.x) * (int64_t{b.screen.y} - a.screen.y);
@@ -472,11 +472,11 @@ FrameBytes render_dispatched(const scene::FixedScene& fixed, uint32_t frame, boo
       }
       const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
       int64_t area2 = 0;
-      if (unclipped && detail::dropped_on_snapped<kS>(a.screen, b.screen, c.screen, state.cull,
-                                                      &out.stats, &area2)) {
+      if (unclipped && pipeline::dropped_on_snapped<kS>(a.screen, b.screen, c.screen, state.cull,
+                                                        &out.stats, &area2)) {
         continue;
       }
-      detail::draw_full_triangle<kS>(t, state, draw, vp, a, b, c, unclipped, area2, &out.stats);
+      pipeline::draw_full_triangle<kS>(t, state, draw, vp, a, b, c, unclipped, area2, &out.stats);
     }
   }
   return out;
@@ -508,7 +508,7 @@ TEST(MeshLoop, DirectClassifiedDrawsEqualThePipelineDispatch) {
     if (c.unlit) {
       draw.lighting = nullptr;
     }
-    EXPECT_EQ(detail::draws_classified_directly(draw), c.direct) << what;
+    EXPECT_EQ(pipeline::draws_classified_directly(draw), c.direct) << what;
     for (uint32_t frame : {0u, 3u}) {
       const FrameBytes dispatched = render_dispatched(fixed, frame, c.unlit, false);
       const FrameBytes direct = render_dispatched(fixed, frame, c.unlit, true);
@@ -541,8 +541,8 @@ TEST(BandedMesh, TallFramesUseCoarserBucketsAndStayIdentical) {
   EXPECT_EQ(make_band_buckets(600, 1).rows, 3);
   EXPECT_EQ(make_band_buckets(240, 1).rows, 1);
   EXPECT_EQ(make_band_buckets(240, 8).rows, 8);
-  EXPECT_EQ(detail::bucket_rows(BandBuckets{1, 600}), 3) << "hand-made buckets are widened";
-  EXPECT_EQ(detail::bucket_rows(BandBuckets{0, 240}), 1);
+  EXPECT_EQ(pipeline::bucket_rows(BandBuckets{1, 600}), 3) << "hand-made buckets are widened";
+  EXPECT_EQ(pipeline::bucket_rows(BandBuckets{0, 240}), 1);
   scene::Scene desc = builtin("demo");
   desc.width = 160;
   desc.height = 600;

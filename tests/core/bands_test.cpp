@@ -336,7 +336,7 @@ TEST(ClassifiedTriangles, DrawTheSameBytesAndCountsAsDrawTriangle) {
               continue;
             }
             ++classified;
-            const fxr::TriangleResult g = fxr::detail::draw_classified_triangle<8>(
+            const fxr::TriangleResult g = fxr::scan::draw_classified_triangle<8>(
                 actual.target(), state, v[0], v[1], v[2], area2, &got);
             ASSERT_EQ(g, w) << "triangle " << i << " " << describe(Tri{{v[0], v[1], v[2]}});
           }

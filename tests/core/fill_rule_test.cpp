@@ -470,7 +470,7 @@ TEST(FixedColumnBound, EqualsTheFloorDivisionOnEveryRowItMayBeUsedFor) {
     const int64_t first_y = (rng.uniform(0, 239) << kS) + (int64_t{1} << (kS - 1));
     // c chosen so that E - bias at column 0's centre of the first row is q0 d + r0.
     e.c = q0 * d + r0 - (a * (int64_t{1} << (kS - 1)) + b * first_y - e.bias);
-    fxr::detail::FixedColumnBound bound;
+    fxr::scan::FixedColumnBound bound;
     bound.begin<kS>(e, first_y, 0);
     for (int64_t k = 0; k < rows; ++k) {
       const int64_t expected = floor_quotient(q0 * d + r0 + k * b * (int64_t{1} << kS), d);
@@ -491,13 +491,13 @@ TEST(FixedColumnBound, FitsExactlyUpToRowsTimesDOf2To32) {
   t.edge[0].a = 1 << 12;  // d = 2^20 at S = 8
   t.edge[1].a = -5;
   t.edge[2].a = 0;
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 4095));  // 4096 * 2^20 = 2^32
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 4096));
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 100, 100 + 4095));
+  EXPECT_TRUE(fxr::scan::fixed_bounds_fit_by_edges<8>(t, 0, 4095));  // 4096 * 2^20 = 2^32
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit_by_edges<8>(t, 0, 4096));
+  EXPECT_TRUE(fxr::scan::fixed_bounds_fit_by_edges<8>(t, 100, 100 + 4095));
   // fixed_bounds_fit itself, for a triangle this tall (its rows contain the walked ones).
   t.iy_max = 4200;
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4095));
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 4096));
+  EXPECT_TRUE(fxr::scan::fixed_bounds_fit<8>(t, 0, 4095));
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit<8>(t, 0, 4096));
 }
 
 /// setup_triangle's result for a triangle drawn into a 320 x 240 frame.
@@ -513,7 +513,7 @@ fxr::TriangleSetup set_up(const Tri& t) {
 
 template <int S>
 void check_short_triangles_fit_whatever_their_edges() {
-  constexpr int64_t kShort = fxr::detail::short_triangle_rows<S>();
+  constexpr int64_t kShort = fxr::scan::short_triangle_rows<S>();
   const int32_t one = 1 << S;
   const int32_t half = one / 2;
   const int32_t edge = (2048 << S) - 1;  // the guard band's last subpixel
@@ -527,7 +527,7 @@ void check_short_triangles_fit_whatever_their_edges() {
   const Tri tallest = make_tri(-edge, y_first, edge, y_first + 1, 0, y_last);
   const fxr::TriangleSetup t = set_up<S>(tallest);
   ASSERT_EQ(t.iy_max - t.iy_min + 1, kShort) << describe(tallest);
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<S>(t, t.iy_min, t.iy_max));
+  EXPECT_TRUE(fxr::scan::fixed_bounds_fit_by_edges<S>(t, t.iy_min, t.iy_max));
   // Random short triangles, with their whole row range walked.
   Rng rng(7 + S);
   int checked = 0;
@@ -545,15 +545,15 @@ void check_short_triangles_fit_whatever_their_edges() {
       continue;
     }
     ++checked;
-    ASSERT_TRUE(fxr::detail::fixed_bounds_fit_by_edges<S>(s, s.iy_min, s.iy_max)) << describe(tri);
+    ASSERT_TRUE(fxr::scan::fixed_bounds_fit_by_edges<S>(s, s.iy_min, s.iy_max)) << describe(tri);
   }
   EXPECT_GT(checked, 10000);
 }
 
 TEST(FixedColumnBound, ShortTrianglesFitWhateverTheirEdges) {
   // fixed_bounds_fit skips the edge checks for triangles of at most short_triangle_rows rows.
-  EXPECT_EQ(fxr::detail::short_triangle_rows<8>(), 255);
-  EXPECT_EQ(fxr::detail::short_triangle_rows<4>(), 4095);
+  EXPECT_EQ(fxr::scan::short_triangle_rows<8>(), 255);
+  EXPECT_EQ(fxr::scan::short_triangle_rows<4>(), 4095);
   check_short_triangles_fit_whatever_their_edges<8>();
   check_short_triangles_fit_whatever_their_edges<4>();
   // One row more and the edge checks can fail: 256 rows with |a| = 257 * 2^8 - 2.
@@ -562,7 +562,7 @@ TEST(FixedColumnBound, ShortTrianglesFitWhateverTheirEdges) {
       make_tri(0, -one / 2 + 1, 10 * one, 256 * one + one / 2 - 1, 0, 256 * one + one / 2 - 1);
   const fxr::TriangleSetup t = set_up<8>(tall);
   ASSERT_EQ(t.iy_max - t.iy_min + 1, 256) << describe(tall);
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, t.iy_min, t.iy_max));
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit_by_edges<8>(t, t.iy_min, t.iy_max));
 }
 
 TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle) {
@@ -573,12 +573,12 @@ TEST(FixedColumnBound, RefusesAnEdgeWhoseLineLeavesInt32ColumnsWithinTheTriangle
   t.edge[1].a = -5;
   t.iy_min = 0;
   t.iy_max = 1022;  // (1023 + 1) * 2^20 = 2^30: fits
-  EXPECT_TRUE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+  EXPECT_TRUE(fxr::scan::fixed_bounds_fit<8>(t, 0, 15));
   t.iy_max = 1023;
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit<8>(t, 0, 15));
   t.edge[0].b = -(1 << 20);  // either sign of b
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit<8>(t, 0, 15));
-  EXPECT_FALSE(fxr::detail::fixed_bounds_fit_by_edges<8>(t, 0, 15));
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit<8>(t, 0, 15));
+  EXPECT_FALSE(fxr::scan::fixed_bounds_fit_by_edges<8>(t, 0, 15));
 }
 
 TEST(FixedColumnBound, ANearlyFlatEdgeAcrossTheGuardBandDrawsABandExactly) {

@@ -484,12 +484,12 @@ TEST(SpanStarts, TheLow32BitConstantEqualsThe64BitOneModulo2To32) {
     p.ddy = rng.log_uniform(40, true);
     const int32_t x0 = static_cast<int32_t>(rng.uniform(-(2048 << 8), (2048 << 8) - 1));
     const int32_t y0 = static_cast<int32_t>(rng.uniform(-(2048 << 8), (2048 << 8) - 1));
-    fxr::detail::SpanStartRamp ramp;
+    fxr::scan::SpanStartRamp ramp;
     ramp.begin<8>(p, x0, y0);
     const uint32_t expected = static_cast<uint32_t>(ramp.c) << 8;
-    const uint32_t got = fxr::detail::span_start_scaled_low<8>(p, x0, y0);
-    const uint32_t got4 = fxr::detail::span_start_scaled_low<4>(p, x0 >> 4, y0 >> 4);
-    fxr::detail::SpanStartRamp ramp4;
+    const uint32_t got = fxr::scan::span_start_scaled_low<8>(p, x0, y0);
+    const uint32_t got4 = fxr::scan::span_start_scaled_low<4>(p, x0 >> 4, y0 >> 4);
+    fxr::scan::SpanStartRamp ramp4;
     ramp4.begin<4>(p, x0 >> 4, y0 >> 4);
     if ((got != expected || got4 != static_cast<uint32_t>(ramp4.c) << 8) && wrong++ == 0) {
       first << "at_v0 " << p.at_v0 << " ddx " << p.ddx << " ddy " << p.ddy << " x0 " << x0 << " y0 "

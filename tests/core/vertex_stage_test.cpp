@@ -478,7 +478,7 @@ TEST(VertexStage, SnappedCullEqualsThe64BitArea) {
     fxr::RasterStats stats;
     int64_t got_area2 = -1;
     const bool got =
-        fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &stats, &got_area2);
+        fxr::pipeline::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &stats, &got_area2);
     ASSERT_EQ(got, want) << "case " << i << " area2 " << area2;
     // Kept inside the guard band: the area that lets setup skip the classification; else 0.
     if (!got) {
@@ -489,8 +489,8 @@ TEST(VertexStage, SnappedCullEqualsThe64BitArea) {
     if (inside) {  // the mesh loop's form, told the vertices lie inside: the same answer
       fxr::RasterStats known_stats;
       int64_t known_area2 = -1;
-      ASSERT_EQ(fxr::detail::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &known_stats,
-                                                    &known_area2, true),
+      ASSERT_EQ(fxr::pipeline::dropped_on_snapped<kS>(v[0], v[1], v[2], cull, &known_stats,
+                                                      &known_area2, true),
                 got)
           << "case " << i;
       ASSERT_TRUE(got || known_area2 == got_area2) << "case " << i << ": " << known_area2;

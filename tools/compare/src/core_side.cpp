@@ -130,7 +130,7 @@ CoreSceneFrame run_core_scene(const scene::FixedScene& fs, uint32_t frame) {
       }
       ChannelQ8_8 face[3] = {0, 0, 0};
       if (draw.shade == ShadeModel::kFlat) {
-        fxr::detail::light_face(draw, a.clip, b.clip, c.clip, face);
+        fxr::pipeline::light_face(draw, a.clip, b.clip, c.clip, face);
       }
       auto with_face_colour = [&](RasterVertex v) {
         if (draw.shade == ShadeModel::kFlat) {

@@ -15,6 +15,9 @@
 // Triangles that need more than the snapped vertex (clipping, flat shading's face normal,
 // Phong, perspective-correct colour) recompute the three full ShadedVertex on demand.
 // Everything after that is draw_shaded_mesh's per-triangle sequence, unchanged.
+//
+// Namespace fxr::pipeline: as in mesh_pipeline.hpp, internal to the core (used by the mesh
+// loops, the tools and the tests; not a stable user API).
 #ifndef FXR_BANDED_MESH_HPP
 #define FXR_BANDED_MESH_HPP
 
@@ -43,7 +46,7 @@ constexpr BandBuckets make_band_buckets(int32_t frame_height, int32_t band_rows)
   return BandBuckets{band_rows > fewest ? band_rows : (fewest > 0 ? fewest : 1), frame_height};
 }
 
-namespace detail {
+namespace pipeline {
 
 /// Rows per bucket as pass 1 and the bands use them: at least the rows that keep bucket
 /// indices in 0 .. 254, whatever BandBuckets the caller built by hand.
@@ -51,7 +54,7 @@ constexpr int32_t bucket_rows(const BandBuckets& b) {
   return make_band_buckets(b.frame_height, b.rows).rows;
 }
 
-}  // namespace detail
+}  // namespace pipeline
 
 /// Direct-mapped cache of snapped vertices: slot = vertex id mod kEntries. Ids are the
 /// mesh's vertex index plus the draw's vertex_base, so several meshes can share one cache.
@@ -80,7 +83,7 @@ template <int S>
 void classify_vertex_bands(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                            const BandBuckets& buckets, uint8_t* bands) {
   const int32_t last_row = buckets.frame_height - 1;
-  const int32_t rows = detail::bucket_rows(buckets);
+  const int32_t rows = pipeline::bucket_rows(buckets);
   const bool perspective = mat4_is_perspective_shaped(draw.projection);
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     // The first three steps of shade_vertex: the same products, so the same outcode and y.
@@ -136,7 +139,7 @@ inline void classify_triangle_blocks(const MeshView& mesh, const uint8_t* vertex
   }
 }
 
-namespace detail {
+namespace pipeline {
 
 /// A cache miss: shade_vertex into the slot. Out of line, so the hit path stays small.
 template <int S, uint32_t kEntries>
@@ -165,7 +168,7 @@ inline void fetch_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewp
   *outcode = cache->outcode[slot];
 }
 
-}  // namespace detail
+}  // namespace pipeline
 
 /// Draw the mesh's triangles that can touch the target (one band, or any row range of the
 /// frame) from pass 1's vertex `bands`, its triangle `blocks` (optional: nullptr tests every
@@ -188,7 +191,7 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
     return;
   }
   // The buckets this target's rows fall in; a triangle is drawn when its range meets them.
-  const int32_t rows = detail::bucket_rows(buckets);
+  const int32_t rows = pipeline::bucket_rows(buckets);
   const uint32_t first = static_cast<uint32_t>(target.band_y0 / rows);
   const uint32_t last = static_cast<uint32_t>((target.band_end() - 1) / rows);
   // The cull of a snapped triangle needs no full vertex; clipping, the face normal, Phong's
@@ -229,33 +232,33 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
     uint16_t ob = 0;
     uint16_t oc = 0;
     // Copies, not pointers: two vertices of one triangle may share a cache slot.
-    detail::fetch_vertex<S>(mesh, draw, vp, setup, i0, vertex_base + i0, cache, &sa, &oa);
-    detail::fetch_vertex<S>(mesh, draw, vp, setup, i1, vertex_base + i1, cache, &sb, &ob);
-    detail::fetch_vertex<S>(mesh, draw, vp, setup, i2, vertex_base + i2, cache, &sc, &oc);
+    pipeline::fetch_vertex<S>(mesh, draw, vp, setup, i0, vertex_base + i0, cache, &sa, &oa);
+    pipeline::fetch_vertex<S>(mesh, draw, vp, setup, i1, vertex_base + i1, cache, &sb, &ob);
+    pipeline::fetch_vertex<S>(mesh, draw, vp, setup, i2, vertex_base + i2, cache, &sc, &oc);
     if ((oa & ob & oc) != 0) {
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((oa | ob | oc) & kClipMustClip) == 0;
     int64_t area2 = 0;
-    if (unclipped && detail::dropped_on_snapped<S>(sa, sb, sc, state.cull, stats, &area2)) {
+    if (unclipped && pipeline::dropped_on_snapped<S>(sa, sb, sc, state.cull, stats, &area2)) {
       continue;  // draw_shaded_mesh's cull on the snapped positions, with its counts
     }
     if (unclipped && !needs_full) {
       if (area2 != 0) {  // draw_pipeline_triangle's choice for Gouraud, without its dispatch
-        detail::draw_classified_triangle<S, true>(target, state, sa, sb, sc, area2, stats);
+        scan::draw_classified_triangle<S, true>(target, state, sa, sb, sc, area2, stats);
         continue;
       }
       const RasterVertex* const screen[3] = {&sa, &sb, &sc};
       const ClipVertex* const clip[3] = {nullptr, nullptr, nullptr};  // unused by Gouraud
-      detail::draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
+      pipeline::draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
       continue;
     }
     ShadedVertex full[3];
     shade_vertex<S>(mesh, draw, vp, setup, i0, full[0]);
     shade_vertex<S>(mesh, draw, vp, setup, i1, full[1]);
     shade_vertex<S>(mesh, draw, vp, setup, i2, full[2]);
-    detail::draw_full_triangle<S>(target, state, draw, vp, full[0], full[1], full[2], unclipped,
-                                  area2, stats);
+    pipeline::draw_full_triangle<S>(target, state, draw, vp, full[0], full[1], full[2], unclipped,
+                                    area2, stats);
   }
 }
 

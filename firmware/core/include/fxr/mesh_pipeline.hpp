@@ -1,13 +1,18 @@
-// The 3D pipeline over an indexed mesh (lecture 4.9): vertex stage once per frame
-// (transform, per-vertex lighting, outcodes, projection of unclipped vertices), then per
-// band: trivial reject, clip where needed, cull on snapped positions, scan conversion.
+// The 3D pipeline over an indexed mesh: vertex stage once per frame (transform, per-vertex
+// lighting, outcodes, projection of unclipped vertices), then per band: trivial reject, clip
+// where needed, cull on snapped positions, scan conversion.
 //
-// Shading models (lecture 4.7): flat evaluates the lighting model once per face (at the
-// centroid, with the face normal); Gouraud once per vertex and interpolates the colour;
-// Phong interpolates the normal and the view-space position and evaluates per pixel.
+// Shading models: flat evaluates the lighting model once per face (at the centroid, with
+// the face normal); Gouraud once per vertex and interpolates the colour; Phong interpolates
+// the normal and the view-space position and evaluates per pixel (scan::PhongShader, in
+// fxr/scan/span_shading.hpp).
 // Optionally, colour (Gouraud) or normal and position (Phong) are interpolated
 // perspective-correctly: a * q and q are affine in screen space, with q = 1 / w scaled per
 // triangle to q_i = w_min / w_i in (0, 1] (Q1.30) so a * q keeps every bit.
+//
+// Namespace fxr::pipeline (here and in banded_mesh.hpp): the mesh loops' per-triangle steps,
+// internal to the core: used by the mesh pipeline, the tools and the tests; not a stable
+// user API (draw_shaded_mesh and draw_mesh_band are).
 #ifndef FXR_MESH_PIPELINE_HPP
 #define FXR_MESH_PIPELINE_HPP
 
@@ -94,7 +99,7 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
   const bool projected = (sv.outcode & kClipMustClip) == 0 && sv.clip.w > 0;
   sv.screen = projected ? project_position<S>(sv.clip, vp) : RasterVertex{};
   // Not implied by the outcode: a tiny w can snap an unclipped vertex beyond the guard band.
-  sv.in_guard_band = projected && detail::inside_guard_band<S>(sv.screen);
+  sv.in_guard_band = projected && inside_guard_band<S>(sv.screen);
 }
 
 /// The rest of the vertex stage for vertex i after place_vertex: the view-space normal and
@@ -152,7 +157,7 @@ void place_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
   }
 }
 
-namespace detail {
+namespace pipeline {
 
 /// Flat shading: the lighting model once per face, at the centroid with the face normal.
 inline void light_face(const MeshDraw& draw, const ClipVertex& a, const ClipVertex& b,
@@ -167,49 +172,6 @@ inline void light_face(const MeshDraw& draw, const ClipVertex& a, const ClipVert
                       static_cast<int32_t>((int64_t{a.view.z} + b.view.z + c.view.z) / 3)};
   light_vertex(*draw.lighting, *draw.material, centroid, normalize_raw(n.x, n.y, n.z), out);
 }
-
-/// Q8.8 channel -> 8-bit, nearest, clamped.
-constexpr uint32_t q8_8_to_u8(int64_t v) {
-  const int64_t i = (v + 128) >> 8;
-  return i < 0 ? 0u : i > 255 ? 255u : static_cast<uint32_t>(i);
-}
-
-/// Per-pixel colour of perspective-correct Gouraud: varyings r q, g q, b q (Q8.8), q.
-struct PerspectiveGouraudShader {
-  void operator()(const int64_t (&v)[4], uint32_t rgb[3]) const {
-    for (int c = 0; c < 3; ++c) {
-      // |a q| < 2^16 * 2^30 / 2^30 and the quotient is a Q8.8 channel.
-      rgb[c] = q8_8_to_u8(v[3] <= 0 ? 0 : div_round(v[c] * (int64_t{1} << 30), v[3]));
-    }
-  }
-};
-
-/// Per-pixel lighting (Phong shading). kPerspective: the varyings are weighted by q (the
-/// 7th varying) and divided back first.
-template <bool kPerspective>
-struct PhongShader {
-  const LightingModel& model;
-  const Material& material;
-  void operator()(const int64_t (&v)[kPerspective ? 7 : 6], uint32_t rgb[3]) const {
-    int64_t a[6];
-    for (int i = 0; i < 6; ++i) {
-      if constexpr (kPerspective) {
-        // a q with |a| < 2^31, q <= 2^30 in Q1.30: the product < 2^61 before the divide.
-        a[i] = v[6] <= 0 ? 0 : div_round(v[i] * (int64_t{1} << 30), v[6]);
-      } else {
-        a[i] = v[i];
-      }
-    }
-    const Unit3 n = normalize_raw(a[0], a[1], a[2]);
-    const Vec3 p{saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]),
-                 saturate_to<int32_t>(a[5])};
-    ChannelQ8_8 out[3];
-    light_vertex(model, material, p, n, out);
-    for (int c = 0; c < 3; ++c) {
-      rgb[c] = q8_8_to_u8(out[c]);
-    }
-  }
-};
 
 /// q_i = w_min / w_i in Q1.30 for the three vertices (w > 0).
 inline void perspective_weights(const ClipVertex* const v[3], int64_t q[3]) {
@@ -247,7 +209,8 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
                                    static_cast<int32_t>(q[i])}};
       }
       draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
-                               vv[2], PhongShader<true>{*draw.lighting, *draw.material}, stats);
+                               vv[2], scan::PhongShader<true>{*draw.lighting, *draw.material},
+                               stats);
     } else {
       VertexVaryings<6> vv[3];
       for (int i = 0; i < 3; ++i) {
@@ -256,7 +219,8 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
             VertexVaryings<6>{{c.normal.x, c.normal.y, c.normal.z, c.view.x, c.view.y, c.view.z}};
       }
       draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1],
-                               vv[2], PhongShader<false>{*draw.lighting, *draw.material}, stats);
+                               vv[2], scan::PhongShader<false>{*draw.lighting, *draw.material},
+                               stats);
     }
     return;
   }
@@ -270,13 +234,13 @@ void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const Ras
           {weigh(c.r, q[i]), weigh(c.g, q[i]), weigh(c.b, q[i]), static_cast<int32_t>(q[i])}};
     }
     draw_triangle_varying<S>(target, state, *screen[0], *screen[1], *screen[2], vv[0], vv[1], vv[2],
-                             PerspectiveGouraudShader{}, stats);
+                             scan::PerspectiveGouraudShader{}, stats);
     return;
   }
   if (area2 != 0) {
     // The pipeline's channels are lit colours, at most kChannelFull.
-    draw_classified_triangle<S, true>(target, state, *screen[0], *screen[1], *screen[2], area2,
-                                      stats);
+    scan::draw_classified_triangle<S, true>(target, state, *screen[0], *screen[1], *screen[2],
+                                            area2, stats);
     return;
   }
   draw_triangle<S>(target, state, *screen[0], *screen[1], *screen[2], stats);
@@ -305,9 +269,8 @@ template <int S>
                                                       bool in_guard_band = false) {
   *area2 = 0;
   // classify_triangle, whose guard-band test is skipped when the caller knows the answer.
-  const bool inside =
-      in_guard_band || (detail::inside_guard_band<S>(a) && detail::inside_guard_band<S>(b) &&
-                        detail::inside_guard_band<S>(c));
+  const bool inside = in_guard_band || (inside_guard_band<S>(a) && inside_guard_band<S>(b) &&
+                                        inside_guard_band<S>(c));
   const TriangleResult result =
       inside ? classify_in_guard_band<S>(a, b, c, cull, area2) : TriangleResult::kOutsideGuardBand;
   if (result == TriangleResult::kDrawn || result == TriangleResult::kOutsideGuardBand) {
@@ -366,7 +329,7 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   }
 }
 
-}  // namespace detail
+}  // namespace pipeline
 
 /// Draw the mesh's triangles from the vertex stage's output (shade_vertices, or
 /// place_vertices: unfinished vertices are finished here when first needed, once for all
@@ -391,7 +354,7 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   const uint32_t vertex_count = mesh.vertex_count;
   const uint32_t triangle_count = mesh.triangle_count;
   const VertexStageSetup setup = make_vertex_stage(draw);  // for unfinished vertices
-  const bool direct = detail::draws_classified_directly(draw);
+  const bool direct = pipeline::draws_classified_directly(draw);
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
@@ -408,8 +371,8 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
     int64_t area2 = 0;
     if (unclipped &&
-        detail::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2,
-                                      a.in_guard_band & b.in_guard_band & c.in_guard_band)) {
+        pipeline::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2,
+                                        a.in_guard_band & b.in_guard_band & c.in_guard_band)) {
       continue;
     }
     if (!(a.finished & b.finished & c.finished)) {
@@ -424,11 +387,11 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       }
     }
     if (direct && area2 != 0) {  // what draw_full_triangle would do, without its dispatch
-      detail::draw_classified_triangle<S, true>(target, state, a.screen, b.screen, c.screen, area2,
-                                                stats);
+      scan::draw_classified_triangle<S, true>(target, state, a.screen, b.screen, c.screen, area2,
+                                              stats);
       continue;
     }
-    detail::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
+    pipeline::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
   }
 }
 

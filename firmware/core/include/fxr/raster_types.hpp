@@ -69,6 +69,17 @@ enum class TriangleResult : uint8_t {
   kOutsideTarget,     ///< its bounding box holds no pixel centre of the target
 };
 
+/// Counts kept by draw calls (optional).
+struct RasterStats {
+  uint32_t drawn = 0;
+  uint32_t culled = 0;
+  uint32_t degenerate = 0;
+  uint32_t outside_guard_band = 0;
+  uint32_t outside_target = 0;  ///< no pixel centre of the target in the box
+  uint32_t fragments = 0;       ///< covered pixel centres scanned (before the depth test)
+  uint32_t written = 0;         ///< fragments that passed the depth test
+};
+
 }  // namespace fxr
 
 #endif  // FXR_RASTER_TYPES_HPP

@@ -284,15 +284,19 @@ inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
          (static_cast<uint64_t>(a2) < limit);
 }
 
-/// -limit <= x, y < limit, as one unsigned compare each (x + limit in [0, 2 limit)).
+}  // namespace detail
+
+/// True when the snapped vertex v lies in the guard band: -limit <= x, y < limit for
+/// limit = kGuardBandPx 2^S subpixels, as one unsigned compare each (x + limit in
+/// [0, 2 limit)). Setup refuses a triangle with a vertex outside it (kOutsideGuardBand: it
+/// must be clipped), so a caller that has tested its vertices may skip setup's test
+/// (classify_in_guard_band, setup_classified_triangle).
 template <int S>
 inline bool inside_guard_band(const RasterVertex& v) {
   constexpr uint32_t limit = static_cast<uint32_t>(kGuardBandPx) << S;
   return static_cast<uint32_t>(v.x) + limit < 2 * limit &&
          static_cast<uint32_t>(v.y) + limit < 2 * limit;
 }
-
-}  // namespace detail
 
 /// Value of an attribute at the pixel centre (X, Y) (subpixels), Q.16. `w1`, `w2` are the
 /// unbiased edge values edge[1], edge[2] there (the barycentric weights times area2).
@@ -344,8 +348,7 @@ template <int S>
                                                                const RasterVertex& v1,
                                                                const RasterVertex& v2,
                                                                CullMode cull, int64_t* area2) {
-  if (!detail::inside_guard_band<S>(v0) || !detail::inside_guard_band<S>(v1) ||
-      !detail::inside_guard_band<S>(v2)) {
+  if (!inside_guard_band<S>(v0) || !inside_guard_band<S>(v1) || !inside_guard_band<S>(v2)) {
     return TriangleResult::kOutsideGuardBand;
   }
   return classify_in_guard_band<S>(v0, v1, v2, cull, area2);
