@@ -17,7 +17,6 @@
 
 #include "fxr/raster_types.hpp"
 #include "fxr/render_target.hpp"
-#include "fxr/scan_conversion.hpp"
 
 namespace fxr {
 
