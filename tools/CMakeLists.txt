@@ -16,32 +16,32 @@ configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tool
                @ONLY)
 
 add_library(fxr_cli STATIC
-  fxr/exact_decimal.cpp
-  fxr/triangle_list.cpp
-  fxr/frame_size.cpp
-  fxr/frame_renderer.cpp
-  fxr/raster_command.cpp
-  fxr/run_command.cpp
-  fxr/run_config.cpp
-  fxr/run_display.cpp
-  fxr/render_command.cpp
-  fxr/scene_source.cpp
-  fxr/convert_command.cpp
-  fxr/compare_command.cpp
-  fxr/output_files.cpp
-  fxr/bench_command.cpp
-  fxr/reference_frames.cpp
+  fxr/options/frame_size.cpp
+  fxr/options/run_config.cpp
+  fxr/render/exact_decimal.cpp
+  fxr/render/triangle_list.cpp
+  fxr/render/frame_renderer.cpp
+  fxr/render/scene_source.cpp
+  fxr/render/reference_frames.cpp
+  fxr/displays/simulated_panel.cpp
+  fxr/commands/raster_command.cpp
+  fxr/commands/run_command.cpp
+  fxr/commands/render_command.cpp
+  fxr/commands/convert_command.cpp
+  fxr/commands/compare_command.cpp
+  fxr/commands/output_files.cpp
+  fxr/commands/bench_command.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
 target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)
 # Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb).
 if(TARGET fxr_hal_linux)
-  target_sources(fxr_cli PRIVATE fxr/spi_run_display.cpp)
+  target_sources(fxr_cli PRIVATE fxr/displays/spidev_panel.cpp)
   target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_SPI_PANELS=1)
   target_link_libraries(fxr_cli PUBLIC fxr_hal_linux)
 endif()
 if(TARGET fxr_gud_client)
-  target_sources(fxr_cli PRIVATE fxr/gud_run_display.cpp)
+  target_sources(fxr_cli PRIVATE fxr/displays/gud_display.cpp)
   target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_GUD=1)
   target_link_libraries(fxr_cli PUBLIC fxr_gud_client)
 endif()

@@ -4,11 +4,11 @@
 #include <optional>
 #include <utility>
 
-#include "frame_renderer.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
-#include "reference_frames.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/reference_frames.hpp"
 
 namespace fxr::cross {
 namespace {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "format_dispatch.hpp"
 #include "fxr/raster_types.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::cross {
 

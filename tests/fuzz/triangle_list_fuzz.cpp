@@ -1,4 +1,4 @@
-// Fuzz target: the screen-space triangle list of `fxr raster` (tools/fxr/triangle_list).
+// Fuzz target: the screen-space triangle list of `fxr raster` (tools/fxr/render/triangle_list).
 // Input: byte 0 picks the subpixel bits (4..8, other values must be refused), the rest is
 // the file's text.
 // Properties: an error leaves the output empty and names "fuzz.tris:"; an accepted list
@@ -12,7 +12,7 @@
 
 #include "fuzz_support.hpp"
 #include "fxr/triangle_setup.hpp"
-#include "triangle_list.hpp"
+#include "render/triangle_list.hpp"
 
 namespace {
 

@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "frame_renderer.hpp"
+#include "commands/run_command.hpp"
 #include "fxr/hal/usb/gud_client.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 #include "fxr_binary.hpp"
 #include "gud_device_emulation.hpp"
-#include "run_command.hpp"
-#include "scene_source.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/scene_source.hpp"
 
 namespace fxr::hal::gud {
 namespace {

@@ -1,11 +1,11 @@
-// The display settings of `fxr run` (tools/fxr/run_config): config-file parsing, the errors
+// The display settings of `fxr run` (tools/fxr/options/run_config): config-file parsing, the errors
 // for unknown keys and wrong types, the command line winning over the file, --usb selectors.
 // Pure functions: no emulation needed.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "run_config.hpp"
+#include "options/run_config.hpp"
 
 namespace fxr::tools {
 namespace {

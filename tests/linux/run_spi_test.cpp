@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "commands/run_command.hpp"
 #include "fxr/hal/linux/spidev_transport.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/panels/emulator_catalog.hpp"
 #include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr_binary.hpp"
-#include "run_command.hpp"
 #include "spidev_rig.hpp"
 
 namespace fxr {

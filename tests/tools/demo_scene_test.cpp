@@ -7,8 +7,8 @@
 #include <cstring>
 #include <vector>
 
-#include "frame_renderer.hpp"
 #include "fxr/app/sine_table.hpp"
+#include "render/frame_renderer.hpp"
 
 namespace fxr::app {
 namespace {

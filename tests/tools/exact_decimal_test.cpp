@@ -1,5 +1,5 @@
-// Exact decimal parsing and round-half-to-even snapping (tools/fxr/exact_decimal.hpp).
-#include "exact_decimal.hpp"
+// Exact decimal parsing and round-half-to-even snapping (tools/fxr/render/exact_decimal.hpp).
+#include "render/exact_decimal.hpp"
 
 #include <gtest/gtest.h>
 

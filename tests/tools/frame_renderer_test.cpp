@@ -1,5 +1,5 @@
 // The host frame renderer: known pixel values, band invariance for every format, depth.
-#include "frame_renderer.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <gtest/gtest.h>
 

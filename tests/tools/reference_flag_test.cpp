@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "format_dispatch.hpp"
-#include "frame_renderer.hpp"
+#include "commands/render_command.hpp"
 #include "fxr/compare/image_compare.hpp"
 #include "fxr/host_sim/image_file.hpp"
-#include "reference_frames.hpp"
-#include "render_command.hpp"
+#include "render/format_dispatch.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/reference_frames.hpp"
+#include "render/triangle_list.hpp"
 #include "test_support.hpp"
-#include "triangle_list.hpp"
 
 namespace fxr::test {
 namespace {

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "commands/run_command.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
-#include "run_command.hpp"
 #include "test_support.hpp"
 
 namespace fxr::test {

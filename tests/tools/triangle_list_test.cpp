@@ -1,5 +1,5 @@
 // The triangle list parser: exact snapping of every field and file:line errors.
-#include "triangle_list.hpp"
+#include "render/triangle_list.hpp"
 
 #include <gtest/gtest.h>
 

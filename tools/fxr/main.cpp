@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "bench_command.hpp"
-#include "compare_command.hpp"
-#include "convert_command.hpp"
-#include "format_dispatch.hpp"
-#include "frame_size.hpp"
+#include "commands/bench_command.hpp"
+#include "commands/compare_command.hpp"
+#include "commands/convert_command.hpp"
+#include "commands/raster_command.hpp"
+#include "commands/render_command.hpp"
+#include "commands/run_command.hpp"
 #include "fxr_tools/version.hpp"
-#include "raster_command.hpp"
-#include "render_command.hpp"
-#include "run_command.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
 
 #include <unistd.h>
 

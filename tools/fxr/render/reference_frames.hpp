@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "format_dispatch.hpp"
-#include "frame_renderer.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/reference/formats.hpp"
 #include "fxr/scene/scene.hpp"
+#include "render/format_dispatch.hpp"
+#include "render/frame_renderer.hpp"
 
 namespace fxr::tools {
 

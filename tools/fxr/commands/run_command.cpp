@@ -1,4 +1,4 @@
-#include "run_command.hpp"
+#include "commands/run_command.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -8,15 +8,15 @@
 #include <system_error>
 #include <vector>
 
-#include "frame_renderer.hpp"
+#include "commands/progress_bar.hpp"
+#include "commands/render_command.hpp"
+#include "displays/run_display.hpp"
 #include "fxr/app/demo_scene.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
 #include "fxr/host_sim/y4m.hpp"
-#include "progress_bar.hpp"
-#include "render_command.hpp"
-#include "run_display.hpp"
-#include "scene_source.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/scene_source.hpp"
 
 namespace fxr::tools {
 namespace {

@@ -1,15 +1,15 @@
-#include "render_command.hpp"
+#include "commands/render_command.hpp"
 
 #include <filesystem>
 #include <vector>
 
-#include "frame_renderer.hpp"
+#include "commands/output_files.hpp"
+#include "commands/progress_bar.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
-#include "output_files.hpp"
-#include "progress_bar.hpp"
-#include "reference_frames.hpp"
-#include "scene_source.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/reference_frames.hpp"
+#include "render/scene_source.hpp"
 
 namespace fxr::tools {
 namespace {

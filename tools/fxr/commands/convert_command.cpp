@@ -1,4 +1,4 @@
-#include "convert_command.hpp"
+#include "commands/convert_command.hpp"
 
 #include <filesystem>
 #include <sstream>

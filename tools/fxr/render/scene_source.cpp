@@ -1,4 +1,4 @@
-#include "scene_source.hpp"
+#include "render/scene_source.hpp"
 
 #include <optional>
 

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include "format_dispatch.hpp"
-#include "frame_size.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 

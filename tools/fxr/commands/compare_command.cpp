@@ -1,10 +1,10 @@
-#include "compare_command.hpp"
+#include "commands/compare_command.hpp"
 
+#include "commands/output_files.hpp"
 #include "fxr/compare/stage_compare.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
-#include "output_files.hpp"
-#include "scene_source.hpp"
+#include "render/scene_source.hpp"
 
 namespace fxr::tools {
 namespace {

@@ -8,9 +8,9 @@
 #include <ostream>
 #include <string>
 
-#include "format_dispatch.hpp"
-#include "frame_size.hpp"
 #include "fxr/raster_types.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 

@@ -1,13 +1,13 @@
-#include "raster_command.hpp"
+#include "commands/raster_command.hpp"
 
 #include <vector>
 
-#include "frame_renderer.hpp"
+#include "commands/output_files.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
-#include "output_files.hpp"
-#include "reference_frames.hpp"
-#include "triangle_list.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/reference_frames.hpp"
+#include "render/triangle_list.hpp"
 
 namespace fxr::tools {
 namespace {

@@ -15,7 +15,7 @@
 #include "fxr/hal/display.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/status.hpp"
-#include "run_config.hpp"
+#include "options/run_config.hpp"
 
 namespace fxr::host_sim {
 class SimulatedDisplay;

@@ -1,4 +1,4 @@
-#include "output_files.hpp"
+#include "commands/output_files.hpp"
 
 #include <unistd.h>
 

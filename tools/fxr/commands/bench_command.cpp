@@ -1,16 +1,16 @@
-#include "bench_command.hpp"
+#include "commands/bench_command.hpp"
 
 #include <algorithm>
 #include <cstddef>
 #include <vector>
 
-#include "format_dispatch.hpp"
-#include "frame_assembly.hpp"
-#include "frame_size.hpp"
 #include "fxr/scene/banded_scene_renderer.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
-#include "scene_source.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
+#include "render/frame_assembly.hpp"
+#include "render/scene_source.hpp"
 
 namespace fxr::tools {
 namespace {

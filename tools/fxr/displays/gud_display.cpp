@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "displays/run_display.hpp"
 #include "fxr/hal/usb/gud_client.hpp"
 #include "fxr/hal/usb/gud_display.hpp"
-#include "run_display.hpp"
 
 namespace fxr::tools {
 namespace {

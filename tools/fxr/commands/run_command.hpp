@@ -24,11 +24,11 @@
 #include <ostream>
 #include <string>
 
-#include "format_dispatch.hpp"
-#include "frame_size.hpp"
+#include "displays/run_display.hpp"
 #include "fxr/host_sim/panels/band_pipeline.hpp"
-#include "run_config.hpp"
-#include "run_display.hpp"
+#include "options/frame_size.hpp"
+#include "options/run_config.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 

@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "format_dispatch.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/status.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/scan_conversion.hpp"
 #include "fxr/scene/scene_renderer.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 

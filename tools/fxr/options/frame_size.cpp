@@ -1,4 +1,4 @@
-#include "frame_size.hpp"
+#include "options/frame_size.hpp"
 
 #include "fxr/render_target.hpp"
 

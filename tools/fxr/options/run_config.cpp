@@ -1,4 +1,4 @@
-#include "run_config.hpp"
+#include "options/run_config.hpp"
 
 #include <cerrno>
 #include <cstdlib>

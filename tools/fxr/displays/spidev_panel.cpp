@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "displays/run_display.hpp"
 #include "fxr/hal/damage_tracking_display.hpp"
 #include "fxr/hal/dc_pin_bus.hpp"
 #include "fxr/hal/linux/gpiod_pins.hpp"
@@ -15,7 +16,6 @@
 #include "fxr/host_sim/panels/link_budget.hpp"
 #include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
-#include "run_display.hpp"
 
 namespace fxr::tools {
 namespace {

@@ -10,11 +10,11 @@
 #include <cstring>
 #include <vector>
 
-#include "format_dispatch.hpp"
-#include "frame_renderer.hpp"
 #include "fxr/depth_buffer.hpp"
 #include "fxr/render_target.hpp"
 #include "fxr/ycgco420.hpp"
+#include "render/format_dispatch.hpp"
+#include "render/frame_renderer.hpp"
 
 namespace fxr::tools {
 

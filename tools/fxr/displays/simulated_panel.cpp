@@ -1,4 +1,4 @@
-#include "run_display.hpp"
+#include "displays/run_display.hpp"
 
 #include "fxr/host_sim/panels/panel_catalog.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"

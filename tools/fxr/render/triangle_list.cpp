@@ -1,12 +1,12 @@
-#include "triangle_list.hpp"
+#include "render/triangle_list.hpp"
 
 #include <array>
 #include <sstream>
 #include <string_view>
 
-#include "exact_decimal.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/triangle_setup.hpp"
+#include "render/exact_decimal.hpp"
 
 namespace fxr::tools {
 namespace {

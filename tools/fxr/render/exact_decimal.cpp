@@ -1,4 +1,4 @@
-#include "exact_decimal.hpp"
+#include "render/exact_decimal.hpp"
 
 #include <string>
 

@@ -1,9 +1,9 @@
-#include "frame_renderer.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <algorithm>
 #include <string>
 
-#include "frame_assembly.hpp"
+#include "render/frame_assembly.hpp"
 
 namespace fxr::tools {
 namespace {

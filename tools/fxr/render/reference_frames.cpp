@@ -1,4 +1,4 @@
-#include "reference_frames.hpp"
+#include "render/reference_frames.hpp"
 
 #include <cstdint>
 #include <string>
