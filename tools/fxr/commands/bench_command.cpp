@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "fxr/app/frame_hash.hpp"
 #include "fxr/scene/banded_scene_renderer.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
@@ -17,26 +18,12 @@ namespace {
 
 constexpr int32_t kCompactBandRows = 8;
 
-/// FNV-1a over bytes, 64-bit: a frame fingerprint that needs no library.
-class Fnv1a {
- public:
-  void add(const uint8_t* p, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-      h_ = (h_ ^ p[i]) * 0x100000001B3ull;
-    }
-  }
-  uint64_t value() const { return h_; }
-
- private:
-  uint64_t h_ = 0xCBF29CE484222325ull;
-};
-
 struct BenchCounts {
   RasterStats stats;
   uint64_t bands = 0;
   std::size_t colour_bytes = 0;  ///< one band's colour planes
   std::size_t depth_bytes = 0;   ///< one band's D16 buffer
-  Fnv1a hash;
+  app::FrameHash64 hash;
 };
 
 /// N frames of the scene, each band rendered into the same band buffers (what a firmware
@@ -46,24 +33,22 @@ void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t
                   Renderer* renderer, BenchCounts* counts) {
   const int32_t width = fixed.desc().width;
   const int32_t height = fixed.desc().height;
-  BandBuffers<Format> band(width, band_rows);
-  for (int p = 0; p < Format::kPlanes; ++p) {
-    counts->colour_bytes += std::size_t{Format::row_bytes(width, p)} * band_rows;
-  }
-  counts->depth_bytes = sizeof(uint16_t) * static_cast<std::size_t>(width) * band_rows;
-  for (uint32_t i = 0; i < o.frames; ++i) {
-    renderer->prepare(o.first_frame + i);
-    for (int32_t y0 = 0; y0 < height; y0 += band_rows) {
-      const int32_t rows = std::min(band_rows, height - y0);
-      const RenderTarget<Format, DepthD16> target = band.target(width, height, y0, rows);
-      renderer->draw_band(target, &counts->stats);
-      ++counts->bands;
-      if (o.hash) {
-        for (int p = 0; p < Format::kPlanes; ++p) {
-          counts->hash.add(target.plane[p], std::size_t{target.plane_stride[p]} * rows);
-        }
+  BandStorage<Format> band(width, band_rows);
+  counts->colour_bytes = band.colour_bytes();
+  counts->depth_bytes = band.depth_bytes();
+  auto take = [&](const RenderTarget<Format, DepthD16>& target) {
+    ++counts->bands;
+    if (o.hash) {
+      for (int p = 0; p < Format::kPlanes; ++p) {
+        counts->hash.add(target.plane[p],
+                         target.plane_stride[p] * static_cast<uint32_t>(target.band_rows));
       }
     }
+    return true;
+  };
+  for (uint32_t i = 0; i < o.frames; ++i) {
+    renderer->prepare(o.first_frame + i);
+    static_cast<void>(render_bands(width, height, band.buffers(), *renderer, take, &counts->stats));
   }
 }
 
@@ -180,7 +165,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     char text[17];
     static const char kHex[] = "0123456789abcdef";
     for (int i = 0; i < 16; ++i) {
-      text[i] = kHex[(counts.hash.value() >> (60 - 4 * i)) & 15u];
+      text[i] = kHex[(counts.hash.value >> (60 - 4 * i)) & 15u];
     }
     text[16] = '\0';
     out << "hash " << text << "\n";

@@ -72,7 +72,7 @@ inline bool parse_format(std::string_view name, FormatId* id) {
 
 /// Tag for a format the core stores directly.
 template <class F>
-struct CoreFormat {
+struct DirectOutput {
   using type = F;
 };
 
@@ -85,31 +85,33 @@ template <class Fn>
 decltype(auto) dispatch_format(FormatId id, bool dither, Fn&& fn) {
   switch (id) {
     case FormatId::kRgb565:
-      return dither ? fn(CoreFormat<FormatRgb565<ByteOrder::kNative, true>>{})
-                    : fn(CoreFormat<FormatRgb565<ByteOrder::kNative, false>>{});
+      return dither ? fn(DirectOutput<FormatRgb565<ByteOrder::kNative, true>>{})
+                    : fn(DirectOutput<FormatRgb565<ByteOrder::kNative, false>>{});
     case FormatId::kRgb565Be:
-      return dither ? fn(CoreFormat<FormatRgb565<ByteOrder::kBigEndian, true>>{})
-                    : fn(CoreFormat<FormatRgb565<ByteOrder::kBigEndian, false>>{});
+      return dither ? fn(DirectOutput<FormatRgb565<ByteOrder::kBigEndian, true>>{})
+                    : fn(DirectOutput<FormatRgb565<ByteOrder::kBigEndian, false>>{});
     case FormatId::kRgb666:
-      return dither ? fn(CoreFormat<FormatRgb666<true>>{}) : fn(CoreFormat<FormatRgb666<false>>{});
+      return dither ? fn(DirectOutput<FormatRgb666<true>>{})
+                    : fn(DirectOutput<FormatRgb666<false>>{});
     case FormatId::kRgb888:
-      return fn(CoreFormat<FormatRgb888>{});
+      return fn(DirectOutput<FormatRgb888>{});
     case FormatId::kXrgb8888:
-      return fn(CoreFormat<FormatXrgb8888>{});
+      return fn(DirectOutput<FormatXrgb8888>{});
     case FormatId::kGray8:
-      return fn(CoreFormat<FormatGray8>{});
+      return fn(DirectOutput<FormatGray8>{});
     case FormatId::kGray4:
-      return dither ? fn(CoreFormat<FormatGray4<true>>{}) : fn(CoreFormat<FormatGray4<false>>{});
+      return dither ? fn(DirectOutput<FormatGray4<true>>{})
+                    : fn(DirectOutput<FormatGray4<false>>{});
     case FormatId::kYcgco444:
-      return fn(CoreFormat<FormatYcgco444>{});
+      return fn(DirectOutput<FormatYcgco444>{});
     case FormatId::kYcgco420:
       return fn(Ycgco420Output{});
     case FormatId::kYcgcoRe:
-      return fn(CoreFormat<FormatYcgcoRe444>{});
+      return fn(DirectOutput<FormatYcgcoRe444>{});
     case FormatId::kYcgcoRo:
-      return fn(CoreFormat<FormatYcgcoRo444>{});
+      return fn(DirectOutput<FormatYcgcoRo444>{});
   }
-  return fn(CoreFormat<FormatRgb565<>>{});  // unreachable: the switch covers every FormatId
+  return fn(DirectOutput<FormatRgb565<>>{});  // unreachable: the switch covers every FormatId
 }
 
 /// Call fn(std::integral_constant<int, S>{}) for S in 4..8 (callers validate the range;

@@ -1,4 +1,5 @@
-// Band buffers and frame assembly for frame_renderer.cpp.
+// Band storage and frame assembly for the tool's band loops (frame_renderer.cpp, the run
+// command's displays, bench).
 //
 // The core renders into band-sized colour and depth buffers (as on a microcontroller with
 // little RAM); an assembler collects each finished band into the whole frame's planes and
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "fxr/band_driver.hpp"
 #include "fxr/depth_buffer.hpp"
 #include "fxr/render_target.hpp"
 #include "fxr/ycgco420.hpp"
@@ -18,33 +20,43 @@
 
 namespace fxr::tools {
 
-/// Colour planes and a D16 buffer for `rows` rows of a `width`-pixel frame.
+/// Owns the colour planes and the D16 buffer of one band of `rows` rows of a `width`-pixel
+/// frame; buffers() lends them to the core's band driver (fxr::render_bands).
 template <class Format>
-class BandBuffers {
+class BandStorage {
  public:
-  BandBuffers(int32_t width, int32_t rows) : depth_(static_cast<std::size_t>(width) * rows) {
+  BandStorage(int32_t width, int32_t rows)
+      : rows_(rows), depth_(static_cast<std::size_t>(width) * rows) {
     for (int p = 0; p < Format::kPlanes; ++p) {
       stride_[p] = Format::row_bytes(width, p);
       plane_[p].assign(static_cast<std::size_t>(stride_[p]) * static_cast<std::size_t>(rows), 0);
     }
   }
 
-  /// The render target for frame rows [y0, y0 + rows) (rows <= the buffers' rows).
-  RenderTarget<Format, DepthD16> target(int32_t width, int32_t height, int32_t y0, int32_t rows) {
-    RenderTarget<Format, DepthD16> t;
-    t.frame_width = width;
-    t.frame_height = height;
-    t.band_y0 = y0;
-    t.band_rows = rows;
+  /// The band buffers over this storage, valid while it lives.
+  BandBuffers<Format, DepthD16> buffers() {
+    BandBuffers<Format, DepthD16> b;
     for (int p = 0; p < Format::kPlanes; ++p) {
-      t.plane[p] = plane_[p].data();
-      t.plane_stride[p] = stride_[p];
+      b.plane[p] = plane_[p].data();
+      b.plane_stride[p] = stride_[p];
     }
-    t.depth = depth_.data();
-    return t;
+    b.depth = depth_.data();
+    b.band_rows = rows_;
+    return b;
   }
 
+  /// Bytes of one band's colour planes and of its depth buffer.
+  std::size_t colour_bytes() const {
+    std::size_t n = 0;
+    for (int p = 0; p < Format::kPlanes; ++p) {
+      n += plane_[p].size();
+    }
+    return n;
+  }
+  std::size_t depth_bytes() const { return sizeof(uint16_t) * depth_.size(); }
+
  private:
+  int32_t rows_;
   std::vector<uint8_t> plane_[3];
   uint32_t stride_[3] = {0, 0, 0};
   std::vector<uint16_t> depth_;
@@ -168,7 +180,7 @@ template <class Tag>
 struct OutputTraits;
 
 template <class F>
-struct OutputTraits<CoreFormat<F>> {
+struct OutputTraits<DirectOutput<F>> {
   using RasterFormat = F;
   using Assembler = PlanarAssembler<F>;
 };

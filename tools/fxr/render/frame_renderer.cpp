@@ -54,7 +54,7 @@ class TriangleListDrawer {
       : request_(request), outcomes_(request.vertex_count / 3) {}
 
   template <class Format>
-  void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
+  void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
     clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
     const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
     const RasterVertex* v = request_.vertices;
@@ -73,44 +73,32 @@ class TriangleListDrawer {
   FrameOutcomes outcomes_;
 };
 
-/// Draws a prepared scene frame into each band (the scene clears to its background).
-class SceneDrawer {
- public:
-  explicit SceneDrawer(scene::SceneRenderer& renderer) : renderer_(renderer) {}
-
-  template <class Format>
-  void draw(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
-    renderer_.draw_band(target, stats);
-  }
-
-  void finish(RasterStats* /*stats*/) const {}
-
- private:
-  scene::SceneRenderer& renderer_;
-};
-
-/// The frame in bands of `band_height` rows (<= 0: whole), each drawn by `drawer`, then
-/// assembled and decoded.
-template <class Tag, class Drawer>
-void render_bands(int32_t width, int32_t height, int32_t band_height, Drawer& drawer,
-                  RenderedFrame* out) {
+/// The frame in bands of `band_height` rows (<= 0: whole) through the core's band driver,
+/// each band drawn by `scene` (a scene view: draw_band(target, stats)), then assembled and
+/// decoded. False when the band buffers make no valid target (a size the checks let by).
+template <class Tag, class Scene>
+bool render_banded_frame(int32_t width, int32_t height, int32_t band_height, Scene& scene,
+                         RenderedFrame* out) {
   using Traits = OutputTraits<Tag>;
   using Format = typename Traits::RasterFormat;
   const int32_t band_rows = band_height <= 0 ? height : std::min(band_height, height);
-  BandBuffers<Format> band(width, band_rows);
+  BandStorage<Format> band(width, band_rows);
   typename Traits::Assembler frame(width, height);
   out->depth = host_sim::Image::make(width, height, 1, 16);
   out->stats = RasterStats{};
-  for (int32_t y0 = 0; y0 < height; y0 += band_rows) {
-    const int32_t rows = std::min(band_rows, height - y0);
-    const RenderTarget<Format, DepthD16> target = band.target(width, height, y0, rows);
-    drawer.draw(target, &out->stats);
+  auto take = [&](const RenderTarget<Format, DepthD16>& target) {
     frame.take_band(target);
     copy_depth(target, &out->depth);
+    return true;
+  };
+  if (!render_bands(width, height, band.buffers(), scene, take, &out->stats)) {
+    return false;
   }
-  drawer.finish(&out->stats);
   frame.finish(out);
+  return true;
 }
+
+const char* const kNoTarget = "the band buffers make no valid render target";
 
 Status check_size(int32_t width, int32_t height) {
   if (width < 1 || width > kMaxFrameSide || height < 1 || height > kMaxFrameSide) {
@@ -133,13 +121,18 @@ Status render_frame(const RenderRequest& request, RenderedFrame* out) {
   if (request.vertices == nullptr && request.vertex_count != 0) {
     return Status::error("no vertices");
   }
-  dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
-    dispatch_format(request.format, request.dither, [&](auto tag) {
+  const bool drawn = dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
+    return dispatch_format(request.format, request.dither, [&](auto tag) {
       TriangleListDrawer<decltype(s)::value> drawer(request);
-      render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
+      if (!render_banded_frame<decltype(tag)>(request.width, request.height, request.band_height,
+                                              drawer, out)) {
+        return false;
+      }
+      drawer.finish(&out->stats);
+      return true;
     });
   });
-  return Status();
+  return drawn ? Status() : Status::error(kNoTarget);
 }
 
 Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out) {
@@ -147,11 +140,11 @@ Status render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out)
   if (!size.ok() || request.renderer == nullptr) {
     return size.ok() ? Status::error("no scene") : size;
   }
-  dispatch_format(request.format, request.dither, [&](auto tag) {
-    SceneDrawer drawer(*request.renderer);
-    render_bands<decltype(tag)>(request.width, request.height, request.band_height, drawer, out);
+  const bool drawn = dispatch_format(request.format, request.dither, [&](auto tag) {
+    return render_banded_frame<decltype(tag)>(request.width, request.height, request.band_height,
+                                              *request.renderer, out);
   });
-  return Status();
+  return drawn ? Status() : Status::error(kNoTarget);
 }
 
 }  // namespace fxr::tools
