@@ -23,9 +23,14 @@ add_library(fxr_cli STATIC
   fxr/render/frame_renderer.cpp
   fxr/render/scene_source.cpp
   fxr/render/reference_frames.cpp
+  fxr/render/frame_source.cpp
+  fxr/displays/panel_names.cpp
+  fxr/displays/file_display.cpp
   fxr/displays/simulated_panel.cpp
+  fxr/displays/device_display.cpp
   fxr/commands/raster_command.cpp
   fxr/commands/run_command.cpp
+  fxr/commands/run_recording.cpp
   fxr/commands/render_command.cpp
   fxr/commands/convert_command.cpp
   fxr/commands/compare_command.cpp
@@ -34,16 +39,19 @@ add_library(fxr_cli STATIC
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
 target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display fxr_compare)
-# Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb).
+# Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb); without
+# it, a stand-in whose error says what to install.
 if(TARGET fxr_hal_linux)
   target_sources(fxr_cli PRIVATE fxr/displays/spidev_panel.cpp)
-  target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_SPI_PANELS=1)
   target_link_libraries(fxr_cli PUBLIC fxr_hal_linux)
+else()
+  target_sources(fxr_cli PRIVATE fxr/displays/spidev_panel_unavailable.cpp)
 endif()
 if(TARGET fxr_gud_client)
   target_sources(fxr_cli PRIVATE fxr/displays/gud_display.cpp)
-  target_compile_definitions(fxr_cli PRIVATE FXR_HAVE_GUD=1)
   target_link_libraries(fxr_cli PUBLIC fxr_gud_client)
+else()
+  target_sources(fxr_cli PRIVATE fxr/displays/gud_display_unavailable.cpp)
 endif()
 
 add_executable(fxr fxr/main.cpp)

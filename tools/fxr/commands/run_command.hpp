@@ -1,17 +1,22 @@
 // `fxr run`: the main job. Renders a scene (default: the built-in demo, an animated lit mesh)
-// frame after frame to a display (run_display.hpp): by default the simulated ST7789 240x240 -
-// the real panel driver talking over a simulated SPI link to an emulation of the controller -,
-// `file`, which renders straight into images, a real SPI panel (`--spi /dev/spidevB.C` with
-// the D/C, reset and backlight lines), or a GUD USB display (`gud`). For simulated panels and
-// files it writes what the glass shows as PNG frames and a Y4M video into the output folder;
-// it prints the frame rates and link figures. Display settings may come from a config file
-// (run_config.hpp); the command line overrides it.
+// frame after frame to a display (displays/run_display.hpp): by default the simulated ST7789
+// 240x240 - the real panel driver talking over a simulated SPI link to an emulation of the
+// controller -, `file`, which renders straight into images, a real SPI panel (`--spi
+// /dev/spidevB.C` with the D/C, reset and backlight lines), or a GUD USB display (`gud`). For
+// simulated panels and files it writes what the glass shows as PNG frames and a Y4M video
+// into the output folder (run_recording.hpp); it prints the frame rates and link figures.
+// Display settings may come from a config file (options/run_config.hpp); the command line
+// overrides it.
+//
+// The loop is one for every display: prepare the frame, render its bands through the core's
+// band driver (fxr::render_bands) into the display, present, and at the end report what the
+// display measured.
 //
 // On a simulated panel the bands stream: each band goes on the simulated link as soon as it is
-// drawn, into one of --band-buffers band buffers, and the band pipeline
-// (host_sim/panels/band_pipeline.hpp) times render and link as a firmware with DMA would
-// overlap them; render time comes from the --render-cost model, not from the host's clock, so
-// the printed render, link and display fps and bus busy share are exact and repeatable.
+// drawn, and the band pipeline (host_sim/panels/band_pipeline.hpp) times render and link as a
+// firmware with --band-buffers band buffers and DMA would overlap them; render time comes from
+// the --render-cost model, not from the host's clock, so the printed render, link and display
+// fps and bus busy share are exact and repeatable.
 //
 // A frame whose flush fails (EIO on the SPI bus, a GUD display unplugged) is reported, the
 // display recovers (GUD: waits for the device to come back) and the same frame goes out again,
@@ -24,6 +29,7 @@
 #include <ostream>
 #include <string>
 
+#include "commands/run_recording.hpp"
 #include "displays/run_display.hpp"
 #include "fxr/host_sim/panels/band_pipeline.hpp"
 #include "options/frame_size.hpp"
@@ -40,17 +46,18 @@ struct RunOptions {
   std::string out_dir = "fxr-out";
   bool full_frames = false;        ///< no damage tracking: every frame sent whole
   int band_height = 0;             ///< render and send in bands of N rows (0: whole)
-  std::optional<FrameSize> size;   ///< `file` display only (default 240x240)
-  std::optional<FormatId> format;  ///< `file` display only (default rgb565)
+  std::optional<FrameSize> size;   ///< `file` display only (default kDefaultFileSize)
+  std::optional<FormatId> format;  ///< `file` display only (default kDefaultFileFormat)
   bool dither = false;
   bool video = true;                 ///< also write video.y4m
   uint32_t band_buffers = 2;         ///< simulated panels: 2 overlaps render and send, 1 does not
-  host_sim::RenderCost render_cost;  ///< simulated panels: render time per band
+  host_sim::RenderCost render_cost;  ///< simulated panels: render time per band (its defaults)
   RunDisplayTuning tuning;
 };
 
-/// The display name used when neither the command line nor the config file gives one.
-inline constexpr const char* kDefaultRunDisplay = "st7789-240x240";
+/// The frame size and format of `--display file` when --size and --format are not given.
+inline constexpr FrameSize kDefaultFileSize{240, 240};
+inline constexpr FormatId kDefaultFileFormat = FormatId::kRgb565;
 
 /// Returns the process exit status: 0 on success, 1 on any error (reported on `err`).
 int run_main_job(const RunOptions& options, std::ostream& out, std::ostream& err, bool progress);
@@ -58,9 +65,6 @@ int run_main_job(const RunOptions& options, std::ostream& out, std::ostream& err
 /// "--render-cost PER_BAND,PER_PIXEL,PER_FRAGMENT" in nanoseconds, each 0..10000000; false
 /// with `error` naming the problem.
 bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error);
-
-/// "frame_007.png": at least three digits, more when the frame number needs them.
-std::string demo_frame_file_name(uint32_t frame);
 
 }  // namespace fxr::tools
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "displays/run_display.hpp"
+#include "displays/device_display.hpp"
 #include "fxr/hal/usb/gud_client.hpp"
 #include "fxr/hal/usb/gud_display.hpp"
 
@@ -19,7 +19,7 @@ std::string ids_text(const gud::GudDevice& d) {
   return text;
 }
 
-class GudRunDisplay final : public RunDisplay {
+class GudRunDisplay final : public DeviceRunDisplay {
  public:
   GudRunDisplay(const gud::GudSelector& selector, const RunDisplayTuning& tuning)
       : selector_(selector), tuning_(tuning) {}
@@ -39,9 +39,13 @@ class GudRunDisplay final : public RunDisplay {
     return Status();
   }
 
-  hal::Display& display() override { return *display_; }
+  std::string name() const override { return "GUD display " + ids_text(client_.device()); }
 
-  Status present() override {
+ protected:
+  hal::Display& display() override { return *display_; }
+  const hal::Display& display() const override { return *display_; }
+
+  Status flush() override {
     const hal::Status s = display_->flush();
     if (!s.ok()) {
       ++failed_;
@@ -74,8 +78,6 @@ class GudRunDisplay final : public RunDisplay {
     err << "fxr run: " << ids_text(client_.device()) << " is back; sending a whole frame\n";
     return Status();
   }
-
-  std::string name() const override { return "GUD display " + ids_text(client_.device()); }
 
   std::string summary_text() const override {
     const gud::GudDevice& d = client_.device();

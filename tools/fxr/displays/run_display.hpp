@@ -1,29 +1,41 @@
-// Where `fxr run` sends its frames: a simulated panel (driver + emulator, the glass is known),
-// a real SPI panel on spidev + libgpiod, or a GUD USB display. The run loop renders into
-// display(), calls present() once per frame and, when that fails, recover() before the next
-// frame (SPI: nothing to do, the next frame goes out whole; GUD: wait for the replug).
+// Where `fxr run` sends its frames, behind one interface:
+//   file       renders straight into images (--size, --format), no panel;
+//   simulated  a panel module (st7789-240x240, ...): the real panel driver over the simulated
+//              SPI link to an emulation of its controller, so the glass is known;
+//   spidev     a real SPI panel (--spi /dev/spidevB.C with libgpiod lines, hal/linux);
+//   GUD        a GUD USB display (--display gud, hal/usb).
+// The run loop is the same for all: begin_frame(); prepare the frame; render its bands
+// through the core's band driver in format(), each into take_band(); present(); and at the
+// end figures_text() for the report. Each display keeps its own time (host render and send
+// seconds, link figures, fps).
 #ifndef FXR_TOOLS_RUN_DISPLAY_HPP
 #define FXR_TOOLS_RUN_DISPLAY_HPP
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <ostream>
 #include <string>
-#include <vector>
 
-#include "fxr/hal/display.hpp"
 #include "fxr/host_sim/image.hpp"
+#include "fxr/host_sim/panels/band_pipeline.hpp"
 #include "fxr/host_sim/status.hpp"
+#include "options/frame_size.hpp"
 #include "options/run_config.hpp"
-
-namespace fxr::host_sim {
-class SimulatedDisplay;
-}
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 
 using host_sim::Status;
+
+/// A finished band in the display's format(): frame rows [y0, y0 + rows); plane p's row r
+/// starts at plane[p] + r * stride[p].
+struct Band {
+  int32_t y0 = 0;
+  int32_t rows = 0;
+  uint8_t* plane[3] = {nullptr, nullptr, nullptr};
+  uint32_t stride[3] = {0, 0, 0};
+  uint32_t fragments = 0;  ///< fragments drawn into this band
+};
 
 class RunDisplay {
  public:
@@ -32,20 +44,27 @@ class RunDisplay {
   RunDisplay& operator=(const RunDisplay&) = delete;
   virtual ~RunDisplay() = default;
 
-  virtual hal::Display& display() = 0;
-  /// Send what changed since the last present; the message names the device and the fix.
-  virtual Status present() = 0;
-  /// After a failed present(): make the next one possible (and whole). An error ends the run.
-  virtual Status recover(std::ostream& err) = 0;
-  /// What the glass shows (simulated panels only).
-  virtual std::optional<host_sim::Image> glass() const { return std::nullopt; }
-  /// The simulated display behind a simulated panel (null for real ones): the run streams
-  /// bands to it and times them on the band pipeline.
-  virtual host_sim::SimulatedDisplay* simulated() { return nullptr; }
-  /// "simulated st7789-240x240", "st7789-240x240 on /dev/spidev0.0", "GUD display 1d50:614d".
+  virtual int32_t width() const = 0;
+  virtual int32_t height() const = 0;
+  /// The format the bands are rendered in: a panel's wire format, --format for files.
+  virtual FormatId format() const = 0;
+  /// A frame starts, and its clock: preparing the frame counts as rendering it.
+  virtual void begin_frame() = 0;
+  /// A finished band (a panel: into its frame buffer; a simulated one sends it at once).
+  virtual Status take_band(const Band& band) = 0;
+  /// All bands are in: show the frame. A real display sends what changed; when that fails
+  /// it reports on `err`, recovers and sends the frame again, whole, and three failures in a
+  /// row are an error.
+  virtual Status present(std::ostream& err) = 0;
+  /// What the glass shows after present(); null for a real display, whose glass is out of
+  /// reach (then the run writes no images).
+  virtual const host_sim::Image* shown() const { return nullptr; }
+  /// "files", "simulated st7789-240x240", "st7789-240x240 on /dev/spidev0.0",
+  /// "GUD display 1d50:614d".
   virtual std::string name() const = 0;
-  /// One or more lines of link figures (bytes, transfers per frame), without a final newline.
-  virtual std::string summary_text() const = 0;
+  /// The report after its first line, each line ending in '\n': the host's render rate
+  /// (with the run's fragments per frame) and the display's own figures.
+  virtual std::string figures_text(uint32_t frames, uint64_t fragments_per_frame) const = 0;
 };
 
 /// Knobs the tests turn; the defaults are the command's.
@@ -55,13 +74,26 @@ struct RunDisplayTuning {
   bool coalesce_spi = true;  ///< SPI: join small transfers into bufsiz messages
 };
 
+/// How a simulated panel streams: each band goes on the link once drawn, and the band
+/// pipeline times render (from `render_cost`, not the host's clock) and link as a firmware
+/// with `band_buffers` band buffers and DMA would overlap them.
+struct BandStreaming {
+  uint32_t band_buffers = 2;
+  host_sim::RenderCost render_cost;
+};
+
 /// The full module name for `name`: "st7789" -> "st7789-240x240" (the first module of that
 /// driver), a full name stays. Empty when unknown.
 std::string resolve_panel_name(const std::string& name);
 
+/// Images of `size` in `format` (dithered when `dither`).
+Status make_file_display(FrameSize size, FormatId format, bool dither,
+                         std::unique_ptr<RunDisplay>* out);
+
 /// A simulated panel (no --spi): errors list the known names.
 Status make_simulated_display(const std::string& panel, const DisplaySettings& settings,
-                              bool full_frames, std::unique_ptr<RunDisplay>* out);
+                              bool full_frames, const BandStreaming& streaming,
+                              std::unique_ptr<RunDisplay>* out);
 
 /// A real panel on settings.spi (+ dc, reset, backlight lines). Errors name the device, line
 /// and fix. Unavailable (an error saying so) when built without libgpiod.

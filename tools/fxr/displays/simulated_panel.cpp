@@ -1,6 +1,12 @@
-#include "displays/run_display.hpp"
+// `fxr run --display <panel>` without --spi: the panel driver over the simulated SPI link to
+// an emulation of the controller (host_sim/panels). The bands stream: each goes on the link
+// as soon as it is drawn, and the band pipeline times render and link as a firmware with DMA
+// would overlap them, so the render, link and display fps it prints are exact and repeatable.
+#include <cstdio>
 
-#include "fxr/host_sim/panels/panel_catalog.hpp"
+#include "displays/host_timing.hpp"
+#include "displays/panel_band.hpp"
+#include "displays/run_display.hpp"
 #include "fxr/host_sim/panels/simulated_display.hpp"
 
 namespace fxr::tools {
@@ -13,48 +19,85 @@ hal::Rotation rotation_of(uint32_t degrees) {
                           : hal::Rotation::k0;
 }
 
+/// The band pipeline's figures: two lines, without a final newline.
+std::string pipeline_text(const host_sim::PipelineFigures& f, const host_sim::RenderCost& cost) {
+  const unsigned long long bands = f.frames == 0 ? 0 : f.bands / f.frames;
+  char buf[512];
+  const int n = std::snprintf(
+      buf, sizeof buf,
+      "  band pipeline: %u band buffer%s, %llu band%s/frame, render cost %llu ns/band + %llu "
+      "ns/pixel + %llu ns/fragment\n"
+      "  render %.2f fps, link %.2f fps, display %.2f fps, bus busy %.2f %%",
+      f.buffers, f.buffers == 1 ? "" : "s", bands, bands == 1 ? "" : "s",
+      static_cast<unsigned long long>(cost.per_band_ns),
+      static_cast<unsigned long long>(cost.per_pixel_ns),
+      static_cast<unsigned long long>(cost.per_fragment_ns), f.render_fps, f.link_fps,
+      f.display_fps, f.bus_busy_percent);
+  return n > 0 ? std::string(buf) : std::string();
+}
+
 class SimulatedRunDisplay final : public RunDisplay {
  public:
-  explicit SimulatedRunDisplay(std::unique_ptr<host_sim::SimulatedDisplay> sim)
-      : sim_(std::move(sim)) {}
-  hal::Display& display() override { return sim_->display(); }
-  Status present() override { return sim_->present(); }
-  Status recover(std::ostream&) override {
-    return Status::error("simulated " + sim_->config().panel + ": the emulator has no recovery");
+  SimulatedRunDisplay(std::unique_ptr<host_sim::SimulatedDisplay> sim,
+                      const BandStreaming& streaming)
+      : sim_(std::move(sim)), streaming_(streaming), pipeline_(streaming.band_buffers) {}
+
+  int32_t width() const override { return sim_->display().width(); }
+  int32_t height() const override { return sim_->display().height(); }
+  FormatId format() const override { return wire_format_id(sim_->display().pixel_format()); }
+  void begin_frame() override { clock_.start(); }
+
+  Status take_band(const Band& band) override {
+    Status s = write_band(sim_->display(), band);
+    render_seconds_ += clock_.lap();
+    if (!s.ok()) {
+      return s;
+    }
+    const uint64_t busy_before = sim_->link().counters().busy_ns;
+    s = sim_->present_rows(band.y0, band.rows);
+    const uint64_t link_ns = sim_->link().counters().busy_ns - busy_before;
+    const uint64_t pixels =
+        uint64_t{static_cast<uint32_t>(band.rows)} * static_cast<uint32_t>(width());
+    pipeline_.add_band(streaming_.render_cost.band_ns(pixels, band.fragments), link_ns);
+    clock_.lap();  // sending is not rendering
+    return s;
   }
-  std::optional<host_sim::Image> glass() const override { return sim_->glass(); }
-  host_sim::SimulatedDisplay* simulated() override { return sim_.get(); }
+
+  Status present(std::ostream&) override {
+    pipeline_.end_frame();
+    glass_ = sim_->glass();
+    render_seconds_ += clock_.lap();
+    return Status();
+  }
+
+  const host_sim::Image* shown() const override { return &glass_; }
   std::string name() const override { return "simulated " + sim_->config().panel; }
-  std::string summary_text() const override { return "link " + sim_->summary_text(); }
+
+  std::string figures_text(uint32_t frames, uint64_t fragments_per_frame) const override {
+    return rendered_text(frames, render_seconds_, fragments_per_frame) + "\n  link " +
+           sim_->summary_text() + "\n" +
+           pipeline_text(pipeline_.figures(), streaming_.render_cost) + "\n";
+  }
 
  private:
   std::unique_ptr<host_sim::SimulatedDisplay> sim_;
+  BandStreaming streaming_;
+  host_sim::BandPipeline pipeline_;
+  host_sim::Image glass_;
+  Stopwatch clock_;
+  double render_seconds_ = 0;
 };
 
 }  // namespace
 
-std::string resolve_panel_name(const std::string& name) {
-  const std::vector<std::string> names = host_sim::panel_driver_names();
-  for (const std::string& n : names) {
-    if (n == name) {
-      return n;
-    }
-  }
-  for (const std::string& n : names) {  // a driver name: its first (most common) module
-    if (n.size() > name.size() && n.compare(0, name.size(), name) == 0 && n[name.size()] == '-') {
-      return n;
-    }
-  }
-  return std::string();
-}
-
 Status make_simulated_display(const std::string& panel, const DisplaySettings& settings,
-                              bool full_frames, std::unique_ptr<RunDisplay>* out) {
+                              bool full_frames, const BandStreaming& streaming,
+                              std::unique_ptr<RunDisplay>* out) {
   host_sim::SimulatedDisplayConfig config;
   const std::string resolved = resolve_panel_name(panel);
   config.panel = resolved.empty() ? panel : resolved;  // unknown: create() lists the names
-  config.sck_hz = settings.speed_hz.value_or(62'500'000);
-  config.rotation = rotation_of(settings.rotate.value_or(0));
+  config.sck_hz = settings.speed_hz.value_or(hal::kDefaultSpiClockHz);
+  config.rotation = rotation_of(settings.rotate.value_or(kDefaultRotation));
   config.damage_tracking = !full_frames;
   std::unique_ptr<host_sim::SimulatedDisplay> sim;
   Status s = host_sim::SimulatedDisplay::create(config, &sim);
@@ -65,26 +108,8 @@ Status make_simulated_display(const std::string& panel, const DisplaySettings& s
   if (!s.ok()) {
     return s;
   }
-  *out = std::make_unique<SimulatedRunDisplay>(std::move(sim));
+  *out = std::make_unique<SimulatedRunDisplay>(std::move(sim), streaming);
   return Status();
 }
-
-#ifndef FXR_HAVE_SPI_PANELS
-Status make_spi_panel_display(const std::string&, const DisplaySettings& settings, bool,
-                              const RunDisplayTuning&, std::unique_ptr<RunDisplay>*) {
-  return Status::error("fxr run: --spi " + settings.spi.value_or("") +
-                       ": this fxr was built without libgpiod (apt-get install libgpiod-dev "
-                       "and rebuild) - no real SPI panels");
-}
-#endif
-
-#ifndef FXR_HAVE_GUD
-Status make_gud_display(const DisplaySettings&, const RunDisplayTuning&,
-                        std::unique_ptr<RunDisplay>*) {
-  return Status::error(
-      "fxr run: --display gud: this fxr was built without libusb-1.0 and liblz4 "
-      "(apt-get install libusb-1.0-0-dev liblz4-dev and rebuild)");
-}
-#endif
 
 }  // namespace fxr::tools

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "displays/run_display.hpp"
+#include "displays/device_display.hpp"
 #include "fxr/hal/damage_tracking_display.hpp"
 #include "fxr/hal/dc_pin_bus.hpp"
 #include "fxr/hal/linux/gpiod_pins.hpp"
@@ -22,13 +22,11 @@ namespace {
 
 namespace lb = hal::linux_backend;
 
-constexpr uint32_t kDefaultSpeedHz = 32'000'000;  // what most wirings manage; --speed for more
-
 hal::Rotation rotation_of(uint32_t degrees) {
   return static_cast<hal::Rotation>((degrees / 90u) & 3u);
 }
 
-class SpiPanelRunDisplay final : public RunDisplay {
+class SpiPanelRunDisplay final : public DeviceRunDisplay {
  public:
   Status open(const std::string& panel, const DisplaySettings& s, bool full_frames, bool coalesce) {
     panel_ = panel;
@@ -56,8 +54,8 @@ class SpiPanelRunDisplay final : public RunDisplay {
     }
     lb::SpidevConfig spi;
     spi.path = *s.spi;
-    spi.mode = static_cast<uint8_t>(s.spi_mode.value_or(0));
-    spi.speed_hz = s.speed_hz.value_or(kDefaultSpeedHz);
+    spi.mode = static_cast<uint8_t>(s.spi_mode.value_or(kDefaultSpiMode));
+    spi.speed_hz = s.speed_hz.value_or(hal::kDefaultSpiClockHz);
     if (!spi_.open(spi).ok()) {
       return Status::error("fxr run: " + spi_.last_error());
     }
@@ -72,7 +70,7 @@ class SpiPanelRunDisplay final : public RunDisplay {
     bus_ = std::make_unique<hal::DcPinBus>(spi_, *ordered_pins_);
     hal::PanelOptions options;
     static_cast<void>(host_sim::default_panel_options(panel, &options));
-    options.rotation = rotation_of(s.rotate.value_or(0));
+    options.rotation = rotation_of(s.rotate.value_or(kDefaultRotation));
     options.backlight_active_low = s.backlight_active_low.value_or(false);
     driver_ = host_sim::make_panel_driver(
         panel, hal::PanelIo{bus_.get(), ordered_pins_.get(), ordered_clock_.get()}, &options);
@@ -99,9 +97,13 @@ class SpiPanelRunDisplay final : public RunDisplay {
     return Status();
   }
 
-  hal::Display& display() override { return *display_; }
+  std::string name() const override { return panel_ + " on " + spi_.config().path; }
 
-  Status present() override {
+ protected:
+  hal::Display& display() override { return *display_; }
+  const hal::Display& display() const override { return *display_; }
+
+  Status flush() override {
     spi_.clear_error();
     pins_.clear_error();
     const uint64_t ioctls = spi_.transfers();
@@ -131,8 +133,6 @@ class SpiPanelRunDisplay final : public RunDisplay {
 
   // The next flush is already a whole frame (ResyncDisplay); nothing else to repair.
   Status recover(std::ostream&) override { return Status(); }
-
-  std::string name() const override { return panel_ + " on " + spi_.config().path; }
 
   std::string summary_text() const override {
     const hal::Panel& p = driver_->panel();

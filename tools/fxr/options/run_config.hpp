@@ -32,6 +32,12 @@ struct DisplaySettings {
   std::optional<std::string> usb;  ///< "VID:PID" (hex) or "BUS/ADDRESS" (decimal)
 };
 
+/// What a setting is when neither the command line nor the config file gives it (the SPI
+/// clock: hal::kDefaultSpiClockHz).
+inline constexpr const char* kDefaultRunDisplay = "st7789-240x240";
+inline constexpr uint32_t kDefaultSpiMode = 0;
+inline constexpr uint32_t kDefaultRotation = 0;
+
 /// The keys a config file (and the matching --options) may hold, in documentation order.
 const std::vector<std::string>& display_setting_keys();
 

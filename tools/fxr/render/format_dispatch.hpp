@@ -11,6 +11,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "fxr/hal/pixel_format.hpp"
 #include "fxr/pixel_formats.hpp"
 
 namespace fxr::tools {
@@ -57,6 +58,14 @@ inline const FormatInfo& format_info(FormatId id) {
     }
   }
   return kFormats[0];  // unreachable: every FormatId has a row
+}
+
+/// The format a panel takes on the wire as a FormatId: dispatch_format() of it without
+/// dither gives hal::core_format_t of the same wire format.
+constexpr FormatId wire_format_id(hal::PixelFormat f) {
+  return f == hal::PixelFormat::kRgb565   ? FormatId::kRgb565Be
+         : f == hal::PixelFormat::kRgb666 ? FormatId::kRgb666
+                                          : FormatId::kGray4;
 }
 
 /// Look up a format by its command-line name.

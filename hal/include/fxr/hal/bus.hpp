@@ -17,6 +17,10 @@
 
 namespace fxr::hal {
 
+/// The SPI clock of a panel link when none is given (spidev, the simulated link, `fxr run
+/// --speed`): 62.5 MHz.
+inline constexpr uint32_t kDefaultSpiClockHz = 62'500'000;
+
 /// Level of the D/C line while bytes are sent.
 enum class DcLevel : uint8_t { kCommand = 0, kData = 1 };
 

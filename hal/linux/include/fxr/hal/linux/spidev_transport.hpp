@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "fxr/hal/bus.hpp"
 #include "fxr/hal/dc_pin_bus.hpp"
 
 namespace fxr::hal::linux_backend {
@@ -39,7 +40,7 @@ struct SpidevConfig {
   std::string path = "/dev/spidev0.0";
   uint8_t mode = 0;           ///< SPI_MODE_0..3 (CPHA 0x01, CPOL 0x02); ST7789 boards often want 3
   uint8_t bits_per_word = 8;  ///< 8: RGB565 bytes go out high byte first
-  uint32_t speed_hz = 32'000'000;  ///< default speed of every transfer; must be > 0
+  uint32_t speed_hz = kDefaultSpiClockHz;  ///< default speed of every transfer; must be > 0
   size_t bufsiz = 0;  ///< largest transfer; 0 = read kSpidevBufsizPath (4096 if absent)
 };
 

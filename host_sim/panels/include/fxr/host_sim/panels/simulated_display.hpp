@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fxr/hal/bus.hpp"
 #include "fxr/hal/damage_tracking_display.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/panels/panel_catalog.hpp"
@@ -28,7 +29,7 @@ namespace fxr::host_sim {
 
 struct SimulatedDisplayConfig {
   std::string panel = "st7789-240x240";
-  uint64_t sck_hz = 62'500'000;
+  uint64_t sck_hz = hal::kDefaultSpiClockHz;
   size_t max_transfer_bytes = 4096;  ///< spidev's default bufsiz
   hal::Rotation rotation = hal::Rotation::k0;
   bool damage_tracking = true;  ///< false: every frame is sent whole

@@ -1,0 +1,95 @@
+#include "commands/run_recording.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include "commands/output_files.hpp"
+#include "commands/render_command.hpp"
+#include "fxr/host_sim/image_file.hpp"
+#include "fxr/ycgco420.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// Y4M frame (YCgCo 4:2:0) of an RGB888 or grey image, through the core's encoder.
+std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
+  const int32_t w = img.width;
+  const int32_t h = img.height;
+  const int32_t cw = (w + 1) / 2;
+  const int32_t ch = (h + 1) / 2;
+  std::vector<uint8_t> planes(static_cast<size_t>(w) * h + 2u * static_cast<size_t>(cw) * ch);
+  std::vector<uint8_t> pending(3 * static_cast<size_t>(w));
+  std::vector<uint8_t> row(3 * static_cast<size_t>(w));
+  uint8_t* y = planes.data();
+  uint8_t* cg = y + static_cast<size_t>(w) * h;
+  uint8_t* co = cg + static_cast<size_t>(cw) * ch;
+  Ycgco420Encoder enc(
+      Ycgco420Planes{y, cg, co, static_cast<uint32_t>(w), static_cast<uint32_t>(cw)}, w, h,
+      pending.data());
+  for (int32_t j = 0; j < h; ++j) {
+    for (int32_t i = 0; i < w; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        row[3 * static_cast<size_t>(i) + c] =
+            static_cast<uint8_t>(img.sample(i, j, img.channels == 3 ? c : 0));
+      }
+    }
+    static_cast<void>(enc.push_row(j, row.data()));
+  }
+  return planes;
+}
+
+}  // namespace
+
+std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("frame.png", frame); }
+
+RunRecording::RunRecording(const std::string& out_dir, bool video)
+    : dir_(out_dir),
+      prefix_(!out_dir.empty() && out_dir.back() == '/' ? out_dir : out_dir + "/"),
+      video_wanted_(video) {}
+
+host_sim::Status RunRecording::open() const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) {
+    return host_sim::Status::error(dir_ + ": cannot create the directory: " + ec.message());
+  }
+  return host_sim::Status();
+}
+
+host_sim::Status RunRecording::add(host_sim::Image frame) {
+  if (video_wanted_) {
+    if (!video_) {
+      video_ = std::make_unique<host_sim::Y4mVideo>(frame.width, frame.height,
+                                                    host_sim::Y4mChroma::k420, 25);
+    }
+    host_sim::Status s = video_->add_frame(ycgco420_planes(frame));
+    if (!s.ok()) {
+      return s;
+    }
+  }
+  frames_.push_back(std::move(frame));
+  return host_sim::Status();
+}
+
+host_sim::Status RunRecording::write() const {
+  OutputFiles outputs;
+  for (uint32_t i = 0; i < frames_.size(); ++i) {
+    outputs.expect(prefix_ + demo_frame_file_name(i));
+  }
+  if (video_) {
+    outputs.expect(prefix_ + "video.y4m");
+  }
+  host_sim::Status s = outputs.check_writable();
+  for (uint32_t i = 0; s.ok() && i < frames_.size(); ++i) {
+    s = host_sim::write_image(prefix_ + demo_frame_file_name(i), frames_[i]);
+  }
+  if (s.ok() && video_) {
+    s = video_->write(prefix_ + "video.y4m");
+  }
+  if (!s.ok()) {
+    outputs.remove_created();
+  }
+  return s;
+}
+
+}  // namespace fxr::tools

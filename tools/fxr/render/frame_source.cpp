@@ -1,0 +1,39 @@
+#include "render/frame_source.hpp"
+
+#include "render/scene_source.hpp"
+
+namespace fxr::tools {
+
+host_sim::Status FrameSource::load(const std::string& name, int32_t width, int32_t height) {
+  width_ = width;
+  height_ = height;
+  if (name == "pinwheel") {
+    return host_sim::Status();
+  }
+  scene::Scene desc;
+  host_sim::Status s = load_scene_by_name(name, &desc);
+  if (!s.ok()) {
+    return s;
+  }
+  desc.width = width;
+  desc.height = height;
+  std::string error;
+  fixed_ = std::make_unique<scene::FixedScene>();
+  if (!fixed_->load(desc, &error)) {
+    return host_sim::Status::error(name + ": " + error);
+  }
+  renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_);
+  return host_sim::Status();
+}
+
+void FrameSource::prepare(uint32_t frame) {
+  if (renderer_) {
+    renderer_->prepare(frame);
+    return;
+  }
+  vertices_.resize(app::kDemoMaxVertices);
+  count_ = app::demo_frame(frame, width_, height_, vertices_.data(),
+                           static_cast<uint32_t>(vertices_.size()));
+}
+
+}  // namespace fxr::tools
