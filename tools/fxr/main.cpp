@@ -14,6 +14,7 @@
 #include "commands/raster_command.hpp"
 #include "commands/render_command.hpp"
 #include "commands/run_command.hpp"
+#include "fxr/hal/bus.hpp"
 #include "fxr_tools/version.hpp"
 #include "options/frame_size.hpp"
 #include "render/format_dispatch.hpp"
@@ -54,9 +55,20 @@ std::string format_list() {
 
 /// Option texts that main() converts once CLI11 has validated them.
 struct RawOptions {
-  std::string size = "240x240";
-  std::string format = "rgb565";
+  std::string size;
+  std::string format = fxr::tools::format_info(fxr::tools::kDefaultFileFormat).name;
 };
+
+std::string frame_size_text(FrameSize size) {
+  return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+/// flat | gouraud | phong (validated by CLI11's IsMember).
+fxr::ShadeModel shade_model_of(const std::string& text) {
+  return text == "flat"    ? fxr::ShadeModel::kFlat
+         : text == "phong" ? fxr::ShadeModel::kPhong
+                           : fxr::ShadeModel::kGouraud;
+}
 
 void add_format_options(CLI::App* cmd, RawOptions* raw, bool* dither) {
   cmd->add_option("--format", raw->format, "Output pixel format (see the list below)")
@@ -131,19 +143,23 @@ void add_display_options(CLI::App* cmd, RunRaw* raw) {
   struct Opt {
     const char* key;
     const char* type;
-    const char* help;
+    std::string help;
   };
   const Opt opts[] = {
       {"display", "NAME",
        "Panel (st7789, st7789-240x240, ili9341, st7735r, st7735s-80x160, gc9a01, ssd1351, "
-       "ili9488, ssd0323, ...), gud, or file. Default: simulated st7789-240x240"},
+       "ili9488, ssd0323, ...), gud, or file. Default: simulated " +
+           std::string(fxr::tools::kDefaultRunDisplay)},
       {"spi", "DEV", "A real panel on this spidev node (/dev/spidev0.0); without it: simulated"},
       {"dc", "CHIP:LINE", "D/C line of a real panel (gpiochip0:24)"},
       {"reset", "CHIP:LINE", "Reset line (gpiochip0:25); none: software reset"},
       {"backlight", "CHIP:LINE", "Backlight line (gpiochip0:18)"},
       {"cs", "CHIP:LINE", "Chip select as a GPIO (only if the SPI controller does not drive it)"},
-      {"spi-mode", "0..3", "SPI mode (default 0; CS-less ST7789 modules need 3)"},
-      {"speed", "HZ", "SPI clock in Hz (default 32000000 real, 62500000 simulated)"},
+      {"spi-mode", "0..3",
+       "SPI mode (default " + std::to_string(fxr::tools::kDefaultSpiMode) +
+           "; CS-less ST7789 modules need 3)"},
+      {"speed", "HZ",
+       "SPI clock in Hz (default " + std::to_string(fxr::hal::kDefaultSpiClockHz) + ")"},
       {"rotate", "DEG", "Panel rotation: 0, 90, 180 or 270"},
       {"usb", "VID:PID|BUS/ADDR", "Which GUD display (--display gud): 1d50:614d or 1/5"},
   };
@@ -160,6 +176,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
   CLI::App* cmd = app.add_subcommand(
       "run", "The main job: render a scene to a display (default: simulated ST7789 240x240)");
   add_display_options(cmd, raw);
+  const fxr::host_sim::RenderCost default_cost;
   cmd->add_option("--config", o->config_file,
                   "Display settings file: 'key = value' lines with the option names above "
                   "(command-line options win)")
@@ -190,7 +207,10 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->capture_default_str();
   cmd->add_option("--render-cost", raw->render_cost,
                   "Simulated panels: render time model in ns, per band, per pixel, per fragment "
-                  "(default 20000,10,100)")
+                  "(default " +
+                      std::to_string(default_cost.per_band_ns) + "," +
+                      std::to_string(default_cost.per_pixel_ns) + "," +
+                      std::to_string(default_cost.per_fragment_ns) + ")")
       ->check(CLI::Validator(
           [](std::string& text) {
             fxr::host_sim::RenderCost cost;
@@ -199,7 +219,9 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
           },
           "", "render-cost"))
       ->type_name("B,P,F");
-  cmd->add_option("--size", raw->size, "Frame size for --display file (default 240x240)")
+  cmd->add_option("--size", raw->size,
+                  "Frame size for --display file (default " +
+                      frame_size_text(fxr::tools::kDefaultFileSize) + ")")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
   add_format_options(cmd, &raw->base, &o->dither);
@@ -283,9 +305,7 @@ void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptio
     o->size = size;
   }
   if (!raw.shading.empty()) {
-    o->shading = raw.shading == "flat"    ? fxr::ShadeModel::kFlat
-                 : raw.shading == "phong" ? fxr::ShadeModel::kPhong
-                                          : fxr::ShadeModel::kGouraud;
+    o->shading = shade_model_of(raw.shading);
   }
   if (cmd->count("--format") > 0) {
     FormatId format{};
@@ -337,7 +357,13 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   return cmd;
 }
 
-CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o) {
+struct BenchRaw {
+  std::string size;
+  std::string shading;
+  std::string format = fxr::tools::format_info(fxr::tools::BenchOptions{}.format).name;
+};
+
+CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Render a scene N times into memory only and print counts (for callgrind)");
   cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, demo) or a .json file")
@@ -347,13 +373,13 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o) {
       ->type_name("N")
       ->capture_default_str();
   cmd->add_option("--first-frame", o->first_frame, "Animation frame to start at")->type_name("K");
-  cmd->add_option("--size", o->size, "Override the scene's frame size")
+  cmd->add_option("--size", raw->size, "Override the scene's frame size")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
-  cmd->add_option("--shading", o->shading, "Override the scene's shading model")
+  cmd->add_option("--shading", raw->shading, "Override the scene's shading model")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
       ->type_name("flat|gouraud|phong");
-  cmd->add_option("--format", o->format, "Pixel format of the band buffers")
+  cmd->add_option("--format", raw->format, "Pixel format of the band buffers")
       ->check(CLI::IsMember(format_names()).description(""))
       ->type_name("F")
       ->capture_default_str();
@@ -367,6 +393,18 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o) {
                 "(bands of 8 rows unless --band-height)");
   cmd->add_flag("--hash", o->hash, "Print a hash of every band's bytes (costs instructions)");
   return cmd;
+}
+
+void convert_bench(const BenchRaw& raw, fxr::tools::BenchOptions* o) {
+  if (!raw.size.empty()) {
+    FrameSize size;
+    static_cast<void>(fxr::tools::parse_frame_size(raw.size, &size));
+    o->size = size;
+  }
+  if (!raw.shading.empty()) {
+    o->shading = shade_model_of(raw.shading);
+  }
+  static_cast<void>(fxr::tools::parse_format(raw.format, &o->format));
 }
 
 /// Both texts were validated by CLI11, so these conversions cannot fail.
@@ -393,7 +431,8 @@ int run_cli(int argc, char** argv) {
   fxr::tools::CompareOptions compare_options;
   CLI::App* compare_cmd = add_compare(app, &compare_options);
   fxr::tools::BenchOptions bench_options;
-  CLI::App* bench_cmd = add_bench(app, &bench_options);
+  BenchRaw bench_raw;
+  CLI::App* bench_cmd = add_bench(app, &bench_options, &bench_raw);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -415,6 +454,7 @@ int run_cli(int argc, char** argv) {
     return fxr::tools::run_compare(compare_options, std::cout, std::cerr);
   }
   if (bench_cmd->parsed()) {
+    convert_bench(bench_raw, &bench_options);
     return fxr::tools::run_bench(bench_options, std::cout, std::cerr);
   }
   if (convert_cmd->parsed()) {

@@ -62,30 +62,17 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (o.frames == 0) {
     return fail("--frames must be at least 1");
   }
-  FormatId format{};
-  if (!parse_format(o.format, &format)) {
-    return fail("unknown format '" + o.format + "'");
-  }
   scene::Scene desc;
   const Status loaded = load_scene_by_name(o.scene, &desc);
   if (!loaded.ok()) {
     return fail(loaded.message());
   }
-  if (!o.size.empty()) {
-    FrameSize size;
-    if (!parse_frame_size(o.size, &size)) {
-      return fail("expected --size WxH with each side 1..2048, got '" + o.size + "'");
-    }
-    desc.width = size.width;
-    desc.height = size.height;
+  if (o.size) {
+    desc.width = o.size->width;
+    desc.height = o.size->height;
   }
-  if (!o.shading.empty()) {
-    if (o.shading != "flat" && o.shading != "gouraud" && o.shading != "phong") {
-      return fail("--shading must be flat, gouraud or phong, got '" + o.shading + "'");
-    }
-    desc.shading = o.shading == "flat"    ? ShadeModel::kFlat
-                   : o.shading == "phong" ? ShadeModel::kPhong
-                                          : ShadeModel::kGouraud;
+  if (o.shading) {
+    desc.shading = *o.shading;
   }
   desc.perspective_correct = desc.perspective_correct || o.perspective_correct;
   if (o.band_height < 0) {
@@ -109,7 +96,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     if (renderer.vertex_count() > 65535) {
       return fail("--compact: the scene has more than 65535 vertices in all");
     }
-    dispatch_format(format, o.dither, [&](auto tag) {
+    dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
       bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
     });
@@ -118,7 +105,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     cache_misses = renderer.cache_misses();  // of the last frame
   } else {
     scene::SceneRenderer renderer(fixed);
-    dispatch_format(format, o.dither, [&](auto tag) {
+    dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
       bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
     });
@@ -137,7 +124,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   const RasterStats& s = counts.stats;
   out << "scene " << desc.name << "\n"
       << "size " << desc.width << "x" << desc.height << "\n"
-      << "format " << o.format << (o.dither ? " dithered" : "") << " depth D16\n"
+      << "format " << format_info(o.format).name << (o.dither ? " dithered" : "") << " depth D16\n"
       << "renderer " << (o.compact ? "compact" : "full") << "\n"
       << "band_rows " << band_rows << "\n"
       << "frames " << o.frames << "\n"

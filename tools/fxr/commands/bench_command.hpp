@@ -4,8 +4,13 @@
 #define FXR_TOOLS_BENCH_COMMAND_HPP
 
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
+
+#include "fxr/raster_types.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
 
 namespace fxr::tools {
 
@@ -13,9 +18,9 @@ struct BenchOptions {
   std::string scene;  ///< a built-in scene's name or a scene file (.json)
   uint32_t frames = 1;
   uint32_t first_frame = 0;
-  std::string size;               ///< "WxH" overrides the scene's; empty: the scene's
-  std::string shading;            ///< flat | gouraud | phong; empty: the scene's
-  std::string format = "rgb565";  ///< a name of kFormats
+  std::optional<FrameSize> size;      ///< overrides the scene's
+  std::optional<ShadeModel> shading;  ///< overrides the scene's
+  FormatId format = FormatId::kRgb565;
   bool dither = false;
   bool perspective_correct = false;
   int band_height = 0;   ///< rows per band; 0: the whole frame in one band
