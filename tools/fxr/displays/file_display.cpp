@@ -15,6 +15,8 @@ class FrameAssembly {
   FrameAssembly() = default;
   FrameAssembly(const FrameAssembly&) = delete;
   FrameAssembly& operator=(const FrameAssembly&) = delete;
+  FrameAssembly(FrameAssembly&&) = delete;
+  FrameAssembly& operator=(FrameAssembly&&) = delete;
   virtual ~FrameAssembly() = default;
   /// A new frame: nothing of the last one is kept (the 4:2:0 encoder starts afresh).
   virtual void begin() = 0;
@@ -76,7 +78,7 @@ class FileRunDisplay final : public RunDisplay {
     assembly_->take_band(band);
     return Status();
   }
-  Status present(std::ostream&) override {
+  Status present(std::ostream& /*err*/) override {
     shown_ = assembly_->finish();
     render_seconds_ += clock_.lap();
     return Status();

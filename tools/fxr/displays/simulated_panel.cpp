@@ -63,7 +63,7 @@ class SimulatedRunDisplay final : public RunDisplay {
     return s;
   }
 
-  Status present(std::ostream&) override {
+  Status present(std::ostream& /*err*/) override {
     pipeline_.end_frame();
     glass_ = sim_->glass();
     render_seconds_ += clock_.lap();
