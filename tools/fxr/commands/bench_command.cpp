@@ -1,0 +1,163 @@
+#include "commands/bench_command.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "fxr/app/frame_hash.hpp"
+#include "fxr/scene/banded_scene_renderer.hpp"
+#include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/scene_renderer.hpp"
+#include "options/frame_size.hpp"
+#include "render/format_dispatch.hpp"
+#include "render/frame_assembly.hpp"
+#include "render/scene_source.hpp"
+
+namespace fxr::tools {
+namespace {
+
+constexpr int32_t kCompactBandRows = 8;
+
+struct BenchCounts {
+  RasterStats stats;
+  uint64_t bands = 0;
+  std::size_t colour_bytes = 0;  ///< one band's colour planes
+  std::size_t depth_bytes = 0;   ///< one band's D16 buffer
+  app::FrameHash64 hash;
+};
+
+/// N frames of the scene, each band rendered into the same band buffers (what a firmware
+/// with one band buffer does before it sends the band to the panel).
+template <class Format, class Renderer>
+void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t band_rows,
+                  Renderer* renderer, BenchCounts* counts) {
+  const int32_t width = fixed.desc().width;
+  const int32_t height = fixed.desc().height;
+  BandStorage<Format> band(width, band_rows);
+  counts->colour_bytes = band.colour_bytes();
+  counts->depth_bytes = band.depth_bytes();
+  auto take = [&](const RenderTarget<Format, DepthD16>& target) {
+    ++counts->bands;
+    if (o.hash) {
+      for (int p = 0; p < Format::kPlanes; ++p) {
+        counts->hash.add(target.plane[p],
+                         target.plane_stride[p] * static_cast<uint32_t>(target.band_rows));
+      }
+    }
+    return true;
+  };
+  for (uint32_t i = 0; i < o.frames; ++i) {
+    renderer->prepare(o.first_frame + i);
+    static_cast<void>(render_bands(width, height, band.buffers(), *renderer, take, &counts->stats));
+  }
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
+  auto fail = [&err](const std::string& message) {
+    err << "fxr bench: " << message << "\n";
+    return 1;
+  };
+  if (o.frames == 0) {
+    return fail("--frames must be at least 1");
+  }
+  scene::Scene desc;
+  const Result loaded = load_scene_by_name(o.scene, &desc);
+  if (!loaded.ok()) {
+    return fail(loaded.message());
+  }
+  if (o.size) {
+    desc.width = o.size->width;
+    desc.height = o.size->height;
+  }
+  if (o.shading) {
+    desc.shading = *o.shading;
+  }
+  desc.perspective_correct = desc.perspective_correct || o.perspective_correct;
+  if (o.band_height < 0) {
+    return fail("--band-height must be positive");
+  }
+  scene::FixedScene fixed;
+  std::string error;
+  if (!fixed.load(desc, &error)) {
+    return fail(o.scene + ": " + error);
+  }
+  // The compact renderer's default band: 8 rows, its 16 KB configuration for torus-2304.
+  const int32_t default_rows = o.compact ? kCompactBandRows : desc.height;
+  const int32_t band_rows = o.band_height <= 0 ? std::min(default_rows, desc.height)
+                                               : std::min<int32_t>(o.band_height, desc.height);
+  BenchCounts counts;
+  std::size_t compact_own_bytes = 0;
+  uint64_t cache_misses = 0;
+  std::size_t block_bytes = 0;
+  if (o.compact) {
+    scene::BandedSceneRenderer renderer(fixed, band_rows);
+    if (renderer.vertex_count() > 65535) {
+      return fail("--compact: the scene has more than 65535 vertices in all");
+    }
+    dispatch_format(o.format, o.dither, [&](auto tag) {
+      using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+    });
+    compact_own_bytes = renderer.own_bytes();
+    block_bytes = renderer.block_bytes();
+    cache_misses = renderer.cache_misses();  // of the last frame
+  } else {
+    scene::SceneRenderer renderer(fixed);
+    dispatch_format(o.format, o.dither, [&](auto tag) {
+      using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+    });
+  }
+
+  uint64_t submitted = 0;
+  std::size_t vertices = 0;
+  for (const scene::FixedObject& obj : fixed.objects()) {
+    submitted += obj.mesh.indices.size() / 3;
+    vertices += obj.mesh.positions.size();
+  }
+  // Working memory the caller owns: one band's colour and depth, the vertex stage's output
+  // (compact: pass 1's bucket bytes and the vertex cache).
+  const std::size_t scratch = o.compact ? compact_own_bytes : vertices * sizeof(ShadedVertex);
+  const double frames = o.frames;
+  const RasterStats& s = counts.stats;
+  out << "scene " << desc.name << "\n"
+      << "size " << desc.width << "x" << desc.height << "\n"
+      << "format " << format_info(o.format).name << (o.dither ? " dithered" : "") << " depth D16\n"
+      << "renderer " << (o.compact ? "compact" : "full") << "\n"
+      << "band_rows " << band_rows << "\n"
+      << "frames " << o.frames << "\n"
+      << "bands_per_frame " << counts.bands / o.frames << "\n"
+      << "triangles_submitted_per_frame " << submitted
+      << "\n"
+      // Counted per band: a triangle that spans k bands is set up (and counted) k times.
+      << "triangles_drawn_per_frame " << s.drawn / frames << "\n"
+      << "triangles_culled_per_frame " << s.culled / frames << "\n"
+      << "triangles_degenerate_per_frame " << s.degenerate / frames << "\n"
+      << "triangles_off_target_per_frame " << s.outside_target / frames << "\n"
+      << "covered_px_per_frame " << s.fragments / frames << "\n"
+      << "written_px_per_frame " << s.written / frames << "\n"
+      << "memory_colour_band_bytes " << counts.colour_bytes << "\n"
+      << "memory_depth_band_bytes " << counts.depth_bytes << "\n"
+      << "memory_vertex_scratch_bytes " << scratch << "\n"
+      << "memory_working_bytes " << counts.colour_bytes + counts.depth_bytes + scratch << "\n";
+  if (o.compact) {
+    out << "memory_bucket_bytes " << vertices << "\n"
+        << "memory_block_bytes " << block_bytes << "\n"
+        << "memory_vertex_cache_bytes " << sizeof(scene::BandedSceneRenderer::Cache) << "\n"
+        << "vertex_cache_misses_last_frame " << cache_misses << "\n";
+  }
+  if (o.hash) {
+    char text[17];
+    static const char kHex[] = "0123456789abcdef";
+    for (int i = 0; i < 16; ++i) {
+      text[i] = kHex[(counts.hash.value >> (60 - 4 * i)) & 15u];
+    }
+    text[16] = '\0';
+    out << "hash " << text << "\n";
+  }
+  return 0;
+}
+
+}  // namespace fxr::tools

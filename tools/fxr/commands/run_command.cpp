@@ -1,0 +1,176 @@
+#include "commands/run_command.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "commands/progress_bar.hpp"
+#include "commands/run_recording.hpp"
+#include "fxr/band_driver.hpp"
+#include "render/frame_assembly.hpp"
+#include "render/frame_source.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// The display the options name, after the one check of the combinations: the settings are
+/// the config file's overlaid by the command line's.
+Result open_display(const RunOptions& o, std::unique_ptr<RunDisplay>* out) {
+  DisplaySettings settings;
+  if (!o.config_file.empty()) {
+    std::string error;
+    if (!load_display_settings(o.config_file, &settings, &error)) {
+      return Result::error("fxr run: --config " + error);
+    }
+  }
+  overlay(o.display, &settings);
+  const std::string name = settings.display.value_or(kDefaultRunDisplay);
+  if (o.frames == 0 || o.out_dir.empty()) {
+    return Result::error("fxr run: --frames must be at least 1 and --out must name a folder");
+  }
+  if (name == "file") {
+    if (settings.spi || settings.usb) {
+      return Result::error("fxr run: --display file renders into images: no --spi or --usb");
+    }
+    return make_file_display(o.size.value_or(kDefaultFileSize),
+                             o.format.value_or(kDefaultFileFormat), o.dither, out);
+  }
+  if (o.size || o.format) {
+    return Result::error(
+        "fxr run: --size and --format apply to --display file; a panel has its own size and "
+        "pixel format");
+  }
+  if (name == "gud") {
+    if (settings.spi) {
+      return Result::error("fxr run: --spi is for SPI panels, not --display gud");
+    }
+    return make_gud_display(settings, o.tuning, out);
+  }
+  if (settings.usb) {
+    return Result::error("fxr run: --usb selects a GUD display: use it with --display gud");
+  }
+  if (settings.spi) {
+    return make_spi_panel_display(name, settings, o.full_frames, o.tuning, out);
+  }
+  if (settings.dc || settings.reset || settings.backlight || settings.cs || settings.spi_mode) {
+    return Result::error(
+        "fxr run: --dc, --reset, --backlight, --cs and --spi-mode drive a real panel: add "
+        "--spi /dev/spidevB.C (without it the panel is simulated)");
+  }
+  return make_simulated_display(name, settings, o.full_frames,
+                                BandStreaming{o.band_buffers, o.render_cost}, out);
+}
+
+/// The prepared frame through the core's band driver into `display`, in its format, in bands
+/// of `band_height` rows (<= 0: the whole frame in one).
+Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_height, bool dither,
+                   RasterStats* stats) {
+  return dispatch_format(display.format(), dither, [&](auto tag) {
+    using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+    const int32_t w = display.width();
+    const int32_t h = display.height();
+    BandStorage<Format> storage(w, band_height <= 0 ? h : std::min(band_height, h));
+    Result sent;
+    uint32_t fragments_before = stats->fragments;
+    auto take = [&](const RenderTarget<Format, DepthD16>& target) {
+      Band band;
+      band.y0 = target.band_y0;
+      band.rows = target.band_rows;
+      for (int p = 0; p < 3; ++p) {
+        band.plane[p] = target.plane[p];
+        band.stride[p] = target.plane_stride[p];
+      }
+      band.fragments = stats->fragments - fragments_before;
+      fragments_before = stats->fragments;
+      sent = display.take_band(band);
+      return sent.ok();
+    };
+    if (!render_bands(w, h, storage.buffers(), source, take, stats) && sent.ok()) {
+      return Result::error("fxr run: " + display.name() + ": " + std::to_string(w) + "x" +
+                           std::to_string(h) + " makes no valid render target");
+    }
+    return sent;
+  });
+}
+
+}  // namespace
+
+bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error) {
+  constexpr uint64_t kMaxCostNs = 10'000'000;  // 10 ms: RenderCost::band_ns stays < 2^57
+  uint64_t v[3] = {0, 0, 0};
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t end = i < 2 ? text.find(',', at) : text.size();
+    const std::string part = end == std::string::npos ? std::string() : text.substr(at, end - at);
+    bool ok = !part.empty() && part.size() <= 8 &&
+              part.find_first_not_of("0123456789") == std::string::npos;
+    v[i] = ok ? std::stoull(part) : 0;
+    if (!ok || v[i] > kMaxCostNs) {
+      *error = "'" + text +
+               "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT: three whole numbers of nanoseconds "
+               "in 0..10000000 (e.g. 20000,10,100)";
+      return false;
+    }
+    at = end + 1;
+  }
+  *cost = host_sim::RenderCost{v[0], v[1], v[2]};
+  return true;
+}
+
+int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool progress) {
+  auto fail = [&err](const Result& s) {
+    err << s.message() << "\n";
+    return 1;
+  };
+  std::unique_ptr<RunDisplay> display;
+  Result s = open_display(o, &display);
+  if (!s.ok()) {
+    return fail(s);
+  }
+  FrameSource source;
+  s = source.load(o.scene, display->width(), display->height());
+  if (!s.ok()) {
+    return fail(s);
+  }
+  // Images come from files and simulated glass; a real display's glass is out of reach.
+  const bool images = display->shown() != nullptr;
+  RunRecording recording(o.out_dir, o.video);
+  if (images && !(s = recording.open()).ok()) {
+    return fail(s);
+  }
+  RasterStats stats{};
+  for (uint32_t i = 0; s.ok() && i < o.frames; ++i) {
+    display->begin_frame();
+    source.prepare(i);
+    s = render_into(source, *display, o.band_height, o.dither, &stats);
+    if (s.ok()) {
+      s = display->present(err);
+    }
+    const host_sim::Image* shown = display->shown();
+    if (s.ok() && shown != nullptr) {
+      s = recording.add(*shown);
+    }
+    if (s.ok() && progress && o.frames > 1) {
+      print_progress(err, "fxr run", i + 1, o.frames);
+    }
+  }
+  if (s.ok() && images) {
+    s = recording.write();
+  }
+  if (!s.ok()) {
+    return fail(s);
+  }
+  const std::string& prefix = recording.prefix();
+  out << "fxr run: " << o.frames << (o.frames == 1 ? " frame" : " frames") << " of '" << o.scene
+      << "' on " << display->name() << " (" << display->width() << "x" << display->height() << ")";
+  if (images) {
+    out << " -> " << prefix << demo_frame_file_name(0);
+    if (o.frames > 1) {
+      out << " ... " << prefix << demo_frame_file_name(o.frames - 1);
+    }
+    out << (o.video ? ", " + prefix + "video.y4m" : "");
+  }
+  out << "\n" << display->figures_text(o.frames, stats.fragments / o.frames);
+  return 0;
+}
+
+}  // namespace fxr::tools

@@ -1,0 +1,150 @@
+#include "render/frame_renderer.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "render/frame_assembly.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// What became of each triangle over the whole frame. Culling, degeneracy and the guard
+/// band do not depend on the band, but a band that a triangle misses reports it as
+/// kOutsideTarget; so a triangle counts as drawn when any band drew it, and as outside the
+/// target only when every band missed it (it lies off screen).
+class FrameOutcomes {
+ public:
+  explicit FrameOutcomes(std::size_t triangles)
+      : outcome_(triangles, TriangleResult::kOutsideTarget) {}
+
+  void record(std::size_t triangle, TriangleResult band_result) {
+    TriangleResult& o = outcome_[triangle];
+    o = o == TriangleResult::kDrawn ? o : band_result;
+  }
+
+  void count(RasterStats* stats) const {
+    for (const TriangleResult r : outcome_) {
+      stats->drawn += r == TriangleResult::kDrawn ? 1u : 0u;
+      stats->culled += r == TriangleResult::kCulled ? 1u : 0u;
+      stats->degenerate += r == TriangleResult::kDegenerate ? 1u : 0u;
+      stats->outside_guard_band += r == TriangleResult::kOutsideGuardBand ? 1u : 0u;
+      stats->outside_target += r == TriangleResult::kOutsideTarget ? 1u : 0u;
+    }
+  }
+
+ private:
+  std::vector<TriangleResult> outcome_;
+};
+
+template <class Format>
+void copy_depth(const RenderTarget<Format, DepthD16>& band, host_sim::Image* depth) {
+  for (int32_t row = 0; row < band.band_rows; ++row) {
+    const uint16_t* src = band.depth + static_cast<std::size_t>(row) * band.frame_width;
+    for (int32_t x = 0; x < band.frame_width; ++x) {
+      depth->set_sample(x, band.band_y0 + row, 0, src[x]);
+    }
+  }
+}
+
+/// Draws a triangle list into each band; fragments add up over the bands.
+template <int S>
+class TriangleListDrawer {
+ public:
+  explicit TriangleListDrawer(const RenderRequest& request)
+      : request_(request), outcomes_(request.vertex_count / 3) {}
+
+  template <class Format>
+  void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
+    clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
+    const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
+    const RasterVertex* v = request_.vertices;
+    RasterStats band{};
+    for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
+      outcomes_.record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &band));
+    }
+    stats->fragments += band.fragments;
+    stats->written += band.written;
+  }
+
+  void finish(RasterStats* stats) const { outcomes_.count(stats); }
+
+ private:
+  const RenderRequest& request_;
+  FrameOutcomes outcomes_;
+};
+
+/// The frame in bands of `band_height` rows (<= 0: whole) through the core's band driver,
+/// each band drawn by `scene` (a scene view: draw_band(target, stats)), then assembled and
+/// decoded. False when the band buffers make no valid target (a size the checks let by).
+template <class Tag, class Scene>
+bool render_banded_frame(int32_t width, int32_t height, int32_t band_height, Scene& scene,
+                         RenderedFrame* out) {
+  using Traits = OutputTraits<Tag>;
+  using Format = typename Traits::RasterFormat;
+  const int32_t band_rows = band_height <= 0 ? height : std::min(band_height, height);
+  BandStorage<Format> band(width, band_rows);
+  typename Traits::Assembler frame(width, height);
+  out->depth = host_sim::Image::make(width, height, 1, 16);
+  out->stats = RasterStats{};
+  auto take = [&](const RenderTarget<Format, DepthD16>& target) {
+    frame.take_band(target);
+    copy_depth(target, &out->depth);
+    return true;
+  };
+  if (!render_bands(width, height, band.buffers(), scene, take, &out->stats)) {
+    return false;
+  }
+  frame.finish(out);
+  return true;
+}
+
+const char* const kNoTarget = "the band buffers make no valid render target";
+
+Result check_size(int32_t width, int32_t height) {
+  if (width < 1 || width > kMaxFrameSide || height < 1 || height > kMaxFrameSide) {
+    return Result::error("frame size must be 1..2048 on each side, got " + std::to_string(width) +
+                         "x" + std::to_string(height));
+  }
+  return Result();
+}
+
+}  // namespace
+
+Result render_frame(const RenderRequest& request, RenderedFrame* out) {
+  Result size = check_size(request.width, request.height);
+  if (!size.ok()) {
+    return size;
+  }
+  if (request.subpixel_bits < 4 || request.subpixel_bits > 8) {
+    return Result::error("subpixel bits must be 4..8");
+  }
+  if (request.vertices == nullptr && request.vertex_count != 0) {
+    return Result::error("no vertices");
+  }
+  const bool drawn = dispatch_subpixel_bits(request.subpixel_bits, [&](auto s) {
+    return dispatch_format(request.format, request.dither, [&](auto tag) {
+      TriangleListDrawer<decltype(s)::value> drawer(request);
+      if (!render_banded_frame<decltype(tag)>(request.width, request.height, request.band_height,
+                                              drawer, out)) {
+        return false;
+      }
+      drawer.finish(&out->stats);
+      return true;
+    });
+  });
+  return drawn ? Result() : Result::error(kNoTarget);
+}
+
+Result render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out) {
+  Result size = check_size(request.width, request.height);
+  if (!size.ok() || request.renderer == nullptr) {
+    return size.ok() ? Result::error("no scene") : size;
+  }
+  const bool drawn = dispatch_format(request.format, request.dither, [&](auto tag) {
+    return render_banded_frame<decltype(tag)>(request.width, request.height, request.band_height,
+                                              *request.renderer, out);
+  });
+  return drawn ? Result() : Result::error(kNoTarget);
+}
+
+}  // namespace fxr::tools
