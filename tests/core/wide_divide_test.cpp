@@ -475,11 +475,11 @@ bool wrappers_match(int64_t n, int64_t d) {
   const int64_t floor = fxr::detail::floor_div_pos_in_parts(n, d);
   int64_t q = 0;
   int64_t r = 0;
-  fxr::detail::floor_divmod_pos(n, d, &q, &r);
+  fxr::floor_divmod_pos(n, d, &q, &r);
   const int64_t want_floor = reference_floor_div_pos(n, d);
   if (round == reference_div_round_pos(n, d) && round == fxr::div_round_pos(n, d) &&
       even == reference_div_round_half_even(n, d) && even == fxr::div_round_half_even(n, d) &&
-      floor == want_floor && fxr::detail::floor_div_pos(n, d) == want_floor && q == want_floor &&
+      floor == want_floor && fxr::floor_div_pos(n, d) == want_floor && q == want_floor &&
       r == n - want_floor * d) {
     return true;
   }

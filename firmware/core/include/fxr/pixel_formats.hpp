@@ -266,6 +266,24 @@ struct FormatYcgcoR444 {
 using FormatYcgcoRe444 = FormatYcgcoR444<2>;
 using FormatYcgcoRo444 = FormatYcgcoR444<1>;
 
+namespace detail {
+template <class...>
+struct make_void {
+  using type = void;
+};
+}  // namespace detail
+
+/// True when the format declares kRowInvariant: its store ignores the row (no dither), so
+/// every row of one colour holds the same bytes. False for formats that do not declare it.
+template <class Format, class = void>
+struct row_invariant {
+  static constexpr bool value = false;
+};
+template <class Format>
+struct row_invariant<Format, typename detail::make_void<decltype(Format::kRowInvariant)>::type> {
+  static constexpr bool value = Format::kRowInvariant;
+};
+
 }  // namespace fxr
 
 #endif  // FXR_PIXEL_FORMATS_HPP

@@ -185,21 +185,6 @@ void fill_values(T* dst, uint32_t n, T v) {
   }
 }
 
-/// True when the format declares kRowInvariant: its store ignores the row (no dither), so
-/// every row of one colour holds the same bytes. False for formats that do not declare it.
-template <class...>
-struct make_void {
-  using type = void;
-};
-template <class Format, class = void>
-struct row_invariant {
-  static constexpr bool value = false;
-};
-template <class Format>
-struct row_invariant<Format, typename make_void<decltype(Format::kRowInvariant)>::type> {
-  static constexpr bool value = Format::kRowInvariant;
-};
-
 /// Rows after which a format's cleared band repeats: 8 (the dither matrix's period) unless
 /// the format is row-invariant.
 template <class Format>

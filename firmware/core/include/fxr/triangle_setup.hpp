@@ -81,6 +81,8 @@ inline int64_t floor_div_pos_in_parts(int64_t n, int64_t d) {
   return static_cast<int64_t>(n < 0 ? uint64_t{0} - q - (r != 0 ? 1u : 0u) : q);
 }
 
+}  // namespace detail
+
 /// floor(n / d) for d > 0, with a 32-bit divide when both fit (hardware on M3/M4/M7), else
 /// floor_div_pos_in_parts where a 64-bit divide is a library loop (kDivideInParts).
 inline int64_t floor_div_pos(int64_t n, int64_t d) {
@@ -90,8 +92,8 @@ inline int64_t floor_div_pos(int64_t n, int64_t d) {
     const int32_t q = n32 / d32;
     return q * d32 > n32 ? q - 1 : q;
   }
-  if (kDivideInParts) {
-    return floor_div_pos_in_parts(n, d);
+  if (detail::kDivideInParts) {
+    return detail::floor_div_pos_in_parts(n, d);
   }
   const int64_t q = n / d;
   return q * d > n ? q - 1 : q;
@@ -114,6 +116,8 @@ inline void floor_divmod_pos(int64_t n, int64_t d, int64_t* q, int64_t* r) {
   *r = n - *q * d;
 #endif
 }
+
+namespace detail {
 
 /// The edge through (xj, yj) and (xk, yk), inside the guard band: the differences fit in 21
 /// bits and each product of c in 40, so the arithmetic is 32-bit but for two 32x32->64

@@ -41,7 +41,7 @@ inline void floor_divmod_small(int64_t n, int32_t d, int64_t* q, int64_t* r) {
     return;
   }
 #endif
-  detail::floor_divmod_pos(n, d, q, r);
+  floor_divmod_pos(n, d, q, r);
 }
 
 /// One edge's column bound along the rows of a triangle: q = floor(e0 / d), r = e0 - q d
@@ -134,7 +134,7 @@ struct FixedColumnBound {
     const int64_t d = (e.a > 0 ? e.a : -e.a) * (int64_t{1} << S);  // <= 2^32 (fit check)
     int64_t q = 0;
     int64_t r = 0;
-    detail::floor_divmod_pos(e0, d, &q, &r);
+    floor_divmod_pos(e0, d, &q, &r);
     // r < d <= 2^32: r 2^32 + d - 1 < 2^64.
     const uint64_t ud = static_cast<uint64_t>(d);
     x = q * (int64_t{1} << 32) +
@@ -225,13 +225,13 @@ inline bool narrow_rows_to_edge(int64_t e0, int64_t de0, int32_t* first, int32_t
   int64_t lo = f;
   int64_t hi = *last;
   if (de0 > 0) {  // e0 + j de0 >= 0 for j >= ceil(-e0 / de0)
-    const int64_t j = e0 >= 0 ? 0 : -detail::floor_div_pos(e0, de0);
+    const int64_t j = e0 >= 0 ? 0 : -floor_div_pos(e0, de0);
     lo = f + j;
   } else {  // e0 + j de0 >= 0 for j <= floor(e0 / -de0)
     if (e0 < 0) {
       return false;
     }
-    const int64_t j = detail::floor_div_pos(e0, -de0);
+    const int64_t j = floor_div_pos(e0, -de0);
     hi = f + j < hi ? f + j : hi;
   }
   if (lo > hi) {

@@ -41,10 +41,10 @@ inline bool covered_span(const TriangleSetup& t, int32_t iy, int32_t clip_lo, in
     const int64_t e0 = e.a * half + e.b * Y + e.c - e.bias;
     const int64_t step = e.a * (int64_t{1} << S);
     if (step > 0) {  // need i >= ceil(-e0 / step)
-      const int64_t first = -detail::floor_div_pos(e0, step);
+      const int64_t first = -floor_div_pos(e0, step);
       l = first > l ? first : l;
     } else if (step < 0) {  // need i <= floor(e0 / -step)
-      const int64_t last = detail::floor_div_pos(e0, -step);
+      const int64_t last = floor_div_pos(e0, -step);
       h = last < h ? last : h;
     } else if (e0 < 0) {
       return false;

@@ -107,7 +107,7 @@ template <class Format, class Depth>
 template <class Format, class Depth, bool kColourRamps>
 struct PackedSpans {
   /// fill() uses the row only for the format's store: unused where the store ignores it.
-  static constexpr bool kRowUnused = detail::row_invariant<Format>::value;
+  static constexpr bool kRowUnused = row_invariant<Format>::value;
   const RenderTarget<Format, Depth>& target;
   PackedRamp rg;
   PackedRamp bz;
