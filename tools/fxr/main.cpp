@@ -298,15 +298,23 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
   return cmd;
 }
 
-void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptions* o) {
-  if (!raw.size.empty()) {
+/// --size and --shading, when given, as the typed overrides of a scene command's options
+/// (CLI11 validated both texts, so the conversions cannot fail).
+template <class Options>
+void convert_scene_overrides(const std::string& size_text, const std::string& shading_text,
+                             Options* o) {
+  if (!size_text.empty()) {
     FrameSize size;
-    static_cast<void>(fxr::tools::parse_frame_size(raw.size, &size));
+    static_cast<void>(fxr::tools::parse_frame_size(size_text, &size));
     o->size = size;
   }
-  if (!raw.shading.empty()) {
-    o->shading = shade_model_of(raw.shading);
+  if (!shading_text.empty()) {
+    o->shading = shade_model_of(shading_text);
   }
+}
+
+void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptions* o) {
+  convert_scene_overrides(raw.size, raw.shading, o);
   if (cmd->count("--format") > 0) {
     FormatId format{};
     static_cast<void>(fxr::tools::parse_format(raw.base.format, &format));
@@ -396,14 +404,7 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
 }
 
 void convert_bench(const BenchRaw& raw, fxr::tools::BenchOptions* o) {
-  if (!raw.size.empty()) {
-    FrameSize size;
-    static_cast<void>(fxr::tools::parse_frame_size(raw.size, &size));
-    o->size = size;
-  }
-  if (!raw.shading.empty()) {
-    o->shading = shade_model_of(raw.shading);
-  }
+  convert_scene_overrides(raw.size, raw.shading, o);
   static_cast<void>(fxr::tools::parse_format(raw.format, &o->format));
 }
 
