@@ -22,7 +22,7 @@ foreach(variant IN ITEMS banded:16 fullframe:64)
     DEFINES FXR_BAND_ROWS=${rows})
 endforeach()
 
-# MPS2 boards: the demo frames' and the golden set's hashes over semihosting, 16-row bands and
+# MPS2 boards (M3, M4, M7, M33): the demo frames' and the golden set's hashes over semihosting, 16-row bands and
 # the whole frame. The golden set (tests/golden) is compiled in: `fxr_golden firmware-source`
 # (a host tool of the test build) writes it as constexpr tables.
 if(NOT FXR_BUILD_TESTS OR NOT FXR_ARM_NONE_EABI_GXX)
@@ -40,20 +40,24 @@ add_custom_command(
   COMMENT "Generating the golden set's tables for the MPS2 firmware"
   VERBATIM)
 add_custom_target(fxr_fw_golden_source DEPENDS ${golden_source})
-foreach(board IN ITEMS an385:cortex-m3 an386:cortex-m4 an500:cortex-m7)
+# Each board: image, CPU, processor clock (SysTick's) and linker script.
+foreach(board IN ITEMS an385:cortex-m3:25000000:mps2 an386:cortex-m4:25000000:mps2
+                       an500:cortex-m7:25000000:mps2 an505:cortex-m33:20000000:mps2_an505)
   string(REPLACE ":" ";" parts ${board})
   list(GET parts 0 image)
   list(GET parts 1 cpu)
+  list(GET parts 2 core_hz)
+  list(GET parts 3 ld)
   foreach(variant IN ITEMS banded:16 fullframe:240)
     string(REPLACE ":" ";" parts ${variant})
     list(GET parts 0 kind)
     list(GET parts 1 rows)
     fxr_add_firmware(fxr_fw_mps2_${image}_${kind}
       CPU ${cpu}
-      LINKER_SCRIPT ${boards}/mps2/mps2.ld
+      LINKER_SCRIPT ${boards}/mps2/${ld}.ld
       SOURCES ${common_sources} ${boards}/mps2/main.cpp ${boards}/mps2/golden_render.cpp
               ${golden_source}
-      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\""
+      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\"" FXR_CORE_HZ=${core_hz}u
       INCLUDES ${boards}/mps2
       OPT -O2)
     if(TARGET fxr_fw_mps2_${image}_${kind})  # fxr_add_firmware skips cross builds

@@ -29,11 +29,11 @@ foreach(kind banded fullframe)
   set_tests_properties(boards.lm3s6965evb.oled_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
 endforeach()
 
-# MPS2 boards (M3, M4, M7): the demo frames' hashes over semihosting against the host's, and
+# MPS2 boards (M3, M4, M7, M33): the demo frames' hashes over semihosting against the host's, and
 # the golden set's (tests/golden) against the manifest.
 add_executable(fxr_board_frame_hashes frame_hashes.cpp)
 target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
-foreach(image an385 an386 an500)
+foreach(image an385 an386 an500 an505)
   foreach(kind banded fullframe)
     add_test(NAME boards.mps2-${image}.hashes_${kind}
              COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
@@ -65,7 +65,8 @@ set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS
 # Every firmware ELF: no soft float, heap, stdio or C++ runtime; no start-up constructors.
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
-             mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe)
+             mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
+             mps2_an505_banded mps2_an505_fullframe)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)

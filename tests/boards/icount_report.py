@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Benchmark (not a test): instructions per frame, per triangle and per covered pixel on QEMU's
-MPS2 boards (M3, M4, M7) -- the golden frames of tests/golden (torus-2304 and the 3D demo
+MPS2 boards (M3, M4, M7, M33) -- the golden frames of tests/golden (torus-2304 and the 3D demo
 scene first; --all for every entry) and the firmware's 2D demo -- and flash / RAM use of
 every firmware ELF, with the core's share.
 
 With `-icount shift=0` QEMU's virtual time advances one nanosecond per instruction, so the
-25 MHz SysTick the MPS2 firmware reads counts one tick per 40 instructions. The firmware
-prints SysTick ticks per frame; instructions = ticks * 40 (resolution 40 instructions). A golden
+25 MHz SysTick the MPS2 firmware reads counts one tick per 40 instructions (AN505's 20 MHz
+one per 50). The firmware prints SysTick ticks per frame; instructions = ticks * 40 (or 50,
+the resolution). A golden
 frame's count is the vertex stage plus every band (clear, trivial rejects, clipping, setup,
 scan), without the hashing (reported apart). Per triangle divides by the triangles set up
 (a triangle spanning k bands is set up k times, so banded rendering shows the per-band
@@ -28,7 +29,10 @@ import shutil
 import subprocess
 import sys
 
-TICK_INSNS = 40
+TICK_INSNS = 40  # AN385/386/500: SysTick at 25 MHz, one instruction a nanosecond
+# The MPS2 images the report runs: core, and instructions per SysTick tick (AN505's SysTick
+# counts its 20 MHz processor clock: 50 instructions a tick).
+BOARDS = (("an385", "M3", 40), ("an386", "M4", 40), ("an500", "M7", 40), ("an505", "M33", 50))
 
 
 def qemu_command(qemu, machine, elf):
@@ -39,7 +43,7 @@ def qemu_command(qemu, machine, elf):
             "-no-reboot", "-kernel", elf]
 
 
-def run_board(qemu, machine, elf, timeout):
+def run_board(qemu, machine, elf, timeout, tick_insns):
     r = subprocess.run(qemu_command(qemu, machine, elf), capture_output=True, text=True,
                        timeout=timeout)
     out = r.stdout + r.stderr
@@ -52,12 +56,12 @@ def run_board(qemu, machine, elf, timeout):
                      r"fragments (\d+)", line)
         if m:
             rows.setdefault(m.group(1), []).append(
-                (int(m.group(3)) * TICK_INSNS, int(m.group(4)), int(m.group(5))))
+                (int(m.group(3)) * tick_insns, int(m.group(4)), int(m.group(5))))
         g = re.match(r"fxr: golden (\S+) (\S+) hash \S+ ticks (\d+) hash_ticks (\d+) "
                      r"triangles (\d+) fragments (\d+)", line)
         if g:
-            golden.append((g.group(1), g.group(2), int(g.group(3)) * TICK_INSNS,
-                           int(g.group(4)) * TICK_INSNS, int(g.group(5)), int(g.group(6))))
+            golden.append((g.group(1), g.group(2), int(g.group(3)) * tick_insns,
+                           int(g.group(4)) * tick_insns, int(g.group(5)), int(g.group(6))))
     return rows, golden
 
 
@@ -142,14 +146,15 @@ def main():
     nm_tool = shutil.which("arm-none-eabi-nm")
 
     results = {}
-    for image, cpu in (("an385", "M3"), ("an386", "M4"), ("an500", "M7")):
+    for image, cpu, tick_insns in BOARDS:
         for kind in ("banded", "fullframe"):
             elf = os.path.join(a.fw_dir, "fxr_fw_mps2_%s_%s.elf" % (image, kind))
             if not os.path.isfile(elf):
                 sys.exit("missing %s (build the fxr_fw_mps2_* targets)" % elf)
-            results[(image, cpu, kind)] = run_board(qemu, "mps2-" + image, elf, a.timeout)
+            results[(image, cpu, kind)] = run_board(qemu, "mps2-" + image, elf, a.timeout,
+                                                    tick_insns)
 
-    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40)")
+    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40, x 50 on AN505)")
     print("banded = 16-row bands, fullframe = one band of the whole frame")
     print("%-10s %-9s %-20s %-8s %11s %9s %8s %6s %6s %10s" % (
         "board", "bands", "frame", "size", "insn/frame", "insn/tri", "insn/px", "tris",

@@ -1,5 +1,5 @@
 // Firmware for QEMU's Arm MPS2 boards (mps2-an385 Cortex-M3, mps2-an386 Cortex-M4,
-// mps2-an500 Cortex-M7), with no panel, printing over semihosting:
+// mps2-an500 Cortex-M7, mps2-an505 Cortex-M33), with no panel, printing over semihosting:
 //
 // 1. The demo frames (fxr/app/demo_frame_loop.hpp) band by band in two configurations; the
 //    host computes the same hashes (fxr_board_frame_hashes):
@@ -16,8 +16,9 @@
 //    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> ..."
 // then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
 //
-// SysTick counts the 25 MHz processor clock: under `qemu -icount shift=0` (1 ns per
-// instruction) a tick is 40 instructions, which is what tests/boards/icount_report.py uses.
+// SysTick counts the processor clock (FXR_CORE_HZ: 25 MHz, 20 MHz on AN505): under `qemu
+// -icount shift=0` (1 ns per instruction) a tick is 40 instructions (50 on AN505), which is
+// what tests/boards/icount_report.py uses.
 // RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
 // band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack.
 #include <stdint.h>
@@ -36,6 +37,9 @@
 #endif
 #ifndef FXR_FRAMES
 #define FXR_FRAMES 8
+#endif
+#ifndef FXR_CORE_HZ
+#define FXR_CORE_HZ 25000000u  // SysTick's clock: 25 MHz on AN385/386/500, 20 MHz on AN505
 #endif
 
 namespace {
@@ -58,7 +62,7 @@ using CompactWorkspace = fxr::BandedMeshWorkspace<fxr::FormatRgb888, fxr::DepthD
 static_assert(CompactWorkspace::kBytes <= 16384, "the compact renderer's 16 KB budget");
 CompactWorkspace g_compact = {};
 
-fxr::boards::SysTickClock g_clock(25000000u);
+fxr::boards::SysTickClock g_clock(FXR_CORE_HZ);
 
 using fxr::boards::kSysWrite0;
 using fxr::boards::semihost;
