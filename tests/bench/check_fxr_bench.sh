@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CTest bench.fxr_bench_counts: `fxr bench` renders torus-2304 and prints the counts the
-# issue asks for, with plausible values; band rendering gives the whole frame's bytes.
+# benchmark needs, with plausible values; band rendering gives the whole frame's bytes.
 set -euo pipefail
 fxr=${1:?usage: check_fxr_bench.sh <fxr>}
 whole=$("$fxr" bench torus-2304 --frames 2 --hash)

@@ -126,7 +126,7 @@ for cpu in cortex-m0plus cortex-m4; do
   echo "       rgb565.elf = Gouraud/flat + D16 + RGB565 native alone):"
   "${prefix}size" "$out/core_probe.o" "$out/all.elf" "$out/rgb565.elf"
 
-  # The flash goal of the performance issue: one Cortex-M0+ board configuration (Gouraud +
+  # The flash goal: one Cortex-M0+ board configuration (Gouraud +
   # D16 + RGB565 at -Os) fits in 16 KB of .text.
   if [[ $cpu == cortex-m0plus ]]; then
     text=$("${prefix}size" -A "$out/rgb565.elf" | awk '$1 == ".text" {print $2}')

@@ -5,7 +5,7 @@
 namespace fxr::scene {
 namespace {
 
-/// The benchmark scene of the performance issue: torus R = 1, r = 0.4, 48 x 24 segments,
+/// The benchmark scene: torus R = 1, r = 0.4, 48 x 24 segments,
 /// axis along +z; 320 x 240, fovy 60, near 0.1, far 10, camera at (0, 0, 3.2) looking at
 /// the origin; one white directional light towards (1, 1, 1); Blinn with the viewer at
 /// infinity; Gouraud, back-face culling; frame k spins 3.6 k degrees about y, then 1.8 k
