@@ -22,11 +22,13 @@ foreach(variant IN ITEMS banded:16 fullframe:64)
     DEFINES FXR_BAND_ROWS=${rows})
 endforeach()
 
-# MPS2 boards (M3, M4, M7, M33): the demo frames' and the golden set's hashes over semihosting, 16-row bands and
-# the whole frame. The golden set (tests/golden) is compiled in: `fxr_golden firmware-source`
-# (a host tool of the test build) writes it as constexpr tables.
+# The frame-report firmware on the MPS2 boards (M3, M4, M7, M33) and RISC-V virt (RV32IMAC):
+# the demo frames' and the golden set's hashes over semihosting, in 16-row bands and the
+# whole frame. The golden set (tests/golden) is compiled in: `fxr_golden firmware-source` (a
+# host tool of the test build) writes it as constexpr tables.
 if(NOT FXR_BUILD_TESTS OR NOT FXR_ARM_NONE_EABI_GXX)
-  message(STATUS "firmware/boards: no MPS2 firmware (needs FXR_BUILD_TESTS and arm-none-eabi)")
+  message(STATUS "firmware/boards: no frame-report firmware (needs FXR_BUILD_TESTS and "
+                 "arm-none-eabi)")
   return()
 endif()
 set(golden_source ${CMAKE_CURRENT_BINARY_DIR}/golden/golden_frames.cpp)
@@ -37,31 +39,41 @@ add_custom_command(
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_golden> firmware-source
           ${golden_source}
   DEPENDS fxr_golden ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt ${golden_scenes}
-  COMMENT "Generating the golden set's tables for the MPS2 firmware"
+  COMMENT "Generating the golden set's tables for the frame-report firmware"
   VERBATIM)
 add_custom_target(fxr_fw_golden_source DEPENDS ${golden_source})
-# Each board: image, CPU, processor clock (SysTick's) and linker script.
-foreach(board IN ITEMS an385:cortex-m3:25000000:mps2 an386:cortex-m4:25000000:mps2
-                       an500:cortex-m7:25000000:mps2 an505:cortex-m33:20000000:mps2_an505)
+# The frame-report firmware (frame_report/) on each board: name, CPU, the clock its ticks
+# count (SysTick's processor clock; on RISC-V minstret, one tick an instruction, 10^9 a
+# second under -icount shift=0), linker script, start-up.
+set(cortex_m_start ${common_sources})
+set(riscv_start ${boards}/riscv_virt/start.S ${boards}/common/runtime.c)
+foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
+                       mps2_an386:cortex-m4:25000000:mps2/mps2:cortex_m
+                       mps2_an500:cortex-m7:25000000:mps2/mps2:cortex_m
+                       mps2_an505:cortex-m33:20000000:mps2/mps2_an505:cortex_m
+                       riscv_virt:rv32imac:1000000000:riscv_virt/riscv_virt:riscv)
   string(REPLACE ":" ";" parts ${board})
-  list(GET parts 0 image)
+  list(GET parts 0 board_name)
   list(GET parts 1 cpu)
   list(GET parts 2 core_hz)
   list(GET parts 3 ld)
+  list(GET parts 4 start)
+  string(REPLACE "_" "-" printed_name ${board_name})
   foreach(variant IN ITEMS banded:16 fullframe:240)
     string(REPLACE ":" ";" parts ${variant})
     list(GET parts 0 kind)
     list(GET parts 1 rows)
-    fxr_add_firmware(fxr_fw_mps2_${image}_${kind}
+    set(fw fxr_fw_${board_name}_${kind})
+    fxr_add_firmware(${fw}
       CPU ${cpu}
-      LINKER_SCRIPT ${boards}/mps2/${ld}.ld
-      SOURCES ${common_sources} ${boards}/mps2/main.cpp ${boards}/mps2/golden_render.cpp
-              ${golden_source}
-      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-${image}\"" FXR_CORE_HZ=${core_hz}u
-      INCLUDES ${boards}/mps2
+      LINKER_SCRIPT ${boards}/${ld}.ld
+      SOURCES ${${start}_start} ${boards}/frame_report/main.cpp
+              ${boards}/frame_report/golden_render.cpp ${golden_source}
+      DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"${printed_name}\"" FXR_CORE_HZ=${core_hz}u
+      INCLUDES ${boards}/frame_report
       OPT -O2)
-    if(TARGET fxr_fw_mps2_${image}_${kind})  # fxr_add_firmware skips cross builds
-      add_dependencies(fxr_fw_mps2_${image}_${kind} fxr_fw_golden_source)
+    if(TARGET ${fw})  # fxr_add_firmware skips cross builds and missing toolchains
+      add_dependencies(${fw} fxr_fw_golden_source)
     endif()
   endforeach()
 endforeach()

@@ -12,6 +12,10 @@ find_program(FXR_QEMU_SYSTEM_ARM qemu-system-arm)
 if(NOT FXR_QEMU_SYSTEM_ARM)
   set(FXR_QEMU_SYSTEM_ARM qemu-system-arm)  # the test says what to install
 endif()
+find_program(FXR_QEMU_SYSTEM_RISCV32 qemu-system-riscv32)
+if(NOT FXR_QEMU_SYSTEM_RISCV32)
+  set(FXR_QEMU_SYSTEM_RISCV32 qemu-system-riscv32)
+endif()
 
 # Host side of the comparison: the same frames through the same driver into the emulator.
 add_executable(fxr_board_oled_reference oled_reference.cpp)
@@ -46,6 +50,18 @@ foreach(image an385 an386 an500 an505)
   endforeach()
 endforeach()
 
+# RISC-V virt (RV32IMAC, the ESP32-C3 class of core): the same firmware, the same hashes.
+foreach(kind banded fullframe)
+  add_test(NAME boards.riscv-virt.hashes_${kind}
+           COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
+                   --qemu ${FXR_QEMU_SYSTEM_RISCV32} --machine virt --bios-none
+                   --elf ${fw_dir}/fxr_fw_riscv_virt_${kind}.elf
+                   --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
+                   --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt)
+  set_tests_properties(boards.riscv-virt.hashes_${kind} PROPERTIES LABELS "boards;qemu"
+                       TIMEOUT 55)
+endforeach()
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
 # instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report
@@ -66,7 +82,7 @@ set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
-             mps2_an505_banded mps2_an505_fullframe)
+             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)

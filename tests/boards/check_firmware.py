@@ -22,14 +22,31 @@ FORBIDDEN = "|".join([
 ])
 
 
+# ELF e_machine -> the prefix of the binutils that read it.
+BINUTILS = {0x28: "arm-none-eabi-", 0xF3: "riscv64-unknown-elf-"}
+
+
+def tools_for(elf):
+    """nm and size for the ELF's machine (Arm or RISC-V), or None when not installed."""
+    with open(elf, "rb") as f:
+        header = f.read(20)
+    prefix = BINUTILS.get(int.from_bytes(header[18:20], "little"), "arm-none-eabi-")
+    nm = shutil.which(prefix + "nm")
+    size = shutil.which(prefix + "size")
+    return (nm, size) if nm and size else None
+
+
 def main():
-    nm = shutil.which("arm-none-eabi-nm")
-    size = shutil.which("arm-none-eabi-size")
-    if nm is None or size is None:
-        sys.exit("FAIL: arm-none-eabi binutils not found (install gcc-arm-none-eabi)")
     failed = False
     for elf in sys.argv[1:]:
         try:
+            tools = tools_for(elf)
+            if tools is None:
+                print("FAIL: %s: its binutils are not installed (gcc-arm-none-eabi, "
+                      "gcc-riscv64-unknown-elf)" % elf, file=sys.stderr)
+                failed = True
+                continue
+            nm, size = tools
             syms = subprocess.run([nm, elf], capture_output=True, text=True, check=True).stdout
             secs = subprocess.run([size, "-A", elf], capture_output=True, text=True,
                                   check=True).stdout

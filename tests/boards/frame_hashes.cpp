@@ -1,5 +1,5 @@
 // Host side of the MPS2 hash tests: the demo frames' hashes in the configurations the MPS2
-// firmware renders (firmware/boards/mps2/main.cpp), each frame rendered whole on the host
+// firmware renders (firmware/boards/frame_report/main.cpp), each frame rendered whole on the host
 // while the firmware renders bands, printed as "fxr: <config> frame <n> hash 0x<fnv1a>".
 //
 //   fxr_board_frame_hashes <frames>

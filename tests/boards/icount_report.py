@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Benchmark (not a test): instructions per frame, per triangle and per covered pixel on QEMU's
-MPS2 boards (M3, M4, M7, M33) -- the golden frames of tests/golden (torus-2304 and the 3D demo
+MPS2 boards (M3, M4, M7, M33) and RISC-V virt (RV32IMAC) -- the golden frames of tests/golden (torus-2304 and the 3D demo
 scene first; --all for every entry) and the firmware's 2D demo -- and flash / RAM use of
 every firmware ELF, with the core's share.
 
@@ -30,15 +30,21 @@ import subprocess
 import sys
 
 TICK_INSNS = 40  # AN385/386/500: SysTick at 25 MHz, one instruction a nanosecond
-# The MPS2 images the report runs: core, and instructions per SysTick tick (AN505's SysTick
-# counts its 20 MHz processor clock: 50 instructions a tick).
-BOARDS = (("an385", "M3", 40), ("an386", "M4", 40), ("an500", "M7", 40), ("an505", "M33", 50))
+# The boards the report runs: firmware name, QEMU machine, core, instructions per tick
+# (AN505's SysTick counts its 20 MHz processor clock: 50 instructions a tick; RISC-V's ticks
+# are minstret, one an instruction).
+BOARDS = (("mps2_an385", "mps2-an385", "M3", 40), ("mps2_an386", "mps2-an386", "M4", 40),
+          ("mps2_an500", "mps2-an500", "M7", 40), ("mps2_an505", "mps2-an505", "M33", 50),
+          ("riscv_virt", "virt", "RV32IMAC", 1))
 
 
 def qemu_command(qemu, machine, elf):
-    """The MPS2 firmware under QEMU, one instruction a nanosecond, semihosting on (its
-    output goes to QEMU's stderr). qemu_profile.py runs it the same way."""
-    return [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
+    """The frame-report firmware under QEMU, one instruction a nanosecond, semihosting on
+    (its output goes to QEMU's stderr); RISC-V virt without OpenSBI. qemu_profile.py runs it
+    the same way."""
+    bios = ["-bios", "none"] if machine == "virt" else []
+    return [qemu, "-M", machine] + bios + [
+            "-display", "none", "-monitor", "none", "-serial", "none",
             "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
             "-no-reboot", "-kernel", elf]
 
@@ -146,15 +152,19 @@ def main():
     nm_tool = shutil.which("arm-none-eabi-nm")
 
     results = {}
-    for image, cpu, tick_insns in BOARDS:
+    qemu_riscv = shutil.which("qemu-system-riscv32")
+    if qemu_riscv is None:
+        sys.exit("qemu-system-riscv32 not found: install qemu-system-misc (tools/apt-packages.txt)")
+    for board, machine, cpu, tick_insns in BOARDS:
         for kind in ("banded", "fullframe"):
-            elf = os.path.join(a.fw_dir, "fxr_fw_mps2_%s_%s.elf" % (image, kind))
+            elf = os.path.join(a.fw_dir, "fxr_fw_%s_%s.elf" % (board, kind))
             if not os.path.isfile(elf):
-                sys.exit("missing %s (build the fxr_fw_mps2_* targets)" % elf)
-            results[(image, cpu, kind)] = run_board(qemu, "mps2-" + image, elf, a.timeout,
-                                                    tick_insns)
+                sys.exit("missing %s (build the fxr_fw_* targets)" % elf)
+            image = board.split("_", 1)[1]
+            results[(image, cpu, kind)] = run_board(
+                qemu_riscv if machine == "virt" else qemu, machine, elf, a.timeout, tick_insns)
 
-    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40, x 50 on AN505)")
+    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40, x 50 on AN505; minstret on RISC-V)")
     print("banded = 16-row bands, fullframe = one band of the whole frame")
     print("%-10s %-9s %-20s %-8s %11s %9s %8s %6s %6s %10s" % (
         "board", "bands", "frame", "size", "insn/frame", "insn/tri", "insn/px", "tris",

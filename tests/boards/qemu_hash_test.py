@@ -54,6 +54,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--machine", required=True)
+    ap.add_argument("--bios-none", action="store_true",
+                    help="-bios none (RISC-V virt: no OpenSBI, the firmware starts at 0x80000000)")
     ap.add_argument("--elf", required=True)
     ap.add_argument("--host", required=True, help="fxr_board_frame_hashes")
     ap.add_argument("--frames", type=int, default=8)
@@ -62,17 +64,18 @@ def main():
     a = ap.parse_args()
     qemu = shutil.which(a.qemu)
     if qemu is None:
-        fail("%s not found: install it (Debian: apt-get install qemu-system-arm; it is in "
-             "tools/apt-packages.txt)" % a.qemu)
+        fail("%s not found: install it (Debian: qemu-system-arm, qemu-system-misc for RISC-V; "
+             "both are in tools/apt-packages.txt)" % a.qemu)
     if not os.path.isfile(a.elf):
-        fail("firmware %s not built: it needs arm-none-eabi-gcc/g++ (gcc-arm-none-eabi) when "
-             "CMake configures; then build its target" % a.elf)
+        fail("firmware %s not built: it needs arm-none-eabi-gcc/g++ (gcc-arm-none-eabi; RISC-V: "
+             "gcc-riscv64-unknown-elf) when CMake configures; then build its target" % a.elf)
     host = subprocess.run([a.host, str(a.frames)], capture_output=True, text=True,
                           timeout=a.timeout)
     if host.returncode != 0:
         fail("host hashes failed:\n" + host.stdout + host.stderr)
-    cmd = [qemu, "-M", a.machine, "-display", "none", "-monitor", "none", "-serial", "none",
-           "-semihosting-config", "enable=on,target=native", "-no-reboot", "-kernel", a.elf]
+    cmd = [qemu, "-M", a.machine] + (["-bios", "none"] if a.bios_none else []) + [
+        "-display", "none", "-monitor", "none", "-serial", "none",
+        "-semihosting-config", "enable=on,target=native", "-no-reboot", "-kernel", a.elf]
     print("running: " + " ".join(cmd))
     try:
         run = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, text=True,

@@ -37,7 +37,7 @@ add_executable(fxr_golden_tests
   bad_scene_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/tools/test_support.cpp  # TempDir, run_fxr
   ${fxr_golden_generated})
-target_include_directories(fxr_golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/boards/mps2
+target_include_directories(fxr_golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/boards/frame_report
                                                     ${PROJECT_SOURCE_DIR}/tests/tools)
 target_link_libraries(fxr_golden_tests PRIVATE fxr_golden_set fxr_compare fxr_reference
                                                fxr_host_sim GTest::gtest_main)

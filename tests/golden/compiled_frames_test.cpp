@@ -1,5 +1,5 @@
 // The golden set as the MPS2 firmware gets it: the generated constexpr tables
-// (`fxr_golden firmware-source`, firmware/boards/mps2/golden_frames.hpp) rendered on the host
+// (`fxr_golden firmware-source`, firmware/boards/frame_report/golden_frames.hpp) rendered on the host
 // by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the
 // banded firmware does. Every frame must hash to the manifest, so a board that prints other
 // hashes differs in its compiler or CPU, not in its data.

@@ -2,7 +2,7 @@
 // (FixedScene::plan_frame: model-view and projection matrices, view-space lights, materials,
 // shading options) and the quantized meshes, as constexpr data that needs no start-up code
 // (firmware/app/include/fxr/app/compiled_scene.hpp; declared in
-// firmware/boards/mps2/golden_frames.hpp). Identical meshes are written once.
+// firmware/boards/frame_report/golden_frames.hpp). Identical meshes are written once.
 #ifndef FXR_TESTS_GOLDEN_FIRMWARE_SOURCE_HPP
 #define FXR_TESTS_GOLDEN_FIRMWARE_SOURCE_HPP
 

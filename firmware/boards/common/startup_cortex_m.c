@@ -1,5 +1,5 @@
 /* Start-up shared by the Cortex-M boards: the vector table, copying .data from flash,
- * zeroing .bss and calling main(). The linker scripts (cortex_m_sections.ld) define the
+ * zeroing .bss and calling main(). The linker scripts (bare_metal_sections.ld) define the
  * symbols. No C++ static constructors are run: the firmware has none (.init_array must stay
  * empty, the board CMake checks it). */
 #include <stdint.h>

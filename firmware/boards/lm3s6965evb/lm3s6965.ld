@@ -5,4 +5,4 @@ MEMORY
   RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 64K
 }
 FXR_STACK_SIZE = 4K;
-INCLUDE cortex_m_sections.ld
+INCLUDE bare_metal_sections.ld

@@ -6,4 +6,4 @@ MEMORY
   RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 1M
 }
 FXR_STACK_SIZE = 8K;
-INCLUDE cortex_m_sections.ld
+INCLUDE bare_metal_sections.ld

@@ -8,4 +8,4 @@ MEMORY
   RAM (rwx)  : ORIGIN = 0x38000000, LENGTH = 1M
 }
 FXR_STACK_SIZE = 8K;
-INCLUDE cortex_m_sections.ld
+INCLUDE bare_metal_sections.ld

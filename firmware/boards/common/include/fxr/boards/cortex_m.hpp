@@ -1,10 +1,12 @@
-// Register access, the SysTick tick and a tiny text writer shared by the QEMU boards.
+// Register access and the SysTick tick shared by the QEMU Cortex-M boards (the text writer
+// is fxr/boards/text_out.hpp).
 // Freestanding: no libc, no heap; header-only so each board's main.cpp pulls in what it uses.
 #ifndef FXR_BOARDS_CORTEX_M_HPP
 #define FXR_BOARDS_CORTEX_M_HPP
 
 #include <stdint.h>
 
+#include "fxr/boards/text_out.hpp"
 #include "fxr/hal/clock.hpp"
 
 namespace fxr::boards {
@@ -61,47 +63,6 @@ class SysTickClock final : public hal::Clock {
 
   uint32_t ticks_per_us_;
   uint32_t wraps_ = 0;
-};
-
-/// Text out through one character sink (UART or semihosting buffer).
-template <class PutChar>
-struct TextOut {
-  PutChar put;
-  void str(const char* s) {
-    while (*s != '\0') {
-      put(*s++);
-    }
-  }
-  void hex32(uint32_t v) {
-    str("0x");
-    for (int shift = 28; shift >= 0; shift -= 4) {
-      const uint32_t d = (v >> shift) & 0xFu;
-      put(static_cast<char>(d < 10u ? '0' + d : 'a' + (d - 10u)));
-    }
-  }
-  void dec(uint64_t v) {
-    char digits[20];
-    int n = 0;
-    do {
-      // Divide by 10 without a 64-bit divide helper: v < 2^64, digits one at a time.
-      uint64_t q = (v >> 1) + (v >> 2);
-      q += q >> 4;
-      q += q >> 8;
-      q += q >> 16;
-      q += q >> 32;
-      q >>= 3;
-      uint64_t r = v - q * 10u;
-      if (r >= 10u) {
-        q += 1u;
-        r -= 10u;
-      }
-      digits[n++] = static_cast<char>('0' + r);
-      v = q;
-    } while (v != 0u);
-    while (n > 0) {
-      put(digits[--n]);
-    }
-  }
 };
 
 }  // namespace fxr::boards

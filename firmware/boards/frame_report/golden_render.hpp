@@ -1,8 +1,8 @@
 // The golden frames' render path (fxr/app/compiled_scene.hpp in RGB888 + D16) in a
 // translation unit of its own, golden_render.cpp, so that the linker map shows the flash
 // the core's 3D pipeline takes apart from the board code and the scene tables.
-#ifndef FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
-#define FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
+#ifndef FXR_BOARDS_FRAME_REPORT_GOLDEN_RENDER_HPP
+#define FXR_BOARDS_FRAME_REPORT_GOLDEN_RENDER_HPP
 
 #include <stdint.h>
 
@@ -26,4 +26,4 @@ bool render_golden_frame(const app::CompiledFrame& frame, const GoldenBuffers& b
 
 }  // namespace fxr::boards
 
-#endif  // FXR_BOARDS_MPS2_GOLDEN_RENDER_HPP
+#endif  // FXR_BOARDS_FRAME_REPORT_GOLDEN_RENDER_HPP

@@ -1,5 +1,6 @@
-/* Sections shared by the Cortex-M boards. The board's script defines MEMORY (FLASH, RAM) and
- * FXR_STACK_SIZE, then INCLUDEs this file. RAM use = .data + .bss + .stack, all visible in
+/* Sections shared by the bare-metal boards (Cortex-M and RISC-V). The board's script
+ * defines MEMORY (FLASH, RAM) and FXR_STACK_SIZE, then INCLUDEs this file. .vectors comes
+ * first: the Cortex-M vector table, or the RISC-V entry code where the reset jumps. RAM use = .data + .bss + .stack, all visible in
  * `size -A` and the map. */
 ENTRY(Reset_Handler)
 

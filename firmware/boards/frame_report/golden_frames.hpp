@@ -1,8 +1,8 @@
-// The golden-frame set compiled into the MPS2 firmware: one CompiledFrame per entry of
+// The golden-frame set compiled into the frame-report firmware: one CompiledFrame per entry of
 // tests/golden/manifest.txt, in manifest order. The definition is generated at build time
 // (`fxr_golden firmware-source`, see tests/golden/README.md) into golden_frames.cpp.
-#ifndef FXR_BOARDS_MPS2_GOLDEN_FRAMES_HPP
-#define FXR_BOARDS_MPS2_GOLDEN_FRAMES_HPP
+#ifndef FXR_BOARDS_FRAME_REPORT_GOLDEN_FRAMES_HPP
+#define FXR_BOARDS_FRAME_REPORT_GOLDEN_FRAMES_HPP
 
 #include <stdint.h>
 
@@ -15,4 +15,4 @@ const app::CompiledFrame* golden_frames(uint32_t* count);
 
 }  // namespace fxr::boards
 
-#endif  // FXR_BOARDS_MPS2_GOLDEN_FRAMES_HPP
+#endif  // FXR_BOARDS_FRAME_REPORT_GOLDEN_FRAMES_HPP

@@ -1,5 +1,6 @@
-// Firmware for QEMU's Arm MPS2 boards (mps2-an385 Cortex-M3, mps2-an386 Cortex-M4,
-// mps2-an500 Cortex-M7, mps2-an505 Cortex-M33), with no panel, printing over semihosting:
+// The frame-report firmware: the same program on QEMU's Arm MPS2 boards (mps2-an385
+// Cortex-M3, mps2-an386 Cortex-M4, mps2-an500 Cortex-M7, mps2-an505 Cortex-M33) and its
+// RISC-V virt board (RV32IMAC), with no panel, printing over semihosting:
 //
 // 1. The demo frames (fxr/app/demo_frame_loop.hpp) band by band in two configurations; the
 //    host computes the same hashes (fxr_board_frame_hashes):
@@ -16,9 +17,10 @@
 //    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> ..."
 // then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
 //
-// SysTick counts the processor clock (FXR_CORE_HZ: 25 MHz, 20 MHz on AN505): under `qemu
-// -icount shift=0` (1 ns per instruction) a tick is 40 instructions (50 on AN505), which is
-// what tests/boards/icount_report.py uses.
+// Ticks: on the MPS2 boards SysTick counts the processor clock (FXR_CORE_HZ: 25 MHz, 20 MHz
+// on AN505): under `qemu -icount shift=0` (1 ns per instruction) a tick is 40 instructions
+// (50 on AN505), which is what tests/boards/icount_report.py uses; on RISC-V a tick is one
+// retired instruction (minstret).
 // RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
 // band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack.
 #include <stdint.h>
@@ -27,8 +29,12 @@
 #include "fxr/app/compiled_scene_banded.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
 #include "fxr/app/frame_hash.hpp"
-#include "fxr/boards/cortex_m.hpp"
 #include "fxr/boards/semihosting.hpp"
+#if defined(__riscv)
+#include "fxr/boards/riscv.hpp"
+#else
+#include "fxr/boards/cortex_m.hpp"
+#endif
 #include "golden_frames.hpp"
 #include "golden_render.hpp"
 
@@ -62,7 +68,11 @@ using CompactWorkspace = fxr::BandedMeshWorkspace<fxr::FormatRgb888, fxr::DepthD
 static_assert(CompactWorkspace::kBytes <= 16384, "the compact renderer's 16 KB budget");
 CompactWorkspace g_compact = {};
 
+#if defined(__riscv)
+fxr::boards::InstretClock g_clock(FXR_CORE_HZ);  // one tick an instruction
+#else
 fxr::boards::SysTickClock g_clock(FXR_CORE_HZ);
+#endif
 
 using fxr::boards::kSysWrite0;
 using fxr::boards::semihost;
@@ -242,7 +252,9 @@ bool run_compact() {
 
 }  // namespace
 
+#if !defined(__riscv)
 extern "C" void SysTick_Handler(void) { g_clock.on_wrap(); }
+#endif
 
 extern "C" void fxr_board_fault(uint32_t exception) {
   g_out.str("fxr: FAULT exception ");
