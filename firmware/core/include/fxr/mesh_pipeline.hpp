@@ -329,17 +329,29 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   }
 }
 
-}  // namespace pipeline
+/// True when no pixel centre of rows [first_centre, last_centre] (their Y, subpixels) lies
+/// in the vertices' y extent: then the triangle covers nothing in those rows (a covered
+/// centre lies inside the triangle, so between its lowest and highest vertex).
+[[gnu::always_inline]] inline bool misses_rows(int32_t y0, int32_t y1, int32_t y2,
+                                               int32_t first_centre, int32_t last_centre) {
+  const int32_t lo = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
+  const int32_t hi = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+  return hi < first_centre || lo > last_centre;
+}
 
-/// Draw the mesh's triangles from the vertex stage's output (shade_vertices, or
-/// place_vertices: unfinished vertices are finished here when first needed, once for all
-/// bands) into the target (a frame or one band). Triangles entirely outside one side of
-/// the view volume are skipped; those crossing the near, far or guard-band planes are
-/// clipped and drawn as a fan.
-template <int S = kDefaultSubpixelBits, class Format, class Depth>
-void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterState& base_state,
-                      const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
-                      ShadedVertex* shaded, RasterStats* stats = nullptr) {
+/// draw_shaded_mesh's loop. kBandRows: the target is a band of the frame, and an unclipped
+/// triangle whose vertices lie above or below every pixel centre of the band is skipped
+/// first, before culling and setup: every band meets all of the frame's triangles, and most
+/// of them miss it (measured on the M4, torus-2304 in 16-row bands: 8.59 M -> 6.23 M
+/// instructions). The same bytes (such a triangle covers nothing there); the counts then
+/// leave out what such triangles would have added in the band (culled, outside_target). The
+/// whole frame takes the loop without the test (kBandRows false).
+template <int S, bool kBandRows, class Format, class Depth>
+[[gnu::always_inline]] inline void draw_mesh_triangles(const RenderTarget<Format, Depth>& target,
+                                                       const RasterState& base_state,
+                                                       const MeshView& mesh, const MeshDraw& draw,
+                                                       const Viewport& vp, ShadedVertex* shaded,
+                                                       RasterStats* stats) {
   RasterState state = base_state;
   // A front face, counter-clockwise in y-up clip space, still looks counter-clockwise on the
   // screen (y down, shown top row first); back faces look clockwise.
@@ -354,7 +366,11 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
   const uint32_t vertex_count = mesh.vertex_count;
   const uint32_t triangle_count = mesh.triangle_count;
   const VertexStageSetup setup = make_vertex_stage(draw);  // for unfinished vertices
-  const bool direct = pipeline::draws_classified_directly(draw);
+  const bool direct = draws_classified_directly(draw);
+  // The band's first and last pixel centre, subpixels: rows < 2^11, so < 2^(11+S) <= 2^19.
+  const int32_t half = int32_t{1} << (S - 1);
+  const int32_t first_centre = (target.band_y0 << S) + half;
+  const int32_t last_centre = ((target.band_end() - 1) << S) + half;
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
@@ -369,10 +385,17 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
       continue;  // all three outside the same plane
     }
     const bool unclipped = ((a.outcode | b.outcode | c.outcode) & kClipMustClip) == 0;
+    if constexpr (kBandRows) {
+      if (unclipped && misses_rows(a.screen.y, b.screen.y, c.screen.y, first_centre, last_centre)) {
+        continue;
+      }
+    } else {
+      static_cast<void>(first_centre);
+      static_cast<void>(last_centre);
+    }
     int64_t area2 = 0;
-    if (unclipped &&
-        pipeline::dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2,
-                                        a.in_guard_band & b.in_guard_band & c.in_guard_band)) {
+    if (unclipped && dropped_on_snapped<S>(a.screen, b.screen, c.screen, state.cull, stats, &area2,
+                                           a.in_guard_band & b.in_guard_band & c.in_guard_band)) {
       continue;
     }
     if (!(a.finished & b.finished & c.finished)) {
@@ -391,7 +414,27 @@ void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterSta
                                               stats);
       continue;
     }
-    pipeline::draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
+    draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
+  }
+}
+
+}  // namespace pipeline
+
+/// Draw the mesh's triangles from the vertex stage's output (shade_vertices, or
+/// place_vertices: unfinished vertices are finished here when first needed, once for all
+/// bands) into the target (a frame or one band). Triangles entirely outside one side of
+/// the view volume are skipped; those crossing the near, far or guard-band planes are
+/// clipped and drawn as a fan.
+template <int S = kDefaultSubpixelBits, class Format, class Depth>
+void draw_shaded_mesh(const RenderTarget<Format, Depth>& target, const RasterState& base_state,
+                      const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
+                      ShadedVertex* shaded, RasterStats* stats = nullptr) {
+  // The whole frame's loop first: laid out the other way round, x86-64 measured 11,400
+  // instructions a frame more for torus-2304 (2,000,305 against 1,988,870).
+  if (target.band_y0 == 0 && target.band_rows == target.frame_height) {
+    pipeline::draw_mesh_triangles<S, false>(target, base_state, mesh, draw, vp, shaded, stats);
+  } else {
+    pipeline::draw_mesh_triangles<S, true>(target, base_state, mesh, draw, vp, shaded, stats);
   }
 }
 
