@@ -15,15 +15,6 @@
 namespace {
 
 template <class Format>
-struct HashSink {
-  fxr::app::FrameHash hash;
-  bool operator()(const fxr::RenderTarget<Format, fxr::app::DemoDepth>& band) {
-    hash.add_band(band);
-    return true;
-  }
-};
-
-template <class Format>
 bool print_hashes(const char* name, int32_t width, int32_t height, uint32_t frames) {
   const uint32_t stride = Format::row_bytes(width, 0);
   std::vector<uint8_t> colour(static_cast<size_t>(stride) * static_cast<size_t>(height));
@@ -35,7 +26,7 @@ bool print_hashes(const char* name, int32_t width, int32_t height, uint32_t fram
                                                                              depth.data(), height);
   buffers.vertices = vertices.data();
   for (uint32_t f = 0; f < frames; ++f) {
-    HashSink<Format> sink{};
+    fxr::app::HashingSink<fxr::app::FrameHash> sink{};
     if (!fxr::app::render_demo_frame(f, width, height, buffers, sink)) {
       std::cerr << "fxr_board_frame_hashes: " << name << " frame " << f << " failed\n";
       return false;

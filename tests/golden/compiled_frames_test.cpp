@@ -1,8 +1,8 @@
 // The golden set as the MPS2 firmware gets it: the generated constexpr tables
-// (`fxr_golden firmware-source`, firmware/boards/frame_report/golden_frames.hpp) rendered on the host
-// by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the
-// banded firmware does. Every frame must hash to the manifest, so a board that prints other
-// hashes differs in its compiler or CPU, not in its data.
+// (`fxr_golden firmware-source`, firmware/boards/frame_report/golden_frames.hpp) rendered on the
+// host by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the banded
+// firmware does. Every frame must hash to the manifest, so a board that prints other hashes differs
+// in its compiler or CPU, not in its data.
 #include <gtest/gtest.h>
 
 #include "fxr/app/compiled_scene.hpp"
@@ -11,14 +11,6 @@
 #include "golden_set.hpp"
 
 namespace {
-
-struct HashSink {
-  fxr::app::FrameHash64 hash;
-  bool operator()(const fxr::RenderTarget<fxr::FormatRgb888, fxr::DepthD16>& band) {
-    hash.add_band(band);
-    return true;
-  }
-};
 
 TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
   std::vector<fxr::golden::Entry> entries;
@@ -44,7 +36,7 @@ TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
         colour.data(), stride, depth.data(), rows);
     buffers.shaded = shaded.data();
     buffers.shaded_capacity = f.vertex_count;
-    HashSink sink{};
+    fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
     fxr::RasterStats stats;
     ASSERT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
     EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash)) << f.name;

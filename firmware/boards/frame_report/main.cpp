@@ -100,16 +100,6 @@ fxr::boards::TextOut<SemihostPut> g_out{};
 
 [[noreturn]] void exit_qemu(bool ok) { fxr::boards::semihost_exit(ok); }
 
-/// Hashes each band's rows (unpadded) as it is finished.
-template <class Format>
-struct HashSink {
-  fxr::app::FrameHash hash;
-  bool operator()(const fxr::RenderTarget<Format, fxr::app::DemoDepth>& band) {
-    hash.add_band(band);
-    return true;
-  }
-};
-
 template <class Format>
 bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* vertices) {
   fxr::app::DemoFrameBuffers<Format> buffers;
@@ -117,7 +107,7 @@ bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* ver
       g_colour, Format::row_bytes(width, 0), g_depth, kBandRows < height ? kBandRows : height);
   buffers.vertices = vertices;
   for (uint32_t frame = 0; frame < FXR_FRAMES; ++frame) {
-    HashSink<Format> sink{};
+    fxr::app::HashingSink<fxr::app::FrameHash> sink{};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
     const bool ok = fxr::app::render_demo_frame(frame, width, height, buffers, sink, &stats);

@@ -34,6 +34,17 @@ struct Fnv1a {
   }
 };
 
+/// A band sink (render_bands) that hashes each finished band (add_band) and never stops.
+template <class Hash>
+struct HashingSink {
+  Hash hash;
+  template <class Format, class Depth>
+  bool operator()(const RenderTarget<Format, Depth>& band) {
+    hash.add_band(band);
+    return true;
+  }
+};
+
 /// FNV-1a 32: prime 2^24 + 2^8 + 0x93.
 using FrameHash = Fnv1a<uint32_t, 2166136261u, 16777619u>;
 /// FNV-1a 64: prime 2^40 + 2^8 + 0xb3.
