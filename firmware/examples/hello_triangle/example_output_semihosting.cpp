@@ -1,24 +1,27 @@
 // The examples' output on QEMU's MPS2 boards: one line over semihosting, then exit.
 #include "example_output.hpp"
 #include "fxr/boards/semihosting.hpp"
+#include "fxr/boards/text_out.hpp"
 
 namespace {
 
-void write(const char* s) { fxr::boards::semihost(fxr::boards::kSysWrite0, s); }
+/// One character a semihosting call (SYS_WRITEC): the examples print one short line.
+struct SemihostChar {
+  void operator()(char c) const { fxr::boards::semihost(fxr::boards::kSysWriteC, &c); }
+};
 
 }  // namespace
 
 int example_finish(const char* name, bool ok, uint32_t hash) {
-  write(name);
+  fxr::boards::TextOut<SemihostChar> out{};
+  out.str(name);
   if (!ok) {
-    write(" FAIL\n");
+    out.str(" FAIL\n");
     fxr::boards::semihost_exit(false);
   }
-  char hex[] = " hash 0x00000000\n";
-  for (int i = 0; i < 8; ++i) {
-    hex[8 + i] = "0123456789abcdef"[(hash >> (28 - 4 * i)) & 0xFu];
-  }
-  write(hex);
+  out.str(" hash ");
+  out.hex32(hash);
+  out.str("\n");
   fxr::boards::semihost_exit(true);
 }
 

@@ -39,10 +39,7 @@ void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t
   auto take = [&](const RenderTarget<Format, DepthD16>& target) {
     ++counts->bands;
     if (o.hash) {
-      for (int p = 0; p < Format::kPlanes; ++p) {
-        counts->hash.add(target.plane[p],
-                         target.plane_stride[p] * static_cast<uint32_t>(target.band_rows));
-      }
+      counts->hash.add_band(target);  // BandStorage's rows are unpadded: every byte counts
     }
     return true;
   };
