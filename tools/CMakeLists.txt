@@ -14,6 +14,7 @@ configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tool
 
 add_library(fxr_cli STATIC
   fxr/options/frame_size.cpp
+  fxr/options/profile_option.cpp
   fxr/options/run_config.cpp
   fxr/render/exact_decimal.cpp
   fxr/render/triangle_list.cpp

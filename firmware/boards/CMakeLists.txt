@@ -59,10 +59,16 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
   list(GET parts 3 ld)
   list(GET parts 4 start)
   string(REPLACE "_" "-" printed_name ${board_name})
-  foreach(variant IN ITEMS banded:16 fullframe:240)
+  # The 64-bit profile everywhere; the 32-bit one (S = 4) on the M4, the M33 and RV32.
+  set(variants banded:16:8 fullframe:240:8)
+  if(board_name MATCHES "an386|an505|riscv")
+    list(APPEND variants p32_banded:16:4 p32_fullframe:240:4)
+  endif()
+  foreach(variant IN LISTS variants)
     string(REPLACE ":" ";" parts ${variant})
     list(GET parts 0 kind)
     list(GET parts 1 rows)
+    list(GET parts 2 subpixel_bits)
     set(fw fxr_fw_${board_name}_${kind})
     fxr_add_firmware(${fw}
       CPU ${cpu}
@@ -70,6 +76,7 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
       SOURCES ${${start}_start} ${boards}/frame_report/main.cpp
               ${boards}/frame_report/golden_render.cpp ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"${printed_name}\"" FXR_CORE_HZ=${core_hz}u
+              FXR_SUBPIXEL_BITS=${subpixel_bits}
       INCLUDES ${boards}/frame_report
       OPT -O2)
     if(TARGET ${fw})  # fxr_add_firmware skips cross builds and missing toolchains

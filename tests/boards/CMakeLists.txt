@@ -62,6 +62,28 @@ foreach(kind banded fullframe)
                        TIMEOUT 55)
 endforeach()
 
+# The 32-bit profile's firmware (S = 4) on the M4, the M33 and RV32: the golden set's hashes
+# against the profile's manifest (tests/golden/manifest32.txt, the host's frames).
+foreach(board mps2-an386:mps2_an386 mps2-an505:mps2_an505 riscv-virt:riscv_virt)
+  string(REPLACE ":" ";" parts ${board})
+  list(GET parts 0 test_name)
+  list(GET parts 1 elf_name)
+  if(test_name STREQUAL "riscv-virt")
+    set(machine_args --qemu ${FXR_QEMU_SYSTEM_RISCV32} --machine virt --bios-none)
+  else()
+    set(machine_args --qemu ${FXR_QEMU_SYSTEM_ARM} --machine ${test_name})
+  endif()
+  foreach(kind banded fullframe)
+    add_test(NAME boards.${test_name}.p32_hashes_${kind}
+             COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py ${machine_args}
+                     --elf ${fw_dir}/fxr_fw_${elf_name}_p32_${kind}.elf
+                     --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
+                     --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest32.txt)
+    set_tests_properties(boards.${test_name}.p32_hashes_${kind} PROPERTIES LABELS "boards;qemu"
+                         TIMEOUT 55)
+  endforeach()
+endforeach()
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
 # instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report
@@ -82,7 +104,9 @@ set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
-             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe)
+             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe
+             mps2_an386_p32_banded mps2_an386_p32_fullframe mps2_an505_p32_banded
+             mps2_an505_p32_fullframe riscv_virt_p32_banded riscv_virt_p32_fullframe)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)

@@ -7,6 +7,7 @@ set(FXR_CORE_TESTS
     pixel_formats
     ycgco
     fill_rule
+    profile32_coverage
     watertight
     interpolation
     depth

@@ -266,30 +266,34 @@ TYPED_TEST_SUITE(RasterLimits, BothSubpixelBits);
 
 TYPED_TEST(RasterLimits, VerticesAtTheGuardBandEdgesAreDrawnExactly) {
   constexpr int S = TypeParam::value;
-  const int32_t lo = kGuardMin<S>;  // -2048 px
-  const int32_t hi = kGuardMax<S>;  // one subpixel under +2048 px
-  const int32_t w = fxr::kMaxFrameSide;
-  const int32_t h = fxr::kMaxFrameSide;
+  const int32_t lo = kGuardMin<S>;  // -2048 px (-1024 px in the 32-bit profile)
+  const int32_t hi = kGuardMax<S>;  // one subpixel under +2048 px (+1024)
+  const int32_t w = kFrameSide<S>;
+  const int32_t h = kFrameSide<S>;
+  // Lengths in units of the guard band's half side g (2048 or 1024 px).
+  auto of_g = [](int32_t num) {
+    return sub<S>(double(fxr::Profile<S>::kGuardBandPx) * num / 2048);
+  };
   const Tri upper = make_tri(lo, lo, hi, lo, lo, hi);
   const Tri lower = make_tri(hi, hi, lo, hi, hi, lo);
   fxr::RasterStats stats;
   const auto got_upper = render_counts<S>(w, h, {upper}, {}, &stats);
   EXPECT_EQ(stats.drawn, 1u);
   EXPECT_TRUE(CountsMatch(got_upper, reference_counts<S>(w, h, {upper}), w, h));
-  // Together the two halves of the square [-2048, 2048)^2 cover the whole frame once.
+  // Together the two halves of the square [-g, g)^2 cover the whole frame once.
   const auto both = render_counts<S>(w, h, {upper, lower}, {}, &stats);
   EXPECT_TRUE(CountsMatch(both, region(w, h, [](int32_t, int32_t) { return true; }), w, h));
   EXPECT_EQ(stats.written, static_cast<uint32_t>(w * h));
   // A thin triangle along the guard band's left and top edges.
   const Tri corner =
-      make_tri(lo, lo, lo + sub<S>(3000), lo + sub<S>(2049), lo + sub<S>(2049), lo + sub<S>(3000));
+      make_tri(lo, lo, lo + of_g(3000), lo + of_g(2049), lo + of_g(2049), lo + of_g(3000));
   const auto got_corner = render_counts<S>(256, 256, {corner});
   EXPECT_TRUE(CountsMatch(got_corner, reference_counts<S>(256, 256, {corner}), 256, 256));
 }
 
-TYPED_TEST(RasterLimits, VerticesAtOrBeyond2048PxAreOutsideTheGuardBand) {
+TYPED_TEST(RasterLimits, VerticesAtOrBeyondTheGuardBandEdgeAreOutsideIt) {
   constexpr int S = TypeParam::value;
-  const int32_t outside[] = {fxr::kGuardBandPx << S, (fxr::kGuardBandPx << S) + 1, kGuardMin<S> - 1,
+  const int32_t outside[] = {kGuardMax<S> + 1, kGuardMax<S> + 2, kGuardMin<S> - 1,
                              std::numeric_limits<int32_t>::max(),
                              std::numeric_limits<int32_t>::min()};
   const Tri base = tri_px<S>(1, 1, 30, 2, 4, 20);
@@ -516,26 +520,28 @@ void check_short_triangles_fit_whatever_their_edges() {
   constexpr int64_t kShort = fxr::scan::short_triangle_rows<S>();
   const int32_t one = 1 << S;
   const int32_t half = one / 2;
-  const int32_t edge = (2048 << S) - 1;  // the guard band's last subpixel
+  constexpr int32_t g = fxr::Profile<S>::kGuardBandPx;
+  const int32_t edge = (g << S) - 1;  // the guard band's last subpixel
   // The tallest: y from just past the centre of the row above its first to just short of
   // the one below its last (the largest |a| for its rows), one edge almost flat and across
   // the whole guard band (the smallest |a| with the largest |b|). At S = 4 that y extent
-  // does not fit in the guard band: the last vertex stops at its edge.
-  const int64_t r0 = S == 8 ? 0 : -2047;
+  // does not fit in the guard band (1024 px in the 32-bit profile): the last vertex stops
+  // at its edge, and the triangle has as many rows as the guard band holds.
+  const int64_t r0 = S == 8 ? 0 : -(g - 1);
   const int64_t y_first = r0 * one - half + 1;
   const int64_t y_last = std::min<int64_t>((r0 + kShort) * one + half - 1, edge);
   const Tri tallest = make_tri(-edge, y_first, edge, y_first + 1, 0, y_last);
   const fxr::TriangleSetup t = set_up<S>(tallest);
-  ASSERT_EQ(t.iy_max - t.iy_min + 1, kShort) << describe(tallest);
+  ASSERT_EQ(t.iy_max - t.iy_min + 1, std::min<int64_t>(kShort, 2 * g - 1)) << describe(tallest);
   EXPECT_TRUE(fxr::scan::fixed_bounds_fit_by_edges<S>(t, t.iy_min, t.iy_max));
   // Random short triangles, with their whole row range walked.
   Rng rng(7 + S);
   int checked = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    const int64_t y0 = rng.uniform(-(2048 << S), (2048 << S) - 1);
+    const int64_t y0 = rng.uniform(-(g << S), (g << S) - 1);
     const int64_t span = rng.uniform(0, kShort * one);
-    auto x = [&] { return rng.uniform(-(2048 << S), (2048 << S) - 1); };
-    auto y = [&] { return std::clamp<int64_t>(y0 + rng.uniform(0, span), -(2048 << S), edge); };
+    auto x = [&] { return rng.uniform(-(g << S), (g << S) - 1); };
+    auto y = [&] { return std::clamp<int64_t>(y0 + rng.uniform(0, span), -(g << S), edge); };
     const Tri tri = make_tri(x(), y0, x(), y(), x(), y());
     fxr::TriangleSetup s{};
     const fxr::TargetBounds everywhere{-4096, 4096, -4096, 4096};

@@ -203,14 +203,15 @@ TYPED_TEST(Interpolation, RandomTrianglesMatchTheExactPlanes) {
 
 TYPED_TEST(Interpolation, LongSpansAcrossTheLargestFrameDoNotDrift) {
   constexpr int S = TypeParam::value;
-  // Bands of two rows of a 2048 x 2048 frame: spans up to 2048 px stepped incrementally from
-  // a start evaluated from the plane; vertices anywhere in the guard band.
-  const int32_t side = fxr::kMaxFrameSide;
+  // Bands of two rows of the profile's largest frame (2048 x 2048, 1016 x 1016 in the 32-bit
+  // profile): spans across it stepped incrementally from a start evaluated from the plane;
+  // vertices anywhere in the guard band.
+  const int32_t side = kFrameSide<S>;
   fxr::RasterState state;
   state.depth_func = fxr::DepthFunc::kAlways;
   Rng rng(311 + S);
   Tally tally;
-  for (const int32_t y0 : {0, 1023, side - 2}) {
+  for (const int32_t y0 : {0, side / 2 - 1, side - 2}) {
     Surface<FormatRgb888, DepthD16> rgb(side, side, y0, 2);
     Surface<CountFormat, DepthD24> hits(side, side, y0, 2);
     for (int i = 0; i < 30; ++i) {
@@ -236,7 +237,7 @@ TYPED_TEST(Interpolation, LongSpansAcrossTheLargestFrameDoNotDrift) {
     check_triangle<S>(full, "full-frame band " + std::to_string(y0), &rgb, &hits, state, &tally);
   }
   expect_contract(tally, "long_spans");
-  EXPECT_GT(tally.covered, 20000);
+  EXPECT_GT(tally.covered, 9 * side);  // three bands of two rows, each covered many times
 }
 
 TYPED_TEST(Interpolation, FlatShadingUsesTheFirstVertexColourInEitherWinding) {

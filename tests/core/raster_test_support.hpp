@@ -1,7 +1,7 @@
 // Shared helpers of the core's raster tests: a hit-counting pixel format, buffers that own a
 // frame or band, the reference library's coverage and attributes on the core's vertices
-// (tools/reference, written from the numeric contract (docs/contract.md) independently of the core),
-// random triangle and mesh generators, and comparison reports that print coordinates and
+// (tools/reference, written from the numeric contract (docs/contract.md) independently of the
+// core), random triangle and mesh generators, and comparison reports that print coordinates and
 // numbers.
 //
 // The reference does not reuse the core's formulation: coverage decides the top-left rule
@@ -183,9 +183,11 @@ constexpr int32_t sub(double pixels) {
 }
 
 template <int S>
-constexpr int32_t kGuardMin = -(fxr::kGuardBandPx << S);  // smallest coordinate inside
+constexpr int32_t kGuardMin = -(fxr::Profile<S>::kGuardBandPx << S);  // smallest inside
 template <int S>
-constexpr int32_t kGuardMax = (fxr::kGuardBandPx << S) - 1;  // largest coordinate inside
+constexpr int32_t kGuardMax = (fxr::Profile<S>::kGuardBandPx << S) - 1;  // largest inside
+template <int S>
+constexpr int32_t kFrameSide = fxr::Profile<S>::kMaxFrameSide;  // the profile's largest frame
 
 inline std::string describe(const RasterVertex& v) {
   std::ostringstream os;

@@ -184,7 +184,7 @@ TYPED_TEST(Watertight, MeshesSpanningTheWholeGuardBandTileTheFrame) {
   const int64_t lo = kGuardMin<S>;
   const int64_t hi = kGuardMax<S>;
   Rng rng(241 + S);
-  const int32_t side = fxr::kMaxFrameSide;
+  const int32_t side = kFrameSide<S>;
   Mesh grid = jittered_grid(rng, lo, lo, hi, hi, 7, 5, 150 * one);
   ASSERT_TRUE(TilesItsRectangle<S>(grid, side, side));
   Mesh fan = centre_fan(rng, lo, lo, hi, hi, 25);

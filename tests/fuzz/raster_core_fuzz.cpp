@@ -274,7 +274,7 @@ struct Rect {
 
 template <int S>
 Rect enclosing_rect(ByteReader& in, int32_t w, int32_t h) {
-  const int64_t limit = (int64_t{fxr::kGuardBandPx} << S) - 1;
+  const int64_t limit = (int64_t{fxr::Profile<S>::kGuardBandPx} << S) - 1;
   return Rect{-in.range(0, limit), -in.range(0, limit), in.range(int64_t{w} << S, limit),
               in.range(int64_t{h} << S, limit)};
 }

@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FXR_FUZZ_CHECK(subpixel_bits >= 4 && subpixel_bits <= 8,
                  "accepted subpixel bits " + std::to_string(subpixel_bits));
   FXR_FUZZ_CHECK(out.size() % 3 == 0, "vertex count " + std::to_string(out.size()));
-  const int64_t limit = int64_t{fxr::kGuardBandPx} << subpixel_bits;
+  const int64_t limit = int64_t{fxr::guard_band_px(subpixel_bits)} << subpixel_bits;
   std::string again;
   for (size_t i = 0; i < out.size(); ++i) {
     const RasterVertex& v = out[i];

@@ -1,8 +1,8 @@
 // The golden set as the MPS2 firmware gets it: the generated constexpr tables
 // (`fxr_golden firmware-source`, firmware/boards/frame_report/golden_frames.hpp) rendered on the
 // host by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the banded
-// firmware does. Every frame must hash to the manifest, so a board that prints other hashes differs
-// in its compiler or CPU, not in its data.
+// firmware does. Every frame must hash to its profile's manifest (manifest.txt, manifest32.txt), so
+// a board that prints other hashes differs in its compiler or CPU, not in its data.
 #include <gtest/gtest.h>
 
 #include "fxr/app/compiled_scene.hpp"
@@ -12,11 +12,14 @@
 
 namespace {
 
-TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
+/// Every compiled frame in 16-row bands in the profile of S subpixel bits against that
+/// profile's manifest.
+template <int S>
+void check_profile(int profile) {
   std::vector<fxr::golden::Entry> entries;
   std::string error;
-  ASSERT_TRUE(
-      fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error))
+  ASSERT_TRUE(fxr::golden::read_manifest(
+      fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries, &error))
       << error;
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -38,12 +41,19 @@ TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
     buffers.shaded_capacity = f.vertex_count;
     fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
     fxr::RasterStats stats;
-    ASSERT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
-    EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash)) << f.name;
+    ASSERT_TRUE(fxr::app::render_compiled_frame<S>(f, buffers, sink, &stats)) << f.name;
+    EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash))
+        << f.name << " in the " << profile << "-bit profile";
     // Too small a vertex buffer is refused, not overrun.
     buffers.shaded_capacity = f.vertex_count - 1;
-    EXPECT_FALSE(fxr::app::render_compiled_frame(f, buffers, sink)) << f.name;
+    EXPECT_FALSE(fxr::app::render_compiled_frame<S>(f, buffers, sink)) << f.name;
   }
+}
+
+TEST(CompiledGoldenFrames, HashesEqualTheManifest) { check_profile<fxr::kProfile64>(64); }
+
+TEST(CompiledGoldenFrames, HashesEqualTheManifestInThe32BitProfile) {
+  check_profile<fxr::kProfile32>(32);
 }
 
 }  // namespace

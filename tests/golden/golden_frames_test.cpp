@@ -1,4 +1,5 @@
-// Golden frames: every entry of manifest.txt is rendered by the core and must hash to the
+// Golden frames: every entry of manifest.txt (the 64-bit profile) and manifest32.txt (the
+// 32-bit one, 4 subpixel bits) is rendered by the core and must hash to the
 // recorded FNV-1a 64 (a failure writes the actual frame and a diff heat map to the build
 // folder and prints the differing pixels and the largest channel error); the committed PNG
 // must hold exactly that frame; bands must not change a byte; and the frame must hold the
@@ -19,19 +20,41 @@
 
 namespace {
 
-using fxr::golden::Entry;
+/// A manifest entry and the profile (64 or 32) whose manifest holds it.
+struct Entry : fxr::golden::Entry {
+  int profile = 64;
+  int subpixel_bits() const { return fxr::golden::profile_subpixel_bits(profile); }
+};
 
-std::vector<Entry> manifest() {
-  std::vector<Entry> entries;
+std::vector<Entry> manifest(int profile) {
+  std::vector<fxr::golden::Entry> entries;
   std::string error;
-  if (!fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error)) {
+  if (!fxr::golden::read_manifest(
+          fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries,
+          &error)) {
     ADD_FAILURE() << error;
   }
-  return entries;
+  std::vector<Entry> out;
+  for (const fxr::golden::Entry& e : entries) {
+    Entry p;
+    static_cast<fxr::golden::Entry&>(p) = e;
+    p.profile = profile;
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// Both profiles' entries.
+std::vector<Entry> all_entries() {
+  std::vector<Entry> out = manifest(64);
+  for (const Entry& e : manifest(32)) {
+    out.push_back(e);
+  }
+  return out;
 }
 
 std::string test_name(const ::testing::TestParamInfo<Entry>& info) {
-  std::string s = info.param.name;
+  std::string s = (info.param.profile == 32 ? "p32_" : "") + info.param.name;
   for (char& c : s) {
     c = std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
   }
@@ -48,12 +71,15 @@ fxr::scene::Scene load(const Entry& e) {
 fxr::golden::Frame render(const Entry& e, int32_t band_rows) {
   fxr::golden::Frame f;
   std::string error;
-  EXPECT_TRUE(fxr::golden::render_golden(load(e), e.frame, band_rows, &f, &error)) << error;
+  EXPECT_TRUE(
+      fxr::golden::render_golden(load(e), e.frame, band_rows, &f, &error, e.subpixel_bits()))
+      << error;
   return f;
 }
 
 std::string png_path(const Entry& e) {
-  return fxr::golden::golden_dir() + "/frames/" + e.name + ".png";
+  return fxr::golden::golden_dir() + "/" + fxr::golden::frames_folder(e.profile) + "/" + e.name +
+         ".png";
 }
 
 /// On a mismatch: the numbers, and the actual frame and heat map in the build folder.
@@ -64,7 +90,8 @@ std::string explain_mismatch(const Entry& e, const fxr::golden::Frame& f) {
   fxr::host_sim::Image golden;
   const fxr::host_sim::Result read = fxr::host_sim::read_image(png_path(e), &golden);
   std::filesystem::create_directories(FXR_GOLDEN_OUT_DIR);
-  const std::string base = std::string(FXR_GOLDEN_OUT_DIR) + "/" + e.name;
+  const std::string base =
+      std::string(FXR_GOLDEN_OUT_DIR) + "/" + (e.profile == 32 ? "p32_" : "") + e.name;
   fxr::host_sim::Image actual = fxr::host_sim::Image::make(f.width, f.height, 3, 8);
   actual.data = f.rgb;
   s << "  actual frame: " << base << ".actual.png"
@@ -144,6 +171,7 @@ fxr::compare::StageThresholds contract() {
 TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
   const Entry& e = GetParam();
   fxr::compare::StageOptions o;
+  o.subpixel_bits = e.subpixel_bits();
   o.formats = false;  // the formats stage does not depend on the scene (tests/reference)
   fxr::compare::SceneStageReport r;
   std::string error;
@@ -162,11 +190,22 @@ TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
             << r.end_to_end_image.psnr_db << " dB\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Manifest, GoldenFrame, ::testing::ValuesIn(manifest()), test_name);
+INSTANTIATE_TEST_SUITE_P(Manifest, GoldenFrame, ::testing::ValuesIn(all_entries()), test_name);
+
+TEST(GoldenManifest, BothProfilesHoldTheSameEntries) {
+  const std::vector<Entry> p64 = manifest(64);
+  const std::vector<Entry> p32 = manifest(32);
+  ASSERT_EQ(p32.size(), p64.size()) << "manifest32.txt and manifest.txt list different frames";
+  for (size_t i = 0; i < p64.size(); ++i) {
+    EXPECT_EQ(p32[i].name, p64[i].name);
+    EXPECT_EQ(p32[i].scene, p64[i].scene) << p64[i].name;
+    EXPECT_EQ(p32[i].frame, p64[i].frame) << p64[i].name;
+  }
+}
 
 TEST(GoldenManifest, CoversEveryTermOfTheShadingModel) {
   // The set isolates each term of the shading model and the pipeline: keep these entries.
-  const std::vector<Entry> entries = manifest();
+  const std::vector<Entry> entries = manifest(64);
   for (const char* name :
        {"ambient", "diffuse", "specular-phong", "specular-blinn", "light-directional",
         "light-point", "light-spot", "shading-flat", "shading-gouraud", "shading-phong", "cull-on",
@@ -193,7 +232,7 @@ TEST(GoldenManifest, MalformedLinesAreErrorsWithTheLine) {
                         Case{"a s 0 9x9 0x0000000000000000\na t 1 9x9 0x0000000000000000\n",
                              ":2: duplicate name"}}) {
     { std::ofstream(path) << c.text; }
-    std::vector<Entry> entries;
+    std::vector<fxr::golden::Entry> entries;
     std::string error;
     EXPECT_FALSE(fxr::golden::read_manifest(path, &entries, &error)) << c.text;
     EXPECT_NE(error.find(c.message), std::string::npos) << error;

@@ -110,11 +110,24 @@ bool read_manifest(const std::string& path, std::vector<Entry>* entries, std::st
   return true;
 }
 
-std::string manifest_text(const std::vector<Entry>& entries) {
+std::string manifest_file(int profile) { return profile == 32 ? "manifest32.txt" : "manifest.txt"; }
+
+std::string frames_folder(int profile) { return profile == 32 ? "frames32" : "frames"; }
+
+int profile_subpixel_bits(int profile) { return profile == 32 ? kProfile32 : kProfile64; }
+
+std::string manifest_text(const std::vector<Entry>& entries, int profile) {
   std::ostringstream s;
-  s << "# Golden frames (tests/golden/README.md): name, scene (built-in or a path relative to\n"
-       "# tests/golden), frame number, size, FNV-1a 64 of the raw RGB888 frame. The PNG of each\n"
-       "# entry is frames/<name>.png. Regenerate with `fxr_golden update` (never by the tests).\n";
+  if (profile == 32) {
+    s << "# Golden frames of the 32-bit profile (4 subpixel bits; tests/golden/README.md): name,\n"
+         "# scene, frame number, size, FNV-1a 64 of the raw RGB888 frame. The PNG of each entry\n"
+         "# is frames32/<name>.png. Regenerate with `fxr_golden update --profile 32`.\n";
+  } else {
+    s << "# Golden frames (tests/golden/README.md): name, scene (built-in or a path relative to\n"
+         "# tests/golden), frame number, size, FNV-1a 64 of the raw RGB888 frame. The PNG of each\n"
+         "# entry is frames/<name>.png. Regenerate with `fxr_golden update` (never by the "
+         "tests).\n";
+  }
   for (const Entry& e : entries) {
     s << std::left << std::setw(22) << e.name << " " << std::setw(30) << e.scene << " "
       << std::setw(4) << e.frame << " " << std::setw(8)
@@ -133,12 +146,17 @@ bool load_entry_scene(const std::string& dir, const Entry& entry, scene::Scene* 
 }
 
 bool render_golden(const scene::Scene& desc, uint32_t frame, int32_t band_rows, Frame* out,
-                   std::string* error) {
+                   std::string* error, int subpixel_bits) {
   scene::FixedScene fixed;
   if (!fixed.load(desc, error)) {
     return false;
   }
-  scene::SceneRenderer renderer(fixed);
+  if (desc.width > max_frame_side(subpixel_bits) || desc.height > max_frame_side(subpixel_bits)) {
+    *error = "the frame is larger than the profile's " +
+             std::to_string(max_frame_side(subpixel_bits)) + " px a side";
+    return false;
+  }
+  scene::SceneRenderer renderer(fixed, subpixel_bits);
   renderer.prepare(frame);
   const int32_t w = desc.width;
   const int32_t h = desc.height;

@@ -5,6 +5,10 @@
 // Manifest lines: `name scene frame WxH hash`, '#' starts a comment. `scene` is a built-in
 // scene's name or a path relative to tests/golden (scenes/*.json); the PNG of an entry is
 // frames/<name>.png.
+//
+// Each numeric profile (docs/contract.md rule 12) has its own set: manifest.txt and
+// frames/ for the 64-bit profile, manifest32.txt and frames32/ for the 32-bit one, the same
+// entries rendered with 4 subpixel bits.
 #ifndef FXR_TESTS_GOLDEN_GOLDEN_SET_HPP
 #define FXR_TESTS_GOLDEN_GOLDEN_SET_HPP
 
@@ -30,8 +34,14 @@ struct Entry {
 /// or a duplicate name.
 bool read_manifest(const std::string& path, std::vector<Entry>* entries, std::string* error);
 
+/// A profile's files, relative to the golden folder: profile 64 or 32.
+std::string manifest_file(int profile);
+std::string frames_folder(int profile);
+/// The subpixel bits the profile renders with (8 or 4).
+int profile_subpixel_bits(int profile);
+
 /// The manifest's text for `entries` (a fixed header comment, aligned columns).
-std::string manifest_text(const std::vector<Entry>& entries);
+std::string manifest_text(const std::vector<Entry>& entries, int profile = 64);
 
 /// Load the scene of an entry (built-in, or JSON relative to `dir`).
 bool load_entry_scene(const std::string& dir, const Entry& entry, scene::Scene* out,
@@ -44,9 +54,10 @@ struct Frame {
   RasterStats stats;         ///< summed over the bands
 };
 
-/// Render frame `frame` of `desc` with the core in bands of `band_rows` rows (<= 0: whole).
+/// Render frame `frame` of `desc` with the core in bands of `band_rows` rows (<= 0: whole),
+/// in the profile of `subpixel_bits` (8 or 4).
 bool render_golden(const scene::Scene& desc, uint32_t frame, int32_t band_rows, Frame* out,
-                   std::string* error);
+                   std::string* error, int subpixel_bits = 8);
 
 uint64_t hash_rgb(const std::vector<uint8_t>& rgb);
 

@@ -1,5 +1,7 @@
 #include "corpus.hpp"
 
+#include "fxr/profile.hpp"
+
 #include <algorithm>
 
 namespace fxr_test {
@@ -32,8 +34,8 @@ struct Frame {
   int32_t height;
   int s;
   int64_t px(int64_t pixels) const { return pixels * (int64_t{1} << s); }
-  int64_t guard_lo() const { return -(int64_t{2048} << s); }
-  int64_t guard_hi() const { return (int64_t{2048} << s) - 1; }
+  int64_t guard_lo() const { return -(int64_t{fxr::guard_band_px(s)} << s); }
+  int64_t guard_hi() const { return (int64_t{fxr::guard_band_px(s)} << s) - 1; }
 };
 
 TriangleList start(const std::string& name, const Frame& f) {

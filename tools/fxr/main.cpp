@@ -17,6 +17,7 @@
 #include "fxr/hal/bus.hpp"
 #include "fxr_tools/version.hpp"
 #include "options/frame_size.hpp"
+#include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 
 #include <unistd.h>
@@ -78,6 +79,21 @@ void add_format_options(CLI::App* cmd, RawOptions* raw, bool* dither) {
   cmd->add_flag("--dither", *dither, "Ordered 8x8 Bayer dithering (no effect on 8-bit formats)");
 }
 
+/// --profile 64|32: the numeric profile (docs/contract.md rule 12), as the subpixel bits the
+/// core renders with (8 or 4).
+CLI::Option* add_profile_option(CLI::App* cmd, int* subpixel_bits) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--profile",
+          [subpixel_bits](const std::string& text) {
+            static_cast<void>(fxr::tools::parse_profile(text, subpixel_bits));
+          },
+          "Numeric profile: 64 (the default: 8 subpixel bits, frames to 2048 px) or 32 (the "
+          "32-bit cores' profile: 4 subpixel bits, int32 edge functions, frames to 1016 px)")
+      ->check(CLI::IsMember({"64", "32"}).description(""))
+      ->type_name("64|32");
+}
+
 void add_reference_flag(CLI::App* cmd, bool* reference) {
   cmd->add_flag("--reference", *reference,
                 "Draw with the double-precision reference (tools/reference), whole frame; "
@@ -103,16 +119,20 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
                   "Render in bands of N rows (same bytes; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
       ->type_name("N");
-  cmd->add_option("--subpixel-bits", o->subpixel_bits, "Snap x, y to S fraction bits, 4..8")
-      ->check(CLI::Range(4, 8).description(""))
-      ->type_name("S")
-      ->capture_default_str();
+  CLI::Option* bits =
+      cmd->add_option("--subpixel-bits", o->subpixel_bits,
+                      "Snap x, y to S fraction bits, 4..8 (4 is the 32-bit profile)")
+          ->check(CLI::Range(4, 8).description(""))
+          ->type_name("S")
+          ->capture_default_str();
+  add_profile_option(cmd, &o->subpixel_bits)->excludes(bits);
   add_reference_flag(cmd, &o->reference);
   cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(
       "Triangle list: '#' starts a comment; every other non-blank line holds three vertices\n"
       "of 'x y z r g b': x, y in pixels (y down, origin top-left; they must snap into\n"
-      "[-2048, 2048)), z window depth in [0, 1], r g b in 0..255; decimals and exponents\n"
+      "[-2048, 2048), or [-1024, 1024) at S = 4), z window depth in [0, 1], r g b in 0..255;\n"
+      "decimals and exponents\n"
       "are exact (round half to even: x, y to S bits, z to Q1.30, r g b to Q8.8).\n"
       "Depth test LESS against a cleared depth of 1.0 (D16), no culling, black background,\n"
       "Gouraud shading.\n\n" +
@@ -193,6 +213,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->type_name("DIR")
       ->capture_default_str();
   cmd->add_flag("--full-frames", o->full_frames, "No damage tracking: send every frame whole");
+  add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--band-height", o->band_height,
                   "Render and send in bands of N rows (same picture; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
@@ -289,6 +310,7 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
   add_format_options(cmd, &raw->base, &o->dither);
   cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
   add_reference_flag(cmd, &o->reference);
+  add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--band-height", o->band_height,
                   "Render in bands of N rows (same bytes; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
@@ -329,6 +351,7 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   cmd->add_option("--header", o->header, "The header to write (.hpp)")->required();
   cmd->add_option("--name", o->name, "Identifier prefix (default: the file's stem)");
   cmd->add_option("--namespace", o->name_space, "C++ namespace for the arrays");
+  add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--crease-angle", o->crease_angle_degrees,
                   "Degrees: sharper edges keep one normal per face (0 flat, 180 smooth)")
       ->check(CLI::Range(0.0, 180.0).description(""))
@@ -344,6 +367,7 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   cmd->add_option("--scene", o->scene,
                   "Core vs floating-point reference, stage by stage, on a scene");
   cmd->add_option("--frame", o->frame, "Animation frame of --scene")->capture_default_str();
+  add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--json", o->json, "Also write the report as JSON");
   cmd->add_option("--heatmap", o->heatmap, "Write a diff heat map (images)");
   cmd->add_option("--max-channel-error", o->thresholds.max_channel_error,
@@ -400,6 +424,7 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
                 "The compact banded renderer: per-vertex band bytes and a vertex cache "
                 "(bands of 8 rows unless --band-height)");
   cmd->add_flag("--hash", o->hash, "Print a hash of every band's bytes (costs instructions)");
+  add_profile_option(cmd, &o->subpixel_bits);
   return cmd;
 }
 

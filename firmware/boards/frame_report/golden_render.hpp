@@ -8,6 +8,12 @@
 
 #include "fxr/app/compiled_scene.hpp"
 
+// FXR_SUBPIXEL_BITS: the profile the board renders in (8, the 64-bit one, unless the build
+// asks for 4, the 32-bit one: docs/contract.md rule 12).
+#ifndef FXR_SUBPIXEL_BITS
+#define FXR_SUBPIXEL_BITS 8
+#endif
+
 namespace fxr::boards {
 
 using GoldenBuffers = app::CompiledFrameBuffers<FormatRgb888, DepthD16>;

@@ -222,7 +222,8 @@ bool run_compact() {
     fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
-    const bool ok = fxr::app::render_compiled_frame_compact(f, g_compact, sink, &stats);
+    const bool ok =
+        fxr::app::render_compiled_frame_compact<FXR_SUBPIXEL_BITS>(f, g_compact, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
     if (!report_frame("compact", f, ok, timed)) {
       return false;
@@ -257,6 +258,8 @@ int main() {
   g_clock.start();
   g_out.str("fxr: " FXR_BOARD_NAME " band_rows ");
   g_out.dec(static_cast<uint32_t>(kBandRows));
+  g_out.str(" profile ");
+  g_out.dec(static_cast<uint32_t>(fxr::profile_bits<FXR_SUBPIXEL_BITS>()));
   g_out.str("\n");
   // On the stack: RasterVertex has a non-constexpr constructor (no start-up constructors).
   fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];

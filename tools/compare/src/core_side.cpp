@@ -64,10 +64,10 @@ struct FrameBuffers {
 
 template <class Format>
 void render_scene_into(const scene::FixedScene& fs, uint32_t frame, std::vector<uint8_t>* bytes,
-                       std::vector<uint16_t>* depth) {
+                       std::vector<uint16_t>* depth, int subpixel_bits) {
   const scene::Scene& desc = fs.desc();
   FrameBuffers<Format> fb(desc.width, desc.height);
-  scene::SceneRenderer renderer(fs);
+  scene::SceneRenderer renderer(fs, subpixel_bits);
   renderer.prepare(frame);
   RasterStats stats{};
   renderer.draw_band(fb.target, &stats);
@@ -97,12 +97,14 @@ void core_draw_frame(const std::vector<RasterVertex>& vertices, int32_t width, i
   *depth = std::move(fb.depth);
 }
 
-CoreSceneFrame run_core_scene(const scene::FixedScene& fs, uint32_t frame) {
-  constexpr int S = kDefaultSubpixelBits;
+namespace {
+
+template <int S>
+CoreSceneFrame run_core_scene_in(const scene::FixedScene& fs, uint32_t frame) {
   CoreSceneFrame out;
   scene::FramePlan plan;
   fs.plan_frame(frame, &plan);
-  const Viewport vp = fs.viewport();
+  const Viewport vp = make_viewport<S>(fs.desc().width, fs.desc().height);
   const auto& objects = fs.objects();
   out.shaded.resize(objects.size());
   for (size_t o = 0; o < objects.size(); ++o) {
@@ -169,48 +171,56 @@ CoreSceneFrame run_core_scene(const scene::FixedScene& fs, uint32_t frame) {
     }
   }
   std::vector<uint8_t> rgb;
-  render_scene_into<FormatRgb888>(fs, frame, &rgb, &out.depth);
+  render_scene_into<FormatRgb888>(fs, frame, &rgb, &out.depth, S);
   out.image.width = fs.desc().width;
   out.image.height = fs.desc().height;
   out.image.rgb = std::move(rgb);
   return out;
 }
 
+}  // namespace
+
+CoreSceneFrame run_core_scene(const scene::FixedScene& fs, uint32_t frame, int subpixel_bits) {
+  return subpixel_bits == kProfile32 ? run_core_scene_in<kProfile32>(fs, frame)
+                                     : run_core_scene_in<kProfile64>(fs, frame);
+}
+
 bool render_core_scene_format(const scene::FixedScene& fs, uint32_t frame,
                               reference::OutputFormat format, bool dither,
-                              std::vector<uint8_t>* bytes) {
+                              std::vector<uint8_t>* bytes, int subpixel_bits) {
   using reference::OutputFormat;
   switch (format) {
     case OutputFormat::kRgb565:
-      dither
-          ? render_scene_into<FormatRgb565<ByteOrder::kNative, true>>(fs, frame, bytes, nullptr)
-          : render_scene_into<FormatRgb565<ByteOrder::kNative, false>>(fs, frame, bytes, nullptr);
+      dither ? render_scene_into<FormatRgb565<ByteOrder::kNative, true>>(fs, frame, bytes, nullptr,
+                                                                         subpixel_bits)
+             : render_scene_into<FormatRgb565<ByteOrder::kNative, false>>(fs, frame, bytes, nullptr,
+                                                                          subpixel_bits);
       return true;
     case OutputFormat::kRgb565BigEndian:
-      dither
-          ? render_scene_into<FormatRgb565<ByteOrder::kBigEndian, true>>(fs, frame, bytes, nullptr)
-          : render_scene_into<FormatRgb565<ByteOrder::kBigEndian, false>>(fs, frame, bytes,
-                                                                          nullptr);
+      dither ? render_scene_into<FormatRgb565<ByteOrder::kBigEndian, true>>(fs, frame, bytes,
+                                                                            nullptr, subpixel_bits)
+             : render_scene_into<FormatRgb565<ByteOrder::kBigEndian, false>>(
+                   fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kRgb666:
-      dither ? render_scene_into<FormatRgb666<true>>(fs, frame, bytes, nullptr)
-             : render_scene_into<FormatRgb666<false>>(fs, frame, bytes, nullptr);
+      dither ? render_scene_into<FormatRgb666<true>>(fs, frame, bytes, nullptr, subpixel_bits)
+             : render_scene_into<FormatRgb666<false>>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kRgb888:
-      render_scene_into<FormatRgb888>(fs, frame, bytes, nullptr);
+      render_scene_into<FormatRgb888>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kXrgb8888:
-      render_scene_into<FormatXrgb8888>(fs, frame, bytes, nullptr);
+      render_scene_into<FormatXrgb8888>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kGray8:
-      render_scene_into<FormatGray8>(fs, frame, bytes, nullptr);
+      render_scene_into<FormatGray8>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kGray4:
-      dither ? render_scene_into<FormatGray4<true>>(fs, frame, bytes, nullptr)
-             : render_scene_into<FormatGray4<false>>(fs, frame, bytes, nullptr);
+      dither ? render_scene_into<FormatGray4<true>>(fs, frame, bytes, nullptr, subpixel_bits)
+             : render_scene_into<FormatGray4<false>>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
     case OutputFormat::kYcgco444:
-      render_scene_into<FormatYcgco444>(fs, frame, bytes, nullptr);
+      render_scene_into<FormatYcgco444>(fs, frame, bytes, nullptr, subpixel_bits);
       return true;
   }
   return false;

@@ -201,15 +201,17 @@ RasterStageReport compare_raster_stage(const std::vector<RasterVertex>& vertices
   return r;
 }
 
-VertexStageReport compare_vertex_stage(const scene::Scene& scene, const scene::FixedScene& fixed,
-                                       uint32_t frame) {
-  constexpr int S = kDefaultSubpixelBits;
+namespace {
+
+template <int S>
+VertexStageReport compare_vertex_stage_in(const scene::Scene& scene, const scene::FixedScene& fixed,
+                                          uint32_t frame) {
   const double unit = static_cast<double>(1 << S);
   VertexStageReport r;
   scene::FramePlan plan;
   fixed.plan_frame(frame, &plan);
-  const Viewport vp = fixed.viewport();
-  const reference::VertexStage ref = reference::run_vertex_stage(scene, frame);
+  const Viewport vp = make_viewport<S>(fixed.desc().width, fixed.desc().height);
+  const reference::VertexStage ref = reference::run_vertex_stage(scene, frame, S);
   double sum_pos = 0;
   double sum_colour = 0;
   for (size_t o = 0; o < fixed.objects().size() && o < ref.objects.size(); ++o) {
@@ -275,6 +277,14 @@ VertexStageReport compare_vertex_stage(const scene::Scene& scene, const scene::F
   return r;
 }
 
+}  // namespace
+
+VertexStageReport compare_vertex_stage(const scene::Scene& scene, const scene::FixedScene& fixed,
+                                       uint32_t frame, int subpixel_bits) {
+  return subpixel_bits == kProfile32 ? compare_vertex_stage_in<kProfile32>(scene, fixed, frame)
+                                     : compare_vertex_stage_in<kProfile64>(scene, fixed, frame);
+}
+
 bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const StageOptions& options,
                           SceneStageReport* report, std::string* error) {
   scene::FixedScene fixed;
@@ -291,24 +301,25 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
   r.frame = frame;
   r.width = scene.width;
   r.height = scene.height;
-  r.vertex = compare_vertex_stage(scene, fixed, frame);
+  const int bits = options.subpixel_bits == kProfile32 ? kProfile32 : kProfile64;
+  r.vertex = compare_vertex_stage(scene, fixed, frame, bits);
 
-  const CoreSceneFrame core = run_core_scene(fixed, frame);
+  const CoreSceneFrame core = run_core_scene(fixed, frame, bits);
   {
     RasterState state;
     state.cull = core.cull;
     state.shade = core.shade;
     std::vector<uint8_t> rgb;
     std::vector<uint16_t> depth;
-    core_draw_frame(core.triangles, scene.width, scene.height, kDefaultSubpixelBits, state,
-                    scene.clear_colour, &rgb, &depth);
+    core_draw_frame(core.triangles, scene.width, scene.height, bits, state, scene.clear_colour,
+                    &rgb, &depth);
     r.raster_colour_compared = scene.shading != ShadeModel::kPhong &&
                                !(scene.perspective_correct && scene.shading != ShadeModel::kFlat);
     r.triangle_list_reproduces_frame =
         depth == core.depth && (!r.raster_colour_compared || rgb == core.image.rgb);
   }
   RasterStageOptions ro;
-  ro.subpixel_bits = kDefaultSubpixelBits;
+  ro.subpixel_bits = bits;
   ro.cull = core.cull;
   ro.shade = core.shade;
   ro.clear_colour = scene.clear_colour;
@@ -323,7 +334,7 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
         e.name = reference::format_info(f).name;
         e.dither = d != 0;
         std::vector<uint8_t> core_bytes;
-        if (!render_core_scene_format(fixed, frame, f, e.dither, &core_bytes)) {
+        if (!render_core_scene_format(fixed, frame, f, e.dither, &core_bytes, bits)) {
           continue;
         }
         std::vector<uint8_t> ref_bytes = reference::encode(core.image, f, e.dither);
@@ -344,7 +355,7 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
   }
 
   if (options.end_to_end) {
-    const reference::SceneFrame ref = reference::render_scene(scene, frame, kDefaultSubpixelBits);
+    const reference::SceneFrame ref = reference::render_scene(scene, frame, bits);
     ImageCompareOptions io;
     io.worst_count = options.worst_count;
     r.end_to_end_image =

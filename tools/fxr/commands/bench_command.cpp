@@ -9,6 +9,7 @@
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 #include "options/frame_size.hpp"
+#include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/frame_assembly.hpp"
 #include "render/scene_source.hpp"
@@ -75,6 +76,11 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (o.band_height < 0) {
     return fail("--band-height must be positive");
   }
+  if (const Result fits =
+          check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits);
+      !fits.ok()) {
+    return fail(fits.message());
+  }
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(desc, &error)) {
@@ -89,7 +95,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   uint64_t cache_misses = 0;
   std::size_t block_bytes = 0;
   if (o.compact) {
-    scene::BandedSceneRenderer renderer(fixed, band_rows);
+    scene::BandedSceneRenderer renderer(fixed, band_rows, o.subpixel_bits);
     if (renderer.vertex_count() > 65535) {
       return fail("--compact: the scene has more than 65535 vertices in all");
     }
@@ -101,7 +107,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     block_bytes = renderer.block_bytes();
     cache_misses = renderer.cache_misses();  // of the last frame
   } else {
-    scene::SceneRenderer renderer(fixed);
+    scene::SceneRenderer renderer(fixed, o.subpixel_bits);
     dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
       bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
@@ -123,6 +129,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       << "size " << desc.width << "x" << desc.height << "\n"
       << "format " << format_info(o.format).name << (o.dither ? " dithered" : "") << " depth D16\n"
       << "renderer " << (o.compact ? "compact" : "full") << "\n"
+      << "profile " << (o.subpixel_bits == kProfile32 ? 32 : 64) << "\n"
       << "band_rows " << band_rows << "\n"
       << "frames " << o.frames << "\n"
       << "bands_per_frame " << counts.bands / o.frames << "\n"

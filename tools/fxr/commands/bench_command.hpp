@@ -23,9 +23,10 @@ struct BenchOptions {
   FormatId format = FormatId::kRgb565;
   bool dither = false;
   bool perspective_correct = false;
-  int band_height = 0;   ///< rows per band; 0: the whole frame in one band
-  bool compact = false;  ///< the compact banded renderer (banded_mesh.hpp); bands of 8 by default
-  bool hash = false;     ///< also hash every band (costs instructions: off when measuring)
+  int band_height = 0;    ///< rows per band; 0: the whole frame in one band
+  bool compact = false;   ///< the compact banded renderer (banded_mesh.hpp); bands of 8 by default
+  bool hash = false;      ///< also hash every band (costs instructions: off when measuring)
+  int subpixel_bits = 8;  ///< the numeric profile (--profile): 8 (64-bit) or 4 (32-bit)
 };
 
 /// Returns the process exit status: 0 on success, 1 on an error (one line on `err`).

@@ -4,6 +4,7 @@
 #include "fxr/compare/stage_compare.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "options/profile_option.hpp"
 #include "render/scene_source.hpp"
 
 namespace fxr::tools {
@@ -89,9 +90,15 @@ int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err)
     err << s.message() << "\n";
     return kTrouble;
   }
+  if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
+    err << s.message() << "\n";
+    return kTrouble;
+  }
   compare::SceneStageReport report;
   std::string error;
-  if (!compare::compare_scene_stages(desc, o.frame, compare::StageOptions{}, &report, &error)) {
+  compare::StageOptions stage_options;
+  stage_options.subpixel_bits = o.subpixel_bits;
+  if (!compare::compare_scene_stages(desc, o.frame, stage_options, &report, &error)) {
     err << o.scene << ": " << error << "\n";
     return kTrouble;
   }

@@ -21,6 +21,7 @@ struct CompareOptions {
   std::string heatmap;  ///< optional diff heat map (.png / .ppm)
   compare::Thresholds thresholds;
   double max_position_error = -1;  ///< scene mode, subpixels
+  int subpixel_bits = 8;           ///< scene mode: the numeric profile (--profile), 8 or 4
 };
 
 /// Exit status: 0 when every threshold holds, 1 when one is exceeded, 2 on an error

@@ -34,6 +34,7 @@ int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
   scene::MeshHeaderOptions options;
   options.name_space = o.name_space;
   options.description = "from " + o.mesh;
+  options.subpixel_bits = o.subpixel_bits;
   if (!scene::write_mesh_header(mesh, name, text, &error, options)) {
     err << o.mesh << ": " << error << "\n";
     return 1;

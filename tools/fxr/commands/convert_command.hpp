@@ -14,6 +14,7 @@ struct ConvertOptions {
   std::string name;    ///< identifier prefix; default: the mesh file's stem
   std::string name_space;
   double crease_angle_degrees = 60;
+  int subpixel_bits = 0;  ///< --profile: written into the header as <name>_subpixel_bits (0: not)
 };
 
 /// Returns the process exit status: 0 on success, 1 on any error (one line on `err`).

@@ -5,6 +5,7 @@
 #include "commands/output_files.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "options/profile_option.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/reference_frames.hpp"
 #include "render/triangle_list.hpp"
@@ -33,6 +34,11 @@ Result check_options(const RasterOptions& o) {
   }
   if (o.band_height < 0) {
     return Result::error("--band-height must be positive");
+  }
+  if (Result fits =
+          check_frame_fits_profile("--size", o.size.width, o.size.height, o.subpixel_bits);
+      !fits.ok()) {
+    return fits;
   }
   if (o.reference) {
     Result s = check_reference_format(o.format);

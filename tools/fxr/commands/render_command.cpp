@@ -7,6 +7,7 @@
 #include "commands/progress_bar.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
+#include "options/profile_option.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/reference_frames.hpp"
 #include "render/scene_source.hpp"
@@ -83,12 +84,15 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return fail(s);
   }
   apply_overrides(o, &desc);
+  if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
+    return fail(s);
+  }
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(desc, &error)) {
     return fail(Result::error(o.scene + ": " + error));
   }
-  scene::SceneRenderer renderer(fixed);
+  scene::SceneRenderer renderer(fixed, o.subpixel_bits);
   host_sim::Y4mVideo y4m(
       desc.width, desc.height,
       format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444 : host_sim::Y4mChroma::k420, 25);
@@ -98,7 +102,8 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   for (uint32_t i = 0; i < o.frames; ++i) {
     RenderedFrame frame;
     if (o.reference) {
-      s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame);
+      s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
+                                       o.subpixel_bits);
     } else {
       renderer.prepare(o.first_frame + i);
       SceneRenderRequest request;

@@ -26,6 +26,7 @@ struct RenderOptions {
   bool perspective_correct = false;
   int band_height = 0;
   bool reference = false;  ///< draw with the double-precision reference (reference_frames.hpp)
+  int subpixel_bits = 8;   ///< the numeric profile (--profile): 8 (64-bit) or 4 (32-bit)
   bool verbose = false;
 };
 

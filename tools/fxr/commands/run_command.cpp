@@ -127,7 +127,7 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     return fail(s);
   }
   FrameSource source;
-  s = source.load(o.scene, display->width(), display->height());
+  s = source.load(o.scene, display->width(), display->height(), o.subpixel_bits);
   if (!s.ok()) {
     return fail(s);
   }

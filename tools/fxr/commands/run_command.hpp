@@ -53,6 +53,7 @@ struct RunOptions {
   uint32_t band_buffers = 2;         ///< simulated panels: 2 overlaps render and send, 1 does not
   host_sim::RenderCost render_cost;  ///< simulated panels: render time per band (its defaults)
   RunDisplayTuning tuning;
+  int subpixel_bits = 8;  ///< the numeric profile (--profile): 8 (64-bit) or 4 (32-bit)
 };
 
 /// The frame size and format of `--display file` when --size and --format are not given.

@@ -1,10 +1,12 @@
 #include "render/frame_source.hpp"
 
+#include "options/profile_option.hpp"
 #include "render/scene_source.hpp"
 
 namespace fxr::tools {
 
-host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32_t height) {
+host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32_t height,
+                                   int subpixel_bits) {
   width_ = width;
   height_ = height;
   if (name == "pinwheel") {
@@ -17,12 +19,15 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
   }
   desc.width = width;
   desc.height = height;
+  if (s = check_frame_fits_profile(name, width, height, subpixel_bits); !s.ok()) {
+    return s;
+  }
   std::string error;
   fixed_ = std::make_unique<scene::FixedScene>();
   if (!fixed_->load(desc, &error)) {
     return host_sim::Result::error(name + ": " + error);
   }
-  renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_);
+  renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_, subpixel_bits);
   return host_sim::Result();
 }
 

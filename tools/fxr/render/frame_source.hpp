@@ -22,8 +22,10 @@ namespace fxr::tools {
 
 class FrameSource {
  public:
-  /// `name`: "pinwheel", a built-in scene or a .json scene file, drawn at width x height.
-  host_sim::Result load(const std::string& name, int32_t width, int32_t height);
+  /// `name`: "pinwheel", a built-in scene or a .json scene file, drawn at width x height in
+  /// the numeric profile of `subpixel_bits` (8 or 4; the pinwheel keeps its own).
+  host_sim::Result load(const std::string& name, int32_t width, int32_t height,
+                        int subpixel_bits = 8);
 
   /// The frame's vertex stage (the pinwheel: its vertices).
   void prepare(uint32_t frame);

@@ -98,12 +98,12 @@ Result check_reference_format(FormatId id) {
 }
 
 Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
-                                    bool dither, RenderedFrame* out) {
+                                    bool dither, RenderedFrame* out, int subpixel_bits) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
     return check_reference_format(format);
   }
-  const reference::SceneFrame rendered = reference::render_scene(scene, frame);
+  const reference::SceneFrame rendered = reference::render_scene(scene, frame, subpixel_bits);
   finish_frame(rendered.raster, f, dither, out);
   return Result();
 }

@@ -25,11 +25,12 @@ bool reference_format(FormatId id, reference::OutputFormat* out);
 /// Fails with a message naming the formats the reference offers when `id` is not one.
 Result check_reference_format(FormatId id);
 
-/// Frame k of `scene` through reference::render_scene (S = 8, the core scene path's bits),
-/// encoded in `format` and decoded back to RGB888. The scene must already be valid
-/// (scene::FixedScene::load accepts it): the two renderers take the same inputs.
+/// Frame k of `scene` through reference::render_scene in the profile of `subpixel_bits` (8,
+/// the core scene path's default, or 4), encoded in `format` and decoded back to RGB888. The
+/// scene must already be valid (scene::FixedScene::load accepts it): the two renderers take
+/// the same inputs.
 Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
-                                    bool dither, RenderedFrame* out);
+                                    bool dither, RenderedFrame* out, int subpixel_bits = 8);
 
 /// `fxr raster` semantics (black, depth 1.0, LESS, no culling, Gouraud) through the
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions

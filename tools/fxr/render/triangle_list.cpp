@@ -94,16 +94,17 @@ class LineParser {
     }
   }
 
-  /// Round to S subpixel bits; the snapped value must lie in the core's guard band
-  /// [-2048, 2048) px, so every accepted triangle is rasterized exactly (never dropped).
+  /// Round to S subpixel bits; the snapped value must lie in the profile's guard band
+  /// ([-2048, 2048) px, [-1024, 1024) at S = 4), so every accepted triangle is rasterized
+  /// exactly (never dropped).
   Result snap_position(const ExactDecimal& value, const std::string& label, int32_t* out) const {
-    const int64_t limit = int64_t{kGuardBandPx} << subpixel_bits_;
+    const int32_t guard = guard_band_px(subpixel_bits_);
+    const int64_t limit = int64_t{guard} << subpixel_bits_;
     const int64_t snapped =
         value.too_large ? limit : round_half_even_to_fixed(value, subpixel_bits_);
     if (snapped < -limit || snapped >= limit) {
-      return Result::error(label +
-                           " is outside the guard band: positions must snap into "
-                           "[-2048, 2048) px");
+      return Result::error(label + " is outside the guard band: positions must snap into [-" +
+                           std::to_string(guard) + ", " + std::to_string(guard) + ") px");
     }
     *out = static_cast<int32_t>(snapped);
     return Result();

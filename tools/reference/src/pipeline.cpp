@@ -148,6 +148,12 @@ struct Guard {
   double gy;
 };
 
+/// g = (2 E - side) / side for the profile's clip edge E.
+Guard guard_for(const Scene& s, int subpixel_bits) {
+  const double twice_edge = 2.0 * clip_edge_pixels(subpixel_bits);
+  return Guard{(twice_edge - s.width) / s.width, (twice_edge - s.height) / s.height};
+}
+
 double plane_distance(const Vec4d& p, const Guard& g, int plane) {
   switch (plane) {
     case 0:
@@ -312,14 +318,14 @@ Mat4d rotation(char axis, double degrees) {
   return m;
 }
 
-VertexStage run_vertex_stage(const Scene& s, uint32_t frame) {
+VertexStage run_vertex_stage(const Scene& s, uint32_t frame, int subpixel_bits) {
   VertexStage stage;
   stage.view = look_at(s.camera.eye, s.camera.target, s.camera.up);
   stage.projection = perspective(s.camera.fovy_degrees,
                                  static_cast<double>(s.width) / static_cast<double>(s.height),
                                  s.camera.near_plane, s.camera.far_plane);
   const std::vector<ViewLight> lights = view_lights(s, stage.view);
-  const Guard guard{(4080.0 - s.width) / s.width, (4080.0 - s.height) / s.height};
+  const Guard guard = guard_for(s, subpixel_bits);
   const Viewport vp{static_cast<double>(s.width), static_cast<double>(s.height)};
   const double k = static_cast<double>(frame);
   for (const ObjectDesc& o : s.objects) {
@@ -360,9 +366,9 @@ VertexStage run_vertex_stage(const Scene& s, uint32_t frame) {
 
 SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
   SceneFrame out;
-  out.stage = run_vertex_stage(s, frame);
+  out.stage = run_vertex_stage(s, frame, subpixel_bits);
   const std::vector<ViewLight> lights = view_lights(s, out.stage.view);
-  const Guard guard{(4080.0 - s.width) / s.width, (4080.0 - s.height) / s.height};
+  const Guard guard = guard_for(s, subpixel_bits);
   const Viewport vp{static_cast<double>(s.width), static_cast<double>(s.height)};
   const bool flat = s.shading == ShadeModel::kFlat;
   // Per triangle of out.triangles: the object and its three clip vertices, for the

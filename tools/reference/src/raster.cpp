@@ -77,7 +77,7 @@ uint8_t clamp_u8(int64_t v) { return static_cast<uint8_t>(v < 0 ? 0 : v > 255 ? 
 uint16_t clamp_u16(int64_t v) { return static_cast<uint16_t>(v < 0 ? 0 : v > 65535 ? 65535 : v); }
 
 bool inside_guard_band(const SnappedVertex& v, int s) {
-  const int64_t limit = int64_t{kGuardBandPixels} << s;
+  const int64_t limit = int64_t{guard_band_pixels(s)} << s;
   return v.x >= -limit && v.x < limit && v.y >= -limit && v.y < limit;
 }
 
@@ -276,8 +276,8 @@ RasterFrame render_snapped(const std::vector<SnappedTriangle>& triangles, int32_
                            int32_t height, const RasterOptions& options,
                            const FragmentShader& shader) {
   RasterFrame frame;
-  const int32_t w = std::clamp(width, 0, kMaxFrameSide);
-  const int32_t h = std::clamp(height, 0, kMaxFrameSide);
+  const int32_t w = std::clamp(width, 0, max_frame_side(options.subpixel_bits));
+  const int32_t h = std::clamp(height, 0, max_frame_side(options.subpixel_bits));
   const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
   frame.image = RgbImage::make(w, h, options.clear_colour);
   frame.depth.assign(pixels, options.clear_depth);

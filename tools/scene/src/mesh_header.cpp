@@ -154,6 +154,12 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
     << "_vertex_count,\n"
     << "                       " << name << "_indices, " << name << "_triangle_count};\n"
     << "}\n\n";
+  if (options.subpixel_bits != 0) {
+    s << "// The numeric profile to draw it in: pass as the core's S ("
+      << (options.subpixel_bits == 4 ? "fxr::kProfile32, the 32-bit profile" : "fxr::kProfile64")
+      << ").\n"
+      << "inline constexpr int " << name << "_subpixel_bits = " << options.subpixel_bits << ";\n\n";
+  }
   if (!options.name_space.empty()) {
     s << "}  // namespace " << options.name_space << "\n\n";
   }

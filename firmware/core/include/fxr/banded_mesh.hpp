@@ -187,7 +187,7 @@ void draw_mesh_band(const RenderTarget<Format, Depth>& target, const RasterState
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
   state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
   // Pass 1 clamped rows to its frame: a target of another frame height would be misjudged.
-  if (!target.valid() || target.frame_height != buckets.frame_height ||
+  if (!valid_in_profile<S>(target) || target.frame_height != buckets.frame_height ||
       vertex_base + mesh.vertex_count > 65535u) {
     return;
   }

@@ -4,8 +4,10 @@
 //
 // Planes, as distances d >= 0 inside (clip coordinates, Q16.16):
 //   near z + w,  far w - z,  guard x + g_x w, g_x w - x, y + g_y w, g_y w - y
-// where g = (4080 - side) / side puts the guard band's edge at 2040 px, 8 px inside the
-// raster core's +-2048 px, a margin for the rounding of intersections.
+// where g = (2 E - side) / side puts the guard band's edge at E = Profile<S>::kClipEdgePx
+// from the frame's origin and its far corner (2040 px in the 64-bit profile, 1016 px in the
+// 32-bit one), 8 px inside the raster core's guard band, a margin for the rounding of
+// intersections.
 //
 // No cracks: an edge shared by two triangles is cut at the same point in both, because
 // the intersection is always computed from the inside vertex towards the outside one,
@@ -15,6 +17,7 @@
 
 #include <stdint.h>
 
+#include "fxr/profile.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/vec_math.hpp"
 #include "fxr/wide_math.hpp"
@@ -59,9 +62,13 @@ struct Viewport {
   int32_t guard_y;  ///< g_y, Q16.16
 };
 
+/// The viewport of a width x height frame for the profile of S subpixel bits (the S the
+/// mesh functions take: its guard band decides the clipper's planes).
+template <int S = kProfile64>
 constexpr Viewport make_viewport(int32_t width, int32_t height) {
-  return Viewport{width, height, static_cast<int32_t>(((int64_t{4080} - width) << 16) / width),
-                  static_cast<int32_t>(((int64_t{4080} - height) << 16) / height)};
+  constexpr int64_t kTwiceEdge = 2 * int64_t{Profile<S>::kClipEdgePx};
+  return Viewport{width, height, static_cast<int32_t>(((kTwiceEdge - width) << 16) / width),
+                  static_cast<int32_t>(((kTwiceEdge - height) << 16) / height)};
 }
 
 /// Signed distance to plane `p` (0..5 in ClipPlaneBit order), Q16.16 in 64 bits.

@@ -7,7 +7,8 @@
 //     round half to even (snap.hpp); every later decision uses the snapped positions.
 //  3. Coverage: centre inside the snapped triangle; on an edge only for a top or left edge
 //     (the Direct3D 10 top-left rule); exact 64-bit edge functions inside the guard band
-//     [-2048, 2048) px (bounds in triangle_setup.hpp); zero-area triangles cover nothing.
+//     [-2048, 2048) px, 32-bit ones in [-1024, 1024) px at S = 4 (bounds in
+//     triangle_setup.hpp); zero-area triangles cover nothing.
 //  4. Attributes: depth and colour affine in the snapped screen position, evaluated at each
 //     span start and stepped by d/dx in Q.16: colour and depth within 1 LSB.
 //  5. Depth: round(z * 65535) (D16) or round(z * (2^24 - 1)) (D24); eight compare
@@ -17,7 +18,8 @@
 //  7. Dithering: 8x8 Bayer keyed to window coordinates (dither.hpp).
 //  8. Bands: any band height gives the whole frame's bytes (render_target.hpp).
 //  9. Determinism: the same bytes on every target; integers only.
-// 10-12. The vertex stage's formats and error bounds, the shading model, the profile.
+// 10-12. The vertex stage's formats and error bounds, the shading model, the two profiles
+//     (profile.hpp: S = 5..8 the 64-bit one, S = 4 the 32-bit one for 32-bit cores).
 // Freestanding: no heap, no libc calls, no exceptions, no RTTI, no floating point; the caller
 // owns every buffer; formats and subpixel bits are template parameters.
 #ifndef FXR_CORE_HPP
@@ -32,6 +34,7 @@
 #include "fxr/lighting.hpp"
 #include "fxr/mesh_pipeline.hpp"
 #include "fxr/pixel_formats.hpp"
+#include "fxr/profile.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/render_target.hpp"
 #include "fxr/scan_conversion.hpp"

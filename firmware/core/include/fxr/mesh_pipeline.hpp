@@ -357,7 +357,7 @@ template <int S, bool kBandRows, class Format, class Depth>
   // screen (y down, shown top row first); back faces look clockwise.
   state.cull = draw.cull_back_faces ? CullMode::kCw : CullMode::kNone;
   state.shade = draw.shade == ShadeModel::kFlat ? ShadeModel::kFlat : ShadeModel::kGouraud;
-  if (!target.valid()) {
+  if (!valid_in_profile<S>(target)) {
     return;  // every triangle would be refused before setup, and counted nowhere
   }
   // Held in locals: the stores through stats and the target could alias the mesh view, so

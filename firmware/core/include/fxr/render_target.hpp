@@ -11,11 +11,14 @@
 #include <stdint.h>
 
 #include "fxr/pixel_formats.hpp"
+#include "fxr/profile.hpp"
 
 namespace fxr {
 
-/// Largest frame side. The screen must lie inside the guard band (see triangle_setup.hpp).
-constexpr int32_t kMaxFrameSide = 2048;
+/// Largest frame side of any target (the 64-bit profile's); the 32-bit profile's is smaller
+/// (Profile<S>::kMaxFrameSide, valid_in_profile). The screen must lie inside the guard band
+/// (see triangle_setup.hpp).
+constexpr int32_t kMaxFrameSide = Profile<kProfile64>::kMaxFrameSide;
 
 template <class Format, class Depth>
 struct RenderTarget {
@@ -56,6 +59,18 @@ struct RenderTarget {
     return !Depth::kEnabled || depth != nullptr;
   }
 };
+
+/// valid(), and a frame within the largest side of the profile of S subpixel bits: what a
+/// draw in that profile requires of its target.
+template <int S, class Format, class Depth>
+bool valid_in_profile(const RenderTarget<Format, Depth>& t) {
+  if constexpr (Profile<S>::kMaxFrameSide < kMaxFrameSide) {
+    if (t.frame_width > Profile<S>::kMaxFrameSide || t.frame_height > Profile<S>::kMaxFrameSide) {
+      return false;
+    }
+  }
+  return t.valid();
+}
 
 namespace detail {
 

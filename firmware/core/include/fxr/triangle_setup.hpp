@@ -2,7 +2,8 @@
 // Kept apart from scan conversion (scan_conversion.hpp); TriangleSetup is the narrow
 // struct between them.
 //
-// Guard band and overflow bounds (S = subpixel bits, 4 <= S <= 8):
+// Guard band and overflow bounds in the 64-bit profile (S = subpixel bits; the bounds hold
+// for 4 <= S <= 8):
 //   vertex coordinates      |x|, |y| <= 2^(11+S)            (the guard band [-2048, 2048) px)
 //   edge coefficients a, b  |a|, |b| <= 2^(12+S) <= 2^20    (differences of two coordinates)
 //   twice the area          |area2|  <= 2 * 2^(24+2S) <= 2^41
@@ -10,6 +11,20 @@
 //                                                         (frame side <= 2048 px)
 //   edge step per pixel     |A| = |a| * 2^S < 2^(12+2S) <= 2^28
 // so every edge function is exact in int64 with more than 20 bits to spare.
+//
+// The 32-bit profile (S = 4, profile.hpp) has the guard band [-1024, 1024) px and frames up
+// to 1016 px a side:
+//   vertex coordinates      -2^14 <= x, y < 2^14
+//   edge coefficients a, b  |a|, |b| <= 2^15 - 1
+//   edge constant           |c| = |dy xj - dx yj| <= 2 (2^15 - 1) 2^14 < 2^30
+//   edge value at a pixel   |E| <= 2^30 for centres 0 <= X, Y < 2^14 of the frame: E is
+//                           twice the area of the triangle (edge, centre), three points of
+//                           the guard band's square of side 2^15; the sum a X + b Y + c
+//                           stays below |a X| + |b Y| + |c| < 2^30 + 2^30 = 2^31 on the way,
+//                           with 2^16 to spare for the bias and the one step a bound takes
+//                           past its last row (2^S |b| < 2^19)
+//   twice the area          |area2| <= 2 (2^15 - 1)^2 < 2^31
+// so every edge function, area and edge value the scan evaluates is exact in int32.
 //
 // Attributes are carried in Q.16 of their output unit (8-bit colour LSB, depth LSB):
 //   value       colour <= 2^24, D24 depth <= 2^40
@@ -24,13 +39,15 @@
 #include <stdint.h>
 
 #include "fxr/depth_buffer.hpp"
+#include "fxr/profile.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/wide_math.hpp"
 
 namespace fxr {
 
-constexpr int kDefaultSubpixelBits = 8;
-constexpr int32_t kGuardBandPx = 2048;
+constexpr int kDefaultSubpixelBits = kProfile64;
+/// The 64-bit profile's guard band; Profile<S>::kGuardBandPx in general.
+constexpr int32_t kGuardBandPx = Profile<kProfile64>::kGuardBandPx;
 constexpr int kAttributeFracBits = 16;
 
 /// E(X, Y) = a * X + b * Y + c at subpixel position (X, Y); >= 0 inside. `bias` is 0 for a
@@ -145,6 +162,31 @@ namespace detail {
   e.bias = static_cast<int64_t>(rising | flat_leftward);
 #endif
   return e;
+}
+
+/// make_edge in the 32-bit profile: the same edge with c in 32 bits (|c| < 2^30, bounds
+/// at the top of the file), so a 32-bit core needs no 64-bit product for it.
+[[gnu::always_inline]] inline EdgeFunction make_edge_narrow(int32_t xj, int32_t yj, int32_t xk,
+                                                            int32_t yk) {
+  const int32_t dx = xk - xj;
+  const int32_t dy = yk - yj;
+  EdgeFunction e{};
+  e.a = -dy;
+  e.b = dx;
+  e.c = dy * xj - dx * yj;
+  e.bias = static_cast<int64_t>((dy > 0) | ((dy == 0) & (dx <= 0)));
+  return e;
+}
+
+/// The edge through (xj, yj) and (xk, yk) in the profile of S subpixel bits.
+template <int S>
+[[gnu::always_inline]] inline EdgeFunction make_profile_edge(int32_t xj, int32_t yj, int32_t xk,
+                                                             int32_t yk) {
+  if constexpr (Profile<S>::kNarrow) {
+    return make_edge_narrow(xj, yj, xk, yk);
+  } else {
+    return make_edge(xj, yj, xk, yk);
+  }
 }
 
 /// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts
@@ -290,14 +332,14 @@ inline bool plane_unclamped(const AttributePlane& p, uint32_t max) {
 
 }  // namespace detail
 
-/// True when the snapped vertex v lies in the guard band: -limit <= x, y < limit for
-/// limit = kGuardBandPx 2^S subpixels, as one unsigned compare each (x + limit in
+/// True when the snapped vertex v lies in the profile's guard band: -limit <= x, y < limit
+/// for limit = Profile<S>::kGuardBandPx 2^S subpixels, as one unsigned compare each (x + limit in
 /// [0, 2 limit)). Setup refuses a triangle with a vertex outside it (kOutsideGuardBand: it
 /// must be clipped), so a caller that has tested its vertices may skip setup's test
 /// (classify_in_guard_band, setup_classified_triangle).
 template <int S>
 inline bool inside_guard_band(const RasterVertex& v) {
-  constexpr uint32_t limit = static_cast<uint32_t>(kGuardBandPx) << S;
+  constexpr uint32_t limit = static_cast<uint32_t>(Profile<S>::kGuardBandPx) << S;
   return static_cast<uint32_t>(v.x) + limit < 2 * limit &&
          static_cast<uint32_t>(v.y) + limit < 2 * limit;
 }
@@ -331,8 +373,14 @@ template <int S>
                                                                     const RasterVertex& v2,
                                                                     CullMode cull, int64_t* area2) {
   static_assert(S >= 4 && S <= 8, "subpixel bits must be 4..8");
-  // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products.
-  const int64_t a = int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y);
+  // Inside the guard band the differences fit in 21 bits: 32-bit, with 32x32->64 products;
+  // in the 32-bit profile in 16 bits, and twice the area in int32.
+  int64_t a = 0;
+  if constexpr (Profile<S>::kNarrow) {
+    a = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
+  } else {
+    a = int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y);
+  }
   if (a == 0) {
     return TriangleResult::kDegenerate;
   }
@@ -394,9 +442,9 @@ template <int S, class Depth, bool kChannelsInRange = false>
       t.iy_min > bounds.row_last || t.ix_min > t.ix_max || t.iy_min > t.iy_max) {
     return TriangleResult::kOutsideTarget;
   }
-  t.edge[0] = detail::make_edge(v1.x, v1.y, v2.x, v2.y);
-  t.edge[1] = detail::make_edge(v2.x, v2.y, v0.x, v0.y);
-  t.edge[2] = detail::make_edge(v0.x, v0.y, v1.x, v1.y);
+  t.edge[0] = detail::make_profile_edge<S>(v1.x, v1.y, v2.x, v2.y);
+  t.edge[1] = detail::make_profile_edge<S>(v2.x, v2.y, v0.x, v0.y);
+  t.edge[2] = detail::make_profile_edge<S>(v0.x, v0.y, v1.x, v1.y);
 
   // Depth in Q.16 of depth LSB: round(z * kMax * 2^16); z_raw <= 2^30, kMax < 2^24.
   auto depth_q16 = [](WindowDepth z) -> int64_t {

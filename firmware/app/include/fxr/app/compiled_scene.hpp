@@ -47,7 +47,9 @@ struct CompiledFrameBuffers {
 };
 
 /// A compiled frame as the band driver draws it, after its vertex stage: each band cleared
-/// to the background and far depth, then every object drawn with depth LESS.
+/// to the background and far depth, then every object drawn with depth LESS, in the
+/// profile of S subpixel bits (kProfile64 or kProfile32, profile.hpp).
+template <int S>
 struct CompiledFrameView {
   const CompiledFrame& frame;
   Viewport viewport;
@@ -60,8 +62,7 @@ struct CompiledFrameView {
     uint32_t offset = 0;
     for (uint32_t o = 0; o < frame.object_count; ++o) {
       const CompiledObject& obj = frame.objects[o];
-      draw_shaded_mesh<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport,
-                                             shaded + offset, stats);
+      draw_shaded_mesh<S>(band, state, obj.mesh, obj.draw, viewport, shaded + offset, stats);
       offset += obj.mesh.vertex_count;
     }
   }
@@ -69,25 +70,26 @@ struct CompiledFrameView {
 
 /// Render `frame` band by band (render_bands): the vertex stage once, then per band the
 /// view's draw and sink(band), which returns false to stop. `stats` (optional) accumulates
-/// over the bands. Returns false on buffers too small or when the sink stopped.
-template <class Format, class Depth, class Sink>
+/// over the bands. Returns false on buffers too small or when the sink stopped. S: the
+/// profile's subpixel bits (kProfile64 by default, kProfile32).
+template <int S = kProfile64, class Format, class Depth, class Sink>
 bool render_compiled_frame(const CompiledFrame& frame,
                            const CompiledFrameBuffers<Format, Depth>& buffers, Sink& sink,
                            RasterStats* stats = nullptr) {
   if (buffers.shaded == nullptr || buffers.shaded_capacity < frame.vertex_count) {
     return false;
   }
-  const Viewport vp = make_viewport(frame.width, frame.height);
+  const Viewport vp = make_viewport<S>(frame.width, frame.height);
   uint32_t offset = 0;
   for (uint32_t o = 0; o < frame.object_count; ++o) {
     const CompiledObject& obj = frame.objects[o];
     if (offset + obj.mesh.vertex_count > frame.vertex_count) {
       return false;  // the table's vertex_count is wrong
     }
-    place_vertices<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
+    place_vertices<S>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
     offset += obj.mesh.vertex_count;
   }
-  CompiledFrameView view{frame, vp, buffers.shaded};
+  CompiledFrameView<S> view{frame, vp, buffers.shaded};
   return render_bands(frame.width, frame.height, buffers.band, view, sink, stats);
 }
 

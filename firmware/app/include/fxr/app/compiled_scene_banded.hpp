@@ -15,7 +15,7 @@ namespace fxr::app {
 
 /// A compiled frame as the band driver draws it through the compact renderer, after pass 1
 /// (classify_vertex_bands, classify_triangle_blocks) has filled the workspace.
-template <class Workspace>
+template <int S, class Workspace>
 struct CompactFrameView {
   const CompiledFrame& frame;
   Viewport viewport;
@@ -30,9 +30,9 @@ struct CompactFrameView {
     uint32_t block_base = 0;
     for (uint32_t o = 0; o < frame.object_count; ++o) {
       const CompiledObject& obj = frame.objects[o];
-      draw_mesh_band<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport, buckets,
-                                           ws.buckets + vertex_base, ws.blocks + block_base,
-                                           vertex_base, &ws.cache, stats);
+      draw_mesh_band<S>(band, state, obj.mesh, obj.draw, viewport, buckets,
+                        ws.buckets + vertex_base, ws.blocks + block_base, vertex_base, &ws.cache,
+                        stats);
       vertex_base += obj.mesh.vertex_count;
       block_base += triangle_block_bytes(obj.mesh.triangle_count);
     }
@@ -41,8 +41,9 @@ struct CompactFrameView {
 
 /// Render `frame` band by band in `ws` (a BandedMeshWorkspace) through render_bands; after
 /// each band call sink(band), which returns false to stop. Returns false when the frame
-/// does not fit the workspace (width, vertices, triangles) or the sink stopped.
-template <class Workspace, class Sink>
+/// does not fit the workspace (width, vertices, triangles) or the sink stopped. S: the
+/// profile's subpixel bits (kProfile64 by default, kProfile32).
+template <int S = kProfile64, class Workspace, class Sink>
 bool render_compiled_frame_compact(const CompiledFrame& frame, Workspace& ws, Sink& sink,
                                    RasterStats* stats = nullptr) {
   uint32_t vertices = 0;
@@ -55,20 +56,19 @@ bool render_compiled_frame_compact(const CompiledFrame& frame, Workspace& ws, Si
       block_bytes > Workspace::kBlockBytes || vertices > 65535u) {
     return false;
   }
-  const Viewport vp = make_viewport(frame.width, frame.height);
+  const Viewport vp = make_viewport<S>(frame.width, frame.height);
   const BandBuckets buckets = make_band_buckets(frame.height, Workspace::kRows);
   ws.cache.clear();
   uint32_t vertex_base = 0;
   uint32_t block_base = 0;
   for (uint32_t o = 0; o < frame.object_count; ++o) {  // pass 1
     const CompiledObject& obj = frame.objects[o];
-    classify_vertex_bands<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buckets,
-                                                ws.buckets + vertex_base);
+    classify_vertex_bands<S>(obj.mesh, obj.draw, vp, buckets, ws.buckets + vertex_base);
     classify_triangle_blocks(obj.mesh, ws.buckets + vertex_base, ws.blocks + block_base);
     vertex_base += obj.mesh.vertex_count;
     block_base += triangle_block_bytes(obj.mesh.triangle_count);
   }
-  CompactFrameView<Workspace> view{frame, vp, buckets, ws};
+  CompactFrameView<S, Workspace> view{frame, vp, buckets, ws};
   return render_bands(frame.width, frame.height, ws.band_buffers(frame.width), view, sink, stats);
 }
 

@@ -44,6 +44,18 @@ inline void floor_divmod_small(int64_t n, int32_t d, int64_t* q, int64_t* r) {
   floor_divmod_pos(n, d, q, r);
 }
 
+/// q = floor(n / d), r = n - q d in [0, d) for d > 0, all in 32 bits: one 32-bit divide.
+[[gnu::always_inline]] inline void floor_divmod_i32(int32_t n, int32_t d, int32_t* q, int32_t* r) {
+  int32_t quotient = n / d;  // truncates toward zero; the remainder has the sign of n
+  int32_t rest = n - quotient * d;
+  if (rest < 0) {
+    --quotient;
+    rest += d;
+  }
+  *q = quotient;
+  *r = rest;
+}
+
 /// One edge's column bound along the rows of a triangle: q = floor(e0 / d), r = e0 - q d
 /// for d = |a| 2^S, where e0 is E - bias at the centre of column 0 of the current row; a
 /// row step adds b 2^S to e0, i.e. a precomputed quotient and remainder to q and r. A left
@@ -74,6 +86,10 @@ struct ColumnBound {
   /// it to column 0 is an exact shift of q by col0 (E changes by a 2^S = +-d per column).
   template <int S>
   void begin(const EdgeFunction& e, int64_t first_y, int32_t box_col) {
+    if constexpr (Profile<S>::kNarrow && sizeof(T) == 4) {
+      begin_narrow<S>(e, static_cast<int32_t>(first_y), box_col);
+      return;
+    }
     // 64-bit hosts divide in 64 bits anyway: they start from column 0 (no shift of q).
     const int32_t col0 = sizeof(T) == 4 ? box_col : 0;
     const int64_t half = int64_t{1} << (S - 1);
@@ -96,6 +112,29 @@ struct ColumnBound {
     d = static_cast<T>(d32);
     dq = static_cast<T>(dq64);
     dr = static_cast<T>(dr64);
+  }
+  /// begin in the 32-bit profile: E at the centre of column box_col (in the frame) and
+  /// first_y (a row of the frame, or the one past it) is below 2^31 in magnitude
+  /// (triangle_setup.hpp), so it is evaluated and divided in 32 bits with no range test.
+  template <int S>
+  [[gnu::always_inline]] void begin_narrow(const EdgeFunction& e, int32_t first_y,
+                                           int32_t box_col) {
+    const int32_t a = static_cast<int32_t>(e.a);
+    const int32_t b = static_cast<int32_t>(e.b);
+    const int32_t x0 = box_col * (1 << S) + (1 << (S - 1));
+    const int32_t e_col0 = a * x0 + b * first_y + static_cast<int32_t>(e.c - e.bias);
+    const int32_t d32 = (a > 0 ? a : -a) * (1 << S);  // < 2^19
+    int32_t q32 = 0;
+    int32_t r32 = 0;
+    floor_divmod_i32(e_col0, d32, &q32, &r32);
+    q = static_cast<T>(a > 0 ? q32 - box_col : q32 + box_col);
+    r = static_cast<T>(r32);
+    d = static_cast<T>(d32);
+    int32_t dq32 = 0;
+    int32_t dr32 = 0;
+    floor_divmod_i32(b * (1 << S), d32, &dq32, &dr32);
+    dq = static_cast<T>(dq32);
+    dr = static_cast<T>(dr32);
   }
   [[gnu::always_inline]] void next_row() {
     q += dq;

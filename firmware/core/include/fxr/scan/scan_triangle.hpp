@@ -115,7 +115,7 @@ template <int S, class Format, class Depth>
 TriangleResult setup_for_target(const RenderTarget<Format, Depth>& target, const RasterState& state,
                                 const RasterVertex& v0, const RasterVertex& v1,
                                 const RasterVertex& v2, TriangleSetup* setup, RasterStats* stats) {
-  if (!target.valid()) {
+  if (!valid_in_profile<S>(target)) {
     return TriangleResult::kOutsideTarget;
   }
   const TriangleResult result =

@@ -117,13 +117,15 @@ struct CoreSceneFrame {
 
 /// Run the core on frame k: vertex stage, the triangle list as draw_shaded_mesh assembles
 /// it (trivial reject, clipping, projection, fan), and the RGB888 + D16 frame.
-CoreSceneFrame run_core_scene(const scene::FixedScene& scene, uint32_t frame);
+/// In the profile of `subpixel_bits` (8: the 64-bit profile; 4: the 32-bit one).
+CoreSceneFrame run_core_scene(const scene::FixedScene& scene, uint32_t frame,
+                              int subpixel_bits = 8);
 
 /// The core's frame in an output format: the format's buffer, planes concatenated (as
 /// reference::encode lays them out). False for a format the core build does not offer.
 bool render_core_scene_format(const scene::FixedScene& scene, uint32_t frame,
                               reference::OutputFormat format, bool dither,
-                              std::vector<uint8_t>* bytes);
+                              std::vector<uint8_t>* bytes, int subpixel_bits = 8);
 
 // ---------------------------------------------------------------------------------------
 // Scene stage report
@@ -184,6 +186,7 @@ struct SceneStageReport {
 };
 
 struct StageOptions {
+  int subpixel_bits = 8;  ///< the profile: 8 (64-bit, the default) or 4 (32-bit)
   int worst_count = 10;
   bool formats = true;
   bool end_to_end = true;
@@ -197,7 +200,7 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
 
 /// Only the vertex stage (cheap; for measuring its error over many frames).
 VertexStageReport compare_vertex_stage(const scene::Scene& scene, const scene::FixedScene& fixed,
-                                       uint32_t frame);
+                                       uint32_t frame, int subpixel_bits = 8);
 
 struct StageThresholds {
   Thresholds raster;               ///< coverage, channel and depth limits of stage 2

@@ -26,8 +26,9 @@
 // crosses near, far or a guard-band plane is clipped (Sutherland-Hodgman, each cut computed
 // from the inside vertex towards the outside one, position and colour interpolated linearly
 // in clip space) and drawn as a fan from its first vertex. The guard-band planes are
-// |x| <= g_x w, |y| <= g_y w with g = (4080 - side) / side: the band's edges lie 2040 px
-// right of and below the frame's origin and 2040 px left of and above its far corner.
+// |x| <= g_x w, |y| <= g_y w with g = (2 E - side) / side, E = clip_edge_pixels(S) (2040 px
+// in the 64-bit profile, 1016 px in the 32-bit one, S = 4): the band's edges lie E px right
+// of and below the frame's origin and E px left of and above its far corner.
 // Then snap, cull back faces (clockwise on the screen), and rasterize with depth LESS.
 // Shading (docs/contract.md rule 11): flat lights each face once (above); Gouraud interpolates the
 // vertex colours affinely in screen space; Phong interpolates the view-space normal and position
@@ -95,8 +96,8 @@ Mat4d perspective(double fovy_degrees, double aspect, double near_plane, double 
 Mat4d rotation(char axis, double degrees);
 Mat4d multiply(const Mat4d& a, const Mat4d& b);
 
-/// The vertex stage of frame k.
-VertexStage run_vertex_stage(const scene::Scene& scene, uint32_t frame);
+/// The vertex stage of frame k, clipped for the profile of `subpixel_bits`.
+VertexStage run_vertex_stage(const scene::Scene& scene, uint32_t frame, int subpixel_bits = 8);
 
 struct SceneFrame {
   VertexStage stage;

@@ -68,6 +68,21 @@ using SnappedTriangle = std::array<SnappedVertex, 3>;
 constexpr int32_t kGuardBandPixels = 2048;
 constexpr int32_t kMaxFrameSide = 2048;
 
+// The profiles (docs/contract.md rule 12), named by their subpixel bits: S = 4 is the
+// 32-bit profile, S = 5..8 the 64-bit one.
+/// Snapped vertices must lie in [-g, g) pixels: 1024 at S = 4, else kGuardBandPixels.
+constexpr int32_t guard_band_pixels(int subpixel_bits) {
+  return subpixel_bits == 4 ? 1024 : kGuardBandPixels;
+}
+/// The clipper's guard-band planes lie this far from the frame's origin and far corner.
+constexpr int32_t clip_edge_pixels(int subpixel_bits) {
+  return guard_band_pixels(subpixel_bits) - 8;
+}
+/// Largest frame side: 1016 at S = 4, else kMaxFrameSide.
+constexpr int32_t max_frame_side(int subpixel_bits) {
+  return subpixel_bits == 4 ? clip_edge_pixels(subpixel_bits) : kMaxFrameSide;
+}
+
 /// Round half to even of `pixels * 2^S` (saturated to +-2^40, far outside the guard band).
 int64_t snap_coordinate(double pixels, int subpixel_bits);
 SnappedVertex snap_vertex(const ScreenVertex& v, int subpixel_bits);

@@ -22,8 +22,11 @@ class BandedSceneRenderer {
  public:
   using Cache = VertexCache<kCompactCacheEntries>;
 
-  BandedSceneRenderer(const FixedScene& scene, int32_t band_rows)
-      : scene_(scene), buckets_(make_band_buckets(scene.desc().height, band_rows)) {
+  /// `subpixel_bits`: kProfile64 or kProfile32, as SceneRenderer's.
+  BandedSceneRenderer(const FixedScene& scene, int32_t band_rows, int subpixel_bits = kProfile64)
+      : scene_(scene),
+        narrow_(subpixel_bits == kProfile32),
+        buckets_(make_band_buckets(scene.desc().height, band_rows)) {
     std::size_t vertices = 0;
     std::size_t block_bytes = 0;
     for (const FixedObject& obj : scene_.objects()) {
@@ -39,14 +42,10 @@ class BandedSceneRenderer {
 
   /// Pass 1 of frame k for every object; forgets the cached vertices of the last frame.
   void prepare(uint32_t frame) {
-    scene_.plan_frame(frame, &plan_);
-    cache_->clear();
-    const Viewport vp = scene_.viewport();
-    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
-      const MeshView mesh = scene_.objects()[o].mesh.view();
-      classify_vertex_bands<kDefaultSubpixelBits>(mesh, plan_.draws[o], vp, buckets_,
-                                                  bands_.data() + base_[o]);
-      classify_triangle_blocks(mesh, bands_.data() + base_[o], blocks_.data() + block_base_[o]);
+    if (narrow_) {
+      prepare_in<kProfile32>(frame);
+    } else {
+      prepare_in<kProfile64>(frame);
     }
   }
 
@@ -55,12 +54,10 @@ class BandedSceneRenderer {
   void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
     const auto& bg = scene_.desc().clear_colour;
     clear_target(band, Rgb8{bg[0], bg[1], bg[2]});
-    const RasterState state;
-    const Viewport vp = scene_.viewport();
-    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
-      draw_mesh_band<kDefaultSubpixelBits>(
-          band, state, scene_.objects()[o].mesh.view(), plan_.draws[o], vp, buckets_,
-          bands_.data() + base_[o], blocks_.data() + block_base_[o], base_[o], cache_.get(), stats);
+    if (narrow_) {
+      draw_in<kProfile32>(band, stats);
+    } else {
+      draw_in<kProfile64>(band, stats);
     }
   }
 
@@ -72,7 +69,31 @@ class BandedSceneRenderer {
   uint32_t cache_misses() const { return cache_->misses; }
 
  private:
+  template <int S>
+  void prepare_in(uint32_t frame) {
+    scene_.plan_frame(frame, &plan_);
+    cache_->clear();
+    const Viewport vp = make_viewport<S>(scene_.desc().width, scene_.desc().height);
+    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
+      const MeshView mesh = scene_.objects()[o].mesh.view();
+      classify_vertex_bands<S>(mesh, plan_.draws[o], vp, buckets_, bands_.data() + base_[o]);
+      classify_triangle_blocks(mesh, bands_.data() + base_[o], blocks_.data() + block_base_[o]);
+    }
+  }
+
+  template <int S, class Format, class Depth>
+  void draw_in(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
+    const RasterState state;
+    const Viewport vp = make_viewport<S>(scene_.desc().width, scene_.desc().height);
+    for (std::size_t o = 0; o < scene_.objects().size(); ++o) {
+      draw_mesh_band<S>(band, state, scene_.objects()[o].mesh.view(), plan_.draws[o], vp, buckets_,
+                        bands_.data() + base_[o], blocks_.data() + block_base_[o], base_[o],
+                        cache_.get(), stats);
+    }
+  }
+
   const FixedScene& scene_;
+  bool narrow_;
   BandBuckets buckets_;
   FramePlan plan_;
   std::vector<uint32_t> base_;

@@ -7,6 +7,7 @@
 //   inline constexpr fxr::Unit3 torus_normals[torus_vertex_count];       // unit, Q1.30
 //   inline constexpr uint16_t   torus_indices[3 * torus_triangle_count]; // CCW front faces
 //   constexpr fxr::MeshView     torus_view();
+//   inline constexpr int        torus_subpixel_bits;   // with options.subpixel_bits only
 // The numbers are exactly those FixedScene loads for the same mesh (same rounding), so the
 // firmware and the host renderer draw the same frame. The text is deterministic: the same
 // mesh and options give the same bytes. The header includes only "fxr/mesh_pipeline.hpp" and
@@ -24,6 +25,9 @@ namespace fxr::scene {
 struct MeshHeaderOptions {
   std::string name_space;   ///< e.g. "app::meshes"; empty: the global namespace
   std::string description;  ///< one line for the header's comment, e.g. the source file
+  /// The numeric profile the firmware draws the mesh in, as its subpixel bits (8: the 64-bit
+  /// profile, 4: the 32-bit one), written as <name>_subpixel_bits; 0: not written.
+  int subpixel_bits = 0;
 };
 
 /// True when `name` can prefix the header's identifiers: [A-Za-z_][A-Za-z0-9_]*, not
