@@ -68,7 +68,8 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
       CPU ${cpu}
       LINKER_SCRIPT ${boards}/${ld}.ld
       SOURCES ${${start}_start} ${boards}/frame_report/main.cpp
-              ${boards}/frame_report/golden_render.cpp ${golden_source}
+              ${boards}/frame_report/golden_render.cpp ${boards}/frame_report/compact_render.cpp
+              ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"${printed_name}\"" FXR_CORE_HZ=${core_hz}u
       INCLUDES ${boards}/frame_report
       OPT -O2)
@@ -76,4 +77,30 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
       add_dependencies(${fw} fxr_fw_golden_source)
     endif()
   endforeach()
+endforeach()
+
+# micro:bit (nRF51822: Cortex-M0, 16 KiB RAM, 256 KiB flash): the frame-report firmware's
+# compact build (FXR_COMPACT_ONLY: the demo frames and the golden set through the compact
+# renderer, bands of 4 rows; .data + .bss + stack in 16 KiB, the golden tables in flash).
+# SysTick counts the 16 MHz processor clock. "compact" is the Cortex-M0 build at -O2 (the
+# instruction counts); "m0plus_os" the same program for Cortex-M0+ at -Os (the flash check of
+# tests/boards/check_firmware.py; ARMv6-M both, so it runs on the same board).
+foreach(variant IN ITEMS compact:cortex-m0:-O2 m0plus_os:cortex-m0plus:-Os)
+  string(REPLACE ":" ";" parts ${variant})
+  list(GET parts 0 kind)
+  list(GET parts 1 cpu)
+  list(GET parts 2 opt)
+  set(fw fxr_fw_microbit_${kind})
+  fxr_add_firmware(${fw}
+    CPU ${cpu}
+    LINKER_SCRIPT ${boards}/microbit/microbit.ld
+    SOURCES ${cortex_m_start} ${boards}/frame_report/main.cpp
+            ${boards}/frame_report/compact_render.cpp ${golden_source}
+    DEFINES FXR_BAND_ROWS=4 FXR_COMPACT_ONLY=1 "FXR_BOARD_NAME=\"microbit\"" FXR_CORE_HZ=16000000u
+            FXR_COMPACT_VERTICES=1152 FXR_COMPACT_TRIANGLES=2304 FXR_COMPACT_CACHE=96
+    INCLUDES ${boards}/frame_report
+    OPT ${opt})
+  if(TARGET ${fw})
+    add_dependencies(${fw} fxr_fw_golden_source)
+  endif()
 endforeach()

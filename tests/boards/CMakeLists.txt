@@ -62,6 +62,18 @@ foreach(kind banded fullframe)
                        TIMEOUT 55)
 endforeach()
 
+# micro:bit (nRF51822, Cortex-M0, 16 KiB RAM): the demo frames and the golden set through the
+# compact renderer only; the Cortex-M0 build at -O2 and the Cortex-M0+ build at -Os.
+foreach(kind compact m0plus_os)
+  add_test(NAME boards.microbit.hashes_${kind}
+           COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
+                   --qemu ${FXR_QEMU_SYSTEM_ARM} --machine microbit
+                   --elf ${fw_dir}/fxr_fw_microbit_${kind}.elf
+                   --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
+                   --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt --compact-only)
+  set_tests_properties(boards.microbit.hashes_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
+endforeach()
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
 # instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report
@@ -82,7 +94,8 @@ set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
-             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe)
+             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe
+             microbit_compact microbit_m0plus_os)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)

@@ -3,7 +3,8 @@
 demo frame hashes it prints equal the host's (fxr_board_frame_hashes), that with --manifest
 the golden frames it prints ("fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ...") are exactly
 the entries of tests/golden/manifest.txt with their sizes and hashes (and so are its
-"fxr: compact ..." lines, the compact banded renderer's), and that it exits 0.
+"fxr: compact ..." lines, the compact banded renderer's; with --compact-only, the
+micro:bit's build, only those), and that it exits 0.
 Timeout on the whole run; QEMU is killed on timeout. A missing qemu-system-arm fails.
 """
 import argparse
@@ -61,6 +62,8 @@ def main():
     ap.add_argument("--frames", type=int, default=8)
     ap.add_argument("--timeout", type=float, default=40.0)
     ap.add_argument("--manifest", help="tests/golden/manifest.txt: check the golden frames")
+    ap.add_argument("--compact-only", action="store_true",
+                    help="the firmware renders the golden set through the compact renderer only")
     a = ap.parse_args()
     qemu = shutil.which(a.qemu)
     if qemu is None:
@@ -99,13 +102,17 @@ def main():
     print("PASS: %d demo frame hashes equal the host's" % len(fw))
     if a.manifest:
         got, want = golden_lines(output), manifest_entries(a.manifest)
-        if got != want:
+        if a.compact_only:
+            if got:
+                fail("--compact-only, but the firmware printed %d golden lines" % len(got))
+        elif got != want:
             diff = difflib.unified_diff(["%s %s %s" % w for w in want],
                                         ["%s %s %s" % g for g in got],
                                         "manifest", "firmware", lineterm="")
             fail("golden frames differ from %s (%d firmware lines, %d entries):\n%s" % (
                 a.manifest, len(got), len(want), "\n".join(diff)))
-        print("PASS: %d golden frames hash as %s records" % (len(got), a.manifest))
+        else:
+            print("PASS: %d golden frames hash as %s records" % (len(got), a.manifest))
         # The same frames through the compact banded renderer (16 KB working memory).
         compact = golden_lines(output, "compact")
         if compact != want:

@@ -45,6 +45,7 @@ SECTIONS
 
   .stack (NOLOAD) : ALIGN(8)
   {
+    __stack_bottom = .;
     . += FXR_STACK_SIZE;
     __stack_top = .;
   } > RAM

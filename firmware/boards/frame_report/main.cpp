@@ -1,6 +1,7 @@
 // The frame-report firmware: the same program on QEMU's Arm MPS2 boards (mps2-an385
-// Cortex-M3, mps2-an386 Cortex-M4, mps2-an500 Cortex-M7, mps2-an505 Cortex-M33) and its
-// RISC-V virt board (RV32IMAC), with no panel, printing over semihosting:
+// Cortex-M3, mps2-an386 Cortex-M4, mps2-an500 Cortex-M7, mps2-an505 Cortex-M33), its
+// RISC-V virt board (RV32IMAC) and the micro:bit (nRF51822, Cortex-M0, 16 KiB of RAM; the
+// compact build, FXR_COMPACT_ONLY below), with no panel, printing over semihosting:
 //
 // 1. The demo frames (fxr/app/demo_frame_loop.hpp) band by band in two configurations; the
 //    host computes the same hashes (fxr_board_frame_hashes):
@@ -15,18 +16,26 @@
 // 3. The same golden frames through the compact banded renderer (fxr/banded_mesh.hpp) in one
 //    BandedMeshWorkspace (RGB888 + D16, bands of 4 rows, vertex cache): the same hashes in
 //    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> ..."
-// then "fxr: done" and a semihosting exit (status 0; 1 after a failure or fault).
+// then "fxr: stack <bytes used> of <stack bytes>" (the deepest the stack went, from a
+// pattern painted at start-up), "fxr: done" and a semihosting exit (status 0; 1 after a
+// failure, a fault or a stack that reached its bottom).
+//
+// FXR_COMPACT_ONLY (the micro:bit): no whole-vertex-stage pass 2 and none of its buffers;
+// the demo frames render into the compact workspace's colour and depth bands (4 rows) with
+// their vertices in its cache's vertex array (the cache is cleared before each compact
+// frame), so .data + .bss + the stack fit in 16 KiB.
 //
 // Ticks: on the MPS2 boards SysTick counts the processor clock (FXR_CORE_HZ: 25 MHz, 20 MHz
 // on AN505): under `qemu -icount shift=0` (1 ns per instruction) a tick is 40 instructions
 // (50 on AN505), which is what tests/boards/icount_report.py uses; on RISC-V a tick is one
 // retired instruction (minstret).
 // RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
-// band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack.
+// band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack, and the
+// compact workspace (compact_render.hpp); FXR_COMPACT_ONLY: the workspace and a 4 KiB stack.
 #include <stdint.h>
 
+#include "compact_render.hpp"
 #include "fxr/app/compiled_scene.hpp"
-#include "fxr/app/compiled_scene_banded.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
 #include "fxr/app/frame_hash.hpp"
 #include "fxr/boards/semihosting.hpp"
@@ -47,6 +56,13 @@
 #ifndef FXR_CORE_HZ
 #define FXR_CORE_HZ 25000000u  // SysTick's clock: 25 MHz on AN385/386/500, 20 MHz on AN505
 #endif
+#ifndef FXR_COMPACT_ONLY
+#define FXR_COMPACT_ONLY 0
+#endif
+
+// The stack's bounds (bare_metal_sections.ld).
+extern "C" uint32_t __stack_bottom[];
+extern "C" uint32_t __stack_top[];
 
 namespace {
 
@@ -56,17 +72,26 @@ static_assert(kBandRows >= 1 && kBandRows <= 240, "FXR_BAND_ROWS: 1..240");
 constexpr uint32_t kMaxStride = kMaxWidth * 3;  // RGB888; the demo needs 240 * 2
 constexpr uint32_t kMaxSceneVertices = 2048;    // fxr::golden::kFirmwareMaxVertices
 
+using fxr::boards::CompactWorkspace;
+CompactWorkspace g_compact = {};
+
+#if FXR_COMPACT_ONLY
+// The demo's bands and vertices borrow the compact workspace (see the top of the file).
+static_assert(kBandRows == CompactWorkspace::kRows && kMaxWidth == CompactWorkspace::kWidth,
+              "the demo's bands are the workspace's");
+static_assert(sizeof g_compact.colour == kBandRows * kMaxStride &&
+                  sizeof g_compact.depth == kBandRows * kMaxWidth * sizeof(uint16_t),
+              "RGB888 and D16 bands of the workspace's width");
+static_assert(sizeof g_compact.cache.screen / sizeof g_compact.cache.screen[0] >=
+                  fxr::app::kDemoMaxVertices,
+              "the demo's vertices fit the cache's vertex array");
+uint8_t* const g_colour = g_compact.colour;
+fxr::app::DemoDepth::value_type* const g_depth = g_compact.depth;
+#else
 uint8_t g_colour[kBandRows * kMaxStride];
 fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
 fxr::ShadedVertex g_shaded[kMaxSceneVertices] = {};  // aggregate-initialized: no start-up code
-
-/// The compact renderer's whole working memory (besides the stack): 320 px RGB888 + D16
-/// bands of 4 rows, bucket bytes for 2048 vertices, blocks for 4096 triangles, 201 cached
-/// vertices.
-using CompactWorkspace = fxr::BandedMeshWorkspace<fxr::FormatRgb888, fxr::DepthD16, kMaxWidth, 4,
-                                                  kMaxSceneVertices, 4096, 201>;
-static_assert(CompactWorkspace::kBytes <= 16384, "the compact renderer's 16 KB budget");
-CompactWorkspace g_compact = {};
+#endif
 
 #if defined(__riscv)
 fxr::boards::InstretClock g_clock(FXR_CORE_HZ);  // one tick an instruction
@@ -178,6 +203,7 @@ bool report_frame(const char* kind, const fxr::app::CompiledFrame& f, bool ok,
   return true;
 }
 
+#if !FXR_COMPACT_ONLY
 bool run_golden() {
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -212,6 +238,7 @@ bool run_golden() {
   }
   return true;
 }
+#endif
 
 bool run_compact() {
   uint32_t count = 0;
@@ -222,7 +249,7 @@ bool run_compact() {
     fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
-    const bool ok = fxr::app::render_compiled_frame_compact(f, g_compact, sink, &stats);
+    const bool ok = fxr::boards::render_compact_frame(f, g_compact, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
     if (!report_frame("compact", f, ok, timed)) {
       return false;
@@ -240,6 +267,41 @@ bool run_compact() {
   return true;
 }
 
+constexpr uint32_t kStackPaint = 0x5AC3A53Cu;
+
+/// Fill the stack below the caller's frame (minus a margin) with kStackPaint.
+inline void paint_stack() {
+  uintptr_t sp;
+#if defined(__riscv)
+  __asm__ volatile("mv %0, sp" : "=r"(sp));
+#else
+  __asm__ volatile("mov %0, sp" : "=r"(sp));
+#endif
+  volatile uint32_t* const end = reinterpret_cast<volatile uint32_t*>(sp - 64u);
+  for (volatile uint32_t* p = __stack_bottom; p < end; ++p) {
+    *p = kStackPaint;
+  }
+}
+
+/// "fxr: stack <used> of <size>": the bytes above the lowest word no longer painted; false
+/// when the bottom word was overwritten (the stack may have overflowed into .bss).
+bool report_stack() {
+  const volatile uint32_t* p = __stack_bottom;
+  while (p < __stack_top && *p == kStackPaint) {
+    ++p;
+  }
+  const auto used = static_cast<uint32_t>(reinterpret_cast<uintptr_t>(__stack_top) -
+                                          reinterpret_cast<uintptr_t>(p));
+  const auto size = static_cast<uint32_t>(reinterpret_cast<uintptr_t>(__stack_top) -
+                                          reinterpret_cast<uintptr_t>(__stack_bottom));
+  g_out.str("fxr: stack ");
+  g_out.dec(used);
+  g_out.str(" of ");
+  g_out.dec(size);
+  g_out.str("\n");
+  return used < size;
+}
+
 }  // namespace
 
 #if !defined(__riscv)
@@ -254,16 +316,24 @@ extern "C" void fxr_board_fault(uint32_t exception) {
 }
 
 int main() {
+  paint_stack();
   g_clock.start();
   g_out.str("fxr: " FXR_BOARD_NAME " band_rows ");
   g_out.dec(static_cast<uint32_t>(kBandRows));
   g_out.str("\n");
+#if FXR_COMPACT_ONLY
+  fxr::RasterVertex* const vertices = g_compact.cache.screen;
+#else
   // On the stack: RasterVertex has a non-constexpr constructor (no start-up constructors).
   fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];
-  const bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
-                  run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240,
-                                                                           240, vertices) &&
-                  run_golden() && run_compact();
+#endif
+  bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
+            run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240, 240,
+                                                                     vertices);
+#if !FXR_COMPACT_ONLY
+  ok = ok && run_golden();
+#endif
+  ok = ok && run_compact() && report_stack();
   g_out.str(ok ? "fxr: done\n" : "fxr: FAIL\n");
   exit_qemu(ok);
 }
