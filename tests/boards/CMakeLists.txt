@@ -74,6 +74,14 @@ foreach(kind compact m0plus_os)
   set_tests_properties(boards.microbit.hashes_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
 endforeach()
 
+# The core's code in the Cortex-M0+ build at -Os (fxr_fw_microbit_m0plus_os): the functions of
+# namespace fxr outside fxr::app / fxr::boards. Goal 12 KiB; the limit is the figure measured
+# when the check was added (37,148 B, GCC 12.2), so that it cannot grow.
+add_test(NAME boards.microbit.core_code_m0plus
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py --core-limit 37148
+                 ${fw_dir}/fxr_fw_microbit_m0plus_os.elf)
+set_tests_properties(boards.microbit.core_code_m0plus PROPERTIES LABELS "boards;freestanding")
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
 # instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report

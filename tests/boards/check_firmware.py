@@ -4,7 +4,13 @@ no floating-point helper, heap, stdio, exit or C++ runtime symbol anywhere in th
 (the same refused patterns as tests/freestanding/check_freestanding.sh), and no start-up
 constructors (.init_array / .preinit_array empty).
 
-  check_firmware.py <elf> ...
+With --core-limit BYTES (boards.microbit.core_code_m0plus): the code of the core in each ELF,
+the sizes (nm -S) of the functions in namespace fxr outside fxr::app and fxr::boards (their
+mangled names, so templates, clones and lambdas count where they belong), must not exceed
+BYTES. The goal for the Cortex-M0+ build at -Os is 12 KiB; the limit is today's figure until
+the code gets there, so that it cannot grow.
+
+  check_firmware.py [--core-limit BYTES] <elf> ...
 """
 import re
 import shutil
@@ -36,9 +42,31 @@ def tools_for(elf):
     return (nm, size) if nm and size else None
 
 
+CORE = re.compile(r"^_Z(Z)?NK?3fxr")               # fxr::..., const members, local entities
+NOT_CORE = re.compile(r"^_Z(Z)?NK?3fxr(3app|6boards)")  # fxr::app::, fxr::boards::
+
+
+def core_code_bytes(nm, elf):
+    """Bytes of the core's functions (nm -S sizes of text symbols in namespace fxr outside
+    fxr::app and fxr::boards)."""
+    total = 0
+    out = subprocess.run([nm, "-S", elf], capture_output=True, text=True, check=True).stdout
+    for line in out.splitlines():
+        parts = line.split()
+        if (len(parts) == 4 and parts[2] in "tTwW" and CORE.match(parts[3])
+                and not NOT_CORE.match(parts[3])):
+            total += int(parts[1], 16)
+    return total
+
+
 def main():
     failed = False
-    for elf in sys.argv[1:]:
+    args = sys.argv[1:]
+    core_limit = None
+    if len(args) >= 2 and args[0] == "--core-limit":
+        core_limit = int(args[1])
+        args = args[2:]
+    for elf in args:
         try:
             tools = tools_for(elf)
             if tools is None:
@@ -65,6 +93,14 @@ def main():
             print("FAIL: %s: start-up constructors in %s" % (elf, " ".join(ctors)),
                   file=sys.stderr)
             failed = True
+        if core_limit is not None:
+            code = core_code_bytes(nm, elf)
+            if code > core_limit:
+                print("FAIL: %s: the core's code is %d bytes, over the limit of %d"
+                      % (elf, code, core_limit), file=sys.stderr)
+                failed = True
+            else:
+                print("ok: %s: the core's code is %d bytes (limit %d)" % (elf, code, core_limit))
         if not bad and not ctors:
             print("ok: %s" % elf)
     sys.exit(1 if failed else 0)

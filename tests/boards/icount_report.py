@@ -15,13 +15,22 @@ setup cost); per pixel by the covered pixels (fragments, before the depth test).
 
 Sizes: `arm-none-eabi-size -A` per ELF: flash = .text + .ARM.exidx + .data (its load
 image), RAM = .data + .bss + .stack; flash split by input object from the linker map:
-core = golden_render.o (the core's 3D pipeline for RGB888 + D16, alone in its translation
-unit), scenes = the golden set's tables; core RAM = the band, depth and vertex buffers the
-core renders into (nm sizes of g_colour, g_depth, g_shaded).
+core = golden_render.o + compact_render.o (the core's 3D pipeline for RGB888 + D16, both
+paths, each alone in its translation unit), scenes = the golden set's tables; core RAM = the
+band, depth and vertex buffers the core renders into and the compact workspace (nm sizes of
+g_colour, g_depth, g_shaded, g_compact).
+
+Cycles (--cycle-frames, default torus-2304-f0; "none" for none): each ELF runs once more
+with the firmware's frame filter (only those frames) under `-d in_asm,exec,nochain` (qemu_profile.trace_segments), and each key
+frame's executed instructions, without the hashing and the line's formatting, are costed with
+the core's documented instruction timings (cycle_model.py states the table and its sources):
+an estimate, next to the instruction count.
 
   icount_report.py --fw-dir <build>/firmware/boards [--qemu qemu-system-arm] [--all]
+                   [--cycle-frames torus-2304-f0,demo-f0 | none]
 """
 import argparse
+import bisect
 import glob
 import os
 import re
@@ -36,17 +45,30 @@ TICK_INSNS = 40  # AN385/386/500: SysTick at 25 MHz, one instruction a nanosecon
 BOARDS = (("mps2_an385", "mps2-an385", "M3", 40), ("mps2_an386", "mps2-an386", "M4", 40),
           ("mps2_an500", "mps2-an500", "M7", 40), ("mps2_an505", "mps2-an505", "M33", 50),
           ("riscv_virt", "virt", "RV32IMAC", 1))
+# The micro:bit (Cortex-M0, SysTick on the 16 MHz processor clock: 62.5 instructions a tick)
+# runs the compact build only (the golden set through the compact renderer, bands of 4).
+BOARDS += (("microbit", "microbit", "M0", 62.5),)
+KINDS = {"microbit": ("compact",)}  # firmware variants the report runs; default below
+DEFAULT_KINDS = ("banded", "fullframe")
+TICK_INSNS_BY_MACHINE = {machine: tick for _, machine, _, tick in BOARDS}
 
 
-def qemu_command(qemu, machine, elf):
+def qemu_command(qemu, machine, elf, frames=()):
     """The frame-report firmware under QEMU, one instruction a nanosecond, semihosting on
     (its output goes to QEMU's stderr); RISC-V virt without OpenSBI. qemu_profile.py runs it
-    the same way."""
+    the same way. `frames`: golden frame names for the firmware's frame filter (only those
+    frames, no demo frames)."""
     bios = ["-bios", "none"] if machine == "virt" else []
+    semihosting = "enable=on,target=native" + "".join(
+        ",arg=" + a for a in (("fxr",) + tuple(frames) if frames else ()))
     return [qemu, "-M", machine] + bios + [
             "-display", "none", "-monitor", "none", "-serial", "none",
-            "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
+            "-icount", "shift=0", "-semihosting-config", semihosting,
             "-no-reboot", "-kernel", elf]
+
+
+GOLDEN_LINE = (r"fxr: (golden|compact) (\S+) (\S+) hash \S+ (?:ram \d+ )?ticks (\d+) "
+               r"(?:hash_ticks (\d+) )?(?:misses \d+ )?triangles (\d+) fragments (\d+)")
 
 
 def run_board(qemu, machine, elf, timeout, tick_insns):
@@ -63,12 +85,65 @@ def run_board(qemu, machine, elf, timeout, tick_insns):
         if m:
             rows.setdefault(m.group(1), []).append(
                 (int(m.group(3)) * tick_insns, int(m.group(4)), int(m.group(5))))
-        g = re.match(r"fxr: golden (\S+) (\S+) hash \S+ ticks (\d+) hash_ticks (\d+) "
-                     r"triangles (\d+) fragments (\d+)", line)
+        g = re.match(GOLDEN_LINE, line)
         if g:
-            golden.append((g.group(1), g.group(2), int(g.group(3)) * tick_insns,
-                           int(g.group(4)) * tick_insns, int(g.group(5)), int(g.group(6))))
+            golden.append((g.group(1), g.group(2), g.group(3), int(int(g.group(4)) * tick_insns),
+                           int(int(g.group(5) or 0) * tick_insns), int(g.group(6)),
+                           int(g.group(7))))
     return rows, golden
+
+
+def estimate_cycles(qemu, machine, cpu, elf, frames, timeout):
+    """{(pass, frame name): (estimated cycles, instructions, MULS count)} for the golden and
+    compact lines of `frames`: a run with the firmware's frame filter to find the lines, then
+    the same run traced (qemu_profile.trace_segments) and each line's segment costed by
+    cycle_model, without the hashing and the line's formatting (as the ticks)."""
+    import cycle_model
+    import qemu_profile
+    cmd = qemu_command(qemu, machine, elf, frames)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    lines = (r.stdout + r.stderr).splitlines()
+    wanted = {}
+    for i, line in enumerate(lines):
+        g = re.match(GOLDEN_LINE, line)
+        if g:
+            wanted[i + qemu_profile.SEMIHOST_CALLS_BEFORE] = (g.group(1), g.group(2))
+    if r.returncode != 0 or not wanted:
+        sys.exit("%s on %s with frames %s failed:\n%s" % (elf, machine, frames, "\n".join(lines)))
+    isa = "rv" if cpu.startswith("RV") else "arm"
+    core = "RV" if isa == "rv" else cpu
+
+    def ends_in_branch(insns):
+        return bool(insns) and cycle_model.block_cost(isa, core, insns[-1:])[3]
+
+    trace = qemu_profile.trace_segments(cmd, wanted.keys(), timeout, ends_in_branch)
+    nm = shutil.which("riscv64-unknown-elf-nm" if isa == "rv" else "arm-none-eabi-nm")
+    table = qemu_profile.symbols(nm, elf)
+    starts = [a for a, _ in table]
+    exclude = re.compile(qemu_profile.DEFAULT_EXCLUDE)
+    costs = {}
+    out = {}
+    for segment, key in wanted.items():
+        cycles = insns = muls = 0
+        for block, n in trace.runs[segment].items():
+            if block not in costs:
+                body = trace.blocks[block]
+                i = bisect.bisect_right(starts, body[0][0]) - 1 if body else -1
+                apart = i >= 0 and exclude.search(qemu_profile.short_name(table[i][1]))
+                costs[block] = (None if apart else cycle_model.block_cost(isa, core, body))
+            cost = costs[block]
+            if cost is None:
+                continue
+            cycles += n * cost[0]
+            insns += n * len(trace.blocks[block])
+            muls += n * cost[2].get("mul", 0)
+        for (block, following), n in trace.successors[segment].items():
+            cost = costs.get(block)
+            body = trace.blocks[following]
+            if cost is not None and cost[3] and body and body[0][0] != cost[4]:
+                cycles += n * cost[1]  # the conditional branch was taken
+        out[key] = (cycles, insns, muls)
+    return out
 
 
 def sizes(size_tool, elf):
@@ -109,7 +184,7 @@ def flash_by_object(map_path):
         name = os.path.basename(obj)
         if "libgcc" in name:
             key = "libgcc"
-        elif re.search(r"_golden_render\.o$", name):
+        elif re.search(r"_(golden|compact)_render\.o$", name):
             key = "core"
         elif re.search(r"_golden_frames\.o$", name):
             key = "scenes"
@@ -130,7 +205,7 @@ def core_ram(nm_tool, elf):
                          check=True).stdout
     for line in out.splitlines():
         parts = line.split()
-        if len(parts) >= 4 and re.search(r"g_(colour|depth|shaded)\b", line):
+        if len(parts) >= 4 and re.search(r"g_(colour|depth|shaded|compact)\b", line):
             total += int(parts[1], 16)
     return total
 
@@ -144,6 +219,10 @@ def main():
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--all", action="store_true", help="every golden frame, not only the key ones")
+    ap.add_argument("--cycle-frames", default="torus-2304-f0",
+                    help="comma-separated golden frames whose cycles are estimated (each ELF "
+                         "runs them traced: ~5 s a frame on the MPS2 boards, ~25 s on the "
+                         "micro:bit); 'none' for no estimates")
     a = ap.parse_args()
     qemu = shutil.which(a.qemu)
     if qemu is None:
@@ -155,26 +234,38 @@ def main():
     qemu_riscv = shutil.which("qemu-system-riscv32")
     if qemu_riscv is None:
         sys.exit("qemu-system-riscv32 not found: install qemu-system-misc (tools/apt-packages.txt)")
+    cycles = {}
     for board, machine, cpu, tick_insns in BOARDS:
-        for kind in ("banded", "fullframe"):
+        for kind in KINDS.get(board, DEFAULT_KINDS):
             elf = os.path.join(a.fw_dir, "fxr_fw_%s_%s.elf" % (board, kind))
             if not os.path.isfile(elf):
                 sys.exit("missing %s (build the fxr_fw_* targets)" % elf)
-            image = board.split("_", 1)[1]
-            results[(image, cpu, kind)] = run_board(
-                qemu_riscv if machine == "virt" else qemu, machine, elf, a.timeout, tick_insns)
+            image = board.split("_", 1)[-1]
+            emulator = qemu_riscv if machine == "virt" else qemu
+            results[(image, cpu, kind)] = run_board(emulator, machine, elf, a.timeout,
+                                                    tick_insns)
+            if a.cycle_frames != "none":
+                cycles[(image, cpu, kind)] = estimate_cycles(
+                    emulator, machine, cpu, elf, a.cycle_frames.split(","), a.timeout)
 
-    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40, x 50 on AN505; minstret on RISC-V)")
-    print("banded = 16-row bands, fullframe = one band of the whole frame")
-    print("%-10s %-9s %-20s %-8s %11s %9s %8s %6s %6s %10s" % (
-        "board", "bands", "frame", "size", "insn/frame", "insn/tri", "insn/px", "tris",
-        "px", "hash insn"))
+    print("== golden frames, RGB888 + D16 (QEMU -icount shift=0; SysTick ticks x 40, x 50 on AN505, x 62.5 on the micro:bit; minstret on RISC-V)")
+    print("banded = 16-row bands, fullframe = one band of the whole frame; pass golden = the")
+    print("vertex stage into ShadedVertex, compact = the compact renderer (bands of 4 rows);")
+    print("est cycles: the frame's executed instruction mix costed with the core's documented")
+    print("timings (tests/boards/cycle_model.py; an estimate), CPI = est cycles / instructions,")
+    print("muls = MULS executed (M0: +31 cycles each on the small multiplier)")
+    print("%-13s %-9s %-7s %-20s %-8s %11s %11s %5s %9s %8s %6s %6s %10s %7s" % (
+        "board", "bands", "pass", "frame", "size", "insn/frame", "est cycles", "CPI",
+        "insn/tri", "insn/px", "tris", "px", "hash insn", "muls"))
     for (image, cpu, kind), (_, golden) in results.items():
-        for name, size, insns, hash_insns, tris, px in golden:
+        for kind_of_pass, name, size, insns, hash_insns, tris, px in golden:
             if a.all or name in KEY_FRAMES:
-                print("%-10s %-9s %-20s %-8s %11d %9d %8.1f %6d %6d %10d" % (
-                    "%s/%s" % (image, cpu), kind, name, size, insns, insns // max(tris, 1),
-                    insns / max(px, 1), tris, px, hash_insns))
+                est = cycles.get((image, cpu, kind), {}).get((kind_of_pass, name))
+                print("%-13s %-9s %-7s %-20s %-8s %11d %11s %5s %9d %8.1f %6d %6d %10d %7s" % (
+                    "%s/%s" % (image, cpu), kind, kind_of_pass, name, size, insns,
+                    "%d" % est[0] if est else "-",
+                    "%.2f" % (est[0] / max(est[1], 1)) if est else "-", insns // max(tris, 1),
+                    insns / max(px, 1), tris, px, hash_insns, "%d" % est[2] if est else "-"))
     print()
     print("== firmware 2D demo (screen-space triangles), mean over its 8 frames")
     print("%-10s %-9s %-15s %12s %10s %10s %9s %8s" % (
@@ -189,10 +280,11 @@ def main():
                 max(insns), sum(insns) // max(tris, 1), sum(insns) / max(px, 1)))
     print()
     print("== sizes (bytes): flash = .text+.ARM.exidx+.data, RAM = .data+.bss+.stack")
-    print("flash split (.text by object, from the map): core = the 3D pipeline (golden_render.o),")
+    print("flash split (.text by object, from the map): core = the 3D pipeline (golden_render.o")
+    print("+ compact_render.o),")
     print("scenes = the golden set's tables, main = board glue + 2D demo + its core use, hal =")
     print("HAL + SSD0323 driver, startup = vectors + start-up + mem*, libgcc = its helpers;")
-    print("core RAM = colour band + depth band + vertex-stage buffer (inline functions shared by")
+    print("core RAM = colour band + depth band + vertex-stage buffer + compact workspace (inline functions shared by")
     print("two objects count where the linker keeps them)")
     print("%-34s %7s %7s %7s %6s | %6s %6s %6s %6s %7s %6s | %8s" % (
         "firmware", "flash", "RAM", ".bss", "stack", "core", "scenes", "main", "hal",

@@ -3,7 +3,8 @@
 QEMU's MPS2 boards.
 
 icount_report.py gives a frame's instructions from SysTick (ticks * 40 under
-`-icount shift=0`); this splits the same frame by function. QEMU runs the ELF twice: once
+`-icount shift=0`; 62.5 on the micro:bit, one tick an instruction on RISC-V); this splits the
+same frame by function. QEMU runs the ELF twice: once
 plainly, to find the semihosting line that reports the frame (the first matching --line),
 then with `-d in_asm,exec,nochain`, which logs every translated block's instructions and
 every execution of a block. The log is read from a pipe as QEMU writes it (a whole run logs
@@ -13,7 +14,7 @@ attributed to the ELF's symbols (arm-none-eabi-nm -n).
 
 Functions matching --exclude (default: the golden loop's hashing and the line's formatting,
 which the firmware's `ticks` leaves out) are listed apart. --check PCT compares the rest
-with the line's `ticks` * 40 and fails when they differ by more than PCT % plus one tick:
+with the line's `ticks` * instructions a tick and fails when they differ by more than PCT % plus one tick:
 the two counts come from different mechanisms (the log's blocks, the SysTick), so their
 agreement checks this script.
 
@@ -29,13 +30,19 @@ import subprocess
 import sys
 import threading
 
-from icount_report import TICK_INSNS, qemu_command
+from cycle_model import parse_in_asm
+from icount_report import TICK_INSNS_BY_MACHINE, qemu_command
 
 DEFAULT_EXCLUDE = r"TimedHash|report_frame|TextOut|hex64|^main$"
 
 
+# Semihosting calls the firmware makes before its first printed line (SYS_GET_CMDLINE, the
+# frame filter of frame_report/main.cpp): printed line i is call i + SEMIHOST_CALLS_BEFORE.
+SEMIHOST_CALLS_BEFORE = 1
+
+
 def find_line(args):
-    """Index of the first printed line matching args.line (= semihosting calls before it)."""
+    """Index of the semihosting call that prints the first line matching args.line."""
     r = subprocess.run(qemu_command(args.qemu, args.machine, args.elf), capture_output=True,
                        text=True, timeout=args.timeout)
     out = r.stdout + r.stderr  # QEMU writes semihosting output to stderr
@@ -45,24 +52,44 @@ def find_line(args):
                  (args.elf, args.machine, r.returncode, "\n".join(lines[-5:])))
     for i, line in enumerate(lines):
         if re.search(args.line, line):
-            return i, line
+            return i + SEMIHOST_CALLS_BEFORE, line
     sys.exit("qemu_profile: no line of %s matches %r" % (args.elf, args.line))
 
 
-def count_segment(args, segment):
-    """Instructions executed per guest address between semihosting calls segment-1 and
-    segment (segment 0 starts at reset)."""
-    blocks = []      # translated block -> its instructions' addresses
-    semihost = []    # translated block -> ends in BKPT 0xAB
+class Trace:
+    """What trace_segments() read: blocks[b] = the translated block's instructions as
+    (address, size, mnemonic, operands); runs[s][b] = executions of block b in segment s;
+    successors[s][(b, c)] = how often block c ran right after block b, for the blocks b
+    ending in a branch (ends_in_branch[b])."""
+
+    def __init__(self):
+        self.blocks = []
+        self.runs = {}
+        self.successors = {}
+
+
+def trace_segments(cmd, segments, timeout, branch_ends=None):
+    """Runs `cmd` (a qemu_command) with `-d in_asm,exec,nochain` and records, for each
+    segment in `segments` (segment s: the instructions between semihosting calls s - 1 and
+    s; segment 0 starts at reset), how often each translated block ran. With branch_ends (a
+    function of a block's instruction list: does it end in a conditional branch?) it also
+    records those blocks' successors, from which taken branches follow."""
+    segments = set(segments)
+    trace = Trace()
+    blocks = trace.blocks
+    semihost = []    # translated block -> ends in BKPT 0xAB (Arm) or the RISC-V sequence
+    watched = []     # translated block -> successors recorded
     by_host = {}     # host code address of a translation -> its block
-    runs = collections.Counter()
     calls = 0
+    last = max(segments)
     pending = None
+    runs = trace.runs.setdefault(0, {}) if 0 in segments else None
+    successors = trace.successors.setdefault(0, {}) if 0 in segments else None
+    previous = -1
     # The log goes to QEMU's stdout, a pipe read as it is written (a whole run logs
     # gigabytes); the watchdog ends a run that hangs, and its end ends the reading.
-    cmd = qemu_command(args.qemu, args.machine, args.elf) + [
-        "-d", "in_asm,exec,nochain", "-D", "/dev/stdout"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+    proc = subprocess.Popen(cmd + ["-d", "in_asm,exec,nochain", "-D", "/dev/stdout"],
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
                             errors="replace")
     timed_out = threading.Event()
 
@@ -70,7 +97,7 @@ def count_segment(args, segment):
         timed_out.set()
         proc.kill()
 
-    watchdog = threading.Timer(args.timeout, stop)
+    watchdog = threading.Timer(timeout, stop)
     watchdog.start()
     try:
         for line in proc.stdout:
@@ -80,17 +107,27 @@ def count_segment(args, segment):
                 host = line.split()[2]
                 if pending is not None:
                     by_host[host] = pending
+                    watched.append(branch_ends is not None and branch_ends(blocks[pending]))
                     pending = None
                 block = by_host[host]
-                if calls == segment:
-                    runs[block] += 1
+                if runs is not None:
+                    runs[block] = runs.get(block, 0) + 1
+                    if previous >= 0 and watched[previous]:
+                        key = (previous, block)
+                        successors[key] = successors.get(key, 0) + 1
+                    previous = block
                 if semihost[block]:
                     calls += 1
-                    if calls > segment:
+                    if calls > last:
                         break
+                    runs = trace.runs.setdefault(calls, {}) if calls in segments else None
+                    successors = (trace.successors.setdefault(calls, {})
+                                  if calls in segments else None)
+                    previous = -1
             elif line.startswith("0x"):
-                blocks[-1].append(int(line[2:line.index(":")], 16))
-                if "bkpt" in line and "0xab" in line:
+                insn = parse_in_asm(line)
+                blocks[-1].append(insn)
+                if insn[2] in ("bkpt", "ebreak") and (insn[2] == "ebreak" or "0xab" in line):
                     semihost[-1] = True
             elif line.startswith("IN:"):
                 blocks.append([])
@@ -101,15 +138,23 @@ def count_segment(args, segment):
         proc.kill()
         proc.wait()
     if timed_out.is_set():
-        sys.exit("qemu_profile: no frame line within %g s (--timeout), after %d semihosting calls"
-                 % (args.timeout, calls))
-    if calls <= segment:
+        sys.exit("qemu_profile: not done within %g s (--timeout), after %d semihosting calls"
+                 % (timeout, calls))
+    if calls <= last:
         sys.exit("qemu_profile: the log ended after %d semihosting calls, before call %d" %
-                 (calls, segment + 1))
+                 (calls, last + 1))
+    return trace
+
+
+def count_segment(args, segment):
+    """Instructions executed per guest address between semihosting calls segment-1 and
+    segment (segment 0 starts at reset)."""
+    trace = trace_segments(qemu_command(args.qemu, args.machine, args.elf), [segment],
+                           args.timeout)
     per_address = collections.Counter()
-    for block, n in runs.items():
-        for address in blocks[block]:
-            per_address[address] += n
+    for block, n in trace.runs[segment].items():
+        for insn in trace.blocks[block]:
+            per_address[insn[0]] += n
     return per_address
 
 
@@ -179,13 +224,14 @@ def main():
         print("%12d  apart: %s" % (n, short_name(f)))
     ticks = re.search(r" ticks (\d+)", frame_line)
     if ticks:
-        expected = int(ticks.group(1)) * TICK_INSNS
+        tick_insns = TICK_INSNS_BY_MACHINE.get(args.machine, 40)
+        expected = int(int(ticks.group(1)) * tick_insns)
         diff = total - expected
-        print("ticks * %d = %d; the profile differs by %+d (%+.3f %%)" %
-              (TICK_INSNS, expected, diff, 100.0 * diff / expected))
-        if args.check is not None and abs(diff) > expected * args.check / 100.0 + TICK_INSNS:
-            sys.exit("qemu_profile: %d profiled against %d from SysTick: more than %.2f %% apart"
-                     % (total, expected, args.check))
+        print("ticks * %g = %d; the profile differs by %+d (%+.3f %%)" %
+              (tick_insns, expected, diff, 100.0 * diff / expected))
+        if args.check is not None and abs(diff) > expected * args.check / 100.0 + tick_insns:
+            sys.exit("qemu_profile: %d profiled against %d from the ticks: more than %.2f %% "
+                     "apart" % (total, expected, args.check))
     elif args.check is not None:
         sys.exit("qemu_profile: the line has no ticks to check against")
 

@@ -15,10 +15,16 @@
 //     fragments <f>" (ticks: vertex stage + bands without the hashing; hash_ticks: hashing)
 // 3. The same golden frames through the compact banded renderer (fxr/banded_mesh.hpp) in one
 //    BandedMeshWorkspace (RGB888 + D16, bands of 4 rows, vertex cache): the same hashes in
-//    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> ..."
+//    "fxr: compact <name> <W>x<H> hash 0x<fnv1a64> ram <workspace bytes> ticks <t> misses <m>
+//     triangles <n> fragments <f>" (misses: the vertex cache's)
 // then "fxr: stack <bytes used> of <stack bytes>" (the deepest the stack went, from a
 // pattern painted at start-up), "fxr: done" and a semihosting exit (status 0; 1 after a
 // failure, a fault or a stack that reached its bottom).
+//
+// Frame filter (for tests/boards/icount_report.py's traced runs): when the semihosting
+// command line (QEMU's -semihosting-config ...,arg=<program>,arg=<name>...) names golden
+// frames after the program's name, only those are rendered, in both passes, and the demo
+// frames are skipped.
 //
 // FXR_COMPACT_ONLY (the micro:bit): no whole-vertex-stage pass 2 and none of its buffers;
 // the demo frames render into the compact workspace's colour and depth bands (4 rows) with
@@ -99,6 +105,7 @@ fxr::boards::InstretClock g_clock(FXR_CORE_HZ);  // one tick an instruction
 fxr::boards::SysTickClock g_clock(FXR_CORE_HZ);
 #endif
 
+using fxr::boards::kSysGetCmdline;
 using fxr::boards::kSysWrite0;
 using fxr::boards::semihost;
 
@@ -124,6 +131,60 @@ struct SemihostPut {
 fxr::boards::TextOut<SemihostPut> g_out{};
 
 [[noreturn]] void exit_qemu(bool ok) { fxr::boards::semihost_exit(ok); }
+
+/// The frame filter: bit i set = golden frame i is rendered; 0 = no filter (every frame and
+/// the demo frames).
+uint32_t g_only = 0;
+
+bool same_word(const char* a, const char* word, uint32_t length) {
+  for (uint32_t i = 0; i < length; ++i) {
+    if (a[i] != word[i]) {
+      return false;
+    }
+  }
+  return a[length] == '\0';
+}
+
+/// Reads the semihosting command line into the (still unused) line buffer and sets g_only
+/// from the names after the first word. False when a name is no golden frame's.
+bool read_frame_filter() {
+  struct {
+    char* buffer;
+    uint32_t length;
+  } block{g_line.text, sizeof g_line.text};
+  if (semihost(kSysGetCmdline, &block) != 0u) {
+    return true;  // no command line (or too long for the buffer): no filter
+  }
+  uint32_t count = 0;
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
+  bool ok = true;
+  const char* p = g_line.text;
+  const char* const end = g_line.text + (block.length < sizeof g_line.text ? block.length : 0u);
+  for (uint32_t word = 0; p < end; ++word) {
+    while (p < end && *p == ' ') {
+      ++p;
+    }
+    const char* const start = p;
+    while (p < end && *p != ' ' && *p != '\0') {
+      ++p;
+    }
+    const auto length = static_cast<uint32_t>(p - start);
+    if (word == 0 || length == 0) {
+      continue;  // the program's name
+    }
+    bool found = false;
+    for (uint32_t i = 0; i < count && i < 32; ++i) {
+      if (same_word(frames[i].name, start, length)) {
+        g_only |= 1u << i;
+        found = true;
+      }
+    }
+    ok = ok && found;
+  }
+  return ok;
+}
+
+bool selected(uint32_t frame) { return g_only == 0 || (frame < 32 && (g_only >> frame & 1u) != 0); }
 
 template <class Format>
 bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* vertices) {
@@ -209,6 +270,9 @@ bool run_golden() {
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
   using Format = fxr::FormatRgb888;
   for (uint32_t i = 0; i < count; ++i) {
+    if (!selected(i)) {
+      continue;
+    }
     const fxr::app::CompiledFrame& f = frames[i];
     fxr::boards::GoldenBuffers buffers;
     buffers.band = fxr::BandBuffers<Format, fxr::DepthD16>::single_plane(
@@ -244,6 +308,9 @@ bool run_compact() {
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
   for (uint32_t i = 0; i < count; ++i) {
+    if (!selected(i)) {
+      continue;
+    }
     const fxr::app::CompiledFrame& f = frames[i];
     TimedHash timed{{}, 0};
     fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
@@ -260,6 +327,8 @@ bool run_compact() {
     g_out.dec(t1 - t0 - timed.ticks);
     g_out.str(" misses ");
     g_out.dec(g_compact.cache.misses);
+    g_out.str(" triangles ");
+    g_out.dec(stats.drawn);
     g_out.str(" fragments ");
     g_out.dec(stats.fragments);
     g_out.str("\n");
@@ -317,6 +386,7 @@ extern "C" void fxr_board_fault(uint32_t exception) {
 
 int main() {
   paint_stack();
+  const bool filter_ok = read_frame_filter();
   g_clock.start();
   g_out.str("fxr: " FXR_BOARD_NAME " band_rows ");
   g_out.dec(static_cast<uint32_t>(kBandRows));
@@ -327,9 +397,13 @@ int main() {
   // On the stack: RasterVertex has a non-constexpr constructor (no start-up constructors).
   fxr::RasterVertex vertices[fxr::app::kDemoMaxVertices];
 #endif
-  bool ok = run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
-            run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>("rgb565-240x240", 240, 240,
-                                                                     vertices);
+  if (!filter_ok) {
+    g_out.str("fxr: FAIL the command line names a frame the golden set does not have\n");
+  }
+  bool ok = filter_ok &&
+            (g_only != 0 || (run<fxr::app::DemoOledFormat>("gray4-128x64", 128, 64, vertices) &&
+                             run<fxr::FormatRgb565<fxr::ByteOrder::kBigEndian, true>>(
+                                 "rgb565-240x240", 240, 240, vertices)));
 #if !FXR_COMPACT_ONLY
   ok = ok && run_golden();
 #endif

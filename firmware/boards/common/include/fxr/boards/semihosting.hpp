@@ -10,6 +10,7 @@ namespace fxr::boards {
 
 constexpr uint32_t kSysWriteC = 0x03;              ///< write the character at the argument
 constexpr uint32_t kSysWrite0 = 0x04;              ///< write a NUL-terminated string
+constexpr uint32_t kSysGetCmdline = 0x15;          ///< the command line into {buffer, length}
 constexpr uint32_t kSysExit = 0x18;                ///< stop the target
 constexpr uint32_t kAdpApplicationExit = 0x20026;  ///< SYS_EXIT reason: exit status 0
 constexpr uint32_t kAdpRunTimeError = 0x20023;     ///< SYS_EXIT reason: exit status 1
