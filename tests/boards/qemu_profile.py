@@ -4,8 +4,7 @@ QEMU's MPS2 boards.
 
 icount_report.py gives a frame's instructions from SysTick (ticks * 40 under
 `-icount shift=0`; 62.5 on the micro:bit, one tick an instruction on RISC-V); this splits the
-same frame by function. QEMU runs the ELF twice: once
-plainly, to find the semihosting line that reports the frame (the first matching --line),
+same frame by function. QEMU runs the ELF twice: once plainly, to find the semihosting line that reports the frame (the first matching --line),
 then with `-d in_asm,exec,nochain`, which logs every translated block's instructions and
 every execution of a block. The log is read from a pipe as QEMU writes it (a whole run logs
 gigabytes), split at each executed semihosting call (BKPT 0xAB: one per printed line), and
@@ -14,11 +13,12 @@ attributed to the ELF's symbols (arm-none-eabi-nm -n).
 
 Functions matching --exclude (default: the golden loop's hashing and the line's formatting,
 which the firmware's `ticks` leaves out) are listed apart. --check PCT compares the rest
-with the line's `ticks` * instructions a tick and fails when they differ by more than PCT % plus one tick:
-the two counts come from different mechanisms (the log's blocks, the SysTick), so their
+with the line's `ticks` * instructions a tick and fails when they differ by more than PCT %
+plus one tick: the two counts come from different mechanisms (the log's blocks, the SysTick), so their
 agreement checks this script.
 
   qemu_profile.py --elf ELF --line REGEX [--machine mps2-an386] [--top N] [--check PCT]
+                  [--frames torus-2304-f0,...]
 """
 import argparse
 import bisect
@@ -43,7 +43,7 @@ SEMIHOST_CALLS_BEFORE = 1
 
 def find_line(args):
     """Index of the semihosting call that prints the first line matching args.line."""
-    r = subprocess.run(qemu_command(args.qemu, args.machine, args.elf), capture_output=True,
+    r = subprocess.run(qemu_command(args.qemu, args.machine, args.elf, args.frames), capture_output=True,
                        text=True, timeout=args.timeout)
     out = r.stdout + r.stderr  # QEMU writes semihosting output to stderr
     lines = out.splitlines()
@@ -149,7 +149,7 @@ def trace_segments(cmd, segments, timeout, branch_ends=None):
 def count_segment(args, segment):
     """Instructions executed per guest address between semihosting calls segment-1 and
     segment (segment 0 starts at reset)."""
-    trace = trace_segments(qemu_command(args.qemu, args.machine, args.elf), [segment],
+    trace = trace_segments(qemu_command(args.qemu, args.machine, args.elf, args.frames), [segment],
                            args.timeout)
     per_address = collections.Counter()
     for block, n in trace.runs[segment].items():
@@ -196,6 +196,9 @@ def main():
     p.add_argument("--exclude", default=DEFAULT_EXCLUDE,
                    help="regex of functions outside the frame's ticks")
     p.add_argument("--top", type=int, default=25)
+    p.add_argument("--frames", type=lambda v: tuple(v.split(",")) if v else (), default=(),
+                   help="comma-separated golden frames for the firmware's frame filter (a "
+                        "shorter run: only those frames)")
     p.add_argument("--check", type=float, help="fail beyond PCT %% of ticks * 40")
     p.add_argument("--timeout", type=float, default=300)
     args = p.parse_args()
