@@ -82,8 +82,13 @@ add_test(NAME boards.microbit.core_code_m0plus
                  ${fw_dir}/fxr_fw_microbit_m0plus_os.elf)
 set_tests_properties(boards.microbit.core_code_m0plus PROPERTIES LABELS "boards;freestanding")
 
+# The cycle model of icount_report.py (cycle_model.py) on sample in_asm lines of each ISA.
+add_test(NAME boards.cycle_model COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/cycle_model.py)
+set_tests_properties(boards.cycle_model PROPERTIES LABELS boards)
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
-# instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
+# instructions per frame / triangle / pixel on the MPS2 boards, RISC-V virt and the micro:bit,
+# estimated cycles of torus-2304-f0 (about 90 s in all), and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report
   COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/icount_report.py
           --fw-dir ${fw_dir} --qemu ${FXR_QEMU_SYSTEM_ARM}

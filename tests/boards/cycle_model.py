@@ -226,3 +226,45 @@ def block_cost(isa, core, insns):
     is_cond = (arm_class(last[2], last[3])[0] if isa == "arm" else rv_class(last[2], last[3])) \
         == "cond"
     return cycles, extra_if_taken, classes, is_cond, last[0] + last[1]
+
+
+def self_test():
+    """boards.cycle_model: the parser and the tables on in_asm lines as QEMU prints them."""
+    arm = [parse_in_asm(l) for l in (
+        "0x00000040:  4811       ldr      r0, [pc, #0x44]",
+        "0x00000042:  4b12       ldr      r3, [pc, #0x48]",
+        "0x00000044:  b510       push     {r4, lr}",
+        "0x00000046:  4298       cmp      r0, r3",
+        "0x00000048:  d20b       bhs      #0x62")]
+    assert arm[0] == (0x40, 2, "ldr", "r0, [pc, #0x44]"), arm[0]
+    # M0: LDR 2 + LDR 2 + PUSH 1+2 + CMP 1 + B<c> not taken 1; taken 3.
+    m0 = block_cost("arm", "M0", arm)
+    assert m0[:2] == (9, 2) and m0[3] and m0[4] == 0x4a, m0
+    # M4: the second LDR pipelines behind the first (1); B<c> taken 1+P.
+    assert block_cost("arm", "M4", arm)[:2] == (8, 2)
+    bl = parse_in_asm("0x0000007e:  f007 f83b  bl       #0x70f8")
+    assert bl == (0x7e, 4, "bl", "#0x70f8"), bl
+    assert block_cost("arm", "M0", [bl])[0] == 4 and block_cost("arm", "M4", [bl])[0] == 3
+    pop = parse_in_asm("0x00000518:  bdf0       pop      {r4, r5, r6, r7, pc}")
+    assert block_cost("arm", "M0", [pop])[0] == 9 and block_cost("arm", "M4", [pop])[0] == 8
+    assert arm_class("umlal", "r0, r1, r2, r3") == ("mlal", 0)
+    assert arm_class("movge.w", "r0, #1") == ("alu", 0)
+    assert arm_class("udivls", "r0, r1, r2") == ("div", 0)
+    assert arm_class("teq.w", "r0, r1") == ("alu", 0)
+    assert arm_class("ldm.w", "sp!, {r4, r5, pc}") == ("multi_pc", 3)
+    assert block_cost("arm", "M3", [parse_in_asm("0x10:  fba0 0102  umull    r0, r1, r0, r2")])[0] == 4
+    rv = [parse_in_asm(l) for l in (
+        "0x80000462:  0a05a783          lw                      a5,160(a1)",
+        "0x80000466:  00b78533          add                     a0,a5,a1",
+        "0x8000046a:  fe051ce3          bnez                    a0,-8                  # 0x80000462")]
+    assert rv[0] == (0x80000462, 4, "lw", "a5,160(a1)"), rv[0]
+    # LW 1 + load-use 1, ADD 1, BNEZ not taken 1 (taken 3).
+    cost = block_cost("rv", "RV", rv)
+    assert cost[:2] == (4, 2) and cost[3] and cost[4] == 0x8000046e, cost
+    ret = parse_in_asm("0x800004aa:  8082              ret                     ")
+    assert ret == (0x800004aa, 2, "ret", "") and block_cost("rv", "RV", [ret])[0] == 2
+    print("cycle_model: self test passed")
+
+
+if __name__ == "__main__":
+    self_test()
