@@ -37,7 +37,7 @@
 // retired instruction (minstret).
 // RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
 // band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), 8 KiB stack, and the
-// compact workspace (compact_render.hpp); FXR_COMPACT_ONLY: the workspace and a 4 KiB stack.
+// compact workspace (compact_render.hpp); FXR_COMPACT_ONLY: the workspace and a 6 KiB stack.
 #include <stdint.h>
 
 #include "compact_render.hpp"
