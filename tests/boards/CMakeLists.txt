@@ -84,8 +84,42 @@ foreach(board mps2-an386:mps2_an386 mps2-an505:mps2_an505 riscv-virt:riscv_virt)
   endforeach()
 endforeach()
 
+# micro:bit (nRF51822, Cortex-M0, 16 KiB RAM): the demo frames and the golden set through the
+# compact renderer only; the Cortex-M0 build at -O2 and the Cortex-M0+ build at -Os.
+# The p32_ builds in the 32-bit profile against manifest32.txt.
+foreach(kind compact m0plus_os p32_compact p32_m0plus_os)
+  if(kind MATCHES "^p32_")
+    set(manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest32.txt)
+    string(REPLACE "p32_" "" base_kind ${kind})
+    set(test_name boards.microbit.p32_hashes_${base_kind})
+  else()
+    set(manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt)
+    set(test_name boards.microbit.hashes_${kind})
+  endif()
+  add_test(NAME ${test_name}
+           COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
+                   --qemu ${FXR_QEMU_SYSTEM_ARM} --machine microbit
+                   --elf ${fw_dir}/fxr_fw_microbit_${kind}.elf
+                   --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
+                   --manifest ${manifest} --compact-only)
+  set_tests_properties(${test_name} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
+endforeach()
+
+# The core's code in the Cortex-M0+ build at -Os (fxr_fw_microbit_m0plus_os): the functions of
+# namespace fxr outside fxr::app / fxr::boards. Goal 12 KiB; the limit is the figure measured
+# when the check was added (37,148 B, GCC 12.2), so that it cannot grow.
+add_test(NAME boards.microbit.core_code_m0plus
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py --core-limit 37148
+                 ${fw_dir}/fxr_fw_microbit_m0plus_os.elf)
+set_tests_properties(boards.microbit.core_code_m0plus PROPERTIES LABELS "boards;freestanding")
+
+# The cycle model of icount_report.py (cycle_model.py) on sample in_asm lines of each ISA.
+add_test(NAME boards.cycle_model COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/cycle_model.py)
+set_tests_properties(boards.cycle_model PROPERTIES LABELS boards)
+
 # Benchmark, not a test: `cmake --build <dir> --target fxr_board_icount_report` prints
-# instructions per frame / triangle / pixel on the MPS2 boards and every ELF's flash and RAM.
+# instructions per frame / triangle / pixel on the MPS2 boards, RISC-V virt and the micro:bit,
+# estimated cycles of torus-2304-f0 (about 90 s in all), and every ELF's flash and RAM.
 add_custom_target(fxr_board_icount_report
   COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/icount_report.py
           --fw-dir ${fw_dir} --qemu ${FXR_QEMU_SYSTEM_ARM}
@@ -106,7 +140,8 @@ foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an3
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
              mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe
              mps2_an386_p32_banded mps2_an386_p32_fullframe mps2_an505_p32_banded
-             mps2_an505_p32_fullframe riscv_virt_p32_banded riscv_virt_p32_fullframe)
+             mps2_an505_p32_fullframe riscv_virt_p32_banded riscv_virt_p32_fullframe
+             microbit_compact microbit_m0plus_os microbit_p32_compact microbit_p32_m0plus_os)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)
