@@ -35,12 +35,15 @@ add_executable(fxr_golden_tests
   clip_watertight_test.cpp
   vertex_lighting_test.cpp
   bad_scene_test.cpp
+  two_core_frames_test.cpp  # the band driver on two threads (fxr/dual_band_driver.hpp)
   ${PROJECT_SOURCE_DIR}/tests/tools/test_support.cpp  # TempDir, run_fxr
   ${fxr_golden_generated})
 target_include_directories(fxr_golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/boards/frame_report
                                                     ${PROJECT_SOURCE_DIR}/tests/tools)
 target_link_libraries(fxr_golden_tests PRIVATE fxr_golden_set fxr_compare fxr_reference
                                                fxr_host_sim GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(fxr_golden_tests PRIVATE Threads::Threads)
 string(REPLACE ";" "|" fxr_golden_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 target_compile_definitions(fxr_golden_tests PRIVATE
   FXR_GOLDEN_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"
