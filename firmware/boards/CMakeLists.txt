@@ -77,3 +77,24 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
     endif()
   endforeach()
 endforeach()
+
+# mps2-an521 (two Cortex-M33, SSE-200): the frame report on two cores (mps2_an521/main.cpp),
+# core 1 drawing every other band; 16-row bands and the whole frame (one band: core 1 then
+# only shares the vertex stage).
+foreach(variant IN ITEMS banded:16 fullframe:240)
+  string(REPLACE ":" ";" parts ${variant})
+  list(GET parts 0 kind)
+  list(GET parts 1 rows)
+  set(fw fxr_fw_mps2_an521_${kind})
+  fxr_add_firmware(${fw}
+    CPU cortex-m33+nodsp  # QEMU's AN521 CPUs have neither the DSP extension nor an FPU
+    LINKER_SCRIPT ${boards}/mps2_an521/mps2_an521.ld
+    SOURCES ${cortex_m_start} ${boards}/mps2_an521/core1_start.c ${boards}/mps2_an521/main.cpp
+            ${golden_source}
+    DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-an521\"" FXR_CORE_HZ=20000000u
+    INCLUDES ${boards}/frame_report
+    OPT -O2)
+  if(TARGET ${fw})
+    add_dependencies(${fw} fxr_fw_golden_source)
+  endif()
+endforeach()

@@ -40,8 +40,8 @@ struct FrameSink {
 /// "" when equal, else where and how they differ.
 std::string compare_bytes(const std::vector<uint8_t>& one, const std::vector<uint8_t>& two) {
   if (one.size() != two.size()) {
-    return "sizes " + std::to_string(one.size()) + " (one core) and " +
-           std::to_string(two.size()) + " (two cores)";
+    return "sizes " + std::to_string(one.size()) + " (one core) and " + std::to_string(two.size()) +
+           " (two cores)";
   }
   size_t differ = 0;
   size_t first = one.size();
@@ -99,12 +99,12 @@ struct CompiledBuffers {
         depth1(depth0.size(), 0x4321),
         shaded(f.vertex_count) {
     const uint32_t stride = Format::row_bytes(f.width, 0);
-    buffers.band = fxr::BandBuffers<Format, Depth>::single_plane(colour0.data(), stride,
-                                                                 depth0.data(), rows);
+    buffers.band =
+        fxr::BandBuffers<Format, Depth>::single_plane(colour0.data(), stride, depth0.data(), rows);
     buffers.shaded = shaded.data();
     buffers.shaded_capacity = f.vertex_count;
-    band1 = fxr::BandBuffers<Format, Depth>::single_plane(colour1.data(), stride, depth1.data(),
-                                                          rows);
+    band1 =
+        fxr::BandBuffers<Format, Depth>::single_plane(colour1.data(), stride, depth1.data(), rows);
   }
 };
 
@@ -174,8 +174,8 @@ TEST(TwoCoreFrames, DemoFramesEqualOneCore) {
         std::vector<uint16_t> d1(d0.size(), 9);
         std::vector<fxr::RasterVertex> vertices(fxr::app::kDemoMaxVertices);
         fxr::app::DemoFrameBuffers<F> buffers;
-        buffers.band = fxr::BandBuffers<F, fxr::app::DemoDepth>::single_plane(
-            c0.data(), stride, d0.data(), band_rows);
+        buffers.band = fxr::BandBuffers<F, fxr::app::DemoDepth>::single_plane(c0.data(), stride,
+                                                                              d0.data(), band_rows);
         buffers.vertices = vertices.data();
         FrameSink one;
         fxr::RasterStats one_stats;
@@ -186,8 +186,8 @@ TEST(TwoCoreFrames, DemoFramesEqualOneCore) {
         FrameSink two;
         fxr::RasterStats stats0;
         fxr::RasterStats stats1;
-        ASSERT_TRUE(fxr::app::render_demo_frame_two_cores(frame, width, height, buffers, band1,
-                                                          two, worker, &stats0, &stats1))
+        ASSERT_TRUE(fxr::app::render_demo_frame_two_cores(frame, width, height, buffers, band1, two,
+                                                          worker, &stats0, &stats1))
             << what;
         EXPECT_EQ(compare_bytes(one.bytes, two.bytes), "") << what;
         expect_same_counts(one_stats, sum(stats0, stats1), what);
