@@ -33,11 +33,12 @@ foreach(kind banded fullframe)
   set_tests_properties(boards.lm3s6965evb.oled_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
 endforeach()
 
-# MPS2 boards (M3, M4, M7, M33): the demo frames' hashes over semihosting against the host's, and
-# the golden set's (tests/golden) against the manifest.
+# MPS2 boards (M3, M4, M7, M33; AN521: two M33 cores, firmware/boards/mps2_an521): the demo
+# frames' hashes over semihosting against the host's, and the golden set's (tests/golden)
+# against the manifest.
 add_executable(fxr_board_frame_hashes frame_hashes.cpp)
 target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
-foreach(image an385 an386 an500 an505)
+foreach(image an385 an386 an500 an505 an521)
   foreach(kind banded fullframe)
     add_test(NAME boards.mps2-${image}.hashes_${kind}
              COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
@@ -82,7 +83,8 @@ set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
-             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe)
+             mps2_an505_banded mps2_an505_fullframe mps2_an521_banded mps2_an521_fullframe
+             riscv_virt_banded riscv_virt_fullframe)
   list(APPEND all_elfs ${fw_dir}/fxr_fw_${name}.elf)
 endforeach()
 list(APPEND all_elfs ${PROJECT_BINARY_DIR}/firmware/examples/fxr_fw_hello_triangle_mps2_an386.elf)
