@@ -178,12 +178,13 @@ void hex64(uint64_t v) {
   }
 }
 
-/// Hashes each band as it is finished (on core 0) and keeps the ticks spent hashing.
+/// Hashes each band as it is finished (on core 0) and keeps the ticks spent hashing. Not
+/// inlined, so that qemu_core_icount.py finds the hashing under its name.
 struct TimedHash {
   fxr::app::FrameHash64 hash;
   uint64_t ticks;
   template <class Format, class Depth>
-  bool operator()(const fxr::RenderTarget<Format, Depth>& band) {
+  [[gnu::noinline]] bool operator()(const fxr::RenderTarget<Format, Depth>& band) {
     const uint64_t t0 = g_clock.ticks();
     hash.add_band(band);
     ticks += g_clock.ticks() - t0;
@@ -222,6 +223,24 @@ fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> golden_buffers(
   return buffers;
 }
 
+// The frames' renders, each a function of its own (not inlined into the reporting loops),
+// so that qemu_core_icount.py tells them from the reporting.
+[[gnu::noinline]] bool render_two_cores(
+    const fxr::app::CompiledFrame& f,
+    const fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16>& buffers,
+    const GoldenBand& band1, TimedHash& timed, TimedWorker& worker, fxr::RasterStats* stats0,
+    fxr::RasterStats* stats1) {
+  return fxr::app::render_compiled_frame_two_cores(f, buffers, band1, timed, worker, stats0,
+                                                   stats1);
+}
+
+[[gnu::noinline]] bool render_one_core(
+    const fxr::app::CompiledFrame& f,
+    const fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16>& buffers,
+    TimedHash& timed, fxr::RasterStats* stats) {
+  return fxr::app::render_compiled_frame(f, buffers, timed, stats);
+}
+
 bool run_golden_two_cores() {
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -236,8 +255,8 @@ bool run_golden_two_cores() {
     fxr::RasterStats stats1;
     const uint64_t busy0 = g_worker.busy_ticks();
     const uint64_t t0 = g_clock.ticks();
-    const bool ok = f.width <= kMaxWidth && fxr::app::render_compiled_frame_two_cores(
-                                                f, buffers, band1, timed, worker, &stats0, &stats1);
+    const bool ok = f.width <= kMaxWidth &&
+                    render_two_cores(f, buffers, band1, timed, worker, &stats0, &stats1);
     const uint64_t t1 = g_clock.ticks();
     const uint64_t core1 = g_worker.busy_ticks() - busy0;
     if (!report_frame("golden", f, ok, timed)) {
@@ -270,8 +289,7 @@ bool run_golden_one_core() {
     TimedHash timed{{}, 0};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
-    const bool ok =
-        f.width <= kMaxWidth && fxr::app::render_compiled_frame(f, buffers, timed, &stats);
+    const bool ok = f.width <= kMaxWidth && render_one_core(f, buffers, timed, &stats);
     const uint64_t t1 = g_clock.ticks();
     if (!report_frame("one-core", f, ok, timed)) {
       return false;
