@@ -4,8 +4,8 @@
 // what render_compiled_frame / render_demo_frame give on one thread, with the same counts.
 #include <gtest/gtest.h>
 
-#include <stdint.h>
-
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -108,7 +108,7 @@ struct CompiledBuffers {
   }
 };
 
-const int32_t kBandRows[] = {1, 3, 7, 16, 40, 240, 2048};
+const std::array<int32_t, 7> kBandRows = {1, 3, 7, 16, 40, 240, 2048};
 
 TEST(TwoCoreFrames, GoldenFramesEqualOneCore) {
   std::vector<fxr::golden::Entry> entries;

@@ -5,9 +5,8 @@
 #ifndef FXR_HOST_SIM_THREAD_BAND_WORKER_HPP
 #define FXR_HOST_SIM_THREAD_BAND_WORKER_HPP
 
-#include <stdint.h>
-
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 
@@ -28,6 +27,8 @@ class ThreadBandWorker {
   }
   ThreadBandWorker(const ThreadBandWorker&) = delete;
   ThreadBandWorker& operator=(const ThreadBandWorker&) = delete;
+  ThreadBandWorker(ThreadBandWorker&&) = delete;
+  ThreadBandWorker& operator=(ThreadBandWorker&&) = delete;
 
   /// The thread begins job.run(job.context). One job at a time: wait() before the next.
   void start(const BandJob& job) {
