@@ -79,6 +79,16 @@ add_test(NAME boards.mps2-an386.profile_matches_systick
 set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS "boards;qemu"
                      TIMEOUT 90)
 
+# Two cores (mps2-an521): each vCPU's instructions for torus-2304 frame 0 in 16-row bands,
+# from QEMU's execution log; the busier core must run at most 0.6 of one core's.
+add_test(NAME boards.mps2-an521.two_core_share
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_core_icount.py
+                 --qemu ${FXR_QEMU_SYSTEM_ARM} --elf ${fw_dir}/fxr_fw_mps2_an521_banded.elf
+                 --line "golden torus-2304-f0 " --baseline "one-core torus-2304-f0 "
+                 --baseline-ticks --check 0.6 --timeout 150)
+set_tests_properties(boards.mps2-an521.two_core_share PROPERTIES LABELS "boards;qemu"
+                     TIMEOUT 180)
+
 # Every firmware ELF: no soft float, heap, stdio or C++ runtime; no start-up constructors.
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe

@@ -13,7 +13,10 @@ matching --exclude (the hashing sink and the line's formatting, which the firmwa
 `ticks` leave out) are listed apart, and so is the mailbox's waiting (MailboxWorker::wait on
 core 0, MailboxWorker::serve on core 1: the loops around WFE and the job bookkeeping).
 --baseline names the same frame's one-core line ("one-core <name>"): its core-0 count is
-the one-core figure, and the busier core's share of it is printed.
+the one-core figure, and the busier core's share of it is printed; with --baseline-ticks
+the figure is that line's ticks * 50 instead (core 1 idles then; the log is read only up to
+the two-core line, which the firmware prints first). --check RATIO fails when the busier
+core's share is above RATIO (boards.mps2-an521.two_core_share: 0.6).
 
   qemu_core_icount.py --elf fxr_fw_mps2_an521_banded.elf --line "golden torus-2304-f0 " \
       --baseline "one-core torus-2304-f0 "
@@ -138,6 +141,9 @@ def main():
     p.add_argument("--elf", required=True)
     p.add_argument("--line", required=True, help="regex of the two-core frame's line")
     p.add_argument("--baseline", help="regex of the same frame's one-core line")
+    p.add_argument("--baseline-ticks", action="store_true",
+                   help="the one-core figure from the baseline line's ticks, not the log")
+    p.add_argument("--check", type=float, help="fail when the busier core's share exceeds it")
     p.add_argument("--machine", default="mps2-an521")
     p.add_argument("--qemu", default="qemu-system-arm")
     p.add_argument("--nm", default="arm-none-eabi-nm")
@@ -149,7 +155,11 @@ def main():
         if shutil.which(tool) is None:
             sys.exit("qemu_core_icount: %s not found (tools/apt-packages.txt)" % tool)
     lines = printed_lines(args)
-    wanted = [find(lines, args.line)] + ([find(lines, args.baseline)] if args.baseline else [])
+    if args.check is not None and not args.baseline:
+        sys.exit("qemu_core_icount: --check needs --baseline")
+    wanted = [find(lines, args.line)]
+    if args.baseline and not args.baseline_ticks:
+        wanted.append(find(lines, args.baseline))
     counts = count_segments(args, [s for s, _ in wanted])
     table = symbols(args.nm, args.elf)
     exclude, waiting = re.compile(args.exclude), re.compile(WAITING)
@@ -174,8 +184,18 @@ def main():
         figures.append(works)
     if args.baseline:
         busier = max(figures[0].values())
-        one = figures[1].get(0, 0)
-        print("busier core %d of one core's %d: %.3f" % (busier, one, busier / max(one, 1)))
+        if args.baseline_ticks:
+            line = find(lines, args.baseline)[1]
+            print(line)
+            one = int(re.search(r" ticks (\d+)", line).group(1)) * TICK_INSNS
+            print("  one core: ticks * %d = %d" % (TICK_INSNS, one))
+        else:
+            one = figures[1].get(0, 0)
+        share = busier / max(one, 1)
+        print("busier core %d of one core's %d: %.3f" % (busier, one, share))
+        if args.check is not None and share > args.check:
+            sys.exit("qemu_core_icount: the busier core runs %.3f of one core's instructions, "
+                     "above %.3f" % (share, args.check))
 
 
 if __name__ == "__main__":
