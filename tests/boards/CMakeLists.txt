@@ -33,11 +33,12 @@ foreach(kind banded fullframe)
   set_tests_properties(boards.lm3s6965evb.oled_${kind} PROPERTIES LABELS "boards;qemu" TIMEOUT 55)
 endforeach()
 
-# MPS2 boards (M3, M4, M7, M33): the demo frames' hashes over semihosting against the host's, and
-# the golden set's (tests/golden) against the manifest.
+# MPS2 boards (M3, M4, M7, M33; AN521: two M33 cores, firmware/boards/mps2_an521): the demo
+# frames' hashes over semihosting against the host's, and the golden set's (tests/golden)
+# against the manifest.
 add_executable(fxr_board_frame_hashes frame_hashes.cpp)
 target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
-foreach(image an385 an386 an500 an505)
+foreach(image an385 an386 an500 an505 an521)
   foreach(kind banded fullframe)
     add_test(NAME boards.mps2-${image}.hashes_${kind}
              COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
@@ -134,11 +135,22 @@ add_test(NAME boards.mps2-an386.profile_matches_systick
 set_tests_properties(boards.mps2-an386.profile_matches_systick PROPERTIES LABELS "boards;qemu"
                      TIMEOUT 90)
 
+# Two cores (mps2-an521): each vCPU's instructions for torus-2304 frame 0 in 16-row bands,
+# from QEMU's execution log; the busier core must run at most 0.6 of one core's.
+add_test(NAME boards.mps2-an521.two_core_share
+         COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_core_icount.py
+                 --qemu ${FXR_QEMU_SYSTEM_ARM} --elf ${fw_dir}/fxr_fw_mps2_an521_banded.elf
+                 --line "golden torus-2304-f0 " --baseline "one-core torus-2304-f0 "
+                 --baseline-ticks --check 0.6 --timeout 150)
+set_tests_properties(boards.mps2-an521.two_core_share PROPERTIES LABELS "boards;qemu"
+                     TIMEOUT 180)
+
 # Every firmware ELF: no soft float, heap, stdio or C++ runtime; no start-up constructors.
 set(all_elfs)
 foreach(name lm3s6965evb_banded lm3s6965evb_fullframe mps2_an385_banded mps2_an385_fullframe
              mps2_an386_banded mps2_an386_fullframe mps2_an500_banded mps2_an500_fullframe
-             mps2_an505_banded mps2_an505_fullframe riscv_virt_banded riscv_virt_fullframe
+             mps2_an505_banded mps2_an505_fullframe mps2_an521_banded mps2_an521_fullframe
+             riscv_virt_banded riscv_virt_fullframe
              mps2_an386_p32_banded mps2_an386_p32_fullframe mps2_an505_p32_banded
              mps2_an505_p32_fullframe riscv_virt_p32_banded riscv_virt_p32_fullframe
              microbit_compact microbit_m0plus_os microbit_p32_compact microbit_p32_m0plus_os)
