@@ -11,8 +11,11 @@ add_executable(fxr_tools_tests
   cli_error_paths_test.cpp
   reference_flag_test.cpp
   run_pipeline_test.cpp
+  profile_option_test.cpp
 )
-target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app GTest::gtest_main)
+# fxr_golden_set: the golden manifests the profile tests render against.
+target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app fxr_golden_set
+                                              GTest::gtest_main)
 
 # The CLI tests run the real binary. Under a cross build it runs through the same emulator as
 # the tests themselves; the list is passed '|'-separated (a ';' would split the definition).

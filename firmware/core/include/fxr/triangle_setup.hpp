@@ -138,7 +138,10 @@ namespace detail {
 
 /// The edge through (xj, yj) and (xk, yk), inside the guard band: the differences fit in 21
 /// bits and each product of c in 40, so the arithmetic is 32-bit but for two 32x32->64
-/// multiplies (one each on a 32-bit core, where int64 products take three).
+/// multiplies (one each on a 32-bit core, where int64 products take three). kNarrow (the
+/// 32-bit profile): c in 32 bits (|c| < 2^30, bounds at the top of the file), no 64-bit
+/// product at all.
+template <bool kNarrow = false>
 [[gnu::always_inline]] inline EdgeFunction make_edge(int32_t xj, int32_t yj, int32_t xk,
                                                      int32_t yk) {
   const int32_t dx = xk - xj;
@@ -147,7 +150,11 @@ namespace detail {
   EdgeFunction e{};
   e.a = -dy;
   e.b = dx;
-  e.c = int64_t{dy} * xj - int64_t{dx} * yj;
+  if constexpr (kNarrow) {
+    e.c = dy * xj - dx * yj;
+  } else {
+    e.c = int64_t{dy} * xj - int64_t{dx} * yj;
+  }
   // Top edge: horizontal with the interior below (dx > 0). Left edge: interior to the
   // right, i.e. E grows with X (dy < 0).
   // bias = not top-left, without branches (an edge is set up three times a triangle).
@@ -164,29 +171,11 @@ namespace detail {
   return e;
 }
 
-/// make_edge in the 32-bit profile: the same edge with c in 32 bits (|c| < 2^30, bounds
-/// at the top of the file), so a 32-bit core needs no 64-bit product for it.
-[[gnu::always_inline]] inline EdgeFunction make_edge_narrow(int32_t xj, int32_t yj, int32_t xk,
-                                                            int32_t yk) {
-  const int32_t dx = xk - xj;
-  const int32_t dy = yk - yj;
-  EdgeFunction e{};
-  e.a = -dy;
-  e.b = dx;
-  e.c = dy * xj - dx * yj;
-  e.bias = static_cast<int64_t>((dy > 0) | ((dy == 0) & (dx <= 0)));
-  return e;
-}
-
 /// The edge through (xj, yj) and (xk, yk) in the profile of S subpixel bits.
 template <int S>
 [[gnu::always_inline]] inline EdgeFunction make_profile_edge(int32_t xj, int32_t yj, int32_t xk,
                                                              int32_t yk) {
-  if constexpr (Profile<S>::kNarrow) {
-    return make_edge_narrow(xj, yj, xk, yk);
-  } else {
-    return make_edge(xj, yj, xk, yk);
-  }
+  return make_edge<Profile<S>::kNarrow>(xj, yj, xk, yk);
 }
 
 /// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts

@@ -41,7 +41,8 @@ bool render_demo_frame_two_cores(uint32_t frame, int32_t width, int32_t height,
 }
 
 /// The whole vertex stage (shade_vertex) for the frame's vertices [begin, end), counted over
-/// its objects in turn as in CompiledFrameBuffers::shaded.
+/// its objects in turn as in CompiledFrameBuffers::shaded, in the profile of S subpixel bits.
+template <int S>
 struct CompiledVertexRange {
   const CompiledFrame* frame;
   Viewport viewport;
@@ -59,8 +60,7 @@ struct CompiledVertexRange {
       if (lo < hi) {
         const VertexStageSetup setup = make_vertex_stage(obj.draw);
         for (uint32_t i = lo; i < hi; ++i) {
-          shade_vertex<kDefaultSubpixelBits>(obj.mesh, obj.draw, viewport, setup, i - offset,
-                                             shaded[i]);
+          shade_vertex<S>(obj.mesh, obj.draw, viewport, setup, i - offset, shaded[i]);
         }
       }
       offset += n;
@@ -71,8 +71,9 @@ struct CompiledVertexRange {
 
 /// render_compiled_frame with the vertex stage split between the two cores and the odd bands
 /// on the worker's core, drawn into `band_core1` (the band height of buffers.band). Returns
-/// false on buffers too small or when the sink stopped.
-template <class Format, class Depth, class Sink, class Worker>
+/// false on buffers too small or when the sink stopped. S: the profile's subpixel bits
+/// (kProfile64 by default, kProfile32).
+template <int S = kProfile64, class Format, class Depth, class Sink, class Worker>
 bool render_compiled_frame_two_cores(const CompiledFrame& frame,
                                      const CompiledFrameBuffers<Format, Depth>& buffers,
                                      const BandBuffers<Format, Depth>& band_core1, Sink& sink,
@@ -88,16 +89,16 @@ bool render_compiled_frame_two_cores(const CompiledFrame& frame,
       return false;  // the table's vertex_count is wrong
     }
   }
-  const Viewport vp = make_viewport(frame.width, frame.height);
+  const Viewport vp = make_viewport<S>(frame.width, frame.height);
   const uint32_t half = total / 2u;
-  CompiledVertexRange second{&frame, vp, buffers.shaded, half, total};
+  CompiledVertexRange<S> second{&frame, vp, buffers.shaded, half, total};
   BandJob job;
-  job.run = &CompiledVertexRange::run;
+  job.run = &CompiledVertexRange<S>::run;
   job.context = &second;
   worker.start(job);
-  CompiledVertexRange{&frame, vp, buffers.shaded, 0, half}.shade();
+  CompiledVertexRange<S>{&frame, vp, buffers.shaded, 0, half}.shade();
   worker.wait();
-  const CompiledFrameView view{frame, vp, buffers.shaded};
+  const CompiledFrameView<S> view{frame, vp, buffers.shaded};
   return render_bands_two_cores(frame.width, frame.height, buffers.band, band_core1, view, sink,
                                 worker, stats_core0, stats_core1);
 }
