@@ -50,6 +50,45 @@ BOARDS = (("mps2_an385", "mps2-an385", "M3", 40), ("mps2_an386", "mps2-an386", "
 BOARDS += (("microbit", "microbit", "M0", 62.5),)
 KINDS = {"microbit": ("compact",)}  # firmware variants the report runs; default below
 DEFAULT_KINDS = ("banded", "fullframe")
+# The 32-bit profile's builds (S = 4, docs/contract.md rule 12), on the boards that have them.
+KINDS_32 = {"mps2_an386": ("p32_banded", "p32_fullframe"),
+            "mps2_an505": ("p32_banded", "p32_fullframe"),
+            "riscv_virt": ("p32_banded", "p32_fullframe"), "microbit": ("p32_compact",)}
+# Instructions per frame of torus-2304 frame 0 that the microcontroller profile aims at:
+# (whole frame, banded in at most 32 KB of working RAM), by core.
+GOALS = {"M4": (1.15e6, 1.4e6), "M0": (2.3e6, 2.8e6), "M33": (1.15e6, 1.4e6),
+         "RV32IMAC": (1.5e6, 1.8e6)}
+
+
+def goal_table(results, cycles):
+    """torus-2304 frame 0 by core and profile against GOALS: the whole frame, 16-row bands
+    and the compact renderer (bands of 4 rows, its working RAM within 16 KB), each as
+    instructions and, where estimated, cycles."""
+    def figure(image, cpu, kind, kind_of_pass):
+        for pass_, name, _, insns, _, _, _ in results.get((image, cpu, kind), ({}, []))[1]:
+            if name == "torus-2304-f0" and pass_ == kind_of_pass:
+                est = cycles.get((image, cpu, kind), {}).get((pass_, name))
+                return "%.2f M" % (insns / 1e6) + (" (%.2f Mc)" % (est[0] / 1e6) if est else "")
+        return "-"
+    print("== torus-2304 frame 0 (320x240 RGB888 + D16) against the goals: instructions per "
+          "frame (estimated cycles)")
+    print("%-16s %-8s %-22s %-22s %-22s %-10s %-10s" % (
+        "board/core", "profile", "whole frame", "16-row bands", "compact (<= 16 KB)",
+        "goal whole", "goal band"))
+    for image, cpu in sorted({(i, c) for i, c, _ in results}):
+        compact_kind = "compact" if image == "microbit" else "fullframe"
+        for profile, prefix in (("64", ""), ("32", "p32_")):
+            row = [figure(image, cpu, prefix + "fullframe", "golden"),
+                   figure(image, cpu, prefix + "banded", "golden"),
+                   figure(image, cpu, prefix + compact_kind, "compact")]
+            if row == ["-"] * 3:
+                continue
+            goal = GOALS.get(cpu)
+            print("%-16s %-8s %-22s %-22s %-22s %-10s %-10s" % (
+                "%s/%s" % (image, cpu), profile, row[0], row[1], row[2],
+                "%.2f M" % (goal[0] / 1e6) if goal else "-",
+                "%.2f M" % (goal[1] / 1e6) if goal else "-"))
+    print()
 TICK_INSNS_BY_MACHINE = {machine: tick for _, machine, _, tick in BOARDS}
 
 
@@ -219,6 +258,8 @@ def main():
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--all", action="store_true", help="every golden frame, not only the key ones")
+    ap.add_argument("--profile", choices=("64", "32", "both"), default="both",
+                    help="which numeric profile's builds to run (default both)")
     ap.add_argument("--cycle-frames", default="torus-2304-f0",
                     help="comma-separated golden frames whose cycles are estimated (each ELF "
                          "runs them traced: ~5 s a frame on the MPS2 boards, ~25 s on the "
@@ -236,7 +277,9 @@ def main():
         sys.exit("qemu-system-riscv32 not found: install qemu-system-misc (tools/apt-packages.txt)")
     cycles = {}
     for board, machine, cpu, tick_insns in BOARDS:
-        for kind in KINDS.get(board, DEFAULT_KINDS):
+        kinds = (KINDS.get(board, DEFAULT_KINDS) if a.profile != "32" else ()) + (
+            KINDS_32.get(board, ()) if a.profile != "64" else ())
+        for kind in kinds:
             elf = os.path.join(a.fw_dir, "fxr_fw_%s_%s.elf" % (board, kind))
             if not os.path.isfile(elf):
                 sys.exit("missing %s (build the fxr_fw_* targets)" % elf)
@@ -267,6 +310,7 @@ def main():
                     "%.2f" % (est[0] / max(est[1], 1)) if est else "-", insns // max(tris, 1),
                     insns / max(px, 1), tris, px, hash_insns, "%d" % est[2] if est else "-"))
     print()
+    goal_table(results, cycles)
     print("== firmware 2D demo (screen-space triangles), mean over its 8 frames")
     print("%-10s %-9s %-15s %12s %10s %10s %9s %8s" % (
         "board", "bands", "config", "insn/frame", "min", "max", "insn/tri", "insn/px"))
