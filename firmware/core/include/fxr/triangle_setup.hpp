@@ -178,9 +178,19 @@ template <int S>
   return make_edge<Profile<S>::kNarrow>(xj, yj, xk, yk);
 }
 
-/// Twice the triangle's area as the divisor of its attribute gradients. Where kDivideInParts
-/// and area2 < 2^32 (every triangle but the largest), prepared once for the eight gradient
-/// divides of a triangle's four planes (wide_divide.hpp, ScaledInvariantDivisor with k = S).
+/// Whether setup divides a triangle's gradients by a reciprocal of twice its area, prepared
+/// once (wide_divide.hpp): where a 64-bit divide is a library loop (kDivideInParts), and in
+/// the 32-bit profile on every 32-bit core, ARMv6-M included, where a 64-bit divide is a
+/// library call of some 350 instructions and the prepared reciprocal needs two 32-bit
+/// divides a triangle and multiplies (twice the area is below 2^31 there, so always
+/// prepared). The quotients are exact either way: only the instructions differ.
+template <int S>
+constexpr bool kPreparedGradients =
+    kDivideInParts || (Profile<S>::kNarrow && UINTPTR_MAX <= 0xFFFFFFFFu);
+
+/// Twice the triangle's area as the divisor of its attribute gradients. Where
+/// kPreparedGradients and area2 < 2^32 (every triangle but the largest), prepared once for
+/// the eight gradient divides of a triangle's four planes (ScaledInvariantDivisor, k = S).
 struct AreaDivisor {
   int64_t area2;  ///< > 0
   bool prepared;  ///< scaled is valid; else its limit is 0
@@ -190,7 +200,7 @@ struct AreaDivisor {
 template <int S>
 inline AreaDivisor prepare_area_divisor(int64_t area2) {
   // Built field by field: a zero-initialized aggregate costs a memset call at -Os.
-  const bool prepared = kDivideInParts && area2 <= int64_t{0xFFFFFFFF};
+  const bool prepared = kPreparedGradients<S> && area2 <= int64_t{0xFFFFFFFF};
   return AreaDivisor{area2, prepared,
                      prepared ? prepare_scaled_divisor<S>(static_cast<uint32_t>(area2))
                               : ScaledInvariantDivisor{kInvariantDivisorOne, 0, 0, 31}};
@@ -214,13 +224,14 @@ template <int S>
 }
 
 /// round(num * 2^S / area2) for |num| < 2^(62-S): one divide, whose quotient is then below
-/// 2^62 already (area2 >= 1). Where kDivideInParts, one reciprocal step when the quotient
-/// fits in 32 bits (|num| below the prepared limit), else gradient_beyond_limit.
+/// 2^62 already (area2 >= 1). Where kPreparedGradients, one reciprocal step when the
+/// quotient fits in 32 bits (|num| below the prepared limit), else gradient_beyond_limit.
 template <int S>
 [[gnu::always_inline]] inline int64_t plane_gradient_in_range(int64_t num,
                                                               const AreaDivisor& area) {
-  // kDivideInParts first: where it is false (M0+, hosts) the reciprocal path is not emitted.
-  if (kDivideInParts) {
+  // Tested first: where it is false (hosts, M0+ in the 64-bit profile) the reciprocal path
+  // is not emitted.
+  if constexpr (kPreparedGradients<S>) {
     return abs_u64(num) < area.scaled.limit ? div_round_scaled_in_limit(num, area.scaled)
                                             : gradient_beyond_limit<S>(num, area);
   }
