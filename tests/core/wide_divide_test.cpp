@@ -650,3 +650,51 @@ TEST(WideSqrt, RandomEveryWidth) {
 
 }  // namespace
 }  // namespace fxr_test
+
+namespace fxr_test {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The 32 x 32 -> 64 multiply of ARMv6-M, from four 16 x 16 products (mul_i32_in_parts).
+
+TEST(WideMultiply, InPartsEqualsTheProductAtTheExtremesAndAtRandom) {
+  const int32_t edges[] = {0,
+                           1,
+                           -1,
+                           2,
+                           -2,
+                           0x7FFF,
+                           0x8000,
+                           -32768,
+                           -32769,
+                           0xFFFF,
+                           0x10000,
+                           -0x10000,
+                           -0xFFFF,
+                           0x12345678,
+                           INT32_MAX,
+                           INT32_MIN,
+                           INT32_MAX - 1,
+                           INT32_MIN + 1};
+  uint64_t wrong = 0;
+  for (const int32_t a : edges) {
+    for (const int32_t b : edges) {
+      if (fxr::detail::mul_i32_in_parts(a, b) != int64_t{a} * b) {
+        ++wrong;
+        ADD_FAILURE() << a << " * " << b << " = " << fxr::detail::mul_i32_in_parts(a, b);
+      }
+    }
+  }
+  Rng rng(1618);
+  for (int i = 0; i < 1000000; ++i) {
+    const auto a = static_cast<int32_t>(static_cast<uint32_t>(rng.bits()));
+    const auto b = static_cast<int32_t>(static_cast<uint32_t>(rng.bits() >> 7));
+    wrong += fxr::detail::mul_i32_in_parts(a, b) != int64_t{a} * b ? 1u : 0u;
+  }
+  EXPECT_EQ(wrong, 0u) << "of " << 18 * 18 + 1000000 << " products";
+  static_assert(fxr::detail::mul_i32_in_parts(INT32_MIN, INT32_MIN) == int64_t{1} << 62, "");
+  static_assert(fxr::mul_i32(-3, 7) == -21, "");
+}
+
+}  // namespace
+}  // namespace fxr_test

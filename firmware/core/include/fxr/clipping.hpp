@@ -73,8 +73,8 @@ constexpr Viewport make_viewport(int32_t width, int32_t height) {
 
 /// Signed distance to plane `p` (0..5 in ClipPlaneBit order), Q16.16 in 64 bits.
 constexpr int64_t plane_distance(const ClipVertex& v, const Viewport& vp, int p) {
-  const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
-  const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
+  const int64_t gxw = shift_round(mul_i32(vp.guard_x, v.w), 16);
+  const int64_t gyw = shift_round(mul_i32(vp.guard_y, v.w), 16);
   switch (p) {
     case 0:
       return int64_t{v.z} + v.w;
@@ -104,8 +104,8 @@ constexpr uint16_t clip_outcode(const ClipVertex& v, const Viewport& vp) {
   if (inside >= 0 && vp.guard_x >= (1 << 16) && vp.guard_y >= (1 << 16)) {
     return 0;
   }
-  const int64_t gxw = shift_round(int64_t{vp.guard_x} * v.w, 16);
-  const int64_t gyw = shift_round(int64_t{vp.guard_y} * v.w, 16);
+  const int64_t gxw = shift_round(mul_i32(vp.guard_x, v.w), 16);
+  const int64_t gyw = shift_round(mul_i32(vp.guard_y, v.w), 16);
   const int64_t minus_w = -int64_t{v.w};
   const int64_t x = v.x;
   const int64_t y = v.y;

@@ -82,7 +82,7 @@ constexpr Mat4 mat4_look_at(const Vec3& eye, const Vec3& center, const Vec3& up)
       r.m[i][j] = q30_to_q16(rows[i][j]);
     }
     // -R * eye, from the Q1.30 rows for precision: Q30 * Q16 -> Q46 -> Q16.
-    t = -(int64_t{rows[i][0]} * eye.x + int64_t{rows[i][1]} * eye.y + int64_t{rows[i][2]} * eye.z);
+    t = -(mul_i32(rows[i][0], eye.x) + mul_i32(rows[i][1], eye.y) + mul_i32(rows[i][2], eye.z));
     r.m[i][3] = saturate_to<int32_t>(shift_round(t, 30));
   }
   return r;
@@ -165,10 +165,10 @@ constexpr bool mat4_is_perspective_shaped(const Mat4& m) {
 /// products with its zeros are left out, which changes no sum, so the result is the same
 /// integer with 7 multiplies instead of 16.
 constexpr Vec4 perspective_transform_point(const Mat4& m, const Vec3& p) {
-  const int64_t x = int64_t{m.m[0][0]} * p.x + int64_t{m.m[0][2]} * p.z;
-  const int64_t y = int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z;
-  const int64_t z = int64_t{m.m[2][2]} * p.z + int64_t{m.m[2][3]} * kOneQ16;
-  const int64_t w = int64_t{m.m[3][2]} * p.z;
+  const int64_t x = mul_i32(m.m[0][0], p.x) + mul_i32(m.m[0][2], p.z);
+  const int64_t y = mul_i32(m.m[1][1], p.y) + mul_i32(m.m[1][2], p.z);
+  const int64_t z = mul_i32(m.m[2][2], p.z) + int64_t{m.m[2][3]} * kOneQ16;
+  const int64_t w = mul_i32(m.m[3][2], p.z);
   return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z),
               round_q16_saturated(w)};
 }
@@ -185,11 +185,11 @@ constexpr bool mat4_is_affine(const Mat4& m) {
 constexpr Vec4 affine_transform_point(const Mat4& m, const Vec3& p) {
   // Each row: three products < 2^62 only at the format's extremes, the sum as in
   // mat4_transform_point (same terms, same order, so the same 64-bit value).
-  const int64_t x = int64_t{m.m[0][0]} * p.x + int64_t{m.m[0][1]} * p.y + int64_t{m.m[0][2]} * p.z +
+  const int64_t x = mul_i32(m.m[0][0], p.x) + mul_i32(m.m[0][1], p.y) + mul_i32(m.m[0][2], p.z) +
                     int64_t{m.m[0][3]} * kOneQ16;
-  const int64_t y = int64_t{m.m[1][0]} * p.x + int64_t{m.m[1][1]} * p.y + int64_t{m.m[1][2]} * p.z +
+  const int64_t y = mul_i32(m.m[1][0], p.x) + mul_i32(m.m[1][1], p.y) + mul_i32(m.m[1][2], p.z) +
                     int64_t{m.m[1][3]} * kOneQ16;
-  const int64_t z = int64_t{m.m[2][0]} * p.x + int64_t{m.m[2][1]} * p.y + int64_t{m.m[2][2]} * p.z +
+  const int64_t z = mul_i32(m.m[2][0], p.x) + mul_i32(m.m[2][1], p.y) + mul_i32(m.m[2][2], p.z) +
                     int64_t{m.m[2][3]} * kOneQ16;
   return Vec4{round_q16_saturated(x), round_q16_saturated(y), round_q16_saturated(z), m.m[3][3]};
 }
@@ -226,10 +226,9 @@ constexpr Unit3 transform_normal(const Mat4& normal_matrix, const Unit3& n) {
   // Written out row by row (GCC kept the loop rolled on Cortex-M). Each product < 2^61,
   // each sum < 2^63.
   const Mat4& m = normal_matrix;
-  return normalize_raw(
-      int64_t{m.m[0][0]} * n.x + int64_t{m.m[0][1]} * n.y + int64_t{m.m[0][2]} * n.z,
-      int64_t{m.m[1][0]} * n.x + int64_t{m.m[1][1]} * n.y + int64_t{m.m[1][2]} * n.z,
-      int64_t{m.m[2][0]} * n.x + int64_t{m.m[2][1]} * n.y + int64_t{m.m[2][2]} * n.z);
+  return normalize_raw(mul_i32(m.m[0][0], n.x) + mul_i32(m.m[0][1], n.y) + mul_i32(m.m[0][2], n.z),
+                       mul_i32(m.m[1][0], n.x) + mul_i32(m.m[1][1], n.y) + mul_i32(m.m[1][2], n.z),
+                       mul_i32(m.m[2][0], n.x) + mul_i32(m.m[2][1], n.y) + mul_i32(m.m[2][2], n.z));
 }
 
 }  // namespace fxr

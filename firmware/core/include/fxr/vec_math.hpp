@@ -60,7 +60,7 @@ constexpr Mat4 mat4_mul(const Mat4& a, const Mat4& b) {
     for (int j = 0; j < 4; ++j) {
       int64_t acc = 0;
       for (int k = 0; k < 4; ++k) {
-        acc += int64_t{a.m[i][k]} * b.m[k][j];
+        acc += mul_i32(a.m[i][k], b.m[k][j]);
       }
       r.m[i][j] = saturate_to<int32_t>(shift_round(acc, 16));
     }
@@ -72,8 +72,8 @@ constexpr Mat4 mat4_mul(const Mat4& a, const Mat4& b) {
 constexpr Vec4 mat4_transform_point(const Mat4& m, const Vec3& p) {
   int32_t out[4] = {0, 0, 0, 0};
   for (int i = 0; i < 4; ++i) {
-    const int64_t acc = int64_t{m.m[i][0]} * p.x + int64_t{m.m[i][1]} * p.y +
-                        int64_t{m.m[i][2]} * p.z + int64_t{m.m[i][3]} * kOneQ16;
+    const int64_t acc = mul_i32(m.m[i][0], p.x) + mul_i32(m.m[i][1], p.y) +
+                        mul_i32(m.m[i][2], p.z) + int64_t{m.m[i][3]} * kOneQ16;
     out[i] = saturate_to<int32_t>(shift_round(acc, 16));
   }
   return Vec4{out[0], out[1], out[2], out[3]};
@@ -83,8 +83,7 @@ constexpr Vec4 mat4_transform_point(const Mat4& m, const Vec3& p) {
 constexpr Vec3 mat4_transform_dir(const Mat4& m, const Vec3& d) {
   int32_t out[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i) {
-    const int64_t acc =
-        int64_t{m.m[i][0]} * d.x + int64_t{m.m[i][1]} * d.y + int64_t{m.m[i][2]} * d.z;
+    const int64_t acc = mul_i32(m.m[i][0], d.x) + mul_i32(m.m[i][1], d.y) + mul_i32(m.m[i][2], d.z);
     out[i] = saturate_to<int32_t>(shift_round(acc, 16));
   }
   return Vec3{out[0], out[1], out[2]};
@@ -92,7 +91,7 @@ constexpr Vec3 mat4_transform_dir(const Mat4& m, const Vec3& d) {
 
 /// Dot product of two unit vectors, Q1.30 (|result| <= 1 up to rounding).
 constexpr int32_t dot_unit(const Unit3& a, const Unit3& b) {
-  const int64_t acc = int64_t{a.x} * b.x + int64_t{a.y} * b.y + int64_t{a.z} * b.z;
+  const int64_t acc = mul_i32(a.x, b.x) + mul_i32(a.y, b.y) + mul_i32(a.z, b.z);
   return saturate_to<int32_t>(shift_round(acc, 30));
 }
 
@@ -132,9 +131,9 @@ constexpr Unit3 normalize_raw_by(int64_t x, int64_t y, int64_t z) {
   const int32_t sy = scale(y);
   const int32_t sz = scale(z);
   // Each square <= 2^60, the sum < 2^62.
-  const uint64_t len2 = static_cast<uint64_t>(int64_t{sx} * sx) +
-                        static_cast<uint64_t>(int64_t{sy} * sy) +
-                        static_cast<uint64_t>(int64_t{sz} * sz);
+  const uint64_t len2 = static_cast<uint64_t>(mul_i32(sx, sx)) +
+                        static_cast<uint64_t>(mul_i32(sy, sy)) +
+                        static_cast<uint64_t>(mul_i32(sz, sz));
   const int64_t len = static_cast<int64_t>(isqrt_round(len2));
   if (len == 0) {
     return Unit3{0, 0, 0};
@@ -183,8 +182,8 @@ struct Cross64 {
   int64_t z;
 };
 constexpr Cross64 cross_raw(const Vec3& a, const Vec3& b) {
-  return Cross64{int64_t{a.y} * b.z - int64_t{a.z} * b.y, int64_t{a.z} * b.x - int64_t{a.x} * b.z,
-                 int64_t{a.x} * b.y - int64_t{a.y} * b.x};
+  return Cross64{mul_i32(a.y, b.z) - mul_i32(a.z, b.y), mul_i32(a.z, b.x) - mul_i32(a.x, b.z),
+                 mul_i32(a.x, b.y) - mul_i32(a.y, b.x)};
 }
 
 }  // namespace fxr

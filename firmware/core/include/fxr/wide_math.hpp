@@ -23,6 +23,46 @@ constexpr uint64_t abs_u64(int64_t v) {
 /// Number of significant bits of v (0 for 0). One CLZ instruction on M3 and later.
 constexpr int bit_width_u64(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
+namespace detail {
+
+/// a * b for int32 a and b from four 16 x 16 -> 32-bit products: with a = ah 2^16 + al
+/// (ah = a >> 16, arithmetic, in [-2^15, 2^15); al = a & 0xFFFF) and b alike,
+/// a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, where |ah bh| <= 2^30, |ah bl| and
+/// |al bh| < 2^31 and al bl < 2^32 each fit their 32-bit type. Exact for every a, b.
+constexpr int64_t mul_i32_in_parts(int32_t a, int32_t b) {
+  const int32_t ah = a >> 16;
+  const int32_t bh = b >> 16;
+  const uint32_t al = static_cast<uint32_t>(a) & 0xFFFFu;
+  const uint32_t bl = static_cast<uint32_t>(b) & 0xFFFFu;
+  const int64_t high = ah * bh;
+  const int64_t mid = int64_t{ah * static_cast<int32_t>(bl)} + static_cast<int32_t>(al) * bh;
+  return high * (int64_t{1} << 32) + mid * (int64_t{1} << 16) + int64_t{al * bl};
+}
+
+/// mul_i32_in_parts out of line: inlined at every product it would grow the vertex stage's
+/// stack frames past the micro:bit's 6 KB stack (measured), and a call of its own still
+/// costs a third of the library routine's.
+[[gnu::noinline]] inline int64_t mul_i32_call(int32_t a, int32_t b) {
+  return mul_i32_in_parts(a, b);
+}
+
+}  // namespace detail
+
+/// a * b, exact in int64, for int32 a and b. ARMv6-M (Cortex-M0/M0+) has no 32 x 32 -> 64
+/// multiply: there GCC calls the 64 x 64 library routine (__aeabi_lmul, about 45
+/// instructions with its call), and four 16 x 16 products (detail::mul_i32_call) are
+/// cheaper; elsewhere it is the plain product (one SMULL, one IMUL).
+[[gnu::always_inline]] constexpr int64_t mul_i32(int32_t a, int32_t b) {
+#if defined(__ARM_ARCH_6M__)
+  return __builtin_is_constant_evaluated() ? detail::mul_i32_in_parts(a, b)
+                                           : detail::mul_i32_call(a, b);
+#else
+  return int64_t{a} * b;
+#endif
+}
+/// No wider operand: a call with an int64_t argument is ambiguous or this one, an error.
+int64_t mul_i32(int64_t a, int64_t b) = delete;
+
 /// Unsigned 128-bit value as two 64-bit halves (portable: no __int128 needed).
 struct U128 {
   uint64_t hi;
