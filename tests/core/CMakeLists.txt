@@ -11,6 +11,7 @@ set(FXR_CORE_TESTS
     interpolation
     depth
     bands
+    band_bins
     vertex_stage)
 
 add_custom_target(fxr_core_tests)

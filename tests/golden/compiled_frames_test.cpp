@@ -5,6 +5,10 @@
 // in its compiler or CPU, not in its data.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "fxr/app/compiled_scene.hpp"
 #include "fxr/app/frame_hash.hpp"
 #include "golden_frames.hpp"
@@ -43,6 +47,94 @@ TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
     // Too small a vertex buffer is refused, not overrun.
     buffers.shaded_capacity = f.vertex_count - 1;
     EXPECT_FALSE(fxr::app::render_compiled_frame(f, buffers, sink)) << f.name;
+  }
+}
+
+/// The entries the band bins of `f` take in bands of `rows` rows (bin_mesh_triangles).
+uint32_t bins_needed(const fxr::app::CompiledFrame& f, int32_t rows) {
+  const fxr::Viewport vp = fxr::make_viewport(f.width, f.height);
+  std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
+  std::vector<uint16_t> entries(1u << 20);
+  std::vector<uint32_t> offsets(4096);
+  fxr::BandBinStorage storage{entries.data(), 1u << 20, offsets.data(), 4096};
+  uint32_t needed = 0;
+  uint32_t v = 0;
+  for (uint32_t o = 0; o < f.object_count; ++o) {
+    const fxr::app::CompiledObject& obj = f.objects[o];
+    fxr::place_vertices<fxr::kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, shaded.data() + v);
+    needed += fxr::bin_mesh_triangles(obj.mesh, shaded.data() + v, f.height, rows, &storage)
+                  .entry_count();
+    v += obj.mesh.vertex_count;
+  }
+  return needed;
+}
+
+/// `f` in bands of `rows` through render_compiled_frame, with band bins of `entry_capacity`
+/// entries (none when 0): its hash and counts.
+std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledFrame& f,
+                                                       int32_t rows, uint32_t entry_capacity) {
+  const uint32_t stride = fxr::FormatRgb888::row_bytes(f.width, 0);
+  std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
+  std::vector<uint16_t> depth(static_cast<size_t>(f.width) * rows);
+  std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
+  std::vector<uint16_t> entries(entry_capacity + 1, 0xEEEE);
+  std::vector<uint32_t> offsets(4096);
+  fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
+  buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
+      colour.data(), stride, depth.data(), rows);
+  buffers.shaded = shaded.data();
+  buffers.shaded_capacity = f.vertex_count;
+  if (entry_capacity > 0) {
+    buffers.bins.entries = entries.data();
+    buffers.bins.entry_capacity = entry_capacity;
+    buffers.bins.offsets = offsets.data();
+    buffers.bins.offset_capacity = static_cast<uint32_t>(offsets.size());
+  }
+  fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
+  fxr::RasterStats stats;
+  EXPECT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
+  EXPECT_EQ(entries[entry_capacity], 0xEEEE) << f.name;  // nothing written past the RAM lent
+  return {sink.hash.value, stats};
+}
+
+void expect_same_counts(const fxr::RasterStats& a, const fxr::RasterStats& b,
+                        const std::string& what) {
+  EXPECT_EQ(a.drawn, b.drawn) << what;
+  EXPECT_EQ(a.culled, b.culled) << what;
+  EXPECT_EQ(a.degenerate, b.degenerate) << what;
+  EXPECT_EQ(a.outside_guard_band, b.outside_guard_band) << what;
+  EXPECT_EQ(a.outside_target, b.outside_target) << what;
+  EXPECT_EQ(a.fragments, b.fragments) << what;
+  EXPECT_EQ(a.written, b.written) << what;
+}
+
+/// The band bins (fxr/band_bins.hpp) at several band heights with just enough RAM, and the
+/// fallback when it is one entry short: the manifest's bytes and the unbinned counts.
+TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCounts) {
+  std::vector<fxr::golden::Entry> entries;
+  std::string error;
+  ASSERT_TRUE(
+      fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error))
+      << error;
+  uint32_t count = 0;
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
+  ASSERT_EQ(count, entries.size());
+  for (uint32_t i = 0; i < count; ++i) {
+    const fxr::app::CompiledFrame& f = frames[i];
+    const std::string manifest = fxr::golden::hex64(entries[i].hash);
+    for (const int32_t rows : {1, 7, 16, 61}) {
+      const std::string what = std::string(f.name) + " rows " + std::to_string(rows);
+      const uint32_t needed = bins_needed(f, rows);
+      ASSERT_GT(needed, 1u) << what;
+      const auto walk = render_with_bins(f, rows, 0);
+      const auto fits = render_with_bins(f, rows, needed);
+      const auto short_by_one = render_with_bins(f, rows, needed - 1);
+      EXPECT_EQ(fxr::golden::hex64(walk.first), manifest) << what;
+      EXPECT_EQ(fxr::golden::hex64(fits.first), manifest) << what;
+      EXPECT_EQ(fxr::golden::hex64(short_by_one.first), manifest) << what;
+      expect_same_counts(fits.second, walk.second, what);
+      expect_same_counts(short_by_one.second, walk.second, what);
+    }
   }
 }
 

@@ -23,6 +23,7 @@
 #ifndef FXR_CORE_HPP
 #define FXR_CORE_HPP
 
+#include "fxr/band_bins.hpp"
 #include "fxr/band_driver.hpp"
 #include "fxr/banded_mesh.hpp"
 #include "fxr/clipping.hpp"

@@ -346,12 +346,14 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
 /// instructions). The same bytes (such a triangle covers nothing there); the counts then
 /// leave out what such triangles would have added in the band (culled, outside_target). The
 /// whole frame takes the loop without the test (kBandRows false).
-template <int S, bool kBandRows, class Format, class Depth>
-[[gnu::always_inline]] inline void draw_mesh_triangles(const RenderTarget<Format, Depth>& target,
-                                                       const RasterState& base_state,
-                                                       const MeshView& mesh, const MeshDraw& draw,
-                                                       const Viewport& vp, ShadedVertex* shaded,
-                                                       RasterStats* stats) {
+/// kListed: only the triangles list[0 .. list_count) (ascending indices, binned to this band
+/// by bin_mesh_triangles, fxr/band_bins.hpp), without the row test; otherwise all of them.
+template <int S, bool kBandRows, class Format, class Depth, bool kListed = false>
+[[gnu::always_inline]] inline void draw_mesh_triangles(
+    const RenderTarget<Format, Depth>& target, const RasterState& base_state, const MeshView& mesh,
+    const MeshDraw& draw, const Viewport& vp, ShadedVertex* shaded, RasterStats* stats,
+    const uint16_t* list = nullptr, uint32_t list_count = 0) {
+  static_assert(!(kListed && kBandRows), "a listed band needs no row test");
   RasterState state = base_state;
   // A front face, counter-clockwise in y-up clip space, still looks counter-clockwise on the
   // screen (y down, shown top row first); back faces look clockwise.
@@ -364,14 +366,15 @@ template <int S, bool kBandRows, class Format, class Depth>
   // its fields would be reloaded for every triangle.
   const uint16_t* const indices = mesh.indices;
   const uint32_t vertex_count = mesh.vertex_count;
-  const uint32_t triangle_count = mesh.triangle_count;
+  const uint32_t triangle_count = kListed ? list_count : mesh.triangle_count;
   const VertexStageSetup setup = make_vertex_stage(draw);  // for unfinished vertices
   const bool direct = draws_classified_directly(draw);
   // The band's first and last pixel centre, subpixels: rows < 2^11, so < 2^(11+S) <= 2^19.
   const int32_t half = int32_t{1} << (S - 1);
   const int32_t first_centre = (target.band_y0 << S) + half;
   const int32_t last_centre = ((target.band_end() - 1) << S) + half;
-  for (uint32_t t = 0; t < triangle_count; ++t) {
+  for (uint32_t n = 0; n < triangle_count; ++n) {
+    const uint32_t t = kListed ? list[n] : n;
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
     const uint16_t i2 = indices[3 * t + 2];
