@@ -79,6 +79,7 @@ std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledF
   std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
   std::vector<uint16_t> entries(entry_capacity + 1, 0xEEEE);
   std::vector<uint32_t> offsets(4096);
+  std::vector<uint16_t> ranges(65536);
   fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
   buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
       colour.data(), stride, depth.data(), rows);
@@ -89,6 +90,8 @@ std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledF
     buffers.bins.entry_capacity = entry_capacity;
     buffers.bins.offsets = offsets.data();
     buffers.bins.offset_capacity = static_cast<uint32_t>(offsets.size());
+    buffers.bins.ranges = ranges.data();
+    buffers.bins.range_capacity = static_cast<uint32_t>(ranges.size());
   }
   fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
   fxr::RasterStats stats;

@@ -23,8 +23,8 @@
 // retired instruction (minstret).
 // RAM: one colour band of band_rows * 960 bytes (320 RGB888 pixels a row), a D16 band of
 // band_rows * 320 values, 2048 vertex-stage outputs (ShadedVertex), the golden frames' band
-// bins (fxr/band_bins.hpp: 4096 two-byte entries, 512 offsets; banded builds only), 8 KiB
-// stack.
+// bins (fxr/band_bins.hpp: 4096 two-byte entries, 512 offsets, 4096 two-byte ranges;
+// banded builds only), 8 KiB stack.
 #include <stdint.h>
 
 #include "fxr/app/compiled_scene.hpp"
@@ -62,12 +62,14 @@ uint8_t g_colour[kBandRows * kMaxStride];
 fxr::app::DemoDepth::value_type g_depth[kBandRows * kMaxWidth];
 fxr::ShadedVertex g_shaded[kMaxSceneVertices] = {};  // aggregate-initialized: no start-up code
 // The band bins of a golden frame: a triangle index per (triangle, band) pair and
-// band_count + 1 offsets per object (torus-2304 frame 0 in 16-row bands: 3 200 entries, 16 offsets).
-// A frame whose bins do not fit walks every triangle in every band.
+// band_count + 1 offsets per object (torus-2304 frame 0 in 16-row bands: 3 200 entries, 16
+// offsets). A frame whose bins do not fit walks every triangle in every band.
 constexpr uint32_t kBinEntries = kBandRows < 240 ? 4096 : 1;
 constexpr uint32_t kBinOffsets = kBandRows < 240 ? 512 : 1;
+constexpr uint32_t kBinRanges = kBandRows < 240 ? 4096 : 1;  // scratch: one per triangle
 uint16_t g_bin_entries[kBinEntries];
 uint32_t g_bin_offsets[kBinOffsets];
+uint16_t g_bin_ranges[kBinRanges];
 
 /// The compact renderer's whole working memory (besides the stack): 320 px RGB888 + D16
 /// bands of 4 rows, bucket bytes for 2048 vertices, blocks for 4096 triangles, 201 cached
@@ -203,6 +205,8 @@ bool run_golden() {
     buffers.bins.entry_capacity = kBinEntries;
     buffers.bins.offsets = g_bin_offsets;
     buffers.bins.offset_capacity = kBinOffsets;
+    buffers.bins.ranges = g_bin_ranges;
+    buffers.bins.range_capacity = kBinRanges;
     TimedHash timed{{}, 0};
     const fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
