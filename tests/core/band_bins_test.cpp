@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -233,12 +234,13 @@ TEST(BandBins, AgreeWithMissesRows) {
     for (int t = 0; t < 60; ++t) {
       for (int k = 0; k < 3; ++k) {
         // Mostly near the frame, some on centres, a few far outside.
-        int32_t y = static_cast<int32_t>(rng.uniform(-3 * kOne, (height + 3) * kOne));
+        int32_t y =
+            static_cast<int32_t>(rng.uniform(int64_t{-3} * kOne, int64_t{height + 3} * kOne));
         if (rng.percent(20)) {
           y = centre(static_cast<int32_t>(rng.uniform(-1, height))) +
               static_cast<int32_t>(rng.uniform(-1, 1));
         } else if (rng.percent(5)) {
-          y = static_cast<int32_t>(rng.uniform(-2000 * kOne, 2000 * kOne));
+          y = static_cast<int32_t>(rng.uniform(int64_t{-2000} * kOne, int64_t{2000} * kOne));
         } else if (rng.percent(30)) {  // a flat band of a triangle
           y = shaded.empty() ? y
                              : shaded.back().screen.y + static_cast<int32_t>(rng.uniform(-9, 9));
@@ -260,8 +262,9 @@ TEST(BandBins, AgreeWithMissesRows) {
       const int32_t end = std::min(y0 + rows, height);
       V expected;
       for (uint16_t t = 0; t < 60; ++t) {
-        if (!fxr::pipeline::misses_rows(shaded[3 * t].screen.y, shaded[3 * t + 1].screen.y,
-                                        shaded[3 * t + 2].screen.y, centre(y0), centre(end - 1))) {
+        if (!fxr::pipeline::misses_rows(
+                shaded[size_t{3} * t].screen.y, shaded[size_t{3} * t + 1].screen.y,
+                shaded[size_t{3} * t + 2].screen.y, centre(y0), centre(end - 1))) {
           expected.push_back(t);
         }
       }
@@ -393,9 +396,9 @@ void count_kinds(const RandomMesh& rm, uint32_t* clipped, uint32_t* rejected) {
   *clipped = 0;
   *rejected = 0;
   for (uint32_t t = 0; t + 1 < mesh.triangle_count; ++t) {  // the last has an index out of range
-    const uint16_t a = shaded[rm.indices[3 * t]].outcode;
-    const uint16_t b = shaded[rm.indices[3 * t + 1]].outcode;
-    const uint16_t c = shaded[rm.indices[3 * t + 2]].outcode;
+    const uint16_t a = shaded[rm.indices[size_t{3} * t]].outcode;
+    const uint16_t b = shaded[rm.indices[size_t{3} * t + 1]].outcode;
+    const uint16_t c = shaded[rm.indices[size_t{3} * t + 2]].outcode;
     *rejected += (a & b & c) != 0 ? 1u : 0u;
     *clipped += (a & b & c) == 0 && ((a | b | c) & fxr::kClipMustClip) != 0 ? 1u : 0u;
   }

@@ -91,9 +91,10 @@ template <int S>
                                                   int32_t band_rows, int32_t frame_height,
                                                   int32_t band_count, int32_t* first,
                                                   int32_t* last) {
-  const uint32_t i0 = indices[3 * t];
-  const uint32_t i1 = indices[3 * t + 1];
-  const uint32_t i2 = indices[3 * t + 2];
+  const uint32_t first_index = 3 * t;
+  const uint32_t i0 = indices[first_index];
+  const uint32_t i1 = indices[first_index + 1];
+  const uint32_t i2 = indices[first_index + 2];
   if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) {
     return false;  // draws nothing in any band
   }
