@@ -59,21 +59,80 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
   list(GET parts 3 ld)
   list(GET parts 4 start)
   string(REPLACE "_" "-" printed_name ${board_name})
-  foreach(variant IN ITEMS banded:16 fullframe:240)
+  # The 64-bit profile everywhere; the 32-bit one (S = 4) on the M4, the M33 and RV32.
+  set(variants banded:16:8 fullframe:240:8)
+  if(board_name MATCHES "an386|an505|riscv")
+    list(APPEND variants p32_banded:16:4 p32_fullframe:240:4)
+  endif()
+  foreach(variant IN LISTS variants)
     string(REPLACE ":" ";" parts ${variant})
     list(GET parts 0 kind)
     list(GET parts 1 rows)
+    list(GET parts 2 subpixel_bits)
     set(fw fxr_fw_${board_name}_${kind})
     fxr_add_firmware(${fw}
       CPU ${cpu}
       LINKER_SCRIPT ${boards}/${ld}.ld
       SOURCES ${${start}_start} ${boards}/frame_report/main.cpp
-              ${boards}/frame_report/golden_render.cpp ${golden_source}
+              ${boards}/frame_report/golden_render.cpp ${boards}/frame_report/compact_render.cpp
+              ${golden_source}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"${printed_name}\"" FXR_CORE_HZ=${core_hz}u
+              FXR_SUBPIXEL_BITS=${subpixel_bits}
       INCLUDES ${boards}/frame_report
       OPT -O2)
     if(TARGET ${fw})  # fxr_add_firmware skips cross builds and missing toolchains
       add_dependencies(${fw} fxr_fw_golden_source)
     endif()
   endforeach()
+endforeach()
+
+# micro:bit (nRF51822: Cortex-M0, 16 KiB RAM, 256 KiB flash): the frame-report firmware's
+# compact build (FXR_COMPACT_ONLY: the demo frames and the golden set through the compact
+# renderer, bands of 4 rows; .data + .bss + stack in 16 KiB, the golden tables in flash).
+# SysTick counts the 16 MHz processor clock. "compact" is the Cortex-M0 build at -O2 (the
+# instruction counts); "m0plus_os" the same program for Cortex-M0+ at -Os (the flash check of
+# tests/boards/check_firmware.py; ARMv6-M both, so it runs on the same board).
+# The p32_ builds are the same in the 32-bit profile (S = 4).
+foreach(variant IN ITEMS compact:cortex-m0:-O2:8 m0plus_os:cortex-m0plus:-Os:8
+                         p32_compact:cortex-m0:-O2:4 p32_m0plus_os:cortex-m0plus:-Os:4)
+  string(REPLACE ":" ";" parts ${variant})
+  list(GET parts 0 kind)
+  list(GET parts 1 cpu)
+  list(GET parts 2 opt)
+  list(GET parts 3 subpixel_bits)
+  set(fw fxr_fw_microbit_${kind})
+  fxr_add_firmware(${fw}
+    CPU ${cpu}
+    LINKER_SCRIPT ${boards}/microbit/microbit.ld
+    SOURCES ${cortex_m_start} ${boards}/frame_report/main.cpp
+            ${boards}/frame_report/compact_render.cpp ${golden_source}
+    DEFINES FXR_BAND_ROWS=4 FXR_COMPACT_ONLY=1 "FXR_BOARD_NAME=\"microbit\"" FXR_CORE_HZ=16000000u
+            FXR_COMPACT_VERTICES=1152 FXR_COMPACT_TRIANGLES=2304 FXR_COMPACT_CACHE=96
+            FXR_SUBPIXEL_BITS=${subpixel_bits}
+    INCLUDES ${boards}/frame_report
+    OPT ${opt})
+  if(TARGET ${fw})
+    add_dependencies(${fw} fxr_fw_golden_source)
+  endif()
+endforeach()
+
+# mps2-an521 (two Cortex-M33, SSE-200): the frame report on two cores (mps2_an521/main.cpp),
+# core 1 drawing every other band; 16-row bands and the whole frame (one band: core 1 then
+# only shares the vertex stage).
+foreach(variant IN ITEMS banded:16 fullframe:240)
+  string(REPLACE ":" ";" parts ${variant})
+  list(GET parts 0 kind)
+  list(GET parts 1 rows)
+  set(fw fxr_fw_mps2_an521_${kind})
+  fxr_add_firmware(${fw}
+    CPU cortex-m33+nodsp  # QEMU's AN521 CPUs have neither the DSP extension nor an FPU
+    LINKER_SCRIPT ${boards}/mps2_an521/mps2_an521.ld
+    SOURCES ${cortex_m_start} ${boards}/mps2_an521/core1_start.c ${boards}/mps2_an521/main.cpp
+            ${golden_source}
+    DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"mps2-an521\"" FXR_CORE_HZ=20000000u
+    INCLUDES ${boards}/frame_report
+    OPT -O2)
+  if(TARGET ${fw})
+    add_dependencies(${fw} fxr_fw_golden_source)
+  endif()
 endforeach()

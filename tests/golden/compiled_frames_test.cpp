@@ -1,8 +1,8 @@
 // The golden set as the MPS2 firmware gets it: the generated constexpr tables
 // (`fxr_golden firmware-source`, firmware/boards/frame_report/golden_frames.hpp) rendered on the
 // host by the freestanding band loop (fxr/app/compiled_scene.hpp) in 16-row bands, as the banded
-// firmware does. Every frame must hash to the manifest, so a board that prints other hashes differs
-// in its compiler or CPU, not in its data.
+// firmware does. Every frame must hash to its profile's manifest (manifest.txt, manifest32.txt), so
+// a board that prints other hashes differs in its compiler or CPU, not in its data.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,11 +16,14 @@
 
 namespace {
 
-TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
+/// Every compiled frame in 16-row bands in the profile of S subpixel bits against that
+/// profile's manifest.
+template <int S>
+void check_profile(int profile) {
   std::vector<fxr::golden::Entry> entries;
   std::string error;
-  ASSERT_TRUE(
-      fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error))
+  ASSERT_TRUE(fxr::golden::read_manifest(
+      fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries, &error))
       << error;
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -42,17 +45,26 @@ TEST(CompiledGoldenFrames, HashesEqualTheManifest) {
     buffers.shaded_capacity = f.vertex_count;
     fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
     fxr::RasterStats stats;
-    ASSERT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
-    EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash)) << f.name;
+    ASSERT_TRUE(fxr::app::render_compiled_frame<S>(f, buffers, sink, &stats)) << f.name;
+    EXPECT_EQ(fxr::golden::hex64(sink.hash.value), fxr::golden::hex64(entries[i].hash))
+        << f.name << " in the " << profile << "-bit profile";
     // Too small a vertex buffer is refused, not overrun.
     buffers.shaded_capacity = f.vertex_count - 1;
-    EXPECT_FALSE(fxr::app::render_compiled_frame(f, buffers, sink)) << f.name;
+    EXPECT_FALSE(fxr::app::render_compiled_frame<S>(f, buffers, sink)) << f.name;
   }
 }
 
-/// The entries the band bins of `f` take in bands of `rows` rows (bin_mesh_triangles).
+TEST(CompiledGoldenFrames, HashesEqualTheManifest) { check_profile<fxr::kProfile64>(64); }
+
+TEST(CompiledGoldenFrames, HashesEqualTheManifestInThe32BitProfile) {
+  check_profile<fxr::kProfile32>(32);
+}
+
+/// The entries the band bins of `f` take in bands of `rows` rows (bin_mesh_triangles) in
+/// the profile of S subpixel bits.
+template <int S>
 uint32_t bins_needed(const fxr::app::CompiledFrame& f, int32_t rows) {
-  const fxr::Viewport vp = fxr::make_viewport(f.width, f.height);
+  const fxr::Viewport vp = fxr::make_viewport<S>(f.width, f.height);
   std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
   std::vector<uint16_t> entries(1u << 20);
   std::vector<uint32_t> offsets(4096);
@@ -61,8 +73,8 @@ uint32_t bins_needed(const fxr::app::CompiledFrame& f, int32_t rows) {
   uint32_t v = 0;
   for (uint32_t o = 0; o < f.object_count; ++o) {
     const fxr::app::CompiledObject& obj = f.objects[o];
-    fxr::place_vertices<fxr::kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, shaded.data() + v);
-    needed += fxr::bin_mesh_triangles(obj.mesh, shaded.data() + v, f.height, rows, &storage)
+    fxr::place_vertices<S>(obj.mesh, obj.draw, vp, shaded.data() + v);
+    needed += fxr::bin_mesh_triangles<S>(obj.mesh, shaded.data() + v, f.height, rows, &storage)
                   .entry_count();
     v += obj.mesh.vertex_count;
   }
@@ -71,6 +83,7 @@ uint32_t bins_needed(const fxr::app::CompiledFrame& f, int32_t rows) {
 
 /// `f` in bands of `rows` through render_compiled_frame, with band bins of `entry_capacity`
 /// entries (none when 0): its hash and counts.
+template <int S>
 std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledFrame& f,
                                                        int32_t rows, uint32_t entry_capacity) {
   const uint32_t stride = fxr::FormatRgb888::row_bytes(f.width, 0);
@@ -95,7 +108,7 @@ std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledF
   }
   fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
   fxr::RasterStats stats;
-  EXPECT_TRUE(fxr::app::render_compiled_frame(f, buffers, sink, &stats)) << f.name;
+  EXPECT_TRUE(fxr::app::render_compiled_frame<S>(f, buffers, sink, &stats)) << f.name;
   EXPECT_EQ(entries[entry_capacity], 0xEEEE) << f.name;  // nothing written past the RAM lent
   return {sink.hash.value, stats};
 }
@@ -112,12 +125,14 @@ void expect_same_counts(const fxr::RasterStats& a, const fxr::RasterStats& b,
 }
 
 /// The band bins (fxr/band_bins.hpp) at several band heights with just enough RAM, and the
-/// fallback when it is one entry short: the manifest's bytes and the unbinned counts.
-TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCounts) {
+/// fallback when it is one entry short: the profile's manifest's bytes and the unbinned
+/// counts.
+template <int S>
+void check_bins(int profile) {
   std::vector<fxr::golden::Entry> entries;
   std::string error;
-  ASSERT_TRUE(
-      fxr::golden::read_manifest(fxr::golden::golden_dir() + "/manifest.txt", &entries, &error))
+  ASSERT_TRUE(fxr::golden::read_manifest(
+      fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries, &error))
       << error;
   uint32_t count = 0;
   const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
@@ -127,11 +142,11 @@ TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCounts) {
     const std::string manifest = fxr::golden::hex64(entries[i].hash);
     for (const int32_t rows : {1, 7, 16, 61}) {
       const std::string what = std::string(f.name) + " rows " + std::to_string(rows);
-      const uint32_t needed = bins_needed(f, rows);
+      const uint32_t needed = bins_needed<S>(f, rows);
       ASSERT_GT(needed, 1u) << what;
-      const auto walk = render_with_bins(f, rows, 0);
-      const auto fits = render_with_bins(f, rows, needed);
-      const auto short_by_one = render_with_bins(f, rows, needed - 1);
+      const auto walk = render_with_bins<S>(f, rows, 0);
+      const auto fits = render_with_bins<S>(f, rows, needed);
+      const auto short_by_one = render_with_bins<S>(f, rows, needed - 1);
       EXPECT_EQ(fxr::golden::hex64(walk.first), manifest) << what;
       EXPECT_EQ(fxr::golden::hex64(fits.first), manifest) << what;
       EXPECT_EQ(fxr::golden::hex64(short_by_one.first), manifest) << what;
@@ -139,6 +154,12 @@ TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCounts) {
       expect_same_counts(short_by_one.second, walk.second, what);
     }
   }
+}
+
+TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCounts) { check_bins<fxr::kProfile64>(64); }
+
+TEST(CompiledGoldenFrames, BandBinsKeepTheBytesAndCountsInThe32BitProfile) {
+  check_bins<fxr::kProfile32>(32);
 }
 
 }  // namespace

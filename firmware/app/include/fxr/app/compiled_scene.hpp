@@ -53,12 +53,14 @@ struct CompiledFrameBuffers {
 };
 
 /// A compiled frame as the band driver draws it, after its vertex stage: each band cleared
-/// to the background and far depth, then every object drawn with depth LESS.
+/// to the background and far depth, then every object drawn with depth LESS, in the
+/// profile of S subpixel bits (kProfile64 or kProfile32, profile.hpp).
+template <int S>
 struct CompiledFrameView {
   const CompiledFrame& frame;
   Viewport viewport;
   ShadedVertex* shaded;  ///< place_vertices' output, the objects' vertices in turn
-  /// bin_compiled_frame's bins, the objects' in turn (band_rows 0: none, walk every mesh).
+  /// bin_compiled_frame's bins, the objects' in turn (bin_rows 0: none, walk every mesh).
   const uint16_t* bin_entries = nullptr;
   const uint32_t* bin_offsets = nullptr;
   int32_t bin_rows = 0;
@@ -77,8 +79,8 @@ struct CompiledFrameView {
       const uint32_t offsets_per_object = static_cast<uint32_t>(bands.band_count()) + 1u;
       for (uint32_t o = 0; o < frame.object_count; ++o) {
         const CompiledObject& obj = frame.objects[o];
-        draw_binned_mesh<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport,
-                                               shaded + offset, bands, stats);
+        draw_binned_mesh<S>(band, state, obj.mesh, obj.draw, viewport, shaded + offset, bands,
+                            stats);
         offset += obj.mesh.vertex_count;
         bands.entries += bands.entry_count();
         bands.offsets += offsets_per_object;
@@ -87,19 +89,19 @@ struct CompiledFrameView {
     }
     for (uint32_t o = 0; o < frame.object_count; ++o) {
       const CompiledObject& obj = frame.objects[o];
-      draw_shaded_mesh<kDefaultSubpixelBits>(band, state, obj.mesh, obj.draw, viewport,
-                                             shaded + offset, stats);
+      draw_shaded_mesh<S>(band, state, obj.mesh, obj.draw, viewport, shaded + offset, stats);
       offset += obj.mesh.vertex_count;
     }
   }
 };
 
-/// Bin every object of the frame (after its vertex stage, `shaded`) to bands of `band_rows`
-/// rows into `storage`, and point the view at the bins. All or nothing: when one object's
-/// bins do not fit, the view keeps walking every mesh. A whole-frame band is not binned
-/// (its loop is the faster one). Returns true when the frame is binned.
-inline bool bin_compiled_frame(const CompiledFrame& frame, int32_t band_rows,
-                               BandBinStorage storage, CompiledFrameView* view) {
+/// Bin every object of the frame (after its vertex stage, view->shaded) to bands of
+/// `band_rows` rows into `storage`, and point the view at the bins. All or nothing: when one
+/// object's bins do not fit, the view keeps walking every mesh. A whole-frame band is not
+/// binned (its loop is the faster one). Returns true when the frame is binned.
+template <int S>
+bool bin_compiled_frame(const CompiledFrame& frame, int32_t band_rows, BandBinStorage storage,
+                        CompiledFrameView<S>* view) {
   if (band_rows <= 0 || band_rows >= frame.height || storage.offsets == nullptr) {
     return false;
   }
@@ -108,8 +110,7 @@ inline bool bin_compiled_frame(const CompiledFrame& frame, int32_t band_rows,
   uint32_t offset = 0;
   for (uint32_t o = 0; o < frame.object_count; ++o) {
     const CompiledObject& obj = frame.objects[o];
-    if (!bin_mesh_triangles<kDefaultSubpixelBits>(obj.mesh, view->shaded + offset, frame.height,
-                                                  band_rows, &storage)
+    if (!bin_mesh_triangles<S>(obj.mesh, view->shaded + offset, frame.height, band_rows, &storage)
              .binned()) {
       return false;
     }
@@ -123,25 +124,26 @@ inline bool bin_compiled_frame(const CompiledFrame& frame, int32_t band_rows,
 
 /// Render `frame` band by band (render_bands): the vertex stage once, then per band the
 /// view's draw and sink(band), which returns false to stop. `stats` (optional) accumulates
-/// over the bands. Returns false on buffers too small or when the sink stopped.
-template <class Format, class Depth, class Sink>
+/// over the bands. Returns false on buffers too small or when the sink stopped. S: the
+/// profile's subpixel bits (kProfile64 by default, kProfile32).
+template <int S = kProfile64, class Format, class Depth, class Sink>
 bool render_compiled_frame(const CompiledFrame& frame,
                            const CompiledFrameBuffers<Format, Depth>& buffers, Sink& sink,
                            RasterStats* stats = nullptr) {
   if (buffers.shaded == nullptr || buffers.shaded_capacity < frame.vertex_count) {
     return false;
   }
-  const Viewport vp = make_viewport(frame.width, frame.height);
+  const Viewport vp = make_viewport<S>(frame.width, frame.height);
   uint32_t offset = 0;
   for (uint32_t o = 0; o < frame.object_count; ++o) {
     const CompiledObject& obj = frame.objects[o];
     if (offset + obj.mesh.vertex_count > frame.vertex_count) {
       return false;  // the table's vertex_count is wrong
     }
-    place_vertices<kDefaultSubpixelBits>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
+    place_vertices<S>(obj.mesh, obj.draw, vp, buffers.shaded + offset);
     offset += obj.mesh.vertex_count;
   }
-  CompiledFrameView view{frame, vp, buffers.shaded};
+  CompiledFrameView<S> view{frame, vp, buffers.shaded};
   bin_compiled_frame(frame, buffers.band.band_rows, buffers.bins, &view);
   return render_bands(frame.width, frame.height, buffers.band, view, sink, stats);
 }
