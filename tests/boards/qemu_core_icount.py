@@ -29,10 +29,9 @@ import re
 import shutil
 import subprocess
 import sys
-import threading
 
 from icount_report import qemu_command
-from qemu_profile import DEFAULT_EXCLUDE, short_name, symbols
+from qemu_profile import DEFAULT_EXCLUDE, short_name, symbols, trace_segments
 
 TICK_INSNS = 50  # AN521's SysTick counts its 20 MHz clock: 50 instructions a tick
 # Apart from the frame's work: qemu_profile's list and the two-core firmware's reporting loops
@@ -61,58 +60,14 @@ def find(lines, pattern):
 def count_segments(args, segments):
     """{segment: {cpu: Counter(address -> instructions)}} for the blocks executed between
     semihosting calls segment-1 and segment (segment 0 starts at reset)."""
-    blocks, semihost, by_host = [], [], {}
-    runs = {s: collections.Counter() for s in segments}  # (cpu, block) -> runs
-    calls, pending, last = 0, None, max(segments)
-    cmd = qemu_command(args.qemu, args.machine, args.elf) + [
-        "-d", "in_asm,exec,nochain", "-D", "/dev/stdout"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
-                            errors="replace")
-    timed_out = threading.Event()
-
-    def stop():
-        timed_out.set()
-        proc.kill()
-
-    watchdog = threading.Timer(args.timeout, stop)
-    watchdog.start()
-    try:
-        for line in proc.stdout:
-            if line.startswith("Trace "):
-                words = line.split()
-                cpu = int(words[1].rstrip(":"))
-                host = words[2]
-                if pending is not None:
-                    by_host[host] = pending
-                    pending = None
-                block = by_host[host]
-                if calls in runs:
-                    runs[calls][(cpu, block)] += 1
-                if semihost[block]:
-                    calls += 1
-                    if calls > last:
-                        break
-            elif line.startswith("0x"):
-                blocks[-1].append(int(line[2:line.index(":")], 16))
-                if "bkpt" in line and "0xab" in line:
-                    semihost[-1] = True
-            elif line.startswith("IN:"):
-                blocks.append([])
-                semihost.append(False)
-                pending = len(blocks) - 1
-    finally:
-        watchdog.cancel()
-        proc.kill()
-        proc.wait()
-    if timed_out.is_set() or calls <= last:
-        sys.exit("qemu_core_icount: the log ended after %d semihosting calls, before call %d"
-                 % (calls, last + 1))
+    trace = trace_segments(qemu_command(args.qemu, args.machine, args.elf), segments,
+                           args.timeout, by_cpu=True)
     out = {}
-    for s, counter in runs.items():
+    for s in segments:
         per_cpu = collections.defaultdict(collections.Counter)
-        for (cpu, block), n in counter.items():
-            for address in blocks[block]:
-                per_cpu[cpu][address] += n
+        for (cpu, block), n in trace.runs.get(s, {}).items():
+            for insn in trace.blocks[block]:
+                per_cpu[cpu][insn[0]] += n
         out[s] = per_cpu
     return out
 

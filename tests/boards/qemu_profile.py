@@ -68,12 +68,13 @@ class Trace:
         self.successors = {}
 
 
-def trace_segments(cmd, segments, timeout, branch_ends=None):
+def trace_segments(cmd, segments, timeout, branch_ends=None, by_cpu=False):
     """Runs `cmd` (a qemu_command) with `-d in_asm,exec,nochain` and records, for each
     segment in `segments` (segment s: the instructions between semihosting calls s - 1 and
     s; segment 0 starts at reset), how often each translated block ran. With branch_ends (a
     function of a block's instruction list: does it end in a conditional branch?) it also
-    records those blocks' successors, from which taken branches follow."""
+    records those blocks' successors, from which taken branches follow. With by_cpu the runs
+    are counted per vCPU: runs[s][(cpu, b)] (qemu_core_icount.py, two cores)."""
     segments = set(segments)
     trace = Trace()
     blocks = trace.blocks
@@ -104,14 +105,16 @@ def trace_segments(cmd, segments, timeout, branch_ends=None):
             if line.startswith("Trace "):
                 # "Trace 0: 0x7f... [flags/pc/...] symbol": the host address names the
                 # translation, which in_asm printed just before its first run.
-                host = line.split()[2]
+                words = line.split()
+                host = words[2]
                 if pending is not None:
                     by_host[host] = pending
                     watched.append(branch_ends is not None and branch_ends(blocks[pending]))
                     pending = None
                 block = by_host[host]
                 if runs is not None:
-                    runs[block] = runs.get(block, 0) + 1
+                    key = (int(words[1].rstrip(":")), block) if by_cpu else block
+                    runs[key] = runs.get(key, 0) + 1
                     if previous >= 0 and watched[previous]:
                         key = (previous, block)
                         successors[key] = successors.get(key, 0) + 1

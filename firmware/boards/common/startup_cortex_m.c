@@ -4,6 +4,8 @@
  * empty, the board CMake checks it). */
 #include <stdint.h>
 
+#include "fxr/boards/cortex_m_vectors.h"
+
 extern uint32_t __data_load[];
 extern uint32_t __data_start[];
 extern uint32_t __data_end[];
@@ -17,7 +19,6 @@ void fxr_board_fault(uint32_t exception);
 void SysTick_Handler(void);
 
 void Reset_Handler(void);
-void Fault_Handler(void);
 
 void Reset_Handler(void) {
   const uint32_t* src = __data_load;
@@ -41,24 +42,6 @@ void Fault_Handler(void) {
   }
 }
 
-typedef void (*Vector)(void);
-
 /* Cortex-M system exceptions 0..15; external interrupts are not used. */
-__attribute__((section(".vectors"), used)) const Vector fxr_vectors[16] = {
-    (Vector)(uintptr_t)__stack_top,
-    Reset_Handler,
-    Fault_Handler, /* NMI */
-    Fault_Handler, /* HardFault */
-    Fault_Handler, /* MemManage */
-    Fault_Handler, /* BusFault */
-    Fault_Handler, /* UsageFault */
-    0,
-    0,
-    0,
-    0,
-    Fault_Handler, /* SVCall */
-    Fault_Handler, /* DebugMonitor */
-    0,
-    Fault_Handler, /* PendSV */
-    SysTick_Handler,
-};
+__attribute__((section(".vectors"), used)) const FxrVector fxr_vectors[16] =
+    FXR_CORTEX_M_VECTORS(__stack_top, Reset_Handler, SysTick_Handler);

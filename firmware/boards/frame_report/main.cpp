@@ -41,6 +41,7 @@
 #include <stdint.h>
 
 #include "compact_render.hpp"
+#include "frame_lines.hpp"
 #include "fxr/app/compiled_scene.hpp"
 #include "fxr/app/demo_frame_loop.hpp"
 #include "fxr/app/frame_hash.hpp"
@@ -106,29 +107,10 @@ fxr::boards::SysTickClock g_clock(FXR_CORE_HZ);
 #endif
 
 using fxr::boards::kSysGetCmdline;
-using fxr::boards::kSysWrite0;
 using fxr::boards::semihost;
 
-/// Characters are collected into a line and written with SYS_WRITE0 at each newline.
-struct LineBuffer {
-  char text[160];
-  uint32_t n;
-};
-LineBuffer g_line{};
-
-struct SemihostPut {
-  void operator()(char c) const {
-    if (g_line.n < sizeof g_line.text - 1u) {
-      g_line.text[g_line.n++] = c;
-    }
-    if (c == '\n' || g_line.n == sizeof g_line.text - 1u) {
-      g_line.text[g_line.n] = '\0';
-      semihost(kSysWrite0, g_line.text);
-      g_line.n = 0;
-    }
-  }
-};
-fxr::boards::TextOut<SemihostPut> g_out{};
+fxr::boards::TextOut<fxr::boards::SemihostLine<160>> g_out{};
+auto& g_line = g_out.put;  // the line being written
 
 [[noreturn]] void exit_qemu(bool ok) { fxr::boards::semihost_exit(ok); }
 
@@ -184,8 +166,6 @@ bool read_frame_filter() {
   return ok;
 }
 
-bool selected(uint32_t frame) { return g_only == 0 || (frame < 32 && (g_only >> frame & 1u) != 0); }
-
 template <class Format>
 bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* vertices) {
   fxr::app::DemoFrameBuffers<Format> buffers;
@@ -198,82 +178,20 @@ bool run(const char* name, int32_t width, int32_t height, fxr::RasterVertex* ver
     const uint64_t t0 = g_clock.ticks();
     const bool ok = fxr::app::render_demo_frame(frame, width, height, buffers, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
-    if (!ok) {
-      g_out.str("fxr: FAIL ");
-      g_out.str(name);
-      g_out.str("\n");
+    if (!fxr::boards::report_demo_frame(g_out, name, frame, ok, sink.hash.value, t1 - t0, stats)) {
       return false;
     }
-    g_out.str("fxr: ");
-    g_out.str(name);
-    g_out.str(" frame ");
-    g_out.dec(frame);
-    g_out.str(" hash ");
-    g_out.hex32(sink.hash.value);
-    g_out.str(" ticks ");
-    g_out.dec(t1 - t0);
-    g_out.str(" triangles ");
-    g_out.dec(stats.drawn);
-    g_out.str(" fragments ");
-    g_out.dec(stats.fragments);
-    g_out.str("\n");
   }
   return true;
 }
 
-void hex64(uint64_t v) {
-  g_out.str("0x");
-  for (int shift = 60; shift >= 0; shift -= 4) {
-    const char digit[2] = {"0123456789abcdef"[(v >> shift) & 0xFu], '\0'};
-    g_out.str(digit);
-  }
-}
-
-/// Hashes each band as it is finished and keeps the ticks spent hashing, so the frame's
-/// ticks can be reported without them.
-struct TimedHash {
-  fxr::app::FrameHash64 hash;
-  uint64_t ticks;
-  static bool band(void* context, const fxr::boards::GoldenBand& band) {
-    TimedHash& self = *static_cast<TimedHash*>(context);
-    const uint64_t t0 = g_clock.ticks();
-    self.hash.add_band(band);
-    self.ticks += g_clock.ticks() - t0;
-    return true;
-  }
-};
-
-/// "fxr: <kind> <name> <W>x<H> hash 0x<hash>" (the caller adds its figures and the newline),
-/// or "fxr: FAIL <kind> <name>" and false when the frame was not rendered.
-bool report_frame(const char* kind, const fxr::app::CompiledFrame& f, bool ok,
-                  const TimedHash& timed) {
-  g_out.str(ok ? "fxr: " : "fxr: FAIL ");
-  g_out.str(kind);
-  g_out.str(" ");
-  g_out.str(f.name);
-  if (!ok) {
-    g_out.str("\n");
-    return false;
-  }
-  g_out.str(" ");
-  g_out.dec(static_cast<uint32_t>(f.width));
-  g_out.str("x");
-  g_out.dec(static_cast<uint32_t>(f.height));
-  g_out.str(" hash ");
-  hex64(timed.hash.value);
-  return true;
-}
+using TimedHash = fxr::boards::TimedHash<g_clock>;
+using fxr::boards::report_frame;
 
 #if !FXR_COMPACT_ONLY
 bool run_golden() {
-  uint32_t count = 0;
-  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
   using Format = fxr::FormatRgb888;
-  for (uint32_t i = 0; i < count; ++i) {
-    if (!selected(i)) {
-      continue;
-    }
-    const fxr::app::CompiledFrame& f = frames[i];
+  return fxr::boards::each_golden_frame(g_only, [](const fxr::app::CompiledFrame& f) {
     fxr::boards::GoldenBuffers buffers;
     buffers.band = fxr::BandBuffers<Format, fxr::DepthD16>::single_plane(
         g_colour, Format::row_bytes(f.width, 0), g_depth,
@@ -287,53 +205,38 @@ bool run_golden() {
     const bool ok =
         f.width <= kMaxWidth && fxr::boards::render_golden_frame(f, buffers, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
-    if (!report_frame("golden", f, ok, timed)) {
+    if (!report_frame(g_out, "golden", f, ok, timed.hash.value)) {
       return false;
     }
-    g_out.str(" ticks ");
-    g_out.dec(t1 - t0 - timed.ticks);
-    g_out.str(" hash_ticks ");
-    g_out.dec(timed.ticks);
-    g_out.str(" triangles ");
-    g_out.dec(stats.drawn);
-    g_out.str(" fragments ");
-    g_out.dec(stats.fragments);
-    g_out.str("\n");
-  }
-  return true;
+    g_out.figure(" ticks ", t1 - t0 - timed.ticks)
+        .figure(" hash_ticks ", timed.ticks)
+        .figure(" triangles ", stats.drawn)
+        .figure(" fragments ", stats.fragments)
+        .str("\n");
+    return true;
+  });
 }
 #endif
 
 bool run_compact() {
-  uint32_t count = 0;
-  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
-  for (uint32_t i = 0; i < count; ++i) {
-    if (!selected(i)) {
-      continue;
-    }
-    const fxr::app::CompiledFrame& f = frames[i];
+  return fxr::boards::each_golden_frame(g_only, [](const fxr::app::CompiledFrame& f) {
     TimedHash timed{{}, 0};
     fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
     fxr::RasterStats stats;
     const uint64_t t0 = g_clock.ticks();
     const bool ok = fxr::boards::render_compact_frame(f, g_compact, sink, &stats);
     const uint64_t t1 = g_clock.ticks();
-    if (!report_frame("compact", f, ok, timed)) {
+    if (!report_frame(g_out, "compact", f, ok, timed.hash.value)) {
       return false;
     }
-    g_out.str(" ram ");
-    g_out.dec(CompactWorkspace::kBytes);
-    g_out.str(" ticks ");
-    g_out.dec(t1 - t0 - timed.ticks);
-    g_out.str(" misses ");
-    g_out.dec(g_compact.cache.misses);
-    g_out.str(" triangles ");
-    g_out.dec(stats.drawn);
-    g_out.str(" fragments ");
-    g_out.dec(stats.fragments);
-    g_out.str("\n");
-  }
-  return true;
+    g_out.figure(" ram ", CompactWorkspace::kBytes)
+        .figure(" ticks ", t1 - t0 - timed.ticks)
+        .figure(" misses ", g_compact.cache.misses)
+        .figure(" triangles ", stats.drawn)
+        .figure(" fragments ", stats.fragments)
+        .str("\n");
+    return true;
+  });
 }
 
 constexpr uint32_t kStackPaint = 0x5AC3A53Cu;

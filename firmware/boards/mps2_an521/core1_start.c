@@ -6,9 +6,10 @@
  * its loop (fxr_core1_main, which does not return). */
 #include <stdint.h>
 
+#include "fxr/boards/cortex_m_vectors.h"
+
 void fxr_core1_main(void);
 void fxr_core1_systick(void);
-void Fault_Handler(void); /* startup_cortex_m.c: report and exit */
 
 static uint64_t core1_stack[1024]; /* 8 KiB, 8-byte aligned */
 
@@ -19,25 +20,7 @@ static void core1_reset(void) {
   }
 }
 
-typedef void (*Vector)(void);
-
 /* VTOR wants the table aligned to its size rounded up to a power of two, at least 128
  * bytes. */
-__attribute__((aligned(256), used)) const Vector fxr_core1_vectors[16] = {
-    (Vector)(uintptr_t)(core1_stack + sizeof core1_stack / sizeof core1_stack[0]),
-    core1_reset,
-    Fault_Handler, /* NMI */
-    Fault_Handler, /* HardFault */
-    Fault_Handler, /* MemManage */
-    Fault_Handler, /* BusFault */
-    Fault_Handler, /* UsageFault */
-    0,
-    0,
-    0,
-    0,
-    Fault_Handler, /* SVCall */
-    Fault_Handler, /* DebugMonitor */
-    0,
-    Fault_Handler, /* PendSV */
-    fxr_core1_systick,
-};
+__attribute__((aligned(256), used)) const FxrVector fxr_core1_vectors[16] = FXR_CORTEX_M_VECTORS(
+    core1_stack + sizeof core1_stack / sizeof core1_stack[0], core1_reset, fxr_core1_systick);

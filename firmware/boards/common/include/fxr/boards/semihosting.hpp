@@ -42,6 +42,24 @@ inline uint32_t semihost(uint32_t op, const void* arg) {
 }
 #endif
 
+/// A line buffer of N characters, written with SYS_WRITE0 at each newline (or when full): the
+/// character sink of TextOut on the semihosting boards.
+template <uint32_t N>
+struct SemihostLine {
+  char text[N];
+  uint32_t n;
+  void operator()(char c) {
+    if (n < N - 1u) {
+      text[n++] = c;
+    }
+    if (c == '\n' || n == N - 1u) {
+      text[n] = '\0';
+      semihost(kSysWrite0, text);
+      n = 0;
+    }
+  }
+};
+
 /// Ends the QEMU run with exit status 0 (ok) or 1.
 [[noreturn]] inline void semihost_exit(bool ok) {
   semihost(kSysExit, reinterpret_cast<const void*>(

@@ -1,6 +1,6 @@
 // A tiny text writer for the bare-metal boards: strings, hexadecimal and decimal numbers
-// through one character sink (a UART or a semihosting line buffer). Freestanding, no
-// 64-bit divide helper.
+// through one character sink (a UART or a semihosting line buffer), and the figures of the
+// boards' report lines (" ticks <t> fragments <f>"). Freestanding, no 64-bit divide helper.
 #ifndef FXR_BOARDS_TEXT_OUT_HPP
 #define FXR_BOARDS_TEXT_OUT_HPP
 
@@ -23,6 +23,20 @@ struct TextOut {
       const uint32_t d = (v >> shift) & 0xFu;
       put(static_cast<char>(d < 10u ? '0' + d : 'a' + (d - 10u)));
     }
+  }
+  void hex64(uint64_t v) {
+    str("0x");
+    for (int shift = 60; shift >= 0; shift -= 4) {
+      const auto d = static_cast<uint32_t>(v >> shift) & 0xFu;
+      put(static_cast<char>(d < 10u ? '0' + d : 'a' + (d - 10u)));
+    }
+  }
+  /// One figure of a report line: `label` (" ticks ") and `value`; chains, so that a line
+  /// ends in out.figure(" ticks ", t).figure(" fragments ", f).str("\n").
+  TextOut& figure(const char* label, uint64_t value) {
+    str(label);
+    dec(value);
+    return *this;
   }
   void dec(uint64_t v) {
     char digits[20];
