@@ -1,8 +1,8 @@
-// The report lines of the frame-report firmware, shared by its one-core build (main.cpp
-// here) and the two-core one (mps2_an521/main.cpp), which print the same lines so that the
-// same test (tests/boards/qemu_hash_test.py) checks them: the demo frames' line, the head of
-// a golden frame's line, the hash sink that times its hashing, and the loop over the
-// golden set. Out is a fxr::boards::TextOut. Freestanding, header-only.
+// The report lines of the frame-report firmware (main.cpp here): the demo frames' line, the
+// head of a golden frame's line, the hash sink that times its hashing, and the loop over the
+// golden set. Out is a fxr::boards::TextOut. The two-core firmware (mps2_an521/main.cpp)
+// prints the same lines but keeps its own copies for now (see the note at its top).
+// Freestanding, header-only.
 #ifndef FXR_BOARDS_FRAME_REPORT_FRAME_LINES_HPP
 #define FXR_BOARDS_FRAME_REPORT_FRAME_LINES_HPP
 
@@ -71,8 +71,8 @@ struct TimedHash {
     ticks += clock.ticks() - t0;
     return true;
   }
-  /// The sink of a render in the same translation unit; not inlined, so that
-  /// tests/boards/qemu_core_icount.py finds the hashing under its name.
+  /// The sink of a render in the same translation unit; not inlined, so that a profile
+  /// (tests/boards/qemu_profile.py, qemu_core_icount.py) finds the hashing under its name.
   template <class Format, class Depth>
   [[gnu::noinline]] bool operator()(const RenderTarget<Format, Depth>& band) {
     return add(band);

@@ -27,6 +27,14 @@
 // instructions exactly from QEMU's execution log.
 // RAM: two colour bands of band_rows * 960 bytes and two D16 bands, 2048 vertex-stage
 // outputs, 8 KiB stack per core.
+//
+// The reporting code repeats frame_report's (frame_report/frame_lines.hpp) on purpose, for
+// now: here the renders are compiled in this translation unit, where GCC's unit-wide inlining
+// budget (--param inline-unit-growth) runs out among the vertex stage's and the scan's calls,
+// so any change to the size of this file's other code changes what is inlined into the hot
+// code (sharing frame_lines.hpp: torus-2304-f0 one-core 123540 -> 125932 ticks). Sharing
+// it needs the renders in a translation unit of their own first (as frame_report's
+// golden_render.cpp), which changes the figures once.
 #include <stdint.h>
 
 #include "fxr/app/compiled_scene.hpp"
