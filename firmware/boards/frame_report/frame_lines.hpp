@@ -15,13 +15,10 @@
 namespace fxr::boards {
 
 /// "fxr: <config> frame <n> hash 0x<fnv1a32> ticks <t> triangles <n> fragments <f>", or
-/// "fxr: FAIL <config>" and false when the frame was not rendered. Inlined, as the line was
-/// written before it was shared: a call's stack arguments would deepen main()'s frame, which
-/// holds the demo's vertices ("fxr: stack").
+/// "fxr: FAIL <config>" and false when the frame was not rendered.
 template <class Out>
-[[gnu::always_inline]] inline bool report_demo_frame(Out& out, const char* config, uint32_t frame,
-                                                     bool ok, uint32_t hash, uint64_t ticks,
-                                                     const RasterStats& stats) {
+bool report_demo_frame(Out& out, const char* config, uint32_t frame, bool ok, uint32_t hash,
+                       uint64_t ticks, const RasterStats& stats) {
   out.str(ok ? "fxr: " : "fxr: FAIL ");
   out.str(config);
   if (!ok) {
