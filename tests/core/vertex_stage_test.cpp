@@ -3,7 +3,10 @@
 // extremes and the saturating cases included, so frames stay byte-identical (contract rule 9).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 
 #include "fxr/clipping.hpp"
@@ -431,6 +434,93 @@ TEST(VertexStage, DivideByWEqualsTheRoundedDivide) {
     }
     check(n, d);
   }
+}
+
+// The 32-bit profile's projection: one reciprocal of w (clipping.hpp, the bounds proved there).
+
+TEST(VertexStage, NarrowReciprocalStaysWithinItsBound) {
+  // 2^63 (1 - 2^-28.9) < R wn < 2^63 for every normalized wn (measured over all 2^31 of them:
+  // 2^-29.15); here every 97th one and both ends.
+  const long double kBound = std::ldexp(1.0L, -28) / std::pow(2.0L, 0.9L);
+  long double worst = 0;
+  auto check = [&](uint64_t wn) {
+    const uint32_t r = fxr::detail::reciprocal_normalized(static_cast<uint32_t>(wn));
+    const unsigned __int128 p = static_cast<unsigned __int128>(r) * wn;
+    const unsigned __int128 top = static_cast<unsigned __int128>(1) << 63;
+    ASSERT_LT(p, top) << "wn " << wn;
+    const long double deficit = static_cast<long double>(static_cast<uint64_t>(top - p));
+    worst = std::max(worst, deficit / std::ldexp(1.0L, 63));
+    ASSERT_LT(deficit / std::ldexp(1.0L, 63), kBound) << "wn " << wn;
+  };
+  for (uint64_t wn = uint64_t{1} << 31; wn < (uint64_t{1} << 32); wn += 97) {
+    check(wn);
+  }
+  for (const uint64_t wn : {uint64_t{1} << 31, (uint64_t{1} << 31) + 1, (uint64_t{1} << 32) - 1,
+                            (uint64_t{1} << 32) - 65536, (uint64_t{3} << 30)}) {
+    check(wn);
+  }
+  EXPECT_GT(worst, kBound / 4);  // the bound is not loose by more than a factor 4
+}
+
+TEST(VertexStage, NarrowProjectionIsTheExactPositionWithinItsBound) {
+  // |X - X*| <= 1/2 + A 2^-27.9 (A = |x N / w|, N the half side in subpixels), the same for
+  // Y, and |z_w - z_w*| <= 1.83 units of Q1.30 for |z| <= w; X* the exact (x + w) N / w.
+  constexpr int kS = fxr::kProfile32;
+  const long double kRel = std::ldexp(1.0L, -27) / std::pow(2.0L, 0.9L);
+  Rng rng(2718);
+  long double worst_pos = 0;
+  long double worst_depth = 0;
+  int64_t differs_from_divide = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const int32_t width =
+        static_cast<int32_t>(rng.percent(20) ? rng.uniform(1, 16) : rng.uniform(1, 1016));
+    const int32_t height = static_cast<int32_t>(rng.uniform(1, 1016));
+    const Viewport vp = fxr::make_viewport<kS>(width, height);
+    const int64_t w =
+        rng.percent(10) ? rng.uniform(1, 64) : std::max<int64_t>(1, rng.log_uniform(31, false));
+    const int64_t gxw = (int64_t{vp.guard_x} * w + (1 << 15)) >> 16;
+    const int64_t gyw = (int64_t{vp.guard_y} * w + (1 << 15)) >> 16;
+    auto within = [&rng](int64_t limit) {
+      return std::clamp<int64_t>(rng.uniform(-limit, limit), kI32Min, kI32Max);
+    };
+    ClipVertex v{};
+    v.w = static_cast<int32_t>(w);
+    v.x = static_cast<int32_t>(rng.percent(5) ? random_i32(rng) : within(gxw));
+    v.y = static_cast<int32_t>(rng.percent(5) ? random_i32(rng) : within(gyw));
+    v.z = static_cast<int32_t>(within(w));
+    const fxr::RasterVertex got = fxr::project_position<kS>(v, vp);
+    const long double lw = static_cast<long double>(w);
+    const long double nx = static_cast<long double>(width) * 8;
+    const long double ny = static_cast<long double>(height) * 8;
+    const long double ax = std::fabs(v.x * nx / lw);
+    const long double ay = std::fabs(v.y * ny / lw);
+    const long double want_x = nx + v.x * nx / lw;
+    const long double want_y = ny - v.y * ny / lw;
+    const long double want_z = std::ldexp(1.0L, 29) * (1 + v.z / lw);
+    if (ax < std::ldexp(1.0L, 30) && ay < std::ldexp(1.0L, 30)) {  // the result fits int32
+      const long double ex = std::fabs(got.x - want_x) - 0.5L;
+      const long double ey = std::fabs(got.y - want_y) - 0.5L;
+      ASSERT_LE(ex, ax * kRel + 1e-9L)
+          << "case " << i << " x " << v.x << " w " << w << " n " << width;
+      ASSERT_LE(ey, ay * kRel + 1e-9L)
+          << "case " << i << " y " << v.y << " w " << w << " n " << height;
+      if (ax < 24576 && ay < 24576) {
+        worst_pos = std::max({worst_pos, ex, ey});
+      }
+    }
+    const long double ez = std::fabs(got.z.raw() - want_z);
+    ASSERT_LE(ez, 1.83L) << "case " << i << " z " << v.z << " w " << w;
+    worst_depth = std::max(worst_depth, ez);
+    // Against the 64-bit profile's exact divide at S = 4 (the rounding of a tie aside).
+    const int64_t exact_x = fxr::div_round_half_even((int64_t{v.x} + w) * (int64_t{width} << 3), w);
+    differs_from_divide += exact_x != got.x ? 1 : 0;
+  }
+  EXPECT_LT(worst_pos, 1e-4L);  // inside the guard band: below 1e-4 subpixels before snapping
+  EXPECT_LT(differs_from_divide, 8000) << "of 400000 (ties, small w)";
+  std::cout << "[narrow projection] position error beyond snapping "
+            << static_cast<double>(worst_pos) << " subpixels, depth "
+            << static_cast<double>(worst_depth) << " units of Q1.30; " << differs_from_divide
+            << " of 400000 x differ from the exact divide\n";
 }
 
 // --- the mesh loop's early cull ---------------------------------------------------------------

@@ -202,15 +202,98 @@ constexpr int64_t div_round_half_even_by_w(int64_t n, int64_t d) {
   return div_round_half_even(n, d);
 }
 
+/// R, about 2^63 / wn for a normalized 2^31 <= wn < 2^32: the 32-bit profile's one reciprocal
+/// per vertex, from one 32/32 divide and one Newton step (no 64-bit divide, no 64/32 long
+/// division). Bound: 2^63 (1 - 2^-28.9) < R wn < 2^63, so R < 2^32. Proof:
+///
+/// 1. h = floor(wn / 2^16) + 1 in [2^15 + 1, 2^16], so wn / 2^16 < h <= wn / 2^16 + 1, and
+///    r0 = floor((2^32 - 1) / h) < 2^17. Then r0 wn < 2^48, and with wn >= (h - 1) 2^16 and
+///    r0 > (2^32 - 1) / h - 1, d0 = 1 - r0 wn / 2^48 < 1/h + (h + 1) / 2^32 <= 1.26 2^-15.
+/// 2. Newton: e = 2^48 - r0 wn = d0 2^48 (exact, 0 < e < 1.26 2^33, so e >> 3 < 2^31) and
+///    R = r0 2^15 + floor(r0 floor(e / 8) / 2^30). Without the floors, R = r0 2^15 (1 + d0)
+///    and R wn / 2^63 = (1 - d0)(1 + d0) = 1 - d0^2; the two floors take less than
+///    r0 (7/8) / 2^30 + 1 < 1.0002 from R, less than 1.0002 2^-31 of R wn / 2^63 (wn < 2^32).
+///    So 0 < 1 - R wn / 2^63 < 1.59 2^-30 + 0.51 2^-30 < 2^-28.9, and R <= r0 2^15 (1 + d0)
+///    = 2^63 (1 - d0^2) / wn < 2^32: no step overflows 32 bits.
+/// Measured over every wn (2^31 values): 1 - R wn / 2^63 < 2^-29.15, e < 2^33.32.
+/// Cost: one 32/32 divide, two 32x32->64 multiplies and a few shifts and adds; cheaper than the
+/// exact floor((2^63 - 1) / wn), a 64/32 long division of two 16-bit digits (two divides and
+/// their corrections), on Cortex-M4 and on Cortex-M0 (where each divide is a library call).
+constexpr uint32_t reciprocal_normalized(uint32_t wn) {
+  const uint32_t h = (wn >> 16) + 1u;
+  const uint32_t r0 = 0xFFFFFFFFu / h;
+  const uint64_t e = (uint64_t{1} << 48) - uint64_t{r0} * wn;
+  const uint32_t e8 = static_cast<uint32_t>(e >> 3);
+  return (r0 << 15) + static_cast<uint32_t>((uint64_t{r0} * e8) >> 30);
+}
+
+/// floor(R s / 2^16) with s = the scale normalized to [2^14, 2^15), from 32-bit products only:
+/// R = Rh 2^16 + Rl, so R s / 2^16 = Rh s + Rl s / 2^16 with both products below 2^31.
+/// The result is below 2^31 (an int32 factor for SMULL) and at least 2^29 - 1.
+constexpr int32_t scaled_reciprocal(uint32_t r, uint32_t s_norm) {
+  return static_cast<int32_t>((r >> 16) * s_norm + (((r & 0xFFFFu) * s_norm) >> 16));
+}
+
+/// floor(p / 2^sh + 1/2) for 1 <= sh <= 62: round half up.
+constexpr int64_t shift_round_half_up(int64_t p, int sh) { return ((p >> (sh - 1)) + 1) >> 1; }
+
+/// The 32-bit profile's projection (S = 4): one reciprocal of w, then products; no 64-bit
+/// divide. Defined for w > 0, any int32 x, y, z and sides 1..4095 px.
+///
+/// With s = clz(w) (1..31) and wn = w 2^s, R = reciprocal_normalized(wn) gives
+/// R 2^(s-63) = (1 - e_R) / w, 0 <= e_R < 2^-28.9. For the axis of side n, N = n 2^(S-1)
+/// (8 <= N < 2^15, the half side in subpixels) has b significant bits; Nn = N 2^(15-b) lies
+/// in [2^14, 2^15), and the axis' reciprocal K = floor(R Nn / 2^16) (scaled_reciprocal) in
+/// [2^29 - 1, 2^31). So x N / w = x K 2^-(62-s-b) up to the errors below, and
+/// X = N + round_half_up(x K 2^-(62-s-b)), Y = N + round_half_up(-y K' 2^-(62-s-b)), with
+/// 62 - s - b in [16, 57] and |x K| < 2^62: no overflow for any input.
+///
+/// Error of the screen position before snapping, subpixels: with A = |x N / w| (the distance
+/// from the frame's centre), x K 2^-(62-s-b) = (x N / w)(1 - e_R) - x t 2^-(62-s-b) for K's
+/// floor t in [0, 1), and |x| 2^-(62-s-b) = A (wn / 2^32) (2^b / N) 2^-30 < A 2^-29. So the
+/// error is below A (2^-28.9 + 2^-29) < A 2^-27.9. Inside the guard band A < 1024 * 16 + 8128
+/// < 1.5 2^14, so the error is below 1.5 2^-13.9 < 1e-4 subpixels at S = 4; snapping then
+/// adds at most 1/2 (ties round up, where the exact divide rounds them to even).
+///
+/// Window depth: z_w = 2^29 + round_half_up(z floor(R / 2) 2^-(33-s)) (33 - s in [2, 32]);
+/// before rounding its error is below 2^29 e_R + |z| 2^(s-34) < 2^0.1 + 2^-2 < 1.33 units
+/// of Q1.30 for |z| <= w (unclipped), 8.2e-5 D16 LSB (16384 units), and below 1.83 units,
+/// 1.2e-4 D16 LSB, after rounding.
+template <int S>
+constexpr RasterVertex project_position_narrow(const ClipVertex& v, const Viewport& vp) {
+  const uint32_t w = static_cast<uint32_t>(v.w);
+  const int s = __builtin_clz(w);
+  const uint32_t r = reciprocal_normalized(w << s);
+  auto axis = [&](int32_t side, int32_t c, bool down) {
+    const uint32_t n = static_cast<uint32_t>(side) << (S - 1);
+    const int b = 32 - __builtin_clz(n);
+    const int32_t k = scaled_reciprocal(r, n << (15 - b));
+    const int64_t p = int64_t{c} * k;
+    return static_cast<int32_t>(int64_t{n} + shift_round_half_up(down ? -p : p, 62 - s - b));
+  };
+  RasterVertex out{};
+  out.x = axis(vp.width, v.x, false);
+  out.y = axis(vp.height, v.y, true);
+  const int64_t pz = int64_t{v.z} * static_cast<int32_t>(r >> 1);
+  out.z = WindowDepth::from_raw(
+      static_cast<int32_t>((int64_t{1} << 29) + shift_round_half_up(pz, 33 - s)));
+  return out;
+}
+
 }  // namespace detail
 
 /// Perspective divide and viewport mapping of the position alone: clip coordinates ->
 /// snapped screen position (S subpixel bits, y down) and window depth, colour 0.
 /// X = round_even((x / w + 1) * width / 2 * 2^S), Y = round_even((1 - y / w) * height / 2 *
 /// 2^S), z_w = (z / w + 1) / 2. Requires w > 0. Bounds: |x + w| < 2^33 raw, width * 2^(S-1)
-/// <= 2^18, so the numerators < 2^51.
+/// <= 2^18, so the numerators < 2^51. The 32-bit profile (S = 4) computes the same values
+/// from one reciprocal of w instead (detail::project_position_narrow, its error bounds
+/// there): within 1e-4 subpixels before snapping, ties rounded up.
 template <int S>
 constexpr RasterVertex project_position(const ClipVertex& v, const Viewport& vp) {
+  if constexpr (Profile<S>::kNarrow) {
+    return detail::project_position_narrow<S>(v, vp);
+  }
   const int64_t w = v.w;
   RasterVertex out{};
   out.x = static_cast<int32_t>(
