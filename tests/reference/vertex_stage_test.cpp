@@ -1,8 +1,9 @@
 // The fixed-point vertex stage against double precision (docs/contract.md rule 10: its
 // measured error is documented and reported stage by stage). Over frames 0..99 of every built-in
 // scene, the core's snapped screen positions and lit colours are compared with the reference's
-// unsnapped double values; the bounds below sit just above the measured maxima (printed by
-// the test), so a change that makes the vertex stage less precise fails here.
+// unsnapped double values, in each profile (rule 12: the 32-bit one projects with one reciprocal
+// of w); the bounds below sit just above the measured maxima (printed by the test), so a change
+// that makes the vertex stage less precise fails here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,13 +17,22 @@ namespace {
 
 // Measured (see the test's output): keep these just above the figures it prints.
 // Measured on x86-64 over every built-in scene, frames 0..99 (the core is bit-exact on every
-// target; the double side may differ by ulps): position 1.678 subpixels (shapes, a floor
-// vertex off the screen; 1.432 for vertices on the screen, torus-2304), lit colour 0.0160 LSB
-// (demo, its point light), window depth 0.271 D16 LSB (torus-2304).
-constexpr double kMaxPositionErrorSubpixels = 1.75;
-constexpr double kMaxPositionErrorOnScreenSubpixels = 1.5;
-constexpr double kMaxColourErrorLsb = 0.0175;
-constexpr double kMaxDepthErrorLsb = 0.3;
+// target; the double side may differ by ulps). The 64-bit profile (S = 8): position 1.678
+// subpixels (shapes, a floor vertex off the screen; 1.432 for vertices on the screen,
+// torus-2304), lit colour 0.0160 LSB (demo, its point light), window depth 0.271 D16 LSB
+// (torus-2304).
+struct Bounds {
+  double position;            ///< subpixels of the profile
+  double position_on_screen;  ///< subpixels of the profile
+  double colour;              ///< LSB of 8 bits
+  double depth;               ///< D16 LSB
+};
+constexpr Bounds kProfile64Bounds{1.75, 1.5, 0.0175, 0.3};
+// The 32-bit profile (S = 4, its projection from one reciprocal of w, clipping.hpp): position
+// 0.545 subpixels (demo, on the screen; the reciprocal adds less than 1e-4 to the exact divide),
+// lit colour and window depth as above (0.0160 LSB, 0.271 D16 LSB: the same lighting, and the
+// depth's error is the clip coordinates').
+constexpr Bounds kProfile32Bounds{0.6, 0.6, 0.0175, 0.3};
 constexpr uint32_t kFrames = 100;
 
 struct Sweep {
@@ -30,7 +40,7 @@ struct Sweep {
   uint32_t frames;
 };
 
-TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
+void sweep_every_scene(int subpixel_bits, const Bounds& bounds) {
   double max_pos = 0;
   double max_pos_on_screen = 0;
   uint64_t on_screen = 0;
@@ -44,6 +54,7 @@ TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
   fxr::compare::VertexSample worst_colour;
   std::string worst_pos_where;
   std::string worst_colour_where;
+  const std::string profile = subpixel_bits == fxr::kProfile32 ? "32-bit" : "64-bit";
   for (const std::string& name : fxr::scene::builtin_scene_names()) {
     const Sweep s{name.c_str(), kFrames};
     const auto scene = fxr::scene::builtin_scene(name);
@@ -54,7 +65,7 @@ TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
     double scene_pos = 0;
     double scene_colour = 0;
     for (uint32_t k = 0; k < s.frames; ++k) {
-      const auto r = fxr::compare::compare_vertex_stage(*scene, fixed, k);
+      const auto r = fxr::compare::compare_vertex_stage(*scene, fixed, k, subpixel_bits);
       scene_pos = std::max(scene_pos, r.max_position_error);
       scene_colour = std::max(scene_colour, r.max_colour_error);
       ASSERT_GT(r.compared, 0u);
@@ -77,11 +88,12 @@ TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
         worst_colour_where = where;
       }
     }
-    std::cout << "[reference] " << s.scene << " frames 0.." << s.frames - 1
+    std::cout << "[reference] " << profile << " " << s.scene << " frames 0.." << s.frames - 1
               << ": max position error " << scene_pos << " subpixels, max colour error "
               << scene_colour << " LSB\n";
   }
-  std::cout << "[reference] vertex stage over " << compared << " vertices:\n"
+  std::cout << "[reference] " << profile << " profile (S = " << subpixel_bits
+            << "), vertex stage over " << compared << " vertices:\n"
             << "[reference]   screen position: max " << max_pos << " subpixels (mean "
             << sum_pos / static_cast<double>(compared) << "), at " << worst_pos_where << " object "
             << worst_pos.object << " vertex " << worst_pos.vertex << "; " << snapped_differently
@@ -92,12 +104,20 @@ TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
             << sum_colour / static_cast<double>(compared) << "), at " << worst_colour_where
             << " object " << worst_colour.object << " vertex " << worst_colour.vertex << "\n"
             << "[reference]   window depth: max " << max_depth << " D16 LSB\n";
-  EXPECT_LE(max_pos, kMaxPositionErrorSubpixels);
-  EXPECT_LE(max_pos_on_screen, kMaxPositionErrorOnScreenSubpixels);
-  EXPECT_LE(max_colour, kMaxColourErrorLsb);
-  EXPECT_LE(max_depth, kMaxDepthErrorLsb);
+  EXPECT_LE(max_pos, bounds.position);
+  EXPECT_LE(max_pos_on_screen, bounds.position_on_screen);
+  EXPECT_LE(max_colour, bounds.colour);
+  EXPECT_LE(max_depth, bounds.depth);
   // Snapping alone puts a vertex up to half a subpixel from its exact position.
   EXPECT_GE(max_pos, 0.25);
+}
+
+TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
+  sweep_every_scene(fxr::kProfile64, kProfile64Bounds);
+}
+
+TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBoundsInThe32BitProfile) {
+  sweep_every_scene(fxr::kProfile32, kProfile32Bounds);
 }
 
 // Regression: mat4_transform_point formed its translation term as `int64_t{m[i][3]} << 16`,
