@@ -152,8 +152,8 @@ TEST_P(GoldenFrame, BandsGiveTheSameBytes) {
 }
 
 /// The contract's limits (docs/contract.md rules 3-5 and 10;
-/// tests/reference/stage_report_test.cpp).
-fxr::compare::StageThresholds contract() {
+/// tests/reference/stage_report_test.cpp) in the profile of `subpixel_bits`.
+fxr::compare::StageThresholds contract(int subpixel_bits) {
   fxr::compare::StageThresholds t;
   t.raster.max_coverage_mismatches = 0;
   t.raster.max_channel_error = 1;
@@ -161,12 +161,18 @@ fxr::compare::StageThresholds contract() {
   // The vertex stage's measured bounds (vertex_stage_test.cpp: 1.75 subpixels over all
   // vertices, 1.5 on screen, checked below). camera-inside has a cube corner close to the
   // eye and 335 px left of the frame at 2.08 subpixels: off screen the error grows as w
-  // shrinks, so the all-vertex bound here is 2.25.
-  t.max_position_error = 2.25;
+  // shrinks, so the all-vertex bound here is 2.25. The 32-bit profile's subpixels are 16
+  // times larger (S = 4) and it projects with one reciprocal of w (clipping.hpp): its bound
+  // is vertex_stage_test.cpp's 32-bit one, 0.6, on and off screen (measured over this set at
+  // most 0.521, demo-f5; camera-inside's corner is clipped by the closer guard planes).
+  t.max_position_error = subpixel_bits == fxr::kProfile32 ? 0.6 : 2.25;
   t.max_colour_error = 0.0175;
   t.formats_bit_exact = true;
   return t;
 }
+
+/// The bound on the screen position of the vertices inside the frame, subpixels.
+double on_screen_bound(int subpixel_bits) { return subpixel_bits == fxr::kProfile32 ? 0.6 : 1.5; }
 
 TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
   const Entry& e = GetParam();
@@ -176,13 +182,13 @@ TEST_P(GoldenFrame, HoldsTheContractAgainstTheReference) {
   fxr::compare::SceneStageReport r;
   std::string error;
   ASSERT_TRUE(fxr::compare::compare_scene_stages(load(e), e.frame, o, &r, &error)) << error;
-  const fxr::compare::Verdict v = fxr::compare::evaluate(r, contract());
+  const fxr::compare::Verdict v = fxr::compare::evaluate(r, contract(e.subpixel_bits()));
   EXPECT_TRUE(v.pass) << e.name << "\n" << fxr::compare::to_text(r, &v);
   EXPECT_TRUE(r.triangle_list_reproduces_frame) << e.name;
-  EXPECT_LE(r.vertex.max_position_error_on_screen, 1.5) << e.name;
+  EXPECT_LE(r.vertex.max_position_error_on_screen, on_screen_bound(e.subpixel_bits())) << e.name;
   EXPECT_GT(r.raster.fragments_core, 0u);
-  std::cout << "[golden] " << e.name << ": " << r.vertex.compared << " vertices, position "
-            << r.vertex.max_position_error << " subpx (on screen "
+  std::cout << "[golden] " << e.name << " (S = " << e.subpixel_bits() << "): " << r.vertex.compared
+            << " vertices, position " << r.vertex.max_position_error << " subpx (on screen "
             << r.vertex.max_position_error_on_screen << "), colour " << r.vertex.max_colour_error
             << " LSB; raster " << r.raster.coverage_mismatches() << " coverage mismatches, max "
             << r.raster.max_error[0] << "/" << r.raster.max_error[1] << "/" << r.raster.max_error[2]
