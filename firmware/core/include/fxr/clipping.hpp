@@ -268,13 +268,13 @@ constexpr RasterVertex project_position_narrow(const ClipVertex& v, const Viewpo
     const uint32_t n = static_cast<uint32_t>(side) << (S - 1);
     const int b = 32 - __builtin_clz(n);
     const int32_t k = scaled_reciprocal(r, n << (15 - b));
-    const int64_t p = int64_t{c} * k;
+    const int64_t p = mul_i32(c, k);
     return static_cast<int32_t>(int64_t{n} + shift_round_half_up(down ? -p : p, 62 - s - b));
   };
   RasterVertex out{};
   out.x = axis(vp.width, v.x, false);
   out.y = axis(vp.height, v.y, true);
-  const int64_t pz = int64_t{v.z} * static_cast<int32_t>(r >> 1);
+  const int64_t pz = mul_i32(v.z, static_cast<int32_t>(r >> 1));
   out.z = WindowDepth::from_raw(
       static_cast<int32_t>((int64_t{1} << 29) + shift_round_half_up(pz, 33 - s)));
   return out;
