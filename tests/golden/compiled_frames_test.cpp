@@ -16,18 +16,33 @@
 
 namespace {
 
+/// The profile's manifest (64 or 32) and the compiled golden frames, which must list the
+/// same number of frames; nullptr, with the failure recorded, when they do not.
+const fxr::app::CompiledFrame* profile_frames(int profile, std::vector<fxr::golden::Entry>* entries,
+                                              uint32_t* count) {
+  std::string error;
+  if (!fxr::golden::read_manifest(
+          fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), entries, &error)) {
+    ADD_FAILURE() << error;
+    return nullptr;
+  }
+  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(count);
+  if (*count != entries->size()) {
+    ADD_FAILURE() << *count << " compiled frames, " << entries->size() << " in "
+                  << fxr::golden::manifest_file(profile);
+    return nullptr;
+  }
+  return frames;
+}
+
 /// Every compiled frame in 16-row bands in the profile of S subpixel bits against that
 /// profile's manifest.
 template <int S>
 void check_profile(int profile) {
   std::vector<fxr::golden::Entry> entries;
-  std::string error;
-  ASSERT_TRUE(fxr::golden::read_manifest(
-      fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries, &error))
-      << error;
   uint32_t count = 0;
-  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
-  ASSERT_EQ(count, entries.size());
+  const fxr::app::CompiledFrame* frames = profile_frames(profile, &entries, &count);
+  ASSERT_NE(frames, nullptr);
   for (uint32_t i = 0; i < count; ++i) {
     const fxr::app::CompiledFrame& f = frames[i];
     EXPECT_EQ(std::string(f.name), entries[i].name);
@@ -130,13 +145,9 @@ void expect_same_counts(const fxr::RasterStats& a, const fxr::RasterStats& b,
 template <int S>
 void check_bins(int profile) {
   std::vector<fxr::golden::Entry> entries;
-  std::string error;
-  ASSERT_TRUE(fxr::golden::read_manifest(
-      fxr::golden::golden_dir() + "/" + fxr::golden::manifest_file(profile), &entries, &error))
-      << error;
   uint32_t count = 0;
-  const fxr::app::CompiledFrame* frames = fxr::boards::golden_frames(&count);
-  ASSERT_EQ(count, entries.size());
+  const fxr::app::CompiledFrame* frames = profile_frames(profile, &entries, &count);
+  ASSERT_NE(frames, nullptr);
   for (uint32_t i = 0; i < count; ++i) {
     const fxr::app::CompiledFrame& f = frames[i];
     const std::string manifest = fxr::golden::hex64(entries[i].hash);
