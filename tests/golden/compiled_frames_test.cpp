@@ -35,6 +35,27 @@ const fxr::app::CompiledFrame* profile_frames(int profile, std::vector<fxr::gold
   return frames;
 }
 
+/// A compiled frame's band and vertex-stage buffers for bands of `rows` rows (RGB888 + D16),
+/// owned here; `buffers` points into them.
+struct OwnedFrameBuffers {
+  OwnedFrameBuffers(const fxr::app::CompiledFrame& f, int32_t rows)
+      : colour(static_cast<size_t>(fxr::FormatRgb888::row_bytes(f.width, 0)) * rows),
+        depth(static_cast<size_t>(f.width) * rows),
+        shaded(f.vertex_count) {
+    buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
+        colour.data(), fxr::FormatRgb888::row_bytes(f.width, 0), depth.data(), rows);
+    buffers.shaded = shaded.data();
+    buffers.shaded_capacity = f.vertex_count;
+  }
+  OwnedFrameBuffers(const OwnedFrameBuffers&) = delete;
+  OwnedFrameBuffers& operator=(const OwnedFrameBuffers&) = delete;
+
+  std::vector<uint8_t> colour;
+  std::vector<uint16_t> depth;
+  std::vector<fxr::ShadedVertex> shaded;
+  fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
+};
+
 /// Every compiled frame in 16-row bands in the profile of S subpixel bits against that
 /// profile's manifest.
 template <int S>
@@ -48,16 +69,8 @@ void check_profile(int profile) {
     EXPECT_EQ(std::string(f.name), entries[i].name);
     EXPECT_EQ(f.width, entries[i].width);
     EXPECT_EQ(f.height, entries[i].height);
-    const int32_t rows = 16;
-    const uint32_t stride = fxr::FormatRgb888::row_bytes(f.width, 0);
-    std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
-    std::vector<uint16_t> depth(static_cast<size_t>(f.width) * rows);
-    std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
-    fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
-    buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
-        colour.data(), stride, depth.data(), rows);
-    buffers.shaded = shaded.data();
-    buffers.shaded_capacity = f.vertex_count;
+    OwnedFrameBuffers owned(f, 16);
+    fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16>& buffers = owned.buffers;
     fxr::app::HashingSink<fxr::app::FrameHash64> sink{};
     fxr::RasterStats stats;
     ASSERT_TRUE(fxr::app::render_compiled_frame<S>(f, buffers, sink, &stats)) << f.name;
@@ -101,18 +114,11 @@ uint32_t bins_needed(const fxr::app::CompiledFrame& f, int32_t rows) {
 template <int S>
 std::pair<uint64_t, fxr::RasterStats> render_with_bins(const fxr::app::CompiledFrame& f,
                                                        int32_t rows, uint32_t entry_capacity) {
-  const uint32_t stride = fxr::FormatRgb888::row_bytes(f.width, 0);
-  std::vector<uint8_t> colour(static_cast<size_t>(stride) * rows);
-  std::vector<uint16_t> depth(static_cast<size_t>(f.width) * rows);
-  std::vector<fxr::ShadedVertex> shaded(f.vertex_count);
+  OwnedFrameBuffers owned(f, rows);
+  fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16>& buffers = owned.buffers;
   std::vector<uint16_t> entries(entry_capacity + 1, 0xEEEE);
   std::vector<uint32_t> offsets(4096);
   std::vector<uint16_t> ranges(65536);
-  fxr::app::CompiledFrameBuffers<fxr::FormatRgb888, fxr::DepthD16> buffers;
-  buffers.band = fxr::BandBuffers<fxr::FormatRgb888, fxr::DepthD16>::single_plane(
-      colour.data(), stride, depth.data(), rows);
-  buffers.shaded = shaded.data();
-  buffers.shaded_capacity = f.vertex_count;
   if (entry_capacity > 0) {
     buffers.bins.entries = entries.data();
     buffers.bins.entry_capacity = entry_capacity;
