@@ -445,10 +445,10 @@ TEST(VertexStage, NarrowReciprocalStaysWithinItsBound) {
   long double worst = 0;
   auto check = [&](uint64_t wn) {
     const uint32_t r = fxr::detail::reciprocal_normalized(static_cast<uint32_t>(wn));
-    const unsigned __int128 p = static_cast<unsigned __int128>(r) * wn;
-    const unsigned __int128 top = static_cast<unsigned __int128>(1) << 63;
+    const uint64_t p = uint64_t{r} * wn;  // r < 2^32 and wn < 2^32: exact in uint64
+    const uint64_t top = uint64_t{1} << 63;
     ASSERT_LT(p, top) << "wn " << wn;
-    const long double deficit = static_cast<long double>(static_cast<uint64_t>(top - p));
+    const long double deficit = static_cast<long double>(top - p);
     worst = std::max(worst, deficit / std::ldexp(1.0L, 63));
     ASSERT_LT(deficit / std::ldexp(1.0L, 63), kBound) << "wn " << wn;
   };
