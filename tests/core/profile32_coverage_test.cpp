@@ -5,10 +5,14 @@
 // through the profile's own code: its 32-bit edge function (make_profile_edge<4>) and the
 // 32-bit column bound the scan steps on a 32-bit core (ColumnBound<int32_t>::begin, whose
 // narrow form takes no range test) or the rows a horizontal edge leaves
-// (narrow_rows_to_edge). Then the int32 bounds of triangle_setup.hpp at their extremes:
-// edges between the guard band's corners, evaluated at the frame's corners.
+// (narrow_rows_to_edge), and the stepped Q.32 bound of 32-bit cores with a divide
+// (NarrowFixedBound) on the window's rows and on every row of the largest frame. Then the int32
+// bounds of triangle_setup.hpp at their extremes: edges between the guard band's corners, evaluated
+// at the frame's corners.
 #include <gtest/gtest.h>
 #include <stdint.h>
+
+#include <string>
 
 #include "fxr/profile.hpp"
 #include "fxr/scan/column_bounds.hpp"
@@ -67,16 +71,28 @@ void check_edge(int px, int py, int qx, int qy, Mismatches* m) {
     }
     return;
   }
+  // The stepped Q.32 bound of 32-bit cores with a divide, begun on row 0 and stepped down.
+  fxr::scan::NarrowFixedBound fixed;
+  fixed.begin<S>(e, centre(0), 0);
   for (int j = 0; j < kWindowPx; ++j) {
     fxr::scan::ColumnBound<int32_t> bound;
     bound.begin<S>(e, centre(j), 0);
     for (int i = 0; i < kWindowPx; ++i) {
       // A left edge (a > 0) admits columns >= -q, a right edge (a < 0) columns <= q.
       const bool scan_inside = e.a > 0 ? i >= -bound.value() : i <= bound.value();
+      const bool fixed_inside = e.a > 0 ? i >= -fixed.value() : i <= fixed.value();
       m->row_bound += scan_inside != inside[j][i] ? 1u : 0u;
+      m->row_bound += fixed_inside != inside[j][i] ? 1u : 0u;
     }
+    fixed.next_row();
     ++m->rows;
   }
+}
+
+/// floor(n / d) for d > 0, by the definition.
+int64_t floor_quotient(int64_t n, int64_t d) {
+  const int64_t q = n / d;
+  return (n % d != 0 && n < 0) ? q - 1 : q;
 }
 
 TEST(Profile32Coverage, EveryEdgeOfTheGridInAFourPixelWindow) {
@@ -139,6 +155,60 @@ TEST(Profile32Coverage, EdgeValuesAtTheGuardBandExtremesAreExactInInt32) {
   // square of side 2^15: at most 2^30, and these corners come within 1 % of it.
   EXPECT_LE(largest, int64_t{1} << 30);
   EXPECT_GT(largest, (int64_t{1} << 30) / 100 * 99) << "the extremes should come near the bound";
+}
+
+/// NarrowFixedBound on every row of the largest frame and the step past it, for edges between
+/// any two points of the guard band (its corners often): the bound equals floor((E - bias) /
+/// d) on each row, as column_bounds.hpp proves (k + 1 <= 1017 < 2^32 / d, |q| <= 2^26 + 1).
+TEST(Profile32Coverage, NarrowFixedBoundIsTheFloorDivisionOnEveryRowOfTheLargestFrame) {
+  constexpr int32_t lo = -(fxr::Profile<S>::kGuardBandPx << S);
+  constexpr int32_t hi = (fxr::Profile<S>::kGuardBandPx << S) - 1;
+  constexpr int kRows = fxr::Profile<S>::kMaxFrameSide + 1;
+  uint64_t state = 0x9E3779B97F4A7C15u;
+  auto coordinate = [&]() {
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    const auto u = static_cast<uint32_t>(state >> 33);
+    switch (u % 8) {
+      case 0:
+        return lo;
+      case 1:
+        return hi;
+      case 2:
+        return static_cast<int32_t>(u % 64) - 32;  // a short edge
+      default:
+        return lo + static_cast<int32_t>(u % static_cast<uint32_t>(hi - lo + 1));
+    }
+  };
+  uint64_t checked = 0;
+  uint64_t wrong = 0;
+  std::string first;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int32_t px = coordinate();
+    const int32_t py = coordinate();
+    const int32_t qx = coordinate();
+    const int32_t qy = coordinate();
+    const fxr::EdgeFunction e = fxr::detail::make_profile_edge<S>(px, py, qx, qy);
+    if (e.a == 0) {
+      continue;  // a horizontal edge is no column bound
+    }
+    fxr::scan::NarrowFixedBound bound;
+    bound.begin<S>(e, centre(0), 0);
+    const int64_t d = (e.a > 0 ? e.a : -e.a) << S;
+    for (int j = 0; j < kRows; ++j) {
+      // E - bias at column 0's centre of row j.
+      const int64_t value = e.a * centre(0) + e.b * centre(j) + e.c - e.bias;
+      const int64_t expected = floor_quotient(value, d);
+      if (bound.value() != expected && wrong++ == 0) {
+        first = "edge (" + std::to_string(px) + ", " + std::to_string(py) + ") -> (" +
+                std::to_string(qx) + ", " + std::to_string(qy) + ") row " + std::to_string(j) +
+                ": " + std::to_string(bound.value()) + " instead of " + std::to_string(expected);
+      }
+      ++checked;
+      bound.next_row();
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << wrong << " of " << checked << " bounds wrong, first: " << first;
+  EXPECT_GT(checked, uint64_t{15000} * kRows);
 }
 
 TEST(Profile32Coverage, ProfileLimits) {

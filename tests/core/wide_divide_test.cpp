@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fxr/banded_mesh.hpp"
 #include "fxr/triangle_setup.hpp"
 #include "fxr/wide_divide.hpp"
 #include "fxr/wide_math.hpp"
@@ -694,6 +695,62 @@ TEST(WideMultiply, InPartsEqualsTheProductAtTheExtremesAndAtRandom) {
   EXPECT_EQ(wrong, 0u) << "of " << 18 * 18 + 1000000 << " products";
   static_assert(fxr::detail::mul_i32_in_parts(INT32_MIN, INT32_MIN) == int64_t{1} << 62, "");
   static_assert(fxr::mul_i32(-3, 7) == -21, "");
+}
+
+}  // namespace
+}  // namespace fxr_test
+
+namespace fxr_test {
+namespace {
+
+TEST(WideMultiply, UnsignedInPartsEqualsTheProduct) {
+  const uint32_t edges[] = {0,       1,          2,           0xFFFF,      0x10000,
+                            0x10001, 0x12345678, 0x80000000u, 0xFFFFFFFFu, 0xFFFFFFFEu};
+  uint64_t wrong = 0;
+  for (const uint32_t a : edges) {
+    for (const uint32_t b : edges) {
+      if (fxr::detail::mul_u32_in_parts(a, b) != uint64_t{a} * b) {
+        ++wrong;
+        ADD_FAILURE() << a << " * " << b << " = " << fxr::detail::mul_u32_in_parts(a, b);
+      }
+    }
+  }
+  Rng rng(2719);
+  for (int i = 0; i < 1000000; ++i) {
+    const auto a = static_cast<uint32_t>(rng.bits());
+    const auto b = static_cast<uint32_t>(rng.bits() >> 5);
+    wrong += fxr::detail::mul_u32_in_parts(a, b) != uint64_t{a} * b ? 1u : 0u;
+  }
+  EXPECT_EQ(wrong, 0u) << "of " << 10 * 10 + 1000000 << " products";
+  static_assert(fxr::detail::mul_u32(0xFFFFFFFFu, 0xFFFFFFFFu) == 0xFFFFFFFE00000001u, "");
+}
+
+// The vertex cache's slot on ARMv6-M: id mod k from one 32-bit multiply by a reciprocal,
+// where the compile-time search finds one exact for every 16-bit id (banded_mesh.hpp).
+TEST(VertexCacheSlot, EveryReciprocalFoundIsExactForSixteenBitIds) {
+  uint32_t found = 0;
+  uint64_t checked = 0;
+  for (uint32_t k : {1u, 2u, 3u, 7u, 48u, 64u, 96u, 100u, 127u, 128u, 255u, 1000u, 4095u, 65535u}) {
+    const int shift = fxr::detail::id_division_shift(k);
+    if (shift < 0) {
+      continue;  // id_mod keeps the operator
+    }
+    ++found;
+    const auto m = static_cast<uint32_t>(((uint64_t{1} << shift) + k - 1) / k);
+    for (uint32_t id = 0; id <= 0xFFFFu; ++id) {
+      ASSERT_EQ(id - k * ((id * m) >> shift), id % k) << "k " << k << " id " << id;
+      ++checked;
+    }
+  }
+  EXPECT_GE(found, 8u);
+  EXPECT_EQ(checked, uint64_t{found} * 65536u);
+  EXPECT_EQ(fxr::detail::id_division_shift(96), 22) << "m = 43691 for the boards' cache";
+  EXPECT_EQ(fxr::detail::id_division_shift(64), 6);
+  // A reciprocal too short is refused: 2^16 / 96 rounded up is off near 2^16.
+  EXPECT_FALSE(fxr::detail::divides_every_id(96, 683, 16));
+  for (uint32_t id : {0u, 95u, 96u, 65534u, 65535u}) {
+    EXPECT_EQ(fxr::detail::id_mod<96>(id), id % 96u);
+  }
 }
 
 }  // namespace

@@ -57,6 +57,48 @@ constexpr int32_t bucket_rows(const BandBuckets& b) {
 
 }  // namespace pipeline
 
+namespace detail {
+
+/// Whether floor(id m / 2^shift) = floor(id / k) for every 16-bit id (checked one by one).
+constexpr bool divides_every_id(uint32_t k, uint32_t m, int shift) {
+  for (uint32_t id = 0; id <= 0xFFFFu; ++id) {
+    if (((id * m) >> shift) != id / k) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The smallest shift whose m = ceil(2^shift / k) divides every 16-bit id by k exactly
+/// with a 32-bit product (m <= 65537, so id m < 2^32); -1 if none does.
+constexpr int id_division_shift(uint32_t k) {
+  for (int shift = 0; shift < 32; ++shift) {
+    const uint64_t m = ((uint64_t{1} << shift) + k - 1) / k;
+    if (m <= 65537u && divides_every_id(k, static_cast<uint32_t>(m), shift)) {
+      return shift;
+    }
+  }
+  return -1;
+}
+
+/// id mod k for ids below 2^16. ARMv6-M has no multiply-high, so GCC divides by the
+/// constant k with a library call; there, where id_division_shift finds one (k = 96, the
+/// boards' cache, and every power of two; not every k), one 32-bit multiply by a reciprocal
+/// proved exact for every 16-bit id at compile time gives the quotient. Else the operator.
+template <uint32_t k>
+[[gnu::always_inline]] inline uint32_t id_mod(uint32_t id) {
+#if defined(__ARM_ARCH_6M__)
+  constexpr int kShift = id_division_shift(k);
+  if constexpr (kShift >= 0) {
+    constexpr uint32_t kM = static_cast<uint32_t>(((uint64_t{1} << kShift) + k - 1) / k);
+    return id - k * ((id * kM) >> kShift);
+  }
+#endif
+  return id % k;
+}
+
+}  // namespace detail
+
 /// Direct-mapped cache of snapped vertices: slot = vertex id mod kEntries. Ids are the
 /// mesh's vertex index plus the draw's vertex_base, so several meshes can share one cache.
 template <uint32_t kEntries>
@@ -161,11 +203,18 @@ template <int S, uint32_t kEntries>
 inline void fetch_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp,
                          const VertexStageSetup& setup, uint32_t index, uint32_t id,
                          VertexCache<kEntries>* cache, RasterVertex* screen, uint16_t* outcode) {
-  const uint32_t slot = id % kEntries;
+  const uint32_t slot = detail::id_mod<kEntries>(id);
   if (cache->tag[slot] != id) {
     refill_slot<S>(mesh, draw, vp, setup, index, id, slot, cache);
   }
-  *screen = cache->screen[slot];
+  // Member by member: as one assignment GCC calls memcpy for the 20 bytes on ARMv6-M.
+  const RasterVertex& cached = cache->screen[slot];
+  screen->x = cached.x;
+  screen->y = cached.y;
+  screen->z = cached.z;
+  screen->r = cached.r;
+  screen->g = cached.g;
+  screen->b = cached.b;
   *outcode = cache->outcode[slot];
 }
 

@@ -50,20 +50,27 @@ struct LightingModel {
 /// x^n for x in [0, 1] as Q1.30, by squaring (each product rounded to nearest): the
 /// squares below n's lowest set bit first, whose power is then the result exactly (the
 /// product 1.0 * base is base: skipped), then a square and, for a set bit, a product.
+/// x is a cosine of unit vectors (dot_unit: at most 2^30 + 8 after rounding) and n < 2^16
+/// (a shininess or spot falloff), so every base and result stays below
+/// 2^30 (1 + 2^-27)^(2^16) < 2^30 (1 + 2^-10) < 2^31: each product is 32 x 32 -> 64 bits
+/// (mul_i32: one SMULL, or 16-bit parts on ARMv6-M, instead of a 64 x 64-bit product).
 constexpr int64_t pow_unit(int64_t x, uint32_t n) {
   if (n == 0) {
     return kOneQ30;
   }
+  auto product = [](int64_t a, int64_t b) {
+    return shift_round(mul_i32(static_cast<int32_t>(a), static_cast<int32_t>(b)), 30);
+  };
   int64_t base = x;
   while ((n & 1u) == 0) {
-    base = shift_round(base * base, 30);
+    base = product(base, base);
     n >>= 1;
   }
   int64_t result = base;
   for (n >>= 1; n != 0; n >>= 1) {
-    base = shift_round(base * base, 30);
+    base = product(base, base);
     if ((n & 1u) != 0) {
-      result = shift_round(result * base, 30);
+      result = product(result, base);
     }
   }
   return result;

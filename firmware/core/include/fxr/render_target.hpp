@@ -169,6 +169,17 @@ inline void repeat_block(uint8_t* block, uint32_t n) {
 /// at a time, and only once per plane and clear (a row's bytes).
 inline bool repeats_first_block(const uint8_t* p, uint32_t n) {
   uint32_t i = 32;
+  if ((reinterpret_cast<uintptr_t>(p) & 3u) == 0) {
+    // Word-aligned (every plane the core allocates): word loads through the may_alias
+    // block, where the 4-byte copies below are a library call each on ARMv6-M (no
+    // unaligned loads there, and the alignment unknown to the compiler).
+    const WordBlock* blocks = static_cast<const WordBlock*>(static_cast<const void*>(p));
+    for (; i + 4 <= n; i += 4) {
+      if (blocks[i / 32].w[(i / 4) % 8] != blocks[0].w[(i / 4) % 8]) {
+        return false;
+      }
+    }
+  }
   for (; i + 4 <= n; i += 4) {
     uint32_t a = 0;
     uint32_t b = 0;

@@ -32,6 +32,44 @@ constexpr bool kDivideInParts = false;
 constexpr bool kDivideInParts = true;
 #endif
 
+/// True where the core forms 64-bit quotients and square roots from 32-bit steps although a
+/// 32/32 divide is a library call too: ARMv6-M built for speed. There a 64-bit divide
+/// (__aeabi_ldivmod) costs some 400 instructions and the 64-bit bit-by-bit square root some
+/// 1,000, against a few 32/32 library divides and 16 x 16-bit products; at -Os
+/// (__OPTIMIZE_SIZE__) the plain operators keep the flash small. The integers are the same.
+#if defined(__ARM_ARCH_6M__) && !defined(__OPTIMIZE_SIZE__)
+constexpr bool kStepsOnArmV6M = true;
+#else
+constexpr bool kStepsOnArmV6M = false;
+#endif
+
+/// a * b for uint32 a and b from four 16 x 16 -> 32-bit products: with a = ah 2^16 + al and
+/// b alike, a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, each product below 2^32 and
+/// the middle sum below 2^33. Exact for every a, b.
+constexpr uint64_t mul_u32_in_parts(uint32_t a, uint32_t b) {
+  const uint32_t al = a & 0xFFFFu;
+  const uint32_t ah = a >> 16;
+  const uint32_t bl = b & 0xFFFFu;
+  const uint32_t bh = b >> 16;
+  const uint64_t mid = uint64_t{ah * bl} + al * bh;
+  return (uint64_t{ah * bh} << 32) + (mid << 16) + al * bl;
+}
+
+/// mul_u32_in_parts out of line (as mul_i32_call, wide_math.hpp: the micro:bit's stack).
+[[gnu::noinline]] inline uint64_t mul_u32_call(uint32_t a, uint32_t b) {
+  return mul_u32_in_parts(a, b);
+}
+
+/// a * b, exact in uint64, for uint32 a and b: one UMULL, or on ARMv6-M (no 32 x 32 -> 64
+/// multiply, where GCC calls the 64 x 64 library routine) four 16 x 16 products.
+[[gnu::always_inline]] constexpr uint64_t mul_u32(uint32_t a, uint32_t b) {
+#if defined(__ARM_ARCH_6M__)
+  return __builtin_is_constant_evaluated() ? mul_u32_in_parts(a, b) : mul_u32_call(a, b);
+#else
+  return uint64_t{a} * b;
+#endif
+}
+
 /// One base-2^16 digit of a normalized long division (dn >= 2^31): the digit q of
 /// (partial * 2^16 + next) / dn, where partial < dn and next < 2^16; partial becomes the
 /// remainder. The guess from dn's leading digit is never below q and at most 2 above it
@@ -169,7 +207,7 @@ constexpr ScaledInvariantDivisor prepare_scaled_divisor(uint32_t d) {
   // (q1, q0) = v u1 + (u1, u0), taken modulo 2^64 as the method prescribes. v u1 + u0
   // <= (2^32 - 1)^2 + 2^32 - 1 < 2^64 is one multiply-accumulate (UMLAL); u1 then joins the
   // high word, where the sum wraps modulo 2^32.
-  const uint64_t p = static_cast<uint64_t>(inv.v) * u1 + u0;
+  const uint64_t p = mul_u32(inv.v, u1) + u0;
   uint32_t q = static_cast<uint32_t>(p >> 32) + u1 + 1u;
   const uint32_t q_low = static_cast<uint32_t>(p);
   uint32_t r = u0 - q * inv.dn;  // modulo 2^32

@@ -325,7 +325,8 @@ constexpr uint64_t isqrt_floor(uint64_t n) {
     x = y;
   }
 #else
-  return detail::kDivideInParts ? detail::isqrt_floor_in_parts(n) : isqrt_floor_bitwise(n);
+  return detail::kDivideInParts || detail::kStepsOnArmV6M ? detail::isqrt_floor_in_parts(n)
+                                                          : isqrt_floor_bitwise(n);
 #endif
 }
 

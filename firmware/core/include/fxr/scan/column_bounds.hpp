@@ -200,6 +200,69 @@ struct FixedColumnBound {
   }
 };
 
+/// ceil(r 2^32 / d) for 0 <= r < d < 2^19, from three 32-bit divides (a long division in
+/// digits of 13, 13 and 6 bits: each partial numerator is below d 2^13 < 2^32). Below 2^32,
+/// since r 2^32 / d <= 2^32 - 2^32 / d and 2^32 / d > 1.
+[[gnu::always_inline]] inline uint32_t ceil_fraction_2_32(uint32_t r, uint32_t d) {
+  uint32_t n = r << 13;
+  const uint32_t q1 = n / d;
+  n = (n - q1 * d) << 13;
+  const uint32_t q2 = n / d;
+  n = (n - q2 * d) << 6;
+  const uint32_t q3 = n / d;
+  const uint32_t rest = n - q3 * d;
+  return ((q1 << 19) | (q2 << 6) | q3) + (rest != 0 ? 1u : 0u);
+}
+
+/// FixedColumnBound in the 32-bit profile (S = 4) on 32-bit cores with a divide
+/// instruction: the same Q.32 value X, kept as the int64 q 2^32 + f, begun from 32-bit
+/// divides only. There it is exact on every row of every triangle, with no check:
+/// - d = |a| 2^S < 2^19 (|a| < 2^15), and a walk takes at most 1017 steps (frames of at most
+///   1016 rows, plus the step past the last), so k + 1 <= 2^13 < 2^32 / d;
+/// - on every row of the frame, and the one past it, |E| <= 2^30 (triangle_setup.hpp), so
+///   the bound |q| = |floor((E - bias) / d)| <= 2^26 + 1, and q is the high word of X.
+/// A row step is one 64-bit add (two instructions), the bound its high word: no split at the
+/// middle vertex, no compare and carry.
+struct NarrowFixedBound {
+  static constexpr bool kAnyRows = true;
+  int64_t x;
+  int64_t step;
+  template <int S>
+  [[gnu::always_inline]] void begin(const EdgeFunction& e, int64_t first_y, int32_t /*box_col*/) {
+    static_assert(Profile<S>::kNarrow, "exact only in the 32-bit profile");
+    const int32_t a = static_cast<int32_t>(e.a);
+    const int32_t b = static_cast<int32_t>(e.b);
+    // At column 0's centre of row first_y: |E| <= 2^30.
+    const int32_t e0 =
+        a * (1 << (S - 1)) + b * static_cast<int32_t>(first_y) + static_cast<int32_t>(e.c - e.bias);
+    const int32_t d = (a > 0 ? a : -a) * (1 << S);  // < 2^19
+    int32_t q = 0;
+    int32_t r = 0;
+    floor_divmod_i32(e0, d, &q, &r);
+    const auto ud = static_cast<uint32_t>(d);
+    x = int64_t{q} * (int64_t{1} << 32) + ceil_fraction_2_32(static_cast<uint32_t>(r), ud);
+    // ceil(b 2^(S+32) / d) = dq 2^32 + ceil(dr 2^32 / d) for b 2^S = dq d + dr.
+    int32_t dq = 0;
+    int32_t dr = 0;
+    floor_divmod_i32(b * (1 << S), d, &dq, &dr);
+    step = int64_t{dq} * (int64_t{1} << 32) + ceil_fraction_2_32(static_cast<uint32_t>(dr), ud);
+  }
+  [[gnu::always_inline]] int32_t value() const {
+    return static_cast<int32_t>(static_cast<uint64_t>(x) >> 32);
+  }
+  [[gnu::always_inline]] void next_row() { x += step; }
+  using Step = int64_t;
+  [[gnu::always_inline]] Step row_step() const { return step; }
+  [[gnu::always_inline]] void next_row(Step row) { x += row; }
+  /// The smaller of two bounds: their high words (floor is monotone in X).
+  [[gnu::always_inline]] static int32_t lower_of(const NarrowFixedBound& u,
+                                                 const NarrowFixedBound& v) {
+    const int32_t a = u.value();
+    const int32_t b = v.value();
+    return a < b ? a : b;
+  }
+};
+
 /// True when FixedColumnBound is exact for every edge over rows [row_first, row_last]:
 /// - each bound takes at most that many values, so rows * d <= 2^32 for the largest d;
 /// - |q| < 2^31 on every row. q is the column where the edge's line crosses the row, give or

@@ -122,6 +122,14 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
     if constexpr (kWide) {
       walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
                                                          col_last, spans, counts);
+    } else if constexpr (Profile<S>::kNarrow && detail::kDivideInParts) {
+      if (t.ix_min >= 0 && t.ix_max < target.frame_width) {
+        walk_triangle_rows<S, false, NarrowFixedBound, decltype(spans), false>(
+            t, row_first, row_last, col_first, col_last, spans, counts);
+      } else {
+        walk_triangle_rows<S, false, NarrowFixedBound>(t, row_first, row_last, col_first, col_last,
+                                                       spans, counts);
+      }
     } else {
       walk_triangle_rows<S, true, ColumnBound<int32_t>>(t, row_first, row_last, col_first, col_last,
                                                         spans, counts);
