@@ -16,6 +16,16 @@ set(CMAKE_CXX_COMPILER ${FXR_CROSS_TRIPLE}-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE ${FXR_CROSS_TRIPLE})
 
 # ctest (and add_test with a target name) runs target executables through qemu.
-set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/usr/${FXR_CROSS_TRIPLE}")
+# The dynamic loader and libc must be one build. The target libraries (libgtest-dev:arm64
+# and the rest) come with Debian's multiarch libc (libc6:arm64, in /lib), which gets point
+# releases that the cross package (libc6-arm64-cross, in /usr/${FXR_CROSS_TRIPLE}) lags behind:
+# with -L /usr/${FXR_CROSS_TRIPLE} qemu took that package's loader and then the multiarch libc
+# (2.36-8 with 2.36-9+deb12u15), and every std::thread crashed or hung. So the multiarch loader
+# when it is installed, the cross one otherwise.
+if(EXISTS /lib/ld-linux-aarch64.so.1)
+  set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/")
+else()
+  set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/usr/${FXR_CROSS_TRIPLE}")
+endif()
 
 include(${CMAKE_CURRENT_LIST_DIR}/FxrCrossDebian.cmake)
