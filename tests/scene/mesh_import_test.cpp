@@ -305,5 +305,131 @@ TEST(MeshImportErrors, Budgets) {
   expect_import_error(path, "12 triangles exceed the triangle budget of 11", few_triangles);
 }
 
+// A PLY header, ASCII or binary little-endian, of `vertices` x y z floats and `faces` faces
+// of uchar-counted int indices.
+std::string ply_header(const char* format, uint64_t vertices, uint64_t faces,
+                       const char* count_type = "uchar") {
+  return std::string("ply\nformat ") + format + " 1.0\nelement vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+         std::to_string(faces) + "\nproperty list " + count_type +
+         " int vertex_indices\nend_header\n";
+}
+
+// The body of one triangle: 3 vertices (36 bytes) and the face 0 1 2, binary little-endian,
+// with a face count field of `count_bytes` bytes holding `count`.
+std::string binary_triangle_body(uint32_t count = 3, int count_bytes = 1) {
+  std::string s;
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  s.append(reinterpret_cast<const char*>(v), sizeof v);
+  s.append(reinterpret_cast<const char*>(&count), static_cast<size_t>(count_bytes));
+  for (int32_t i = 0; i < 3; ++i) {
+    s.append(reinterpret_cast<const char*>(&i), 4);
+  }
+  return s;
+}
+
+const char* const kAsciiTriangleBody = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+TEST(MeshImportPly, CountsTheBodyCannotHoldAreRefused) {
+  // assimp used to accept this one with a million copies of face 0 1 2 (and to reserve
+  // gigabytes for a claim of 999,999,999): every count is checked against the bytes.
+  const ScratchDir dir;
+  expect_import_error(
+      dir.write("lie.ply", ply_header("ascii", 3, 1000000) + kAsciiTriangleBody),
+      "face 1: the body ends before the values its header declares (at byte offset ");
+  expect_import_error(dir.write("lie_v.ply", ply_header("ascii", 1000000, 1) + kAsciiTriangleBody),
+                      "vertex 4: the body ends before the values its header declares");
+  expect_import_error(
+      dir.write("lie.ply", ply_header("binary_little_endian", 3, 1000000) + binary_triangle_body()),
+      "face 1: the body ends before the values its header declares");
+  expect_import_error(
+      dir.write("lie.ply",
+                ply_header("binary_little_endian", 999999999, 999999999) + binary_triangle_body()),
+      "vertex 4: the body ends before");
+  // The exact file is accepted; one byte more or less is not.
+  const std::string exact = ply_header("binary_little_endian", 3, 1) + binary_triangle_body();
+  MeshData m;
+  std::string error;
+  ASSERT_TRUE(import_mesh(dir.write("ok.ply", exact), ImportOptions{}, &m, &error)) << error;
+  EXPECT_EQ(m.triangle_count(), 1u);
+  ASSERT_TRUE(import_mesh(dir.write("ok.ply", ply_header("ascii", 3, 1) + kAsciiTriangleBody),
+                          ImportOptions{}, &m, &error))
+      << error;
+  EXPECT_EQ(m.triangle_count(), 1u);
+  expect_import_error(dir.write("long.ply", exact + "x"),
+                      "the body holds more than its header declares (byte offset " +
+                          std::to_string(exact.size()) + " is past the last element)");
+  expect_import_error(dir.write("long.ply", ply_header("ascii", 3, 1) + kAsciiTriangleBody + "7"),
+                      "the body holds more than its header declares");
+  expect_import_error(dir.write("short.ply", exact.substr(0, exact.size() - 1)),
+                      "face 0: a list of 3 values runs past the end of the file");
+}
+
+TEST(MeshImportPly, HugeListCountIsAClearError) {
+  // A face list count of 0xFFFFFFFF used to end in "std::bad_alloc".
+  const ScratchDir dir;
+  expect_import_error(dir.write("big.ply", ply_header("binary_little_endian", 3, 1, "uint") +
+                                               binary_triangle_body(0xFFFFFFFFu, 4)),
+                      "face 0: a list of 4294967295 values runs past the end of the file");
+  expect_import_error(dir.write("big.ply", ply_header("ascii", 3, 1, "uint") +
+                                               "0 0 0\n1 0 0\n0 1 0\n4294967295 0 1 2\n"),
+                      "face 0: a list of 4294967295 values: the body ends before");
+  expect_import_error(
+      dir.write("neg.ply", ply_header("ascii", 3, 1, "int") + "0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n"),
+      "the list count -3");
+}
+
+TEST(MeshImportPly, TriangleBudgetIsCheckedFromTheFaces) {
+  const ScratchDir dir;
+  ImportOptions one;
+  one.max_triangles = 1;
+  expect_import_error(
+      dir.write("quad.ply", ply_header("ascii", 4, 1) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"),
+      "2 triangles exceed the triangle budget of 1", one);
+}
+
+const char* const kStripHeader =
+    "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+    "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 2 0\n";
+
+TEST(MeshImportPly, TriangleStripsBecomeTriangles) {
+  // assimp alone keeps one triangle of a strip; the strip 0 1 2 3 4 is (0 1 2) (2 1 3) (2 3 4).
+  const ScratchDir dir;
+  ImportOptions flat;
+  flat.crease_angle_degrees = 0;
+  MeshData m;
+  std::string error;
+  ASSERT_TRUE(import_mesh(dir.write("strip.ply", std::string(kStripHeader) + "6 0 1 2 3 4 -1\n"),
+                          flat, &m, &error))
+      << error;
+  ASSERT_EQ(m.triangle_count(), 3u);
+  const Vec3d expected[3][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+                                {{0, 1, 0}, {1, 0, 0}, {1, 1, 0}},
+                                {{0, 1, 0}, {1, 1, 0}, {0, 2, 0}}};
+  for (size_t t = 0; t < 3; ++t) {
+    for (size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(m.positions[m.indices[3 * t + k]], expected[t][k]) << "triangle " << t;
+    }
+    EXPECT_NEAR(unit_face_normal(m, t)[2], 1, 1e-12) << "counter-clockwise, triangle " << t;
+  }
+  // -1 restarts: 0 1 2 | 2 1 3 is two triangles, (0 1 2) and (2 1 3).
+  ASSERT_TRUE(import_mesh(dir.write("strip.ply", std::string(kStripHeader) + "7 0 1 2 -1 2 1 3\n"),
+                          flat, &m, &error))
+      << error;
+  EXPECT_EQ(m.triangle_count(), 2u);
+  expect_import_error(dir.write("strip.ply", std::string(kStripHeader) + "3 0 1 9\n"),
+                      "vertex index 9 of a triangle strip is out of range (the mesh has 5 ");
+}
+
+TEST(MeshImportPly, MemoryImportChecksTheBodyToo) {
+  const std::string lie = ply_header("ascii", 3, 1000000) + kAsciiTriangleBody;
+  MeshData m;
+  std::string error;
+  EXPECT_FALSE(
+      import_mesh_from_memory(lie.data(), lie.size(), "ply", "mem", ImportOptions{}, &m, &error));
+  EXPECT_NE(error.find("mem: face 1: the body ends before"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace fxr::scene

@@ -15,6 +15,8 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "ply_scan.hpp"
+
 // Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), whose
 // handler calls abort(): a malformed file (e.g. a PLY face list that TriangulateProcess
 // miscounts) would kill the whole fxr process. libassimp calls this function through its
@@ -110,54 +112,60 @@ void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<Mesh
   }
 }
 
-constexpr size_t kMaxPlyHeaderBytes = 1u << 16;
-
-/// assimp 5.2's PLY reader can loop forever on a malformed header (e.g. one without
-/// "end_header"), so the header is checked here first, strictly: "ply", then only format,
-/// comment, obj_info, element NAME COUNT and property [list TYPE] TYPE NAME lines, then
-/// "end_header". Returns an empty string when it is well formed, else what is wrong.
-std::string ply_header_problem(const char* data, size_t size) {
-  static const std::set<std::string> kTypes = {
-      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
-      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
-  std::istringstream in(std::string(data, std::min<size_t>(size, kMaxPlyHeaderBytes)));
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') {
-      line.pop_back();
-    }
-    std::istringstream words(line);
-    std::vector<std::string> w;
-    for (std::string word; words >> word;) {
-      w.push_back(word);
-    }
-    const std::string where = "PLY header line " + std::to_string(n);
-    if (n == 1) {
-      if (line != "ply") {
-        return "not a PLY file (the first line must be \"ply\")";
-      }
-      continue;
-    }
-    if (w.empty()) {
-      return where + " is empty";
-    }
-    if (w[0] == "end_header" && w.size() == 1) {
-      return "";
-    }
-    const bool count_ok = w.size() == 3 && !w[2].empty() &&
-                          w[2].find_first_not_of("0123456789") == std::string::npos &&
-                          w[2].size() <= 9;
-    const bool ok = w[0] == "comment" || w[0] == "obj_info" ||
-                    (w[0] == "format" && w.size() == 3) || (w[0] == "element" && count_ok) ||
-                    (w[0] == "property" && w.size() == 3 && kTypes.count(w[1]) != 0) ||
-                    (w[0] == "property" && w.size() == 5 && w[1] == "list" &&
-                     kTypes.count(w[2]) != 0 && kTypes.count(w[3]) != 0);
-    if (!ok) {
-      return where + " is malformed: '" + line.substr(0, 60) + "'";
-    }
+/// A std::streambuf over bytes in memory (no copy), for scanning them as a stream.
+class MemoryBuffer : public std::streambuf {
+ public:
+  MemoryBuffer(const void* data, size_t size) {
+    char* begin = const_cast<char*>(static_cast<const char*>(data));
+    setg(begin, begin, begin + size);
   }
-  return "the PLY header has no end_header line in its first " +
-         std::to_string(kMaxPlyHeaderBytes) + " bytes";
+};
+
+/// What the file's own header says assimp must read (PLY only): checked on assimp's scene
+/// before post-processing, so a reader that repeats or drops elements is caught.
+struct ExpectedCounts {
+  bool known = false;
+  uint64_t vertices = 0;
+  uint64_t faces = 0;
+};
+
+/// A PLY scanned against its header (ply_scan.hpp). Returns an empty string, or the problem;
+/// with triangle strips *rewritten holds the same mesh as faces, for assimp to read instead.
+std::string check_ply(std::istream& in, const ImportOptions& options, ExpectedCounts* expected,
+                      std::string* rewritten) {
+  detail::PlyScan scan;
+  std::string problem = detail::scan_ply(in, options.max_triangles, &scan);
+  if (!problem.empty()) {
+    return problem;
+  }
+  expected->known = true;
+  if (scan.has_strips) {
+    *rewritten = detail::ply_from_strips(scan);
+    expected->vertices = scan.positions.size();
+    expected->faces = scan.strip_triangles.size();
+  } else {
+    expected->vertices = scan.vertices;
+    expected->faces = scan.faces;
+  }
+  return "";
+}
+
+std::string count_problem(const aiScene* scene, const ExpectedCounts& expected) {
+  if (scene == nullptr || !expected.known) {
+    return "";
+  }
+  uint64_t vertices = 0;
+  uint64_t faces = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    vertices += scene->mMeshes[i] != nullptr ? scene->mMeshes[i]->mNumVertices : 0;
+    faces += scene->mMeshes[i] != nullptr ? scene->mMeshes[i]->mNumFaces : 0;
+  }
+  if (vertices != expected.vertices || faces != expected.faces) {
+    return "read as " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces, but the header declares " + std::to_string(expected.vertices) + " and " +
+           std::to_string(expected.faces);
+  }
+  return "";
 }
 
 // Joining identical vertices is not among the read flags: assimp's join compares positions,
@@ -319,11 +327,11 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
     return fail("cannot be opened for reading");
   }
 
+  ExpectedCounts expected;
+  std::string rewritten;
   if (lower_extension(path) == ".ply") {
     std::ifstream in(path, std::ios::binary);
-    std::vector<char> head(kMaxPlyHeaderBytes);
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    const std::string problem = ply_header_problem(head.data(), static_cast<size_t>(in.gcount()));
+    const std::string problem = check_ply(in, options, &expected, &rewritten);
     if (!problem.empty()) {
       return fail(problem);
     }
@@ -332,7 +340,14 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
   configure_importer(&importer);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, kImportFlags);
+    scene = rewritten.empty()
+                ? importer.ReadFile(path, 0)
+                : importer.ReadFileFromMemory(rewritten.data(), rewritten.size(), 0, "ply");
+    const std::string problem = count_problem(scene, expected);
+    if (!problem.empty()) {
+      return fail(problem);
+    }
+    scene = scene == nullptr ? nullptr : importer.ApplyPostProcessing(kImportFlags);
   } catch (const std::exception& e) {
     return fail(std::string("cannot be read as a mesh: ") + e.what());
   }
@@ -352,8 +367,12 @@ bool import_mesh_from_memory(const void* data, size_t size, const std::string& f
   if (data == nullptr || size == 0) {
     return fail("empty mesh data");
   }
+  ExpectedCounts expected;
+  std::string rewritten;
   if (format == "ply") {
-    const std::string problem = ply_header_problem(static_cast<const char*>(data), size);
+    MemoryBuffer buffer(data, size);
+    std::istream in(&buffer);
+    const std::string problem = check_ply(in, options, &expected, &rewritten);
     if (!problem.empty()) {
       return fail(problem);
     }
@@ -362,7 +381,14 @@ bool import_mesh_from_memory(const void* data, size_t size, const std::string& f
   configure_importer(&importer);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFileFromMemory(data, size, kImportFlags, format.c_str());
+    scene = rewritten.empty()
+                ? importer.ReadFileFromMemory(data, size, 0, format.c_str())
+                : importer.ReadFileFromMemory(rewritten.data(), rewritten.size(), 0, "ply");
+    const std::string problem = count_problem(scene, expected);
+    if (!problem.empty()) {
+      return fail(problem);
+    }
+    scene = scene == nullptr ? nullptr : importer.ApplyPostProcessing(kImportFlags);
   } catch (const std::exception& e) {
     return fail(std::string("cannot be read as a mesh: ") + e.what());
   }

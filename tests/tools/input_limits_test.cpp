@@ -1,0 +1,127 @@
+// End to end: input files whose claims (a header's counts, a line's length, a file's size) or
+// kind (a FIFO, a folder, a device) would make fxr allocate without bound are refused with a
+// message, before the allocation. The binary runs under an address-space limit (setrlimit), so
+// a check that comes after the allocation shows up as a failed allocation, not as a machine
+// out of memory.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace fxr::test {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;  // the sanitizers reserve terabytes of address space
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || \
+    __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+/// The address space fxr gets: its libraries and a frame fit many times over; the inputs
+/// below made it allocate gigabytes.
+constexpr rlim_t kAddressSpaceLimit = rlim_t{1} << 30;
+
+struct LimitedRun {
+  int exit_code = -1;  ///< -1 when killed
+  std::string err;
+  double seconds = 0;
+};
+
+/// Run the fxr binary with `args` under kAddressSpaceLimit and a CPU limit of `cpu_seconds`.
+LimitedRun run_fxr_limited(const std::vector<std::string>& args, const TempDir& scratch,
+                           rlim_t cpu_seconds = 20) {
+  std::vector<std::string> command = {FXR_TOOL_PATH};
+  command.insert(command.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : command) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  const std::string err_path = scratch.file(".fxr-limited-stderr");
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const rlimit as{kAddressSpaceLimit, kAddressSpaceLimit};
+    const rlimit cpu{cpu_seconds, cpu_seconds};
+    const int out = open("/dev/null", O_WRONLY);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (setrlimit(RLIMIT_AS, &as) != 0 || setrlimit(RLIMIT_CPU, &cpu) != 0 || out < 0 || err < 0 ||
+        dup2(out, 1) < 0 || dup2(err, 2) < 0) {
+      _exit(127);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  LimitedRun result;
+  int status = 0;
+  while (pid > 0 && waitpid(pid, &status, 0) < 0) {
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.exit_code = pid > 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = read_text(err_path);
+  return result;
+}
+
+bool can_limit() {
+  return !kSanitized && std::string(FXR_TOOL_EMULATOR).empty();  // qemu-user maps its own
+}
+
+#define FXR_REQUIRE_LIMITS()                                                           \
+  if (!can_limit()) {                                                                  \
+    GTEST_SKIP() << "address-space limits do not apply under sanitizers or qemu-user"; \
+  }
+
+std::string ply_header(const char* format, uint64_t vertices, uint64_t faces) {
+  return std::string("ply\nformat ") + format + " 1.0\nelement vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+void expect_refused(const LimitedRun& r, const std::string& message) {
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
+}
+
+TEST(InputLimits, PlyCountsBeyondTheBody) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  // 198 bytes claiming 999,999,999 vertices and faces: assimp reserved 11.7 GB for them.
+  write_text(dir.file("lie.ply"),
+             ply_header("ascii", 999999999, 999999999) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  LimitedRun r =
+      run_fxr_limited({"convert", dir.file("lie.ply"), "--header", dir.file("x.hpp")}, dir);
+  expect_refused(
+      r, dir.file("lie.ply") + ": vertex 4: the body ends before the values its header declares");
+  std::string body;
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  body.append(reinterpret_cast<const char*>(v), sizeof v);
+  body += '\3';
+  body.append(12, '\0');
+  write_text(dir.file("lieb.ply"), ply_header("binary_little_endian", 999999999, 999999999) + body);
+  r = run_fxr_limited({"convert", dir.file("lieb.ply"), "--header", dir.file("x.hpp")}, dir);
+  expect_refused(r, dir.file("lieb.ply") + ": vertex 4: the body ends before");
+  EXPECT_FALSE(file_exists(dir.file("x.hpp")));
+}
+
+}  // namespace
+}  // namespace fxr::test
