@@ -305,6 +305,59 @@ TEST(MeshImportErrors, Budgets) {
   expect_import_error(path, "12 triangles exceed the triangle budget of 11", few_triangles);
 }
 
+TEST(MeshImportErrors, ContentFxrCannotReadIsRefusedNotDropped) {
+  // assimp drops all of these without a word (not even a log warning).
+  const ScratchDir dir;
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  expect_import_error(dir.write("curve.obj", tri + "cstype bspline\ndeg 3\ncurv 0 1 1 2 3\n"),
+                      "line 5: 'cstype' (free-form geometry) is not supported: only polygons, "
+                      "lines and points");
+  expect_import_error(dir.write("surf.obj", tri + "surf 0 1 0 1 1 2 3\n"),
+                      "line 5: 'surf' (free-form geometry) is not supported");
+  expect_import_error(dir.write("unknown.obj", tri + "  frob 1 2\n"),
+                      "line 5: unknown OBJ statement 'frob'");
+  const std::string ply3 =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n";
+  expect_import_error(
+      dir.write("edge.ply", ply3 + "property float z\nelement face 1\nproperty list uchar int "
+                                   "vertex_indices\nelement edge 1\nproperty int vertex1\nproperty "
+                                   "int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"),
+      "element 'edge' is not supported (fxr reads vertex, face and tristrips)");
+  expect_import_error(dir.write("flat.ply", ply3 + "element face 1\nproperty list uchar int "
+                                                   "vertex_indices\nend_header\n0 0\n1 0\n0 1\n3 0 "
+                                                   "1 2\n"),
+                      "the vertex element has no z property");
+  expect_import_error(
+      dir.write("noindex.ply", ply3 + "property float z\nelement face 1\nproperty "
+                                      "list uchar int corners\nend_header\n0 0 0\n1 "
+                                      "0 0\n0 1 0\n3 0 1 2\n"),
+      "the face element has no vertex_indices list");
+  // What fxr reads, and materials and groups it ignores, still import.
+  MeshData m;
+  std::string error;
+  ASSERT_TRUE(import_mesh(dir.write("ok.obj", "# c\nmtllib none.mtl\no a\ng b\ns 1\nusemtl x\n" +
+                                                  tri + "vt 0 0\nvn 0 0 1\nl 1 2\np 1\n"),
+                          ImportOptions{}, &m, &error))
+      << error;
+  EXPECT_EQ(m.triangle_count(), 1u);
+}
+
+TEST(MeshImportErrors, TriangleBudgetIsCheckedBeforeReading) {
+  const ScratchDir dir;
+  ImportOptions three;
+  three.max_triangles = 3;
+  // f with 6 indices: 4 triangles.
+  expect_import_error(dir.write("hex.obj",
+                                "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 2 0\n"
+                                "v -1 1 0\nf 1 2 3 4 5 6\n"),
+                      "4 triangles exceed the triangle budget of 3", three);
+  expect_import_error(dir.write("many.stl", test::binary_stl(std::vector<std::array<Vec3d, 3>>(
+                                                4, tetra_triangles()[0]))),
+                      "4 triangles exceed the triangle budget of 3", three);
+  expect_import_error(dir.write("many.stl", tetra_stl_ascii()),
+                      "4 triangles exceed the triangle budget of 3", three);
+}
+
 // A PLY header, ASCII or binary little-endian, of `vertices` x y z floats and `faces` faces
 // of uchar-counted int indices.
 std::string ply_header(const char* format, uint64_t vertices, uint64_t faces,

@@ -123,5 +123,31 @@ TEST(InputLimits, PlyCountsBeyondTheBody) {
   EXPECT_FALSE(file_exists(dir.file("x.hpp")));
 }
 
+TEST(InputLimits, ObjTriangleBudgetBeforeReading) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  // 4,000,000 faces (32 MB): assimp took 1.2 GB (10M faces: 2.96 GB) before the budget's
+  // check; the faces are now counted first.
+  {
+    std::ofstream out(dir.file("big.obj"), std::ios::binary);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const std::string faces = [] {
+      std::string f;
+      for (int i = 0; i < 1000; ++i) {
+        f += "f 1 2 3\n";
+      }
+      return f;
+    }();
+    for (int i = 0; i < 4000; ++i) {
+      out << faces;
+    }
+  }
+  const LimitedRun r =
+      run_fxr_limited({"convert", dir.file("big.obj"), "--header", dir.file("x.hpp")}, dir);
+  expect_refused(r,
+                 dir.file("big.obj") + ": 4000000 triangles exceed the triangle budget of 1000000");
+  EXPECT_LT(r.seconds, 10) << "counting 32 MB of faces";
+}
+
 }  // namespace
 }  // namespace fxr::test

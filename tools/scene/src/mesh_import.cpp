@@ -129,23 +129,42 @@ struct ExpectedCounts {
   uint64_t faces = 0;
 };
 
-/// A PLY scanned against its header (ply_scan.hpp). Returns an empty string, or the problem;
-/// with triangle strips *rewritten holds the same mesh as faces, for assimp to read instead.
-std::string check_ply(std::istream& in, const ImportOptions& options, ExpectedCounts* expected,
-                      std::string* rewritten) {
-  detail::PlyScan scan;
-  std::string problem = detail::scan_ply(in, options.max_triangles, &scan);
-  if (!problem.empty()) {
-    return problem;
+/// The checks before assimp reads a file (ply_scan.hpp), streaming in constant memory: the
+/// statements or elements must be ones fxr reads, a PLY body must match its header, and the
+/// triangles the faces make must fit the budget. Returns an empty string, or the problem; for
+/// a PLY with triangle strips *rewritten holds the same mesh as faces, for assimp to read.
+std::string check_before_reading(std::istream& in, const std::string& format,
+                                 const ImportOptions& options, ExpectedCounts* expected,
+                                 std::string* rewritten) {
+  uint64_t triangles = 0;
+  if (format == "ply") {
+    detail::PlyScan scan;
+    std::string problem = detail::scan_ply(in, options.max_triangles, &scan);
+    if (!problem.empty()) {
+      return problem;
+    }
+    expected->known = true;
+    if (scan.has_strips) {
+      *rewritten = detail::ply_from_strips(scan);
+      expected->vertices = scan.positions.size();
+      expected->faces = scan.strip_triangles.size();
+    } else {
+      expected->vertices = scan.vertices;
+      expected->faces = scan.faces;
+    }
+    return "";
   }
-  expected->known = true;
-  if (scan.has_strips) {
-    *rewritten = detail::ply_from_strips(scan);
-    expected->vertices = scan.positions.size();
-    expected->faces = scan.strip_triangles.size();
-  } else {
-    expected->vertices = scan.vertices;
-    expected->faces = scan.faces;
+  if (format == "obj") {
+    std::string problem = detail::scan_obj(in, &triangles);
+    if (!problem.empty()) {
+      return problem;
+    }
+  } else if (!detail::count_stl_triangles(in, &triangles)) {
+    return "";  // not a well-formed STL: assimp says why
+  }
+  if (triangles > options.max_triangles) {
+    return std::to_string(triangles) + " triangles exceed the triangle budget of " +
+           std::to_string(options.max_triangles);
   }
   return "";
 }
@@ -329,9 +348,10 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
 
   ExpectedCounts expected;
   std::string rewritten;
-  if (lower_extension(path) == ".ply") {
+  {
     std::ifstream in(path, std::ios::binary);
-    const std::string problem = check_ply(in, options, &expected, &rewritten);
+    const std::string problem =
+        check_before_reading(in, lower_extension(path).substr(1), options, &expected, &rewritten);
     if (!problem.empty()) {
       return fail(problem);
     }
@@ -369,10 +389,10 @@ bool import_mesh_from_memory(const void* data, size_t size, const std::string& f
   }
   ExpectedCounts expected;
   std::string rewritten;
-  if (format == "ply") {
+  {
     MemoryBuffer buffer(data, size);
     std::istream in(&buffer);
-    const std::string problem = check_ply(in, options, &expected, &rewritten);
+    const std::string problem = check_before_reading(in, format, options, &expected, &rewritten);
     if (!problem.empty()) {
       return fail(problem);
     }

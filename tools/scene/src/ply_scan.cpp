@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace fxr::scene::detail {
@@ -300,6 +301,30 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
   if (has_faces && scan->has_strips) {
     return "a PLY file with both faces and triangle strips is not supported";
   }
+  // What assimp would drop without a word is refused: other elements, a vertex without a
+  // coordinate, faces or strips without their index lists.
+  for (const Element& e : header.elements) {
+    if (e.name != "vertex" && e.name != "face" && e.name != "tristrips") {
+      return "element '" + e.name.substr(0, 40) +
+             "' is not supported (fxr reads vertex, face and tristrips)";
+    }
+    for (const char* needed : {"x", "y", "z"}) {
+      bool found = false;
+      for (const Property& p : e.properties) {
+        found = found || (p.name == needed && !p.list);
+      }
+      if (e.name == "vertex" && !found) {
+        return std::string("the vertex element has no ") + needed + " property";
+      }
+    }
+    bool indices = false;
+    for (const Property& p : e.properties) {
+      indices = indices || (p.list && (p.name == "vertex_indices" || p.name == "vertex_index"));
+    }
+    if (e.name != "vertex" && !indices) {
+      return "the " + e.name + " element has no vertex_indices list";
+    }
+  }
   ValueReader values(&in, header.format);
   uint64_t strip_triangles = 0;
   for (const Element& e : header.elements) {
@@ -321,9 +346,6 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
           axis_of[axis] = static_cast<int>(p);
         }
       }
-    }
-    if (keep_positions && (axis_of[0] < 0 || axis_of[1] < 0 || axis_of[2] < 0)) {
-      return "the vertex element has no x, y and z properties";
     }
     for (uint64_t i = 0; i < e.count; ++i) {
       std::array<double, 3> position{};
@@ -441,6 +463,127 @@ std::string ply_from_strips(const PlyScan& scan) {
     out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   }
   return out.str();
+}
+
+namespace {
+
+bool is_blank(int c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/// The first word of each line and the count of words on it, without storing the line.
+class LineWords {
+ public:
+  explicit LineWords(Cursor* in) : in_(in) {}
+
+  /// Reads one line; false at the end of the stream. *first holds at most 32 characters.
+  bool next(std::string* first, uint64_t* words) {
+    first->clear();
+    *words = 0;
+    int c = in_->get();
+    if (c < 0) {
+      return false;
+    }
+    bool in_word = false;
+    for (; c >= 0 && c != '\n'; c = in_->get()) {
+      if (is_blank(c)) {
+        in_word = false;
+        continue;
+      }
+      if (!in_word) {
+        ++*words;
+        in_word = true;
+      }
+      if (*words == 1 && first->size() < 32) {
+        first->push_back(static_cast<char>(c));
+      }
+    }
+    return true;
+  }
+  uint64_t offset() const { return in_->offset(); }
+
+ private:
+  Cursor* in_;
+};
+
+}  // namespace
+
+std::string scan_obj(std::istream& stream, uint64_t* triangles) {
+  static const std::set<std::string> kRead = {"v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s"};
+  static const std::set<std::string> kIgnored = {
+      "mtllib",   "usemtl",   "usemap", "maplib", "mg",         "lod",      "bevel",
+      "c_interp", "d_interp", "ctech",  "stech",  "shadow_obj", "trace_obj"};
+  static const std::set<std::string> kFreeForm = {"cstype", "deg",  "bmat", "step", "curv", "curv2",
+                                                  "surf",   "parm", "trim", "hole", "scrv", "sp",
+                                                  "end",    "con",  "call", "csh",  "fo"};
+  Cursor in(stream);
+  LineWords lines(&in);
+  std::string first;
+  uint64_t words = 0;
+  *triangles = 0;
+  for (uint64_t n = 1; lines.next(&first, &words); ++n) {
+    if (words == 0 || first[0] == '#') {
+      continue;
+    }
+    if (first == "f" && words >= 4) {
+      *triangles += words - 3;  // n - 2 triangles for the n indices after "f"
+    }
+    if (kRead.count(first) != 0 || kIgnored.count(first) != 0) {
+      continue;
+    }
+    std::string shown;
+    for (char c : first) {
+      shown.push_back(c >= 0x20 && c < 0x7f ? c : '?');
+    }
+    if (kFreeForm.count(first) != 0) {
+      return "line " + std::to_string(n) + ": '" + shown +
+             "' (free-form geometry) is not supported: only polygons, lines and points";
+    }
+    return "line " + std::to_string(n) + ": unknown OBJ statement '" + shown + "'";
+  }
+  return "";
+}
+
+bool count_stl_triangles(std::istream& stream, uint64_t* triangles) {
+  Cursor in(stream);
+  unsigned char head[84] = {};
+  size_t got = 0;
+  for (int c = 0; got < sizeof head && (c = in.get()) >= 0;) {
+    head[got++] = static_cast<unsigned char>(c);
+  }
+  const uint64_t count = uint64_t{head[80]} | uint64_t{head[81]} << 8 | uint64_t{head[82]} << 16 |
+                         uint64_t{head[83]} << 24;
+  // The ASCII facets, counted while the size is measured.
+  uint64_t facets = 0;
+  const bool ascii = got >= 5 && std::memcmp(head, "solid", 5) == 0;
+  std::string word;
+  bool line_start = true;
+  auto take = [&](int c) {
+    if (c == '\n') {
+      line_start = true;
+      word.clear();
+    } else if (is_blank(c)) {
+      if (!word.empty()) {
+        facets += word == "facet" ? 1 : 0;
+        line_start = false;
+        word.clear();
+      }
+    } else if (line_start && word.size() < 8) {
+      word.push_back(static_cast<char>(c));
+    }
+  };
+  for (size_t k = 0; ascii && k < got; ++k) {
+    take(head[k]);
+  }
+  for (int c = in.get(); c >= 0; c = in.get()) {
+    if (ascii) {
+      take(c);
+    }
+  }
+  if (got == sizeof head && in.offset() == 84 + 50 * count) {
+    *triangles = count;
+    return true;
+  }
+  *triangles = facets;
+  return ascii;
 }
 
 }  // namespace fxr::scene::detail
