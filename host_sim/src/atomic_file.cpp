@@ -4,8 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 
 namespace fxr::host_sim {
 namespace {
@@ -106,7 +108,7 @@ Result write_file_atomic(const std::string& path, const uint8_t* data, std::size
   return Result();
 }
 
-Result read_file(const std::string& path, std::vector<uint8_t>* out) {
+Result open_regular_file(const std::string& path, int* fd_out) {
   // O_NONBLOCK: opening a FIFO must not hang; it is rejected below as not a regular file.
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) {
@@ -122,8 +124,22 @@ Result read_file(const std::string& path, std::vector<uint8_t>* out) {
     static_cast<void>(close(fd));
     return Result::error(path + ": not a regular file");
   }
+  *fd_out = fd;
+  return Result();
+}
+
+Result read_file(const std::string& path, std::vector<uint8_t>* out, std::size_t max_bytes,
+                 const char* what) {
+  int fd = -1;
+  Result s = open_regular_file(path, &fd);
+  if (!s.ok()) {
+    return s;
+  }
+  struct stat st {};
+  const bool sized = fstat(fd, &st) == 0 && st.st_size >= 0;
   out->clear();
-  out->reserve(static_cast<std::size_t>(st.st_size));
+  // The size is only a hint (the file can change): never reserve past the limit.
+  out->reserve(sized ? std::min<std::size_t>(static_cast<std::size_t>(st.st_size), max_bytes) : 0);
   uint8_t buffer[65536];
   for (;;) {
     const ssize_t n = read(fd, buffer, sizeof buffer);
@@ -138,10 +154,20 @@ Result read_file(const std::string& path, std::vector<uint8_t>* out) {
     if (n == 0) {
       break;
     }
+    if (static_cast<std::size_t>(n) > max_bytes - out->size()) {
+      static_cast<void>(close(fd));
+      out->clear();
+      return Result::error(path + ": more than " + std::to_string(max_bytes) +
+                           " bytes, the limit of " + what);
+    }
     out->insert(out->end(), buffer, buffer + n);
   }
   static_cast<void>(close(fd));
   return Result();
+}
+
+Result read_file(const std::string& path, std::vector<uint8_t>* out) {
+  return read_file(path, out, SIZE_MAX, "a file");
 }
 
 }  // namespace fxr::host_sim

@@ -149,5 +149,27 @@ TEST(InputLimits, ObjTriangleBudgetBeforeReading) {
   EXPECT_LT(r.seconds, 10) << "counting 32 MB of faces";
 }
 
+TEST(InputLimits, TriangleListLineIsBounded) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  // One line of 16 MB: it was copied three times and split into tokens before the check of
+  // its count (a 64 MB line took 729 MB and 27 s, 1 GB ended in std::bad_alloc).
+  {
+    std::ofstream out(dir.file("long.tris"), std::ios::binary);
+    out << "0 0 0.5 255 0 0  4 0 0.5 0 255 0  0 4 0.5 0 0 255\n";
+    const std::string chunk(1 << 20, '7');
+    for (int i = 0; i < 16; ++i) {
+      out << chunk << ' ';
+    }
+  }
+  const LimitedRun r = run_fxr_limited(
+      {"raster", dir.file("long.tris"), "--size", "8x8", "-o", dir.file("o.png")}, dir);
+  expect_refused(r, dir.file("long.tris") +
+                        ":2: the line is longer than 4096 bytes, the limit of a triangle list "
+                        "line");
+  EXPECT_LT(r.seconds, 2) << "the error comes at the line's first 4 KiB";
+  EXPECT_FALSE(file_exists(dir.file("o.png")));
+}
+
 }  // namespace
 }  // namespace fxr::test

@@ -171,5 +171,46 @@ TEST(TriangleList, RejectsBadSubpixelBits) {
   EXPECT_FALSE(parse(kValidLine, 9).status.ok());
 }
 
+TEST(TriangleList, LinesAreBoundedAndNamed) {
+  // A valid line padded with blanks to exactly the limit is read; one byte more is an error
+  // naming the line, found without reading the rest of it.
+  std::string line = kValidLine;
+  line.pop_back();
+  line.append(kMaxTriangleListLineBytes - line.size(), ' ');
+  Parsed p = parse("# first\n" + line + "\n");
+  ASSERT_TRUE(p.status.ok()) << p.status.message();
+  EXPECT_EQ(p.vertices.size(), 3u);
+  p = parse("# first\n" + line + " \n" + kValidLine);
+  EXPECT_FALSE(p.status.ok());
+  EXPECT_EQ(p.status.message(),
+            "scene.tris:2: the line is longer than 4096 bytes, the limit of a "
+            "triangle list line");
+  EXPECT_TRUE(p.vertices.empty());
+  // A comment counts too: the limit is on the bytes of a line.
+  p = parse(kValidLine + std::string("#") + std::string(5000, 'x'));
+  EXPECT_EQ(p.status.message(),
+            "scene.tris:2: the line is longer than 4096 bytes, the limit of a "
+            "triangle list line");
+}
+
+TEST(TriangleList, LoadStreamsTheFile) {
+  test::TempDir dir;
+  std::string text;
+  for (int i = 0; i < 1000; ++i) {
+    text += kValidLine;
+  }
+  test::write_text(dir.file("a.tris"), text + std::string(1 << 20, 'x'));
+  std::vector<RasterVertex> v;
+  Result s = load_triangle_list(dir.file("a.tris"), 8, &v);
+  EXPECT_EQ(s.message(), dir.file("a.tris") +
+                             ":1001: the line is longer than 4096 bytes, the limit of a triangle "
+                             "list line");
+  EXPECT_TRUE(v.empty());
+  test::write_text(dir.file("a.tris"), text);
+  s = load_triangle_list(dir.file("a.tris"), 8, &v);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(v.size(), 3000u);
+}
+
 }  // namespace
 }  // namespace fxr::tools

@@ -1,7 +1,9 @@
 #include "render/triangle_list.hpp"
 
+#include <unistd.h>
+
 #include <array>
-#include <sstream>
+#include <cerrno>
 #include <string_view>
 
 #include "fxr/host_sim/atomic_file.hpp"
@@ -146,7 +148,29 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
   const LineParser parser(subpixel_bits);
   std::vector<RasterVertex> vertices;
   std::string line;
-  for (long line_number = 1; std::getline(in, line); ++line_number) {
+  line.reserve(kMaxTriangleListLineBytes + 1);
+  std::streambuf* bytes = in.rdbuf();
+  bool at_end = bytes == nullptr;
+  for (long line_number = 1; !at_end; ++line_number) {
+    // One line at a time, straight from the stream, never more than the limit.
+    line.clear();
+    for (;;) {
+      const int c = bytes->sbumpc();
+      if (c == std::char_traits<char>::eof()) {
+        at_end = true;
+        break;
+      }
+      if (c == '\n') {
+        break;
+      }
+      if (line.size() == kMaxTriangleListLineBytes) {
+        return Result::error(name + ":" + std::to_string(line_number) +
+                             ": the line is longer than " +
+                             std::to_string(kMaxTriangleListLineBytes) +
+                             " bytes, the limit of a triangle list line");
+      }
+      line.push_back(static_cast<char>(c));
+    }
     const std::vector<std::string_view> tokens = tokenize(line);
     if (tokens.empty()) {
       continue;  // blank or comment
@@ -158,23 +182,60 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
     }
     vertices.insert(vertices.end(), triangle.begin(), triangle.end());
   }
-  if (in.bad()) {
-    return Result::error(name + ": read error");
-  }
   *out = std::move(vertices);
   return Result();
 }
 
+namespace {
+
+/// A read-only stream buffer over a file descriptor, so a list is parsed as it is read.
+class FdBuffer : public std::streambuf {
+ public:
+  explicit FdBuffer(int fd) : fd_(fd) {}
+  int error() const { return errno_; }
+
+ protected:
+  int_type underflow() override {
+    for (;;) {
+      const ssize_t n = read(fd_, buffer_, sizeof buffer_);
+      if (n < 0 && errno == EINTR) {
+        continue;
+      }
+      if (n <= 0) {
+        errno_ = n < 0 ? errno : 0;
+        return traits_type::eof();
+      }
+      setg(buffer_, buffer_, buffer_ + n);
+      return traits_type::to_int_type(buffer_[0]);
+    }
+  }
+
+ private:
+  int fd_;
+  int errno_ = 0;
+  char buffer_[65536];
+};
+
+}  // namespace
+
 Result load_triangle_list(const std::string& path, int subpixel_bits,
                           std::vector<RasterVertex>* out) {
   out->clear();
-  std::vector<uint8_t> bytes;
-  Result s = host_sim::read_file(path, &bytes);  // rejects directories and FIFOs, keeps errno
+  int fd = -1;
+  Result s = host_sim::open_regular_file(path, &fd);  // rejects directories and FIFOs
   if (!s.ok()) {
     return s;
   }
-  std::istringstream in(std::string(bytes.begin(), bytes.end()));
-  return parse_triangle_list(in, path, subpixel_bits, out);
+  FdBuffer buffer(fd);
+  std::istream in(&buffer);
+  s = parse_triangle_list(in, path, subpixel_bits, out);
+  const int errnum = buffer.error();
+  static_cast<void>(close(fd));
+  if (s.ok() && errnum != 0) {
+    out->clear();
+    return host_sim::os_error(path, "cannot read", errnum);
+  }
+  return s;
 }
 
 }  // namespace fxr::tools

@@ -7,10 +7,13 @@
 //
 // Conversion is exact (see exact_decimal.hpp): x, y snap to S subpixel bits and z to Q1.30,
 // r, g, b to Q8.8, all rounding half to even of the decimal value. x and y must snap into
-// the guard band [-2048, 2048) px, the range the core rasterizes exactly.
+// the guard band [-2048, 2048) px, the range the core rasterizes exactly. A line holds at
+// most kMaxTriangleListLineBytes bytes (18 numbers need far fewer): the list is read line by
+// line as it streams in, and a longer line is an error naming it before more is read.
 #ifndef FXR_TOOLS_TRIANGLE_LIST_HPP
 #define FXR_TOOLS_TRIANGLE_LIST_HPP
 
+#include <cstddef>
 #include <istream>
 #include <string>
 #include <vector>
@@ -21,6 +24,9 @@
 namespace fxr::tools {
 
 using host_sim::Result;
+
+/// The longest line of a triangle list, in bytes (without the newline).
+constexpr std::size_t kMaxTriangleListLineBytes = 4096;
 
 /// Parse a whole list. `name` is the file name used in errors, which read
 /// "<name>:<line>: <what was wrong>". On error `out` is left empty.

@@ -24,6 +24,16 @@ inline Result write_file_atomic(const std::string& path, const std::vector<uint8
 /// Read the whole of `path` into `out` (regular files only).
 Result read_file(const std::string& path, std::vector<uint8_t>* out);
 
+/// The same, refusing a file of more than `max_bytes` without reading past max_bytes + 64 KiB
+/// ("<path>: more than N bytes, the limit of <what>"): a FIFO, a folder or a device is refused
+/// after open (fstat), and a file that grows or lies about its size ends at the limit.
+Result read_file(const std::string& path, std::vector<uint8_t>* out, std::size_t max_bytes,
+                 const char* what);
+
+/// Open `path` for reading if it is a regular file (checked with fstat on the open file, so
+/// a FIFO is refused without blocking). On success *fd is the descriptor; close it.
+Result open_regular_file(const std::string& path, int* fd);
+
 }  // namespace fxr::host_sim
 
 #endif  // FXR_HOST_SIM_ATOMIC_FILE_HPP
