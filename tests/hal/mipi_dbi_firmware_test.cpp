@@ -3,6 +3,7 @@
 // from a file shows the frame on the emulator exactly as with its built-in sequence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -173,6 +174,43 @@ TEST(MipiDbiFirmware, LoadFileNamesFileAndOffset) {
   EXPECT_NE(s.message().find("version"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("15"), std::string::npos) << s.message();
   std::remove(path.c_str());
+}
+
+TEST(MipiDbiFirmware, LoadFileIsARegularFileOfAtMost64KiB) {
+  // A valid file of exactly the limit loads; one record more is refused before it is read
+  // whole (the loader had no cap: a device or a huge file grew without bound).
+  std::vector<uint8_t> file(hal::kMipiDbiMagic, hal::kMipiDbiMagic + sizeof hal::kMipiDbiMagic);
+  file.push_back(hal::kMipiDbiVersion);
+  while (file.size() + 2 <= host_sim::kMaxMipiDbiFileBytes) {
+    const size_t n = std::min<size_t>(255, host_sim::kMaxMipiDbiFileBytes - file.size() - 2);
+    file.push_back(0x2c);
+    file.push_back(static_cast<uint8_t>(n));
+    file.insert(file.end(), n, 0);
+  }
+  ASSERT_EQ(file.size(), host_sim::kMaxMipiDbiFileBytes);
+  const std::string path = "hal-test-big-firmware.bin";
+  auto write = [&] {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(file.data()),
+              static_cast<std::streamsize>(file.size()));
+  };
+  write();
+  std::vector<uint8_t> bytes;
+  host_sim::Result s = host_sim::load_mipi_dbi_file(path, &bytes);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(bytes.size(), 65536u);
+  file.push_back(0x29);
+  file.push_back(0);
+  write();
+  s = host_sim::load_mipi_dbi_file(path, &bytes);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(),
+            path + ": more than 65536 bytes, the limit of a panel-mipi-dbi firmware file");
+  std::remove(path.c_str());
+  s = host_sim::load_mipi_dbi_file("/dev/zero", &bytes);
+  EXPECT_EQ(s.message(), "/dev/zero: not a regular file");
+  s = host_sim::load_mipi_dbi_file(".", &bytes);
+  EXPECT_EQ(s.message(), ".: not a regular file");
 }
 
 // A user's kernel file for a 240x240 ST7789 module, set up for 90 degrees: the driver adopts

@@ -98,7 +98,9 @@ TEST(RunConfig, MissingFileIsAnError) {
   DisplaySettings s;
   std::string error;
   EXPECT_FALSE(load_display_settings("/nonexistent/fxr.conf", &s, &error));
-  EXPECT_NE(error.find("/nonexistent/fxr.conf: cannot read"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/fxr.conf: cannot open: No such file or directory"),
+            std::string::npos)
+      << error;
 }
 
 TEST(RunConfig, UsbSelectors) {

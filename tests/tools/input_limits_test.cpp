@@ -11,9 +11,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -64,6 +66,7 @@ LimitedRun run_fxr_limited(const std::vector<std::string>& args, const TempDir& 
     const rlimit cpu{cpu_seconds, cpu_seconds};
     const int out = open("/dev/null", O_WRONLY);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    alarm(30);  // a blocked open uses no CPU time: SIGALRM ends a hang
     if (setrlimit(RLIMIT_AS, &as) != 0 || setrlimit(RLIMIT_CPU, &cpu) != 0 || out < 0 || err < 0 ||
         dup2(out, 1) < 0 || dup2(err, 2) < 0) {
       _exit(127);
@@ -169,6 +172,39 @@ TEST(InputLimits, TriangleListLineIsBounded) {
                         "line");
   EXPECT_LT(r.seconds, 2) << "the error comes at the line's first 4 KiB";
   EXPECT_FALSE(file_exists(dir.file("o.png")));
+}
+
+TEST(InputLimits, ConfigIsARegularFileOfAtMostOneMiB) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  const std::string fifo = dir.file("fifo.conf");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  std::filesystem::create_directory(dir.file("folder.conf"));
+  const std::string sparse = dir.file("sparse.conf");
+  {
+    const int fd = open(sparse.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(ftruncate(fd, off_t{4} << 30), 0) << std::strerror(errno);  // 4 GiB of holes
+    close(fd);
+  }
+  // Before: the FIFO hung, the folder ran as an empty config (exit 0), /dev/zero grew to
+  // 4.2 GB and the 4 GiB file reached 8.4 GB before its own 1 MiB refusal.
+  const struct {
+    std::string path;
+    std::string message;
+  } cases[] = {
+      {fifo, fifo + ": not a regular file"},
+      {dir.file("folder.conf"), dir.file("folder.conf") + ": not a regular file"},
+      {"/dev/zero", "/dev/zero: not a regular file"},
+      {sparse, sparse + ": more than 1048576 bytes, the limit of a config file"},
+  };
+  for (const auto& c : cases) {
+    const LimitedRun r = run_fxr_limited(
+        {"run", "--config", c.path, "--display", "file", "--frames", "1", "--out", dir.file("out")},
+        dir);
+    expect_refused(r, c.message);
+    EXPECT_LT(r.seconds, 5) << c.path;
+  }
 }
 
 }  // namespace

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
+
+#include "fxr/host_sim/atomic_file.hpp"
 
 namespace fxr::host_sim {
 
@@ -111,13 +111,11 @@ std::string format_mipi_dbi_text(const hal::MipiDbiFirmware& firmware) {
 }
 
 Result load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return os_error(path, "cannot open the panel-mipi-dbi firmware file", errno);
-  }
-  std::vector<uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    return os_error(path, "cannot read the panel-mipi-dbi firmware file", errno);
+  std::vector<uint8_t> data;
+  const Result read =
+      read_file(path, &data, kMaxMipiDbiFileBytes, "a panel-mipi-dbi firmware file");
+  if (!read.ok()) {
+    return read;
   }
   hal::MipiDbiFirmware fw;
   const hal::Status s = hal::MipiDbiFirmware::parse(data.data(), data.size(), &fw);

@@ -2,8 +2,10 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+#include <vector>
+
+#include "fxr/host_sim/atomic_file.hpp"
 
 namespace fxr::tools {
 namespace {
@@ -196,18 +198,16 @@ bool parse_display_settings(std::string_view text, const std::string& source,
 }
 
 bool load_display_settings(const std::string& path, DisplaySettings* settings, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot read the config file";
+  // A regular file only (a FIFO would block, a folder read as empty, /dev/zero never end),
+  // read up to the limit and no further.
+  std::vector<uint8_t> bytes;
+  const host_sim::Result s =
+      host_sim::read_file(path, &bytes, kMaxConfigFileBytes, "a config file");
+  if (!s.ok()) {
+    *error = s.message();
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > (1u << 20)) {
-    *error = path + ": a config file of more than 1 MiB is not a config file";
-    return false;
-  }
-  return parse_display_settings(text.str(), path, settings, error);
+  return parse_display_settings(std::string(bytes.begin(), bytes.end()), path, settings, error);
 }
 
 void overlay(const DisplaySettings& top, DisplaySettings* base) {

@@ -9,6 +9,7 @@
 #ifndef FXR_TOOLS_RUN_CONFIG_HPP
 #define FXR_TOOLS_RUN_CONFIG_HPP
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -50,7 +51,11 @@ bool set_display_setting(const std::string& key, const std::string& value,
 bool parse_display_settings(std::string_view text, const std::string& source,
                             DisplaySettings* settings, std::string* error);
 
-/// Read and parse a config file.
+/// The largest config file (a real one is a few hundred bytes).
+constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+
+/// Read and parse a config file: a regular file of at most kMaxConfigFileBytes (a FIFO, a
+/// folder, a device or a larger file is an error naming the file).
 bool load_display_settings(const std::string& path, DisplaySettings* settings, std::string* error);
 
 /// Copy every setting `top` has into `base` (top wins).

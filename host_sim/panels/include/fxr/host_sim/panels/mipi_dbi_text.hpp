@@ -4,6 +4,7 @@
 #ifndef FXR_HOST_SIM_PANELS_MIPI_DBI_TEXT_HPP
 #define FXR_HOST_SIM_PANELS_MIPI_DBI_TEXT_HPP
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,7 +21,12 @@ Result parse_mipi_dbi_text(const std::string& text, const std::string& source,
 /// A validated firmware file back to text (delays as "delay N", the rest as commands).
 std::string format_mipi_dbi_text(const hal::MipiDbiFirmware& firmware);
 
-/// Read and validate a .bin file; the error names the file and the byte offset.
+/// The largest .bin file read: a real init sequence is a few hundred bytes (a record is at
+/// most 257), 64 KiB holds over 250 of the longest records.
+constexpr std::size_t kMaxMipiDbiFileBytes = std::size_t{1} << 16;
+
+/// Read and validate a .bin file (a regular file of at most kMaxMipiDbiFileBytes); the error
+/// names the file and the byte offset.
 Result load_mipi_dbi_file(const std::string& path, std::vector<uint8_t>* bytes);
 
 }  // namespace fxr::host_sim
