@@ -95,14 +95,18 @@ Result decode_pnm(const uint8_t* data, std::size_t size, const std::string& name
     return Result::error(name + ": unsupported maxval " + std::to_string(maxval) +
                          " (only 255 and 65535)");
   }
-  Image image = Image::make(static_cast<int32_t>(width), static_cast<int32_t>(height),
-                            data[1] == '5' ? 1 : 3, maxval == 255 ? 8 : 16);
-  const std::size_t need = image.data.size();
+  const int channels = data[1] == '5' ? 1 : 3;
+  const int bit_depth = maxval == 255 ? 8 : 16;
+  // The bytes the header claims, checked against the file before anything is allocated.
+  const std::size_t need = std::size_t{width} * height * static_cast<std::size_t>(channels) *
+                           static_cast<std::size_t>(bit_depth / 8);
   if (size - header.position() < need) {
     return Result::error(name + ": truncated pixel data (" +
                          std::to_string(size - header.position()) + " of " + std::to_string(need) +
                          " bytes)");
   }
+  Image image =
+      Image::make(static_cast<int32_t>(width), static_cast<int32_t>(height), channels, bit_depth);
   const uint8_t* pixels = data + header.position();
   image.data.assign(pixels, pixels + need);
   *out = std::move(image);

@@ -208,13 +208,14 @@ TEST(SceneFileErrors, Ranges) {
 }
 
 TEST(SceneFile, ShadingModelsAndPerspective) {
-  const std::pair<const char*, ShadeModel> cases[] = {
-      {"flat", ShadeModel::kFlat}, {"gouraud", ShadeModel::kGouraud}, {"phong", ShadeModel::kPhong}};
+  const std::pair<const char*, ShadeModel> cases[] = {{"flat", ShadeModel::kFlat},
+                                                      {"gouraud", ShadeModel::kGouraud},
+                                                      {"phong", ShadeModel::kPhong}};
   for (const auto& [name, model] : cases) {
     Scene scene;
     std::string error;
-    const std::string text = std::string(R"({"shading": ")") + name +
-                             R"(", "perspective_correct": true})";
+    const std::string text =
+        std::string(R"({"shading": ")") + name + R"(", "perspective_correct": true})";
     ASSERT_TRUE(parse_scene_text(text, "scene.json", ".", &scene, &error)) << error;
     EXPECT_EQ(scene.shading, model) << name;
     EXPECT_TRUE(scene.perspective_correct);
@@ -295,6 +296,39 @@ TEST(SceneFileErrors, MeshFileErrorsCarryThePathOfTheKey) {
   EXPECT_NE(error.find("exceed the vertex budget of 10"), std::string::npos) << error;
   EXPECT_FALSE(load_scene_file((dir.path() / "none.json").string(), &s, &error));
   EXPECT_EQ(error, (dir.path() / "none.json").string() + ": no such file");
+}
+
+TEST(SceneFile, LightsAreLimitedToWhatTheCoreCaches) {
+  std::string lights;
+  for (size_t i = 0; i < kMaxSceneLights; ++i) {
+    lights +=
+        std::string(i == 0 ? "" : ", ") + R"({"type": "directional", "direction": [0, 1, 0]})";
+  }
+  EXPECT_EQ(parse_ok(R"({"lights": [)" + lights + "]}").lights.size(), 8u);
+  // 10,000 lights took 9.7 s a frame.
+  EXPECT_EQ(parse_error(R"({"lights": [)" + lights + R"(, {"type": "point"}]})"),
+            "scene.json: lights: 9 lights, more than the limit of 8");
+}
+
+TEST(SceneFile, NestingAndSizeAreBoundedBeforeParsing) {
+  // 20 MB of brackets took 2.2 GB in the parser: depth and size are checked on the text.
+  EXPECT_EQ(parse_error("\n  " + std::string(33, '[')),
+            "scene.json: line 2, column 35: arrays and objects nested deeper than 32 levels, the "
+            "limit of a scene file");
+  const std::string deep32 = std::string(32, '[') + std::string(32, ']');
+  EXPECT_EQ(parse_error(deep32).find("nested deeper"), std::string::npos) << parse_error(deep32);
+  // Brackets in strings (and escaped quotes) do not nest.
+  const std::string brackets(40, '[');
+  EXPECT_EQ(parse_ok(R"({"name": "\")" + brackets + R"("})").name, "\"" + brackets);
+  const std::string big = "{}" + std::string(kMaxSceneFileBytes - 1, ' ');
+  EXPECT_EQ(parse_error(big), "scene.json: more than 4194304 bytes, the limit of a scene file");
+  parse_ok("{}" + std::string(kMaxSceneFileBytes - 2, ' '));
+  const ScratchDir dir;
+  const std::string path = dir.write("big.json", big);
+  Scene scene;
+  std::string error;
+  EXPECT_FALSE(load_scene_file(path, &scene, &error));
+  EXPECT_EQ(error, path + ": more than 4194304 bytes, the limit of a scene file");
 }
 
 }  // namespace

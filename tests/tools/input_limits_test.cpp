@@ -48,9 +48,9 @@ struct LimitedRun {
   double seconds = 0;
 };
 
-/// Run the fxr binary with `args` under kAddressSpaceLimit and a CPU limit of `cpu_seconds`.
+/// Run the fxr binary with `args` under an address-space limit, 20 s of CPU and 30 s of time.
 LimitedRun run_fxr_limited(const std::vector<std::string>& args, const TempDir& scratch,
-                           rlim_t cpu_seconds = 20) {
+                           rlim_t address_space = kAddressSpaceLimit) {
   std::vector<std::string> command = {FXR_TOOL_PATH};
   command.insert(command.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -62,8 +62,8 @@ LimitedRun run_fxr_limited(const std::vector<std::string>& args, const TempDir& 
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
-    const rlimit as{kAddressSpaceLimit, kAddressSpaceLimit};
-    const rlimit cpu{cpu_seconds, cpu_seconds};
+    const rlimit as{address_space, address_space};
+    const rlimit cpu{20, 20};
     const int out = open("/dev/null", O_WRONLY);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     alarm(30);  // a blocked open uses no CPU time: SIGALRM ends a hang
@@ -205,6 +205,34 @@ TEST(InputLimits, ConfigIsARegularFileOfAtMostOneMiB) {
     expect_refused(r, c.message);
     EXPECT_LT(r.seconds, 5) << c.path;
   }
+}
+
+TEST(InputLimits, SceneJsonSizeAndDepth) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  // 20 MB of brackets took 2.2 GB (2.8 GB peak) in the JSON parser.
+  write_text(dir.file("deep.json"), std::string(20u << 20, '['));
+  LimitedRun r = run_fxr_limited({"render", dir.file("deep.json"), "-o", dir.file("o.png")}, dir);
+  expect_refused(r, dir.file("deep.json") + ": more than 4194304 bytes, the limit of a scene file");
+  write_text(dir.file("deep.json"), std::string(4u << 20, '['));
+  r = run_fxr_limited({"render", dir.file("deep.json"), "-o", dir.file("o.png")}, dir);
+  expect_refused(r, dir.file("deep.json") +
+                        ": line 1, column 33: arrays and objects nested deeper than 32 levels");
+  EXPECT_FALSE(file_exists(dir.file("o.png")));
+}
+
+TEST(InputLimits, PnmSizeIsCheckedBeforeTheAllocation) {
+  FXR_REQUIRE_LIMITS();
+  TempDir dir;
+  // 33 bytes claiming 8192 x 8192 RGB at 16 bits: 400 MB were allocated before "truncated".
+  write_text(dir.file("a.ppm"), "P6\n8192 8192\n65535\nabcdefghijklmn");
+  write_text(dir.file("b.ppm"), "P6\n1 1\n255\nabc");
+  const LimitedRun r =
+      run_fxr_limited({"compare", dir.file("a.ppm"), dir.file("b.ppm")}, dir, rlim_t{256} << 20);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(dir.file("a.ppm") + ": truncated pixel data (14 of 402653184 bytes)"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

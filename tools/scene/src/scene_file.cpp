@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fxr/lighting.hpp"
+
 namespace fxr::scene {
 namespace {
 
@@ -20,6 +22,7 @@ using nlohmann::json;
 constexpr double kMaxCoordinate = 16384;  // FixedScene's bound on positions (Q16.16)
 constexpr double kMaxCoefficient = 16;    // the core's bound on intensities and k_a, k_d, k_s
 constexpr uint64_t kMaxMeshVertices = 65535;
+static_assert(kMaxSceneLights == LightingCache::kLights, "the lights the core caches");
 
 /// Thrown inside the parser, caught by parse_scene_text: `path` is the JSON path of the value.
 struct FormatError {
@@ -535,6 +538,10 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
   }
   if (const json* lights = r.find("lights")) {
     const json& a = array_value(*lights, r.path("lights"));
+    if (a.size() > kMaxSceneLights) {
+      fail_at(r.path("lights"), std::to_string(a.size()) + " lights, more than the limit of " +
+                                    std::to_string(kMaxSceneLights));
+    }
     for (size_t i = 0; i < a.size(); ++i) {
       s.lights.push_back(parse_light(a[i], element_path(r.path("lights"), i)));
     }
@@ -646,11 +653,57 @@ class DuplicateKeyCheck {
   std::string first_duplicate_;
 };
 
+/// The limits that hold before parsing (scene_file.hpp): size and nesting depth.
+std::string shape_problem(const std::string& text) {
+  if (text.size() > kMaxSceneFileBytes) {
+    return "more than " + std::to_string(kMaxSceneFileBytes) + " bytes, the limit of a scene file";
+  }
+  int depth = 0;
+  bool in_string = false;
+  bool escaped = false;
+  size_t line = 1;
+  size_t column = 0;
+  for (const char c : text) {
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    }
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxSceneJsonDepth) {
+        return "line " + std::to_string(line) + ", column " + std::to_string(column) +
+               ": arrays and objects nested deeper than " + std::to_string(kMaxSceneJsonDepth) +
+               " levels, the limit of a scene file";
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 bool parse_scene_text(const std::string& text, const std::string& source_name,
                       const std::string& base_dir, Scene* scene, std::string* error,
                       const SceneFileOptions& options) {
+  const std::string shape = shape_problem(text);
+  if (!shape.empty()) {
+    *error = source_name + ": " + shape;
+    return false;
+  }
   json root;
   DuplicateKeyCheck duplicates;
   try {
@@ -693,16 +746,23 @@ bool load_scene_file(const std::string& path, Scene* scene, std::string* error,
     *error = path + ": cannot be opened for reading";
     return false;
   }
-  std::ostringstream text;
-  if (in.peek() != std::ifstream::traits_type::eof()) {
-    text << in.rdbuf();
+  // Read up to the limit and no further (a file can be larger than it claims or grow).
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxSceneFileBytes) {
+      *error = path + ": more than " + std::to_string(kMaxSceneFileBytes) +
+               " bytes, the limit of a scene file";
+      return false;
+    }
   }
   if (in.bad()) {
     *error = path + ": cannot be read";
     return false;
   }
-  return parse_scene_text(text.str(), path, std::filesystem::path(path).parent_path().string(),
-                          scene, error, options);
+  return parse_scene_text(text, path, std::filesystem::path(path).parent_path().string(), scene,
+                          error, options);
 }
 
 }  // namespace fxr::scene

@@ -17,7 +17,9 @@ namespace fxr::host_sim {
 Result encode_pnm(const Image& image, std::vector<uint8_t>* out);
 
 /// Decode the first image of a P5 or P6 file. Only maxval 255 and 65535 are accepted (the
-/// two the sinks write); `name` is used in error messages.
+/// two the sinks write), sides 1..kMaxImageSide; the pixel bytes the header claims must be in
+/// `data` before the image is allocated ("truncated pixel data (14 of 402653184 bytes)").
+/// `name` is used in error messages.
 Result decode_pnm(const uint8_t* data, std::size_t size, const std::string& name, Image* out);
 
 }  // namespace fxr::host_sim

@@ -9,6 +9,7 @@
 #ifndef FXR_SCENE_SCENE_FILE_HPP
 #define FXR_SCENE_SCENE_FILE_HPP
 
+#include <cstddef>
 #include <string>
 
 #include "fxr/scene/mesh_import.hpp"
@@ -26,6 +27,14 @@ struct SceneFileOptions {
   uint64_t max_scene_vertices = 1u << 20;
   uint64_t max_scene_triangles = 2000000;
 };
+
+/// Limits of a scene file, checked before it is parsed: its size, and how deep arrays and
+/// objects nest (nlohmann's parser keeps a node per level: 20 MB of brackets took 2.2 GB; a
+/// scene needs 4 levels). Lights: what the core's lighting cache holds (LightingCache, Blinn
+/// half vectors of the first 8 lights); every light costs each vertex of every frame.
+constexpr std::size_t kMaxSceneFileBytes = std::size_t{4} << 20;
+constexpr int kMaxSceneJsonDepth = 32;
+constexpr std::size_t kMaxSceneLights = 8;
 
 /// Read and parse the scene file at `path`; mesh files are found relative to its folder.
 /// The scene's name defaults to the file's stem. On failure returns false, leaves `scene`
