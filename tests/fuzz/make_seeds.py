@@ -128,3 +128,18 @@ write("raster_core", "fan", bytes([2, 1, 40, 30, 3]) + struct.pack("<6I", 100, 2
 write("raster_core", "fan_s4", bytes([2, 0, 17, 9, 1]) + struct.pack("<6I", 0, 0, 0, 0, 0, 0) + bytes([0]))
 write("raster_core", "grid", bytes([3, 1, 48, 40, 8]) + struct.pack("<4I", 30, 40, 50, 60) + bytes([5, 4]) +
       struct.pack("<40I", *range(1, 41)) + bytes(range(20)))
+
+# run_config: the config file's bytes
+write("run_config", "pi_st7789", "# pi-st7789.conf\ndisplay = st7789\nspi = /dev/spidev0.0\nspi-mode = 0\n"
+      "speed = 62500000\ndc = gpiochip0:24\nreset = gpiochip0:25\nbacklight = gpiochip0:18\n"
+      "backlight-active-low = false\nrotate = 90\n")
+write("run_config", "usb", "display = gud\nusb = 1d50:614d\r\n\n  # indented comment\n")
+write("run_config", "errors", "display = st7789\ndisplay = ili9341\nspeed = fast\nfrob = 1\nno equals\n")
+
+# mipi_dbi_loader: byte 0 even = the rest as a .bin file, odd = as mipi-dbi-cmd text
+write("mipi_dbi_loader", "bin_st7789", b"\x00" + MAGIC + b"\x01\x00\x00\x01\x96\x11\x00\x00\x01\x78\x3a\x01\x55"
+      b"\x36\x01\x00\x29\x00")
+write("mipi_dbi_loader", "bin_truncated", b"\x02" + MAGIC + b"\x2a\x04\x00")
+write("mipi_dbi_loader", "text", b"\x01# st7789\ncommand 0x11\ndelay 120\ncommand 0x3a 0x55\n"
+      b"command 0x36 0x60\ncommand 0x2a 0 0 0 239\ncommand 0x29\n")
+write("mipi_dbi_loader", "text_bad", b"\x03command 0x100\ndelay 300\nfrob\n")
