@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdint>
@@ -140,9 +141,9 @@ Result read_file(const std::string& path, std::vector<uint8_t>* out, std::size_t
   out->clear();
   // The size is only a hint (the file can change): never reserve past the limit.
   out->reserve(sized ? std::min<std::size_t>(static_cast<std::size_t>(st.st_size), max_bytes) : 0);
-  uint8_t buffer[65536];
+  std::array<uint8_t, 65536> buffer{};
   for (;;) {
-    const ssize_t n = read(fd, buffer, sizeof buffer);
+    const ssize_t n = read(fd, buffer.data(), buffer.size());
     if (n < 0 && errno == EINTR) {
       continue;
     }
@@ -160,7 +161,7 @@ Result read_file(const std::string& path, std::vector<uint8_t>* out, std::size_t
       return Result::error(path + ": more than " + std::to_string(max_bytes) +
                            " bytes, the limit of " + what);
     }
-    out->insert(out->end(), buffer, buffer + n);
+    out->insert(out->end(), buffer.data(), buffer.data() + n);
   }
   static_cast<void>(close(fd));
   return Result();

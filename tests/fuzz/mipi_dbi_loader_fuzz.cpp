@@ -9,8 +9,8 @@
 // the same bytes.
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -36,12 +36,10 @@ const std::string& scratch_path() {
 
 void check_loader(const uint8_t* data, size_t size) {
   const std::string& path = scratch_path();
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) {
-    return;
-  }
-  const bool written = std::fwrite(data, 1, size, f) == size;
-  if (std::fclose(f) != 0 || !written) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  file.close();
+  if (!file) {
     return;
   }
   fxr::hal::MipiDbiFirmware fw;

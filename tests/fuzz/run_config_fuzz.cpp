@@ -6,8 +6,8 @@
 // settings written back as `key = value` lines parse to the same settings.
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "fuzz_support.hpp"
@@ -79,21 +79,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
 
   const std::string& path = scratch_path();
-  if (FILE* f = std::fopen(path.c_str(), "wb")) {
-    const bool written = std::fwrite(data, 1, size, f) == size;
-    const bool closed = std::fclose(f) == 0;
-    if (written && closed) {
-      DisplaySettings loaded;
-      std::string load_error;
-      const bool load_ok = fxr::tools::load_display_settings(path, &loaded, &load_error);
-      FXR_FUZZ_CHECK(load_ok == ok, "the file gives " + std::string(load_ok ? "ok" : load_error) +
-                                        ", the text " + (ok ? "ok" : error));
-      if (ok) {
-        FXR_FUZZ_CHECK(as_text(loaded) == as_text(parsed), "the file's settings differ");
-      } else {
-        FXR_FUZZ_CHECK(load_error == path + error.substr(9),
-                       "the file's message '" + load_error + "' is not the text's '" + error + "'");
-      }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  file.close();
+  if (file) {
+    DisplaySettings loaded;
+    std::string load_error;
+    const bool load_ok = fxr::tools::load_display_settings(path, &loaded, &load_error);
+    FXR_FUZZ_CHECK(load_ok == ok, "the file gives " + std::string(load_ok ? "ok" : load_error) +
+                                      ", the text " + (ok ? "ok" : error));
+    if (ok) {
+      FXR_FUZZ_CHECK(as_text(loaded) == as_text(parsed), "the file's settings differ");
+    } else {
+      FXR_FUZZ_CHECK(load_error == path + error.substr(9),
+                     "the file's message '" + load_error + "' is not the text's '" + error + "'");
     }
   }
 

@@ -197,7 +197,7 @@ class FdBuffer : public std::streambuf {
  protected:
   int_type underflow() override {
     for (;;) {
-      const ssize_t n = read(fd_, buffer_, sizeof buffer_);
+      const ssize_t n = read(fd_, buffer_.data(), buffer_.size());
       if (n < 0 && errno == EINTR) {
         continue;
       }
@@ -205,7 +205,7 @@ class FdBuffer : public std::streambuf {
         errno_ = n < 0 ? errno : 0;
         return traits_type::eof();
       }
-      setg(buffer_, buffer_, buffer_ + n);
+      setg(buffer_.data(), buffer_.data(), buffer_.data() + n);
       return traits_type::to_int_type(buffer_[0]);
     }
   }
@@ -213,7 +213,7 @@ class FdBuffer : public std::streambuf {
  private:
   int fd_;
   int errno_ = 0;
-  char buffer_[65536];
+  std::array<char, 65536> buffer_{};
 };
 
 }  // namespace

@@ -116,7 +116,9 @@ void collect_mesh_uses(const aiNode* node, const Mat4d& parent, std::vector<Mesh
 class MemoryBuffer : public std::streambuf {
  public:
   MemoryBuffer(const void* data, size_t size) {
-    char* begin = const_cast<char*>(static_cast<const char*>(data));
+    // std::streambuf takes char*; the bytes are only ever read through it.
+    char* begin = const_cast<char*>(static_cast<const char*>(data));  // NOLINT
+
     setg(begin, begin, begin + size);
   }
 };

@@ -142,7 +142,7 @@ std::string parse_header(Cursor* in, Header* header) {
     if (w[0] == "end_header" && w.size() == 1) {
       return have_format ? "" : "the PLY header has no format line";
     }
-    const std::string malformed = where + " is malformed: '" + line.substr(0, 60) + "'";
+    std::string malformed = where + " is malformed: '" + line.substr(0, 60) + "'";
     if (w[0] == "comment" || w[0] == "obj_info") {
       continue;
     }
@@ -202,11 +202,11 @@ class ValueReader {
       if (!want) {
         return in_->skip(static_cast<uint64_t>(type.size)) ? "" : end_message();
       }
-      unsigned char bytes[8] = {};
-      if (!in_->read(bytes, static_cast<size_t>(type.size))) {
+      std::array<unsigned char, 8> bytes{};
+      if (!in_->read(bytes.data(), static_cast<size_t>(type.size))) {
         return end_message();
       }
-      *value = decode(bytes, type);
+      *value = decode(bytes.data(), type);
       return "";
     }
     std::string token;
@@ -282,7 +282,17 @@ class ValueReader {
   Format format_;
 };
 
-bool is_integer(double v) { return v == static_cast<double>(static_cast<int64_t>(v)); }
+bool is_integer(double v) {
+  return v > -9.2e18 && v < 9.2e18 && v == static_cast<double>(static_cast<int64_t>(v));
+}
+
+/// A value for a message: "-3", "1.5", "4294967296".
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
 
 }  // namespace
 
@@ -351,7 +361,8 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
       std::array<double, 3> position{};
       for (size_t p = 0; p < e.properties.size(); ++p) {
         const Property& prop = e.properties[p];
-        const std::string item = e.name + " " + std::to_string(i);
+        // Built only for a message: "face 12".
+        const auto item = [&e, i] { return e.name + " " + std::to_string(i); };
         double value = 0;
         if (!prop.list) {
           const bool want = keep_positions && (static_cast<int>(p) == axis_of[0] ||
@@ -359,7 +370,7 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
                                                static_cast<int>(p) == axis_of[2]);
           problem = values.next(prop.value, want, &value);
           if (!problem.empty()) {
-            return item + ": " + problem;
+            return item().append(": ").append(problem);
           }
           for (int axis = 0; axis < 3; ++axis) {
             position[static_cast<size_t>(axis)] =
@@ -370,10 +381,10 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
         double count = 0;
         problem = values.next(prop.count, true, &count);
         if (!problem.empty()) {
-          return item + ": " + problem;
+          return item().append(": ").append(problem);
         }
         if (!(count >= 0 && count <= 4294967295.0 && is_integer(count))) {
-          return item + ": the list count " + std::to_string(count) +
+          return item() + ": the list count " + number_text(count) +
                  " is not an integer in [0, 4294967295]";
         }
         const auto n = static_cast<uint64_t>(count);
@@ -385,7 +396,7 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
         if (header.format != Format::kAscii && !want) {
           // Skipped whole: a count of 0xFFFFFFFF ends here instead of in an allocation.
           if (!in.skip(n * static_cast<uint64_t>(prop.value.size))) {
-            return item + ": a list of " + std::to_string(n) +
+            return item() + ": a list of " + std::to_string(n) +
                    " values runs past the end of the file";
           }
           continue;
@@ -397,7 +408,7 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
         for (uint64_t k = 0; k < n; ++k) {
           problem = values.next(prop.value, want, &value);
           if (!problem.empty()) {
-            return item + ": a list of " + std::to_string(n) + " values: " + problem;
+            return item().append(": a list of " + std::to_string(n) + " values: ").append(problem);
           }
           if (!want) {
             continue;
@@ -407,7 +418,7 @@ std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan
             continue;
           }
           if (!(value >= 0 && value < 4294967296.0 && is_integer(value))) {
-            return item + ": vertex index " + std::to_string(value) + " is not valid";
+            return item() + ": vertex index " + number_text(value) + " is not valid";
           }
           const auto c = static_cast<uint32_t>(value);
           if (run >= 2 && a != b && b != c && a != c) {  // degenerate joints are dropped
@@ -511,9 +522,9 @@ std::string scan_obj(std::istream& stream, uint64_t* triangles) {
   static const std::set<std::string> kIgnored = {
       "mtllib",   "usemtl",   "usemap", "maplib", "mg",         "lod",      "bevel",
       "c_interp", "d_interp", "ctech",  "stech",  "shadow_obj", "trace_obj"};
-  static const std::set<std::string> kFreeForm = {"cstype", "deg",  "bmat", "step", "curv", "curv2",
-                                                  "surf",   "parm", "trim", "hole", "scrv", "sp",
-                                                  "end",    "con",  "call", "csh",  "fo"};
+  static const std::set<std::string> kFreeForm = {"cstype", "deg",  "bmat", "step", "curv",
+                                                  "curv2",  "surf", "parm", "trim", "hole",
+                                                  "scrv",   "sp",   "end",  "con"};
   Cursor in(stream);
   LineWords lines(&in);
   std::string first;
@@ -544,16 +555,16 @@ std::string scan_obj(std::istream& stream, uint64_t* triangles) {
 
 bool count_stl_triangles(std::istream& stream, uint64_t* triangles) {
   Cursor in(stream);
-  unsigned char head[84] = {};
+  std::array<unsigned char, 84> head{};
   size_t got = 0;
-  for (int c = 0; got < sizeof head && (c = in.get()) >= 0;) {
+  for (int c = 0; got < head.size() && (c = in.get()) >= 0;) {
     head[got++] = static_cast<unsigned char>(c);
   }
   const uint64_t count = uint64_t{head[80]} | uint64_t{head[81]} << 8 | uint64_t{head[82]} << 16 |
                          uint64_t{head[83]} << 24;
   // The ASCII facets, counted while the size is measured.
   uint64_t facets = 0;
-  const bool ascii = got >= 5 && std::memcmp(head, "solid", 5) == 0;
+  const bool ascii = got >= 5 && std::memcmp(head.data(), "solid", 5) == 0;
   std::string word;
   bool line_start = true;
   auto take = [&](int c) {
@@ -578,7 +589,7 @@ bool count_stl_triangles(std::istream& stream, uint64_t* triangles) {
       take(c);
     }
   }
-  if (got == sizeof head && in.offset() == 84 + 50 * count) {
+  if (got == head.size() && in.offset() == 84 + 50 * count) {
     *triangles = count;
     return true;
   }

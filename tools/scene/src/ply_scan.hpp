@@ -36,25 +36,25 @@ struct PlyScan {
   std::vector<std::array<uint32_t, 3>> strip_triangles;
 };
 
-/// Scan a whole PLY file from `in` (positioned at its first byte). `max_triangles` bounds the
+/// Scan a whole PLY file from `stream` (positioned at its first byte). `max_triangles` bounds the
 /// triangles of faces and strips (the scan stops as soon as they exceed it). Returns an empty
 /// string when the file matches its header, else what is wrong (one line).
-std::string scan_ply(std::istream& in, uint64_t max_triangles, PlyScan* scan);
+std::string scan_ply(std::istream& stream, uint64_t max_triangles, PlyScan* scan);
 
 /// An ASCII PLY of the scan's positions and strip triangles as faces, for assimp.
 std::string ply_from_strips(const PlyScan& scan);
 
-/// Scan a whole Wavefront OBJ from `in`, line by line in constant memory: every statement
+/// Scan a whole Wavefront OBJ from `stream`, line by line in constant memory: every statement
 /// must be one fxr reads (v vt vn vp f l p o g s, materials and render attributes, which are
 /// ignored); free-form geometry (curv, surf, ...) and unknown statements are refused, since
 /// assimp drops them without a word. *triangles = the triangles the faces make (n - 2 per
 /// n-gon). Returns an empty string or what is wrong ("line N: ...").
-std::string scan_obj(std::istream& in, uint64_t* triangles);
+std::string scan_obj(std::istream& stream, uint64_t* triangles);
 
-/// Scan an STL from `in` for its triangle count: a binary file's count when the size is the
+/// Scan an STL from `stream` for its triangle count: a binary file's count when the size is the
 /// count's (84 + 50 per triangle), else an ASCII file's facets. Returns false when neither
 /// (assimp gives the reason).
-bool count_stl_triangles(std::istream& in, uint64_t* triangles);
+bool count_stl_triangles(std::istream& stream, uint64_t* triangles);
 
 }  // namespace fxr::scene::detail
 
