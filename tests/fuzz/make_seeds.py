@@ -51,6 +51,14 @@ write("mesh_import", "binary_ply", b"\x02\x00ply\nformat binary_little_endian 1.
       b"property float x\nproperty float y\nproperty float z\nelement face 1\n"
       b"property list uchar int vertex_indices\nend_header\n"
       + struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\x03" + struct.pack("<3i", 0, 1, 2))
+write("mesh_import", "tristrips_ply", b"\x02\x00ply\nformat binary_big_endian 1.0\nelement vertex 5\n"
+      b"property float x\nproperty float y\nproperty float z\nproperty uchar confidence\n"
+      b"element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+      + b"".join(struct.pack(">3fB", x, y, 0, 7) for x, y in ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2)))
+      + struct.pack(">8i", 7, 0, 1, 2, 3, -1, 2, 4))
+write("mesh_import", "ascii_strips_ply", b"\x02\x3cply\nformat ascii 1.0\ncomment c\nelement vertex 4\n"
+      b"property double x\nproperty double y\nproperty double z\nelement tristrips 1\n"
+      b"property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n5 0 1 2 2 3\n")
 
 # mipi_dbi_firmware: 0xFF = header added by the target
 MAGIC = b"MIPI DBI" + b"\x00" * 7 + b"\x01"
