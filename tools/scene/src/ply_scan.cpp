@@ -209,28 +209,30 @@ class ValueReader {
       *value = decode(bytes.data(), type);
       return "";
     }
-    std::string token;
+    std::array<char, kMaxPlyTokenBytes + 1> token{};
+    size_t length = 0;
     int c = in_->get();
     while (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
       c = in_->get();
     }
     while (c >= 0 && !(c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f')) {
-      if (token.size() == kMaxPlyTokenBytes) {
+      if (length == kMaxPlyTokenBytes) {
         return "a value of more than " + std::to_string(kMaxPlyTokenBytes) +
                " characters at byte offset " + std::to_string(in_->offset());
       }
-      token.push_back(static_cast<char>(c));
+      token[length++] = static_cast<char>(c);
       c = in_->get();
     }
-    if (token.empty()) {
+    if (length == 0) {
       return end_message();
     }
     if (want) {
+      token[length] = '\0';
       char* end = nullptr;
-      *value = std::strtod(token.c_str(), &end);
-      if (end != token.c_str() + token.size()) {
-        return "'" + token + "' is not a number (byte offset " + std::to_string(in_->offset()) +
-               ")";
+      *value = std::strtod(token.data(), &end);
+      if (end != token.data() + length) {
+        return "'" + std::string(token.data(), length) + "' is not a number (byte offset " +
+               std::to_string(in_->offset()) + ")";
       }
     }
     return "";
