@@ -51,6 +51,14 @@ write("mesh_import", "binary_ply", b"\x02\x00ply\nformat binary_little_endian 1.
       b"property float x\nproperty float y\nproperty float z\nelement face 1\n"
       b"property list uchar int vertex_indices\nend_header\n"
       + struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\x03" + struct.pack("<3i", 0, 1, 2))
+write("mesh_import", "tristrips_ply", b"\x02\x00ply\nformat binary_big_endian 1.0\nelement vertex 5\n"
+      b"property float x\nproperty float y\nproperty float z\nproperty uchar confidence\n"
+      b"element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+      + b"".join(struct.pack(">3fB", x, y, 0, 7) for x, y in ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2)))
+      + struct.pack(">8i", 7, 0, 1, 2, 3, -1, 2, 4))
+write("mesh_import", "ascii_strips_ply", b"\x02\x3cply\nformat ascii 1.0\ncomment c\nelement vertex 4\n"
+      b"property double x\nproperty double y\nproperty double z\nelement tristrips 1\n"
+      b"property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n5 0 1 2 2 3\n")
 
 # mipi_dbi_firmware: 0xFF = header added by the target
 MAGIC = b"MIPI DBI" + b"\x00" * 7 + b"\x01"
@@ -128,3 +136,18 @@ write("raster_core", "fan", bytes([2, 1, 40, 30, 3]) + struct.pack("<6I", 100, 2
 write("raster_core", "fan_s4", bytes([2, 0, 17, 9, 1]) + struct.pack("<6I", 0, 0, 0, 0, 0, 0) + bytes([0]))
 write("raster_core", "grid", bytes([3, 1, 48, 40, 8]) + struct.pack("<4I", 30, 40, 50, 60) + bytes([5, 4]) +
       struct.pack("<40I", *range(1, 41)) + bytes(range(20)))
+
+# run_config: the config file's bytes
+write("run_config", "pi_st7789", "# pi-st7789.conf\ndisplay = st7789\nspi = /dev/spidev0.0\nspi-mode = 0\n"
+      "speed = 62500000\ndc = gpiochip0:24\nreset = gpiochip0:25\nbacklight = gpiochip0:18\n"
+      "backlight-active-low = false\nrotate = 90\n")
+write("run_config", "usb", "display = gud\nusb = 1d50:614d\r\n\n  # indented comment\n")
+write("run_config", "errors", "display = st7789\ndisplay = ili9341\nspeed = fast\nfrob = 1\nno equals\n")
+
+# mipi_dbi_loader: byte 0 even = the rest as a .bin file, odd = as mipi-dbi-cmd text
+write("mipi_dbi_loader", "bin_st7789", b"\x00" + MAGIC + b"\x01\x00\x00\x01\x96\x11\x00\x00\x01\x78\x3a\x01\x55"
+      b"\x36\x01\x00\x29\x00")
+write("mipi_dbi_loader", "bin_truncated", b"\x02" + MAGIC + b"\x2a\x04\x00")
+write("mipi_dbi_loader", "text", b"\x01# st7789\ncommand 0x11\ndelay 120\ncommand 0x3a 0x55\n"
+      b"command 0x36 0x60\ncommand 0x2a 0 0 0 239\ncommand 0x29\n")
+write("mipi_dbi_loader", "text_bad", b"\x03command 0x100\ndelay 300\nfrob\n")
