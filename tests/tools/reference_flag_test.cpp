@@ -236,9 +236,19 @@ TEST(ReferenceCli, RenderWritesReferenceFramesAndA444Video) {
   ASSERT_EQ(f0.height, 48);
   EXPECT_NE(f0.data, f1.data);  // the scene animates
 
-  // No --format: a reference video is YCgCo 4:4:4 (the reference has no 4:2:0 encoder).
-  r = run_fxr({"render", "demo", "-o", dir.file("p.y4m"), "--frames", "2", "--size", "64x48",
+  // No --format: BT.601 4:2:0 of the reference's RGB888 frames.
+  r = run_fxr({"render", "demo", "-o", dir.file("q.y4m"), "--frames", "2", "--size", "64x48",
                "--reference"},
+              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string ycbcr = read_text(dir.file("q.y4m"));
+  EXPECT_NE(ycbcr.substr(0, ycbcr.find('\n')).find("C420jpeg"), std::string::npos)
+      << ycbcr.substr(0, ycbcr.find('\n'));
+  EXPECT_EQ(ycbcr.size() - ycbcr.find('\n') - 1, 2 * (6 + 64 * 48 + 2 * 32 * 24u));
+
+  // --video-matrix ycgco: YCgCo 4:4:4 (the reference has no 4:2:0 encoder).
+  r = run_fxr({"render", "demo", "-o", dir.file("p.y4m"), "--frames", "2", "--size", "64x48",
+               "--reference", "--video-matrix", "ycgco"},
               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string y4m = read_text(dir.file("p.y4m"));

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "commands/render_command.hpp"
 #include "commands/run_command.hpp"
 #include "fxr/hal/bus.hpp"
+#include "fxr/host_sim/y4m.hpp"
 #include "fxr_tools/version.hpp"
 #include "options/frame_size.hpp"
 #include "options/profile_option.hpp"
@@ -94,6 +96,25 @@ CLI::Option* add_profile_option(CLI::App* cmd, int* subpixel_bits) {
       ->type_name("64|32");
 }
 
+/// --video-matrix bt601|bt709|ycgco: the planes of a .y4m video.
+CLI::Option* add_video_matrix_option(CLI::App* cmd,
+                                     std::optional<fxr::host_sim::VideoMatrix>* matrix,
+                                     const std::string& ycgco_note) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--video-matrix",
+          [matrix](const std::string& text) {
+            fxr::host_sim::VideoMatrix m{};
+            static_cast<void>(fxr::host_sim::parse_video_matrix(text, &m));
+            *matrix = m;
+          },
+          "Planes of the .y4m video: bt601 (the default: YCbCr 4:2:0, limited range, what "
+          "players assume), bt709 (Y4M cannot say so: tell the player), or ycgco (" +
+              ycgco_note + ")")
+      ->check(CLI::IsMember({"bt601", "bt709", "ycgco"}).description(""))
+      ->type_name("bt601|bt709|ycgco");
+}
+
 void add_reference_flag(CLI::App* cmd, bool* reference) {
   cmd->add_flag("--reference", *reference,
                 "Draw with the double-precision reference (tools/reference), whole frame; "
@@ -146,6 +167,7 @@ struct RunRaw {
   std::map<std::string, std::string> display;  ///< run_config keys given on the command line
   bool backlight_active_low = false;
   std::string render_cost;
+  std::optional<fxr::host_sim::VideoMatrix> video_matrix;
 };
 
 /// Checks a display setting with the same validator the config file uses.
@@ -218,8 +240,11 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
                   "Render and send in bands of N rows (same picture; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
       ->type_name("N");
-  cmd->add_flag(
+  CLI::Option* no_video = cmd->add_flag(
       "--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
+  add_video_matrix_option(cmd, &raw->video_matrix,
+                          "the core's 4:2:0 encoder; players show its chroma wrong")
+      ->excludes(no_video);
   cmd->add_option("--band-buffers", o->band_buffers,
                   "Simulated panels: band buffers (2: render the next band while DMA sends "
                   "this one; 1: no overlap)")
@@ -275,6 +300,9 @@ void convert_run(const RunRaw& raw, CLI::App* cmd, fxr::tools::RunOptions* o) {
   if (raw.backlight_active_low) {
     o->display.backlight_active_low = true;
   }
+  if (raw.video_matrix) {
+    o->video_matrix = *raw.video_matrix;
+  }
   if (!raw.render_cost.empty()) {
     std::string error;  // validated by the option's check
     static_cast<void>(fxr::tools::parse_render_cost(raw.render_cost, &o->render_cost, &error));
@@ -293,7 +321,7 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
   cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, shapes) or a .json file")
       ->required();
   cmd->add_option("-o,--output", o->output,
-                  ".png or .ppm (with --frames N: name_000.png ...), or a .y4m YCgCo video")
+                  ".png or .ppm (with --frames N: name_000.png ...), or a .y4m video")
       ->required()
       ->type_name("OUT");
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
@@ -308,6 +336,9 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
       ->type_name("flat|gouraud|phong");
   add_format_options(cmd, &raw->base, &o->dither);
+  add_video_matrix_option(cmd, &o->video_matrix,
+                          "the bytes of --format ycgco420 or ycgco444, the default with those "
+                          "formats; players show its chroma wrong");
   cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
   add_reference_flag(cmd, &o->reference);
   add_profile_option(cmd, &o->subpixel_bits);

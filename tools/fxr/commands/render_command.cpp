@@ -43,12 +43,22 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return 1;
   };
   const bool video = ends_with(o.output, ".y4m");
-  // The reference has no 4:2:0 encoder, so its videos default to 4:4:4.
-  const FormatId video_format = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
-  const FormatId format = o.format.value_or(video ? video_format : FormatId::kRgb565);
-  if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
-    return fail(Result::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
-                                         "or ycgco444"));
+  if (!video && o.video_matrix) {
+    return fail(Result::error("--video-matrix applies to a .y4m output, not " + o.output));
+  }
+  const bool ycgco_format = o.format == FormatId::kYcgco420 || o.format == FormatId::kYcgco444;
+  const host_sim::VideoMatrix matrix = o.video_matrix.value_or(
+      ycgco_format ? host_sim::VideoMatrix::kYcgco : host_sim::VideoMatrix::kBt601);
+  const bool ycgco_video = video && matrix == host_sim::VideoMatrix::kYcgco;
+  // A YCgCo video holds the format's bytes; the reference has no 4:2:0 encoder, so its YCgCo
+  // videos default to 4:4:4. A YCbCr video is encoded from the frame's RGB.
+  const FormatId ycgco_default = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
+  const FormatId format = o.format.value_or(ycgco_video ? ycgco_default
+                                            : video     ? FormatId::kRgb888
+                                                        : FormatId::kRgb565);
+  if (ycgco_video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
+    return fail(Result::error(o.output + ": a YCgCo video holds the format's planes: use "
+                                         "--format ycgco420 or ycgco444"));
   }
   if (o.reference) {
     Result s = check_reference_format(format);
@@ -93,9 +103,10 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return fail(Result::error(o.scene + ": " + error));
   }
   scene::SceneRenderer renderer(fixed, o.subpixel_bits);
-  host_sim::Y4mVideo y4m(
-      desc.width, desc.height,
-      format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444 : host_sim::Y4mChroma::k420, 25);
+  host_sim::Y4mVideo y4m(desc.width, desc.height,
+                         ycgco_video && format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444
+                                                                      : host_sim::Y4mChroma::k420,
+                         25, matrix);
   // Images are rendered first and written at the end, so an error leaves no partial set.
   std::vector<host_sim::Image> images;
   RasterStats total{};
@@ -121,7 +132,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     total.fragments += frame.stats.fragments;
     total.written += frame.stats.written;
     if (video) {
-      s = y4m.add_frame(frame.raw);
+      s = y4m.add_frame(ycgco_video ? frame.raw : host_sim::ycbcr420_planes(frame.rgb, matrix));
       if (!s.ok()) {
         return fail(s);
       }

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "fxr/host_sim/y4m.hpp"
 #include "fxr/raster_types.hpp"
 #include "options/frame_size.hpp"
 #include "render/format_dispatch.hpp"
@@ -21,7 +22,10 @@ struct RenderOptions {
   uint32_t first_frame = 0;
   std::optional<FrameSize> size;      ///< overrides the scene's
   std::optional<ShadeModel> shading;  ///< overrides the scene's
-  std::optional<FormatId> format;     ///< default rgb565 (ycgco420 for .y4m)
+  std::optional<FormatId> format;     ///< default rgb565 (.y4m: rgb888, or ycgco420 for YCgCo)
+  /// .y4m only: the video's planes. Default: ycgco when --format is ycgco420 or ycgco444 (the
+  /// format's own bytes), else bt601 (YCbCr 4:2:0 of the frame's RGB).
+  std::optional<host_sim::VideoMatrix> video_matrix;
   bool dither = false;
   bool perspective_correct = false;
   int band_height = 0;

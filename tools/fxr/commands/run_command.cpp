@@ -133,7 +133,7 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   }
   // Images come from files and simulated glass; a real display's glass is out of reach.
   const bool images = display->shown() != nullptr;
-  RunRecording recording(o.out_dir, o.video);
+  RunRecording recording(o.out_dir, o.video, o.video_matrix);
   if (images && !(s = recording.open()).ok()) {
     return fail(s);
   }

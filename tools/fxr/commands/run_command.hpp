@@ -49,7 +49,8 @@ struct RunOptions {
   std::optional<FrameSize> size;   ///< `file` display only (default kDefaultFileSize)
   std::optional<FormatId> format;  ///< `file` display only (default kDefaultFileFormat)
   bool dither = false;
-  bool video = true;                 ///< also write video.y4m
+  bool video = true;                                                   ///< also write video.y4m
+  host_sim::VideoMatrix video_matrix = host_sim::VideoMatrix::kBt601;  ///< its planes
   uint32_t band_buffers = 2;         ///< simulated panels: 2 overlaps render and send, 1 does not
   host_sim::RenderCost render_cost;  ///< simulated panels: render time per band (its defaults)
   RunDisplayTuning tuning;

@@ -42,10 +42,11 @@ std::vector<uint8_t> ycgco420_planes(const host_sim::Image& img) {
 
 std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("frame.png", frame); }
 
-RunRecording::RunRecording(const std::string& out_dir, bool video)
+RunRecording::RunRecording(const std::string& out_dir, bool video, host_sim::VideoMatrix matrix)
     : dir_(out_dir),
       prefix_(!out_dir.empty() && out_dir.back() == '/' ? out_dir : out_dir + "/"),
-      video_wanted_(video) {}
+      video_wanted_(video),
+      matrix_(matrix) {}
 
 host_sim::Result RunRecording::open() const {
   std::error_code ec;
@@ -60,9 +61,11 @@ host_sim::Result RunRecording::add(host_sim::Image frame) {
   if (video_wanted_) {
     if (!video_) {
       video_ = std::make_unique<host_sim::Y4mVideo>(frame.width, frame.height,
-                                                    host_sim::Y4mChroma::k420, 25);
+                                                    host_sim::Y4mChroma::k420, 25, matrix_);
     }
-    host_sim::Result s = video_->add_frame(ycgco420_planes(frame));
+    host_sim::Result s = video_->add_frame(matrix_ == host_sim::VideoMatrix::kYcgco
+                                               ? ycgco420_planes(frame)
+                                               : host_sim::ycbcr420_planes(frame, matrix_));
     if (!s.ok()) {
       return s;
     }

@@ -1,6 +1,6 @@
-// What `fxr run` keeps of the frames a display showed: frame_000.png ... and video.y4m (YCgCo
-// 4:2:0) in the output folder. The files are written at the end, all or none: a failed write
-// removes the files this run created.
+// What `fxr run` keeps of the frames a display showed: frame_000.png ... and video.y4m (4:2:0,
+// BT.601 YCbCr unless another matrix is asked for) in the output folder. The files are written at
+// the end, all or none: a failed write removes the files this run created.
 #ifndef FXR_TOOLS_RUN_RECORDING_HPP
 #define FXR_TOOLS_RUN_RECORDING_HPP
 
@@ -17,8 +17,8 @@ namespace fxr::tools {
 
 class RunRecording {
  public:
-  /// `out_dir` is created if missing; `video`: also video.y4m.
-  RunRecording(const std::string& out_dir, bool video);
+  /// `out_dir` is created if missing; `video`: also video.y4m, its planes in `matrix`.
+  RunRecording(const std::string& out_dir, bool video, host_sim::VideoMatrix matrix);
 
   /// "fxr-out/": the folder with a final '/'.
   const std::string& prefix() const { return prefix_; }
@@ -35,6 +35,7 @@ class RunRecording {
   std::string dir_;
   std::string prefix_;
   bool video_wanted_;
+  host_sim::VideoMatrix matrix_;
   std::unique_ptr<host_sim::Y4mVideo> video_;
   std::vector<host_sim::Image> frames_;
 };
