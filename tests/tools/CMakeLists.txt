@@ -13,6 +13,7 @@ add_executable(fxr_tools_tests
   run_pipeline_test.cpp
   profile_option_test.cpp
   video_test.cpp
+  builtin_scenes_test.cpp
 )
 # fxr_golden_set: the golden manifests the profile tests render against.
 target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app fxr_golden_set

@@ -21,6 +21,7 @@
 #include "options/frame_size.hpp"
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
+#include "render/scene_source.hpp"
 
 #include <unistd.h>
 
@@ -54,6 +55,13 @@ std::string format_list() {
     text += "  " + name + f.description + (f.ditherable ? " (--dither applies)" : "") + "\n";
   }
   return text;
+}
+
+/// "<what>: a built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file", the
+/// one list of every command (builtin_scene_list()).
+std::string scene_help(const std::string& what) {
+  return what + ": a built-in scene (" + fxr::tools::builtin_scene_text() +
+         ") or a .json scene file";
 }
 
 /// Option texts that main() converts once CLI11 has validated them.
@@ -223,9 +231,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
                   "Display settings file: 'key = value' lines with the option names above "
                   "(command-line options win)")
       ->type_name("FILE");
-  cmd->add_option("--scene", o->scene,
-                  "Built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file")
-      ->capture_default_str();
+  cmd->add_option("--scene", o->scene, scene_help("Scene"))->capture_default_str();
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
@@ -318,8 +324,7 @@ struct RenderRaw {
 
 CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw) {
   CLI::App* cmd = app.add_subcommand("render", "Render a 3D scene (built-in or JSON file)");
-  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, shapes) or a .json file")
-      ->required();
+  cmd->add_option("SCENE", o->scene, scene_help("Scene"))->required();
   cmd->add_option("-o,--output", o->output,
                   ".png or .ppm (with --frames N: name_000.png ...), or a .y4m video")
       ->required()
@@ -396,7 +401,8 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   cmd->add_option("A", o->a, "First image (.png, .ppm, .pgm)");
   cmd->add_option("B", o->b, "Second image");
   cmd->add_option("--scene", o->scene,
-                  "Core vs floating-point reference, stage by stage, on a scene");
+                  scene_help("Core vs floating-point reference, stage by stage, on a scene") +
+                      " (the pinwheel: its triangles through both rasterizers, 240x240)");
   cmd->add_option("--frame", o->frame, "Animation frame of --scene")->capture_default_str();
   add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--json", o->json, "Also write the report as JSON");
@@ -429,8 +435,7 @@ struct BenchRaw {
 CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Render a scene N times into memory only and print counts (for callgrind)");
-  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, demo) or a .json file")
-      ->required();
+  cmd->add_option("SCENE", o->scene, scene_help("Scene"))->required();
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")

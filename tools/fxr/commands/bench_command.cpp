@@ -12,6 +12,7 @@
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/frame_assembly.hpp"
+#include "render/frame_source.hpp"
 #include "render/scene_source.hpp"
 
 namespace fxr::tools {
@@ -30,10 +31,8 @@ struct BenchCounts {
 /// N frames of the scene, each band rendered into the same band buffers (what a firmware
 /// with one band buffer does before it sends the band to the panel).
 template <class Format, class Renderer>
-void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t band_rows,
+void bench_frames(int32_t width, int32_t height, const BenchOptions& o, int32_t band_rows,
                   Renderer* renderer, BenchCounts* counts) {
-  const int32_t width = fixed.desc().width;
-  const int32_t height = fixed.desc().height;
   BandStorage<Format> band(width, band_rows);
   counts->colour_bytes = band.colour_bytes();
   counts->depth_bytes = band.depth_bytes();
@@ -60,9 +59,18 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (o.frames == 0) {
     return fail("--frames must be at least 1");
   }
+  const bool pinwheel = is_pinwheel(o.scene);
   scene::Scene desc;
-  const Result loaded = load_scene_by_name(o.scene, &desc);
-  if (!loaded.ok()) {
+  if (pinwheel) {
+    if (o.shading || o.perspective_correct || o.compact) {
+      return fail(
+          "pinwheel: a screen-space triangle list: --shading, --perspective and "
+          "--compact do not apply");
+    }
+    desc.name = o.scene;
+    desc.width = kPinwheelSize.width;
+    desc.height = kPinwheelSize.height;
+  } else if (const Result loaded = load_scene_by_name(o.scene, &desc); !loaded.ok()) {
     return fail(loaded.message());
   }
   if (o.size) {
@@ -83,7 +91,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   }
   scene::FixedScene fixed;
   std::string error;
-  if (!fixed.load(desc, &error)) {
+  if (!pinwheel && !fixed.load(desc, &error)) {
     return fail(o.scene + ": " + error);
   }
   // The compact renderer's default band: 8 rows, its 16 KB configuration for torus-2304.
@@ -101,16 +109,25 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     }
     dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
-      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+      bench_frames<Format>(desc.width, desc.height, o, band_rows, &renderer, &counts);
     });
     compact_own_bytes = renderer.own_bytes();
     block_bytes = renderer.block_bytes();
     cache_misses = renderer.cache_misses();  // of the last frame
+  } else if (pinwheel) {
+    FrameSource source;
+    if (const Result s = source.load(o.scene, desc.width, desc.height); !s.ok()) {
+      return fail(s.message());
+    }
+    dispatch_format(o.format, o.dither, [&](auto tag) {
+      using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
+      bench_frames<Format>(desc.width, desc.height, o, band_rows, &source, &counts);
+    });
   } else {
     scene::SceneRenderer renderer(fixed, o.subpixel_bits);
     dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
-      bench_frames<Format>(fixed, o, band_rows, &renderer, &counts);
+      bench_frames<Format>(desc.width, desc.height, o, band_rows, &renderer, &counts);
     });
   }
 
@@ -119,6 +136,10 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   for (const scene::FixedObject& obj : fixed.objects()) {
     submitted += obj.mesh.indices.size() / 3;
     vertices += obj.mesh.positions.size();
+  }
+  if (pinwheel) {  // its vertices come per frame, three per triangle
+    vertices = pinwheel_vertices(o.first_frame, desc.width, desc.height).size();
+    submitted = vertices / 3;
   }
   // Working memory the caller owns: one band's colour and depth, the vertex stage's output
   // (compact: pass 1's bucket bytes and the vertex cache).

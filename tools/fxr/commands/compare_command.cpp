@@ -1,6 +1,7 @@
 #include "commands/compare_command.hpp"
 
 #include "commands/output_files.hpp"
+#include "fxr/app/demo_scene.hpp"
 #include "fxr/compare/stage_compare.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
@@ -83,7 +84,33 @@ int compare_image_files(const CompareOptions& o, std::ostream& out, std::ostream
   return verdict.pass ? 0 : kDiffers;
 }
 
+/// The pinwheel has no vertex stage (its vertices come snapped): its triangles through both
+/// rasterizers, as `fxr raster --reference` compares them.
+int compare_pinwheel(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  compare::RasterStageOptions options;
+  options.subpixel_bits = app::kDemoSubpixelBits;
+  const compare::RasterStageReport report = compare::compare_raster_stage(
+      pinwheel_vertices(o.frame, kPinwheelSize.width, kPinwheelSize.height), kPinwheelSize.width,
+      kPinwheelSize.height, options);
+  if (!report.problem.empty()) {
+    err << o.scene << ": " << report.problem << "\n";
+    return kTrouble;
+  }
+  const compare::Verdict verdict = compare::evaluate(report, o.thresholds);
+  out << compare::to_text(report, &verdict);
+  if (!o.json.empty()) {
+    if (const Result s = write_text(o.json, compare::to_json(report, &verdict)); !s.ok()) {
+      err << s.message() << "\n";
+      return kTrouble;
+    }
+  }
+  return verdict.pass ? 0 : kDiffers;
+}
+
 int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  if (is_pinwheel(o.scene)) {
+    return compare_pinwheel(o, out, err);
+  }
   scene::Scene desc;
   Result s = load_scene_by_name(o.scene, &desc);
   if (!s.ok()) {

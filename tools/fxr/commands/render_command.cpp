@@ -5,6 +5,7 @@
 
 #include "commands/output_files.hpp"
 #include "commands/progress_bar.hpp"
+#include "fxr/app/demo_scene.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "options/profile_option.hpp"
@@ -88,18 +89,31 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   if (const Result writable = outputs.check_writable(); !writable.ok()) {
     return fail(writable);
   }
+  const bool pinwheel = is_pinwheel(o.scene);
   scene::Scene desc;
-  Result s = load_scene_by_name(o.scene, &desc);
-  if (!s.ok()) {
-    return fail(s);
-  }
-  apply_overrides(o, &desc);
-  if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
-    return fail(s);
+  Result s;
+  if (pinwheel) {
+    if (o.shading || o.perspective_correct) {
+      return fail(
+          Result::error("pinwheel: a screen-space scene, always Gouraud: --shading and "
+                        "--perspective do not apply"));
+    }
+    desc.name = o.scene;
+    desc.width = o.size ? o.size->width : kPinwheelSize.width;
+    desc.height = o.size ? o.size->height : kPinwheelSize.height;
+  } else {
+    s = load_scene_by_name(o.scene, &desc);
+    if (!s.ok()) {
+      return fail(s);
+    }
+    apply_overrides(o, &desc);
+    if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
+      return fail(s);
+    }
   }
   scene::FixedScene fixed;
   std::string error;
-  if (!fixed.load(desc, &error)) {
+  if (!pinwheel && !fixed.load(desc, &error)) {
     return fail(Result::error(o.scene + ": " + error));
   }
   scene::SceneRenderer renderer(fixed, o.subpixel_bits);
@@ -112,7 +126,25 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   RasterStats total{};
   for (uint32_t i = 0; i < o.frames; ++i) {
     RenderedFrame frame;
-    if (o.reference) {
+    if (pinwheel) {
+      const std::vector<RasterVertex> vertices =
+          pinwheel_vertices(o.first_frame + i, desc.width, desc.height);
+      if (o.reference) {
+        s = render_reference_triangles(vertices, desc.width, desc.height, app::kDemoSubpixelBits,
+                                       format, o.dither, &frame);
+      } else {
+        RenderRequest request;
+        request.vertices = vertices.data();
+        request.vertex_count = vertices.size();
+        request.width = desc.width;
+        request.height = desc.height;
+        request.format = format;
+        request.dither = o.dither;
+        request.band_height = o.band_height;
+        request.subpixel_bits = app::kDemoSubpixelBits;
+        s = render_frame(request, &frame);
+      }
+    } else if (o.reference) {
       s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
                                        o.subpixel_bits);
     } else {

@@ -9,7 +9,7 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
                                    int subpixel_bits) {
   width_ = width;
   height_ = height;
-  if (name == "pinwheel") {
+  if (is_pinwheel(name)) {
     return host_sim::Result();
   }
   scene::Scene desc;
