@@ -395,6 +395,25 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   return cmd;
 }
 
+/// compare's two modes exclude each other, and an option of one mode needs it: nothing given
+/// on the command line is silently ignored.
+void add_compare_conflicts(CLI::App* cmd) {
+  CLI::Option* scene = cmd->get_option("--scene");
+  for (const char* image_only : {"A", "B", "--heatmap"}) {
+    cmd->get_option(image_only)->excludes(scene);
+  }
+  for (const char* scene_only : {"--frame", "--profile", "--max-position-error",
+                                 "--max-coverage-mismatch", "--max-depth-error"}) {
+    cmd->get_option(scene_only)->needs(scene);
+  }
+  // --bit-exact sets every limit it knows to 0.
+  CLI::Option* bit_exact = cmd->get_option("--bit-exact");
+  for (const char* limit : {"--max-channel-error", "--max-coverage-mismatch", "--max-depth-error",
+                            "--max-differing-pixels", "--min-psnr"}) {
+    cmd->get_option(limit)->excludes(bit_exact);
+  }
+}
+
 CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "Compare two images, or the core against the reference on a scene");
@@ -422,6 +441,7 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   cmd->add_option("--max-position-error", o->max_position_error,
                   "Scene mode: largest vertex position error, subpixels");
   cmd->add_flag("--bit-exact", o->thresholds.bit_exact, "Any difference fails");
+  add_compare_conflicts(cmd);
   cmd->footer("Exit status: 0 within the thresholds, 1 beyond them, 2 on an error.");
   return cmd;
 }
