@@ -19,6 +19,8 @@ add_executable(fxr_reference_tests
   vertex_stage_test.cpp
   stage_report_test.cpp)
 target_include_directories(fxr_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The documents whose tables vertex_stage_test checks against the shared bounds.
+target_compile_definitions(fxr_reference_tests PRIVATE FXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fxr_reference_tests PRIVATE fxr_compare fxr_reference fxr_scene fxr_core
                                                   nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(fxr_reference_tests TEST_PREFIX "reference." DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES

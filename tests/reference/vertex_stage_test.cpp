@@ -7,9 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "fxr/compare/stage_compare.hpp"
+#include "fxr/compare/vertex_bounds.hpp"
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene.hpp"
 
@@ -21,18 +26,14 @@ namespace {
 // subpixels (shapes, a floor vertex off the screen; 1.432 for vertices on the screen,
 // torus-2304), lit colour 0.0160 LSB (demo, its point light), window depth 0.271 D16 LSB
 // (torus-2304).
-struct Bounds {
-  double position;            ///< subpixels of the profile
-  double position_on_screen;  ///< subpixels of the profile
-  double colour;              ///< LSB of 8 bits
-  double depth;               ///< D16 LSB
-};
-constexpr Bounds kProfile64Bounds{1.75, 1.5, 0.0175, 0.3};
+// The bounds themselves: fxr::compare::kVertexBounds64 and kVertexBounds32 (vertex_bounds.hpp).
+using Bounds = fxr::compare::VertexStageBounds;
+constexpr const Bounds& kProfile64Bounds = fxr::compare::kVertexBounds64;
 // The 32-bit profile (S = 4, its projection from one reciprocal of w, clipping.hpp): position
 // 0.545 subpixels (demo, on the screen; the reciprocal adds less than 1e-4 to the exact divide),
 // lit colour and window depth as above (0.0160 LSB, 0.271 D16 LSB: the same lighting, and the
 // depth's error is the clip coordinates').
-constexpr Bounds kProfile32Bounds{0.6, 0.6, 0.0175, 0.3};
+constexpr const Bounds& kProfile32Bounds = fxr::compare::kVertexBounds32;
 constexpr uint32_t kFrames = 100;
 
 struct Sweep {
@@ -118,6 +119,88 @@ TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBounds) {
 
 TEST(VertexStage, ErrorAgainstDoubleStaysWithinTheMeasuredBoundsInThe32BitProfile) {
   sweep_every_scene(fxr::kProfile32, kProfile32Bounds);
+}
+
+/// The largest position error over frames 0..frames-1 of `scene`, its first object's mesh
+/// divided by `units` and its scale multiplied by it (the same world-space object, written in
+/// other units).
+double max_position_error_in_units(const char* name, double units, uint32_t frames) {
+  auto scene = fxr::scene::builtin_scene(name);
+  EXPECT_TRUE(scene.has_value());
+  fxr::scene::ObjectDesc& obj = scene->objects.at(0);
+  for (fxr::scene::Vec3d& p : obj.mesh.positions) {
+    for (double& c : p) {
+      c /= units;
+    }
+  }
+  obj.scale *= units;
+  fxr::scene::FixedScene fixed;
+  std::string error;
+  EXPECT_TRUE(fixed.load(*scene, &error)) << error;
+  double worst = 0;
+  for (uint32_t k = 0; k < frames; ++k) {
+    worst =
+        std::max(worst, fxr::compare::compare_vertex_stage(*scene, fixed, k).max_position_error);
+  }
+  return worst;
+}
+
+// The vertex precision does not depend on the mesh's units: a mesh written in hundredths (or
+// in twelfths, like a scan in metres shown x12) and scaled back up meets the same bound as
+// the mesh in world units, and errs about as much.
+TEST(VertexStage, PrecisionDoesNotDependOnTheMeshUnits) {
+  const double world = max_position_error_in_units("torus-2304", 1, 10);
+  for (double units : {100.0, 12.0}) {
+    const double scaled = max_position_error_in_units("torus-2304", units, 10);
+    std::cout << "[reference] torus-2304 in units of 1/" << units << ", scaled x" << units
+              << ": max position error " << scaled << " subpixels (world units: " << world << ")\n";
+    EXPECT_LE(scaled, kProfile64Bounds.position) << "mesh in units of 1/" << units;
+    EXPECT_LE(scaled, world + 0.05) << "mesh in units of 1/" << units;
+  }
+}
+
+/// The number after `cell_start` in the last cell of the line of `path` that starts with
+/// `row` (a table row of the docs), or -1.
+double documented_bound(const std::string& path, const std::string& row, char after = '|') {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(row, 0) != 0) {
+      continue;
+    }
+    const std::size_t end = line.find_last_of('|');
+    const std::size_t start = line.find_last_of('|', end - 1);
+    const std::string cell = line.substr(start + 1, end - start - 1);
+    const std::size_t at = after == '|' ? 0 : cell.find(after) + 1;
+    return std::strtod(cell.c_str() + at, nullptr);
+  }
+  ADD_FAILURE() << path << ": no row starting with '" << row << "'";
+  return -1;
+}
+
+// The README's and the contract's tables print the bounds of vertex_bounds.hpp (what the
+// tests enforce and `fxr compare --scene` applies by default).
+TEST(VertexStage, TheDocumentsTablesPrintTheSharedBounds) {
+  const std::string readme = std::string(FXR_SOURCE_DIR) + "/README.md";
+  const std::string contract = std::string(FXR_SOURCE_DIR) + "/docs/contract.md";
+  const Bounds& b = kProfile64Bounds;
+  const Bounds& n = kProfile32Bounds;
+  EXPECT_EQ(documented_bound(readme, "| screen position (before snapping) |"), b.position);
+  EXPECT_EQ(documented_bound(readme, "| screen position (before snapping) |", '('),
+            b.position_on_screen);
+  EXPECT_EQ(documented_bound(readme, "| lit colour |"), b.colour);
+  EXPECT_EQ(documented_bound(readme, "| window depth |"), b.depth);
+  EXPECT_EQ(documented_bound(contract, "| screen position before snapping |"), b.position);
+  EXPECT_EQ(documented_bound(contract, "| screen position before snapping |", '('),
+            b.position_on_screen);
+  EXPECT_EQ(documented_bound(contract, "| lit colour |"), b.colour);
+  EXPECT_EQ(documented_bound(contract, "| window depth |"), b.depth);
+  EXPECT_EQ(documented_bound(contract, "| 32-bit profile: screen position before snapping"),
+            n.position);
+  EXPECT_EQ(documented_bound(contract, "| 32-bit profile: screen position before snapping", '('),
+            n.position_on_screen);
+  EXPECT_EQ(documented_bound(contract, "| 32-bit profile: window depth |"), n.depth);
 }
 
 // Regression: mat4_transform_point formed its translation term as `int64_t{m[i][3]} << 16`,

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "commands/raster_command.hpp"
 #include "commands/render_command.hpp"
 #include "commands/run_command.hpp"
+#include "fxr/compare/vertex_bounds.hpp"
 #include "fxr/hal/bus.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "fxr_tools/version.hpp"
@@ -395,6 +397,43 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   return cmd;
 }
 
+/// Scene mode: the vertex stage's limits, by default its documented bounds
+/// (fxr/compare/vertex_bounds.hpp, the README's table).
+void add_vertex_bound_options(CLI::App* cmd, fxr::tools::CompareOptions* o) {
+  namespace c = fxr::compare;
+  auto bound = [](double b64, double b32) {
+    std::ostringstream text;
+    text << " (default: the profile's documented bound, " << b64 << ", or " << b32
+         << " with --profile 32; negative: unchecked)";
+    return text.str();
+  };
+  struct Limit {
+    const char* name;
+    std::optional<double>* value;
+    std::string help;
+  };
+  const Limit limits[] = {
+      {"--max-position-error", &o->max_position_error,
+       "Scene mode: largest vertex position error, subpixels" +
+           bound(c::kVertexBounds64.position, c::kVertexBounds32.position)},
+      {"--max-position-error-on-screen", &o->max_position_error_on_screen,
+       "Scene mode: the same over vertices inside the frame" +
+           bound(c::kVertexBounds64.position_on_screen, c::kVertexBounds32.position_on_screen)},
+      {"--max-vertex-colour-error", &o->max_vertex_colour_error,
+       "Scene mode: largest lit vertex colour error, LSB" +
+           bound(c::kVertexBounds64.colour, c::kVertexBounds32.colour)},
+      {"--max-vertex-depth-error", &o->max_vertex_depth_error,
+       "Scene mode: largest vertex window depth error, D16 LSB" +
+           bound(c::kVertexBounds64.depth, c::kVertexBounds32.depth)},
+  };
+  for (const Limit& l : limits) {
+    std::optional<double>* value = l.value;
+    cmd->add_option_function<double>(
+           l.name, [value](double v) { *value = v; }, l.help)
+        ->type_name("X");
+  }
+}
+
 /// compare's two modes exclude each other, and an option of one mode needs it: nothing given
 /// on the command line is silently ignored.
 void add_compare_conflicts(CLI::App* cmd) {
@@ -402,8 +441,10 @@ void add_compare_conflicts(CLI::App* cmd) {
   for (const char* image_only : {"A", "B", "--heatmap"}) {
     cmd->get_option(image_only)->excludes(scene);
   }
-  for (const char* scene_only : {"--frame", "--profile", "--max-position-error",
-                                 "--max-coverage-mismatch", "--max-depth-error"}) {
+  for (const char* scene_only :
+       {"--frame", "--profile", "--max-position-error", "--max-position-error-on-screen",
+        "--max-vertex-colour-error", "--max-vertex-depth-error", "--max-coverage-mismatch",
+        "--max-depth-error"}) {
     cmd->get_option(scene_only)->needs(scene);
   }
   // --bit-exact sets every limit it knows to 0.
@@ -438,8 +479,7 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   cmd->add_option("--max-differing-pixels", o->thresholds.max_differing_pixels,
                   "Largest allowed count of differing pixels (negative: unchecked)");
   cmd->add_option("--min-psnr", o->thresholds.min_psnr_db, "Smallest allowed PSNR in dB");
-  cmd->add_option("--max-position-error", o->max_position_error,
-                  "Scene mode: largest vertex position error, subpixels");
+  add_vertex_bound_options(cmd, o);
   cmd->add_flag("--bit-exact", o->thresholds.bit_exact, "Any difference fails");
   add_compare_conflicts(cmd);
   cmd->footer("Exit status: 0 within the thresholds, 1 beyond them, 2 on an error.");

@@ -430,9 +430,19 @@ Verdict evaluate(const SceneStageReport& r, const StageThresholds& t) {
     v.fail("vertex stage: position error " + detail::format_double(r.vertex.max_position_error) +
            " > " + detail::format_double(t.max_position_error) + " subpixels");
   }
+  if (t.max_position_error_on_screen >= 0 &&
+      r.vertex.max_position_error_on_screen > t.max_position_error_on_screen) {
+    v.fail("vertex stage: position error on screen " +
+           detail::format_double(r.vertex.max_position_error_on_screen) + " > " +
+           detail::format_double(t.max_position_error_on_screen) + " subpixels");
+  }
   if (t.max_colour_error >= 0 && r.vertex.max_colour_error > t.max_colour_error) {
     v.fail("vertex stage: colour error " + detail::format_double(r.vertex.max_colour_error) +
            " > " + detail::format_double(t.max_colour_error) + " LSB");
+  }
+  if (t.max_depth_error >= 0 && r.vertex.max_depth_error > t.max_depth_error) {
+    v.fail("vertex stage: depth error " + detail::format_double(r.vertex.max_depth_error) + " > " +
+           detail::format_double(t.max_depth_error) + " D16 LSB");
   }
   if (!r.triangle_list_reproduces_frame) {
     v.fail("the assembled core triangle list does not reproduce the core's frame");

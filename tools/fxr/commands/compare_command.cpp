@@ -3,6 +3,7 @@
 #include "commands/output_files.hpp"
 #include "fxr/app/demo_scene.hpp"
 #include "fxr/compare/stage_compare.hpp"
+#include "fxr/compare/vertex_bounds.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "options/profile_option.hpp"
@@ -131,7 +132,12 @@ int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err)
   }
   compare::StageThresholds limits;
   limits.raster = o.thresholds;
-  limits.max_position_error = o.max_position_error;
+  const compare::VertexStageBounds& bounds = compare::vertex_stage_bounds(o.subpixel_bits);
+  limits.max_position_error = o.max_position_error.value_or(bounds.position);
+  limits.max_position_error_on_screen =
+      o.max_position_error_on_screen.value_or(bounds.position_on_screen);
+  limits.max_colour_error = o.max_vertex_colour_error.value_or(bounds.colour);
+  limits.max_depth_error = o.max_vertex_depth_error.value_or(bounds.depth);
   const compare::Verdict verdict = compare::evaluate(report, limits);
   out << compare::to_text(report, &verdict);
   if (!o.json.empty()) {

@@ -5,6 +5,7 @@
 #define FXR_TOOLS_COMPARE_COMMAND_HPP
 
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -20,8 +21,13 @@ struct CompareOptions {
   std::string json;     ///< optional JSON report
   std::string heatmap;  ///< optional diff heat map (.png / .ppm)
   compare::Thresholds thresholds;
-  double max_position_error = -1;  ///< scene mode, subpixels
-  int subpixel_bits = 8;           ///< scene mode: the numeric profile (--profile), 8 or 4
+  /// Scene mode, the vertex stage's limits; unset: the profile's documented bound
+  /// (compare::vertex_stage_bounds). Negative: not checked.
+  std::optional<double> max_position_error;  ///< subpixels
+  std::optional<double> max_position_error_on_screen;
+  std::optional<double> max_vertex_colour_error;  ///< LSB of 8 bits
+  std::optional<double> max_vertex_depth_error;   ///< D16 LSB
+  int subpixel_bits = 8;  ///< scene mode: the numeric profile (--profile), 8 or 4
 };
 
 /// Exit status: 0 when every threshold holds, 1 when one is exceeded, 2 on an error

@@ -101,12 +101,23 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
     if (!valid_material(obj.material)) {
       return fail(where + "material coefficients must be in [0, 16], shininess 0..65535");
     }
+    if (!in_range3(obj.translation, kMaxCoordinate) || !(obj.scale > 0 && obj.scale < 256)) {
+      return fail(where + "translation beyond +-16384 or scale outside (0, 256)");
+    }
+    // The uniform scale is applied before quantizing (it commutes with the spin), so a
+    // vertex's Q16.16 step is 2^-16 in world units whatever units the mesh is in: a mesh in
+    // metres scaled x12 is as precise as the same mesh written in world units. The model
+    // matrix then scales by 1 (exact in Q16.16, so unscaled objects are unchanged).
     FixedObject fo;
     for (size_t i = 0; i < m.positions.size(); ++i) {
-      if (!in_range3(m.positions[i], kMaxCoordinate) || !finite3(m.normals[i])) {
-        return fail(where + "vertex " + std::to_string(i) + " is not finite or beyond +-16384");
+      const Vec3d& p = m.positions[i];
+      const Vec3d scaled{p[0] * obj.scale, p[1] * obj.scale, p[2] * obj.scale};
+      if (!in_range3(p, kMaxCoordinate) || !in_range3(scaled, kMaxCoordinate) ||
+          !finite3(m.normals[i])) {
+        return fail(where + "vertex " + std::to_string(i) +
+                    " is not finite or (times the scale) beyond +-16384");
       }
-      fo.mesh.positions.push_back(to_vec3_q16(m.positions[i]));
+      fo.mesh.positions.push_back(to_vec3_q16(scaled));
       fo.mesh.normals.push_back(to_unit(m.normals[i]));
     }
     for (size_t i = 0; i < m.indices.size(); ++i) {
@@ -117,11 +128,8 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
       fo.mesh.indices.push_back(static_cast<uint16_t>(m.indices[i]));
     }
     fo.material = to_material(obj.material);
-    if (!in_range3(obj.translation, kMaxCoordinate) || !(obj.scale > 0 && obj.scale < 256)) {
-      return fail(where + "translation beyond +-16384 or scale outside (0, 256)");
-    }
     fo.translation = to_vec3_q16(obj.translation);
-    fo.scale = to_q16(obj.scale);
+    fo.scale = kOneQ16;  // in the positions
     fo.spin = obj.spin;
     objects_.push_back(std::move(fo));
   }

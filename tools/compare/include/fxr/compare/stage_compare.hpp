@@ -202,10 +202,14 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
 VertexStageReport compare_vertex_stage(const scene::Scene& scene, const scene::FixedScene& fixed,
                                        uint32_t frame, int subpixel_bits = 8);
 
+/// The vertex stage's limits (negative: not checked); vertex_bounds.hpp has the documented
+/// ones, which `fxr compare --scene` applies by default.
 struct StageThresholds {
-  Thresholds raster;               ///< coverage, channel and depth limits of stage 2
-  double max_position_error = -1;  ///< subpixels; negative: not checked
-  double max_colour_error = -1;    ///< LSB; negative: not checked
+  Thresholds raster;                         ///< coverage, channel and depth limits of stage 2
+  double max_position_error = -1;            ///< subpixels
+  double max_position_error_on_screen = -1;  ///< subpixels, vertices inside the frame
+  double max_colour_error = -1;              ///< LSB
+  double max_depth_error = -1;               ///< window depth, D16 LSB
   bool formats_bit_exact = true;
 };
 

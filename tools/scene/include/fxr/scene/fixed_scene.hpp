@@ -1,4 +1,5 @@
-// A scene quantized for the fixed-point core: meshes as Q16.16 positions and Q1.30 normals
+// A scene quantized for the fixed-point core: meshes as Q16.16 positions (the object's uniform
+// scale applied first, so their precision does not depend on the mesh's units) and Q1.30 normals
 // with 16-bit indices, materials and lights in the core's formats, and the per-frame
 // matrices. Meshes and materials are quantized once, in load().
 //
@@ -35,7 +36,7 @@ struct FixedObject {
   FixedMesh mesh;
   Material material;
   Vec3 translation{0, 0, 0};
-  int32_t scale = kOneQ16;
+  int32_t scale = kOneQ16;  ///< always 1: load() applies the scale to the positions
   SpinDesc spin;
 };
 
