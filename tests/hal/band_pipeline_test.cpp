@@ -121,9 +121,15 @@ TEST(BandPipeline, UnevenBandsStayBetweenTheBounds) {
 
 TEST(RenderCost, BandNanoseconds) {
   const host_sim::RenderCost defaults;
-  EXPECT_EQ(defaults.band_ns(240 * 24, 1234), 20'000u + 10u * 5760u + 100u * 1234u);
-  const host_sim::RenderCost fixed{5'000'000, 0, 0};
-  EXPECT_EQ(fixed.band_ns(240 * 24, 99'999), 5'000'000u);
+  EXPECT_EQ(defaults.band_ns(240 * 24, 1234, 56, 789),
+            239'000u + 4u * 5760u + 440u * 1234u + 10'830u * 56u + 7'992u * 789u);
+  const host_sim::RenderCost fixed{5'000'000, 0, 0, 0, 0};
+  EXPECT_EQ(fixed.band_ns(240 * 24, 99'999, 99, 999), 5'000'000u);
+  // The largest band of the largest costs stays far from overflow.
+  const host_sim::RenderCost most{10'000'000, 10'000'000, 10'000'000, 10'000'000, 10'000'000};
+  const uint64_t m = 0xffffffffu;
+  EXPECT_EQ(most.band_ns(uint64_t{1} << 22, m, m, m),
+            10'000'000u * (1u + (uint64_t{1} << 22) + 3 * m));
 }
 
 }  // namespace

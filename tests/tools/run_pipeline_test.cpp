@@ -1,5 +1,5 @@
 // `fxr run` on a simulated panel streams bands through the band pipeline. With a fixed render
-// cost per band (--render-cost B,0,0) and full frames, every figure follows from the wire:
+// cost per band (--render-cost B,0,0,0,0) and full frames, every figure follows from the wire:
 // a band of 24 rows on the ST7789 240x240 is 24 * 480 pixel bytes plus one window (its
 // addressing bytes), and at 62.5 MHz a byte takes exactly 128 ns. So the tests compute the
 // expected render, link and display fps and bus busy share by hand and compare the printed
@@ -45,9 +45,10 @@ JobRun run_job(tools::RunOptions o, const TempDir& dir) {
   const size_t at = r.out.find("  render ");
   if (at != std::string::npos) {
     Figures& f = r.figures;
-    const int n = std::sscanf(r.out.c_str() + at,
-                              "  render %lf fps, link %lf fps, display %lf fps, bus busy %lf %%",
-                              &f.render_fps, &f.link_fps, &f.display_fps, &f.bus_busy);
+    const int n =
+        std::sscanf(r.out.c_str() + at,
+                    "  render %lf fps (modelled), link %lf fps, display %lf fps, bus busy %lf %%",
+                    &f.render_fps, &f.link_fps, &f.display_fps, &f.bus_busy);
     EXPECT_EQ(n, 4) << r.out;
   }
   return r;
@@ -61,7 +62,7 @@ tools::RunOptions link_case(uint64_t band_render_ns, uint32_t buffers) {
   o.full_frames = true;
   o.band_height = 24;
   o.band_buffers = buffers;
-  o.render_cost = host_sim::RenderCost{band_render_ns, 0, 0};
+  o.render_cost = host_sim::RenderCost{band_render_ns, 0, 0, 0, 0};
   return o;
 }
 
@@ -161,6 +162,48 @@ TEST(RunPipeline, GlassDoesNotDependOnBandsBuffersOrDamage) {
   }
 }
 
+/// Modelled render fps of one frame of a UV sphere of `slices` x `stacks` (the same sphere on
+/// the screen whatever the tessellation) under `cost`.
+double sphere_render_fps(const TempDir& dir, int slices, int stacks,
+                         const host_sim::RenderCost& cost) {
+  const std::string scene = dir.file("sphere-" + std::to_string(slices) + ".json");
+  write_text(scene, R"({"version": 1, "objects": [{"mesh": {"type": "sphere", "segments": [)" +
+                        std::to_string(slices) + ", " + std::to_string(stacks) + "]}}]}");
+  tools::RunOptions o;
+  o.scene = scene;
+  o.frames = 1;
+  o.render_cost = cost;
+  const JobRun r = run_job(o, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.figures.render_fps;
+}
+
+// The render model charges the vertex stage and each triangle's setup: a mesh with 10x the
+// triangles of another of the same size on the screen renders proportionally slower.
+TEST(RunPipeline, TenTimesTheTrianglesModelsProportionallyFewerFps) {
+  TempDir dir;
+  // 32 x 16: 561 vertices, 1024 triangles; 128 x 40: 5289 vertices, 10240 triangles.
+  const double vertex_ratio = 5289.0 / 561.0;
+  const host_sim::RenderCost per_vertex{0, 0, 0, 1000, 0};
+  const double v_small = sphere_render_fps(dir, 32, 16, per_vertex);
+  const double v_big = sphere_render_fps(dir, 128, 40, per_vertex);
+  EXPECT_NEAR(v_small, 1e6 / 561, kPrinted);  // 1 us a vertex
+  EXPECT_NEAR(v_big, 1e6 / 5289, kPrinted);
+  EXPECT_NEAR(v_small / v_big, vertex_ratio, 0.001);
+  // Per triangle set up: the front half of each sphere, so about 10x as many.
+  const host_sim::RenderCost per_triangle{0, 0, 0, 0, 1000};
+  const double t_ratio =
+      sphere_render_fps(dir, 32, 16, per_triangle) / sphere_render_fps(dir, 128, 40, per_triangle);
+  EXPECT_GT(t_ratio, 9.0);
+  EXPECT_LT(t_ratio, 11.0);
+  // The default model (an M4): the same fragments, but 10x the vertex and triangle work.
+  const host_sim::RenderCost m4;
+  const double small = sphere_render_fps(dir, 32, 16, m4);
+  const double big = sphere_render_fps(dir, 128, 40, m4);
+  EXPECT_GT(small / big, 4.0) << "modelled fps: " << small << " (1024 triangles) vs " << big
+                              << " (10240 triangles)";
+}
+
 TEST(RunPipeline, RenderCostParsing) {
   host_sim::RenderCost cost;
   std::string error;
@@ -168,9 +211,15 @@ TEST(RunPipeline, RenderCostParsing) {
   EXPECT_EQ(cost.per_band_ns, 1u);
   EXPECT_EQ(cost.per_pixel_ns, 2u);
   EXPECT_EQ(cost.per_fragment_ns, 3u);
+  EXPECT_EQ(cost.per_vertex_ns, 0u);  // three values: no vertex or triangle term
+  EXPECT_EQ(cost.per_triangle_ns, 0u);
+  ASSERT_TRUE(tools::parse_render_cost("1,2,3,4,5", &cost, &error)) << error;
+  EXPECT_EQ(cost.per_fragment_ns, 3u);
+  EXPECT_EQ(cost.per_vertex_ns, 4u);
+  EXPECT_EQ(cost.per_triangle_ns, 5u);
   ASSERT_TRUE(tools::parse_render_cost("10000000,0,0", &cost, &error)) << error;
-  for (const char* bad :
-       {"", "1,2", "1,2,3,4", "1,,3", "a,2,3", "10000001,0,0", "-1,2,3", "1,2,3 "}) {
+  for (const char* bad : {"", "1,2", "1,2,3,4", "1,2,3,4,5,6", "1,,3", "a,2,3", "10000001,0,0",
+                          "1,2,3,4,10000001", "-1,2,3", "1,2,3 "}) {
     EXPECT_FALSE(tools::parse_render_cost(bad, &cost, &error)) << "'" << bad << "'";
     EXPECT_NE(error.find("PER_BAND,PER_PIXEL,PER_FRAGMENT"), std::string::npos) << error;
   }

@@ -261,10 +261,13 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->capture_default_str();
   cmd->add_option("--render-cost", raw->render_cost,
                   "Simulated panels: render time model in ns, per band, per pixel, per fragment "
-                  "(default " +
+                  "and (optional, else 0) per vertex, per triangle set up (default " +
                       std::to_string(default_cost.per_band_ns) + "," +
                       std::to_string(default_cost.per_pixel_ns) + "," +
-                      std::to_string(default_cost.per_fragment_ns) + ")")
+                      std::to_string(default_cost.per_fragment_ns) + "," +
+                      std::to_string(default_cost.per_vertex_ns) + "," +
+                      std::to_string(default_cost.per_triangle_ns) +
+                      ": a Cortex-M4 at 168 MHz, from the boards' instruction counts)")
       ->check(CLI::Validator(
           [](std::string& text) {
             fxr::host_sim::RenderCost cost;
@@ -272,7 +275,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
             return fxr::tools::parse_render_cost(text, &cost, &error) ? std::string() : error;
           },
           "", "render-cost"))
-      ->type_name("B,P,F");
+      ->type_name("B,P,F[,V,T]");
   cmd->add_option("--size", raw->size,
                   "Frame size for --display file (default " +
                       frame_size_text(fxr::tools::kDefaultFileSize) + ")")

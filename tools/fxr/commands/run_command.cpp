@@ -71,6 +71,8 @@ Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_
     BandStorage<Format> storage(w, band_height <= 0 ? h : std::min(band_height, h));
     Result sent;
     uint32_t fragments_before = stats->fragments;
+    uint32_t drawn_before = stats->drawn;
+    uint32_t vertices = source.vertex_count();  // the vertex stage: charged to the first band
     auto take = [&](const RenderTarget<Format, DepthD16>& target) {
       Band band;
       band.y0 = target.band_y0;
@@ -81,6 +83,10 @@ Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_
       }
       band.fragments = stats->fragments - fragments_before;
       fragments_before = stats->fragments;
+      band.triangles = stats->drawn - drawn_before;
+      drawn_before = stats->drawn;
+      band.vertices = vertices;
+      vertices = 0;
       sent = display.take_band(band);
       return sent.ok();
     };
@@ -95,24 +101,27 @@ Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_
 }  // namespace
 
 bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std::string* error) {
-  constexpr uint64_t kMaxCostNs = 10'000'000;  // 10 ms: RenderCost::band_ns stays < 2^57
-  uint64_t v[3] = {0, 0, 0};
+  constexpr uint64_t kMaxCostNs = 10'000'000;  // 10 ms: RenderCost::band_ns stays < 2^59
+  // Three values (the model without vertex and triangle terms) or five.
+  const auto commas = static_cast<int>(std::count(text.begin(), text.end(), ','));
+  const int count = commas == 4 ? 5 : 3;
+  uint64_t v[5] = {0, 0, 0, 0, 0};
   size_t at = 0;
-  for (int i = 0; i < 3; ++i) {
-    const size_t end = i < 2 ? text.find(',', at) : text.size();
+  for (int i = 0; i < count; ++i) {
+    const size_t end = i < count - 1 ? text.find(',', at) : text.size();
     const std::string part = end == std::string::npos ? std::string() : text.substr(at, end - at);
     bool ok = !part.empty() && part.size() <= 8 &&
               part.find_first_not_of("0123456789") == std::string::npos;
     v[i] = ok ? std::stoull(part) : 0;
     if (!ok || v[i] > kMaxCostNs) {
       *error = "'" + text +
-               "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT: three whole numbers of nanoseconds "
-               "in 0..10000000 (e.g. 20000,10,100)";
+               "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT[,PER_VERTEX,PER_TRIANGLE]: three or five "
+               "whole numbers of nanoseconds in 0..10000000 (e.g. 239000,4,440,7992,10830)";
       return false;
     }
     at = end + 1;
   }
-  *cost = host_sim::RenderCost{v[0], v[1], v[2]};
+  *cost = host_sim::RenderCost{v[0], v[1], v[2], v[3], v[4]};
   return true;
 }
 

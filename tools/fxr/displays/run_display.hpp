@@ -35,6 +35,8 @@ struct Band {
   uint8_t* plane[3] = {nullptr, nullptr, nullptr};
   uint32_t stride[3] = {0, 0, 0};
   uint32_t fragments = 0;  ///< fragments drawn into this band
+  uint32_t triangles = 0;  ///< triangles set up for this band (RasterStats::drawn)
+  uint32_t vertices = 0;   ///< the frame's vertex stage: its vertex count on the first band
 };
 
 class RunDisplay {

@@ -26,12 +26,14 @@ std::string pipeline_text(const host_sim::PipelineFigures& f, const host_sim::Re
   const int n = std::snprintf(
       buf, sizeof buf,
       "  band pipeline: %u band buffer%s, %llu band%s/frame, render cost %llu ns/band + %llu "
-      "ns/pixel + %llu ns/fragment\n"
-      "  render %.2f fps, link %.2f fps, display %.2f fps, bus busy %.2f %%",
+      "ns/pixel + %llu ns/fragment + %llu ns/vertex + %llu ns/triangle\n"
+      "  render %.2f fps (modelled), link %.2f fps, display %.2f fps, bus busy %.2f %%",
       f.buffers, f.buffers == 1 ? "" : "s", bands, bands == 1 ? "" : "s",
       static_cast<unsigned long long>(cost.per_band_ns),
       static_cast<unsigned long long>(cost.per_pixel_ns),
-      static_cast<unsigned long long>(cost.per_fragment_ns), f.render_fps, f.link_fps,
+      static_cast<unsigned long long>(cost.per_fragment_ns),
+      static_cast<unsigned long long>(cost.per_vertex_ns),
+      static_cast<unsigned long long>(cost.per_triangle_ns), f.render_fps, f.link_fps,
       f.display_fps, f.bus_busy_percent);
   return n > 0 ? std::string(buf) : std::string();
 }
@@ -58,7 +60,9 @@ class SimulatedRunDisplay final : public RunDisplay {
     const uint64_t link_ns = sim_->link().counters().busy_ns - busy_before;
     const uint64_t pixels =
         uint64_t{static_cast<uint32_t>(band.rows)} * static_cast<uint32_t>(width());
-    pipeline_.add_band(streaming_.render_cost.band_ns(pixels, band.fragments), link_ns);
+    pipeline_.add_band(
+        streaming_.render_cost.band_ns(pixels, band.fragments, band.triangles, band.vertices),
+        link_ns);
     clock_.lap();  // sending is not rendering
     return s;
   }

@@ -31,6 +31,17 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
   return host_sim::Result();
 }
 
+uint32_t FrameSource::vertex_count() const {
+  if (!fixed_) {
+    return count_;
+  }
+  uint32_t n = 0;
+  for (const scene::FixedObject& o : fixed_->objects()) {
+    n += static_cast<uint32_t>(o.mesh.positions.size());
+  }
+  return n;
+}
+
 void FrameSource::prepare(uint32_t frame) {
   if (renderer_) {
     renderer_->prepare(frame);

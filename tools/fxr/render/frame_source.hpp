@@ -30,6 +30,10 @@ class FrameSource {
   /// The frame's vertex stage (the pinwheel: its vertices).
   void prepare(uint32_t frame);
 
+  /// Vertices the prepared frame's vertex stage handles (every mesh vertex; the pinwheel: the
+  /// frame's vertices), for the render-time model.
+  uint32_t vertex_count() const;
+
   /// Clear the band and draw the prepared frame into it.
   template <class Format>
   void draw_band(const RenderTarget<Format, DepthD16>& band, RasterStats* stats) const {

@@ -14,7 +14,8 @@
 // assert exact values.
 //
 // Render time is not measured on the host (that would make the figures depend on the machine):
-// RenderCost turns what the core reports for a band (RasterStats fragments) into nanoseconds.
+// RenderCost turns what the core does for a band (the vertices it places, the triangles it sets
+// up, the fragments it scans: RasterStats) into nanoseconds.
 #ifndef FXR_HOST_SIM_PANELS_BAND_PIPELINE_HPP
 #define FXR_HOST_SIM_PANELS_BAND_PIPELINE_HPP
 
@@ -24,19 +25,35 @@
 namespace fxr::host_sim {
 
 /// A deterministic render-time model of one band, in nanoseconds:
-///   per_band + per_pixel * band pixels + per_fragment * fragments.
-/// per_band stands for the walk over the triangles, per_pixel for clearing colour and depth,
-/// per_fragment for scan conversion, depth test and shading of one covered pixel centre.
+///   per_band + per_pixel * band pixels + per_fragment * fragments
+///   + per_triangle * triangles set up in the band + per_vertex * vertices placed.
+/// per_band stands for a band's own overhead (the walk to its triangles), per_pixel for
+/// clearing colour and depth, per_fragment for scan conversion, depth test and shading of one
+/// covered pixel centre, per_triangle for a triangle's setup and ramps (a triangle in k bands
+/// is set up k times), per_vertex for the vertex stage of one vertex (transform, lighting,
+/// placement, and the mesh loop's share of its triangles), charged to the frame's first band.
+///
+/// The defaults model a Cortex-M4 at 168 MHz (an STM32F4): the M4's instruction counts of
+/// torus-2304 frame 0 (firmware/boards/README.md, "where a frame's instructions go"; 16-row
+/// bands against the whole frame for per_band) times the boards' estimated 1.37 cycles an
+/// instruction, so 8.155 ns an instruction: 980 insn a vertex (411 placement + 349 lighting +
+/// 2 x 110 of the mesh loop), 1 328 a triangle (1 036 setup + 292 ramps), 54 a fragment (the
+/// row walk's 1.22 M over 22 605 pixels), 0.52 a pixel (the clear), 29 300 a band.
 struct RenderCost {
-  uint64_t per_band_ns = 20'000;
-  uint64_t per_pixel_ns = 10;
-  uint64_t per_fragment_ns = 100;
+  uint64_t per_band_ns = 239'000;
+  uint64_t per_pixel_ns = 4;
+  uint64_t per_fragment_ns = 440;
+  uint64_t per_vertex_ns = 7'992;
+  uint64_t per_triangle_ns = 10'830;
 
-  /// A band has at most 2^22 pixels (2048 x 2048) and fewer than 2^32 fragments; with each
-  /// cost at most 10^7 ns < 2^24 (fxr run checks) the sum stays below 2^57. Run totals in
-  /// uint64 nanoseconds hold 584 years of simulated time.
-  uint64_t band_ns(uint64_t pixels, uint64_t fragments) const {
-    return per_band_ns + per_pixel_ns * pixels + per_fragment_ns * fragments;
+  /// A band has at most 2^22 pixels (2048 x 2048) and fewer than 2^32 fragments, triangles
+  /// and vertices; with each cost at most 10^7 ns < 2^24 (fxr run checks) each term stays
+  /// below 2^56 and the sum below 2^59. Run totals in uint64 nanoseconds hold 584 years of
+  /// simulated time.
+  uint64_t band_ns(uint64_t pixels, uint64_t fragments, uint64_t triangles = 0,
+                   uint64_t vertices = 0) const {
+    return per_band_ns + per_pixel_ns * pixels + per_fragment_ns * fragments +
+           per_triangle_ns * triangles + per_vertex_ns * vertices;
   }
 };
 
