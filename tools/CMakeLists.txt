@@ -13,6 +13,7 @@ configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tool
                @ONLY)
 
 add_library(fxr_cli STATIC
+  fxr/options/cli_text.cpp
   fxr/options/frame_size.cpp
   fxr/options/profile_option.cpp
   fxr/options/run_config.cpp

@@ -2,6 +2,7 @@
 // plain options struct, so the commands are usable (and testable) without CLI11.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <map>
@@ -20,6 +21,7 @@
 #include "fxr/hal/bus.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "fxr_tools/version.hpp"
+#include "options/cli_text.hpp"
 #include "options/frame_size.hpp"
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
@@ -211,7 +213,8 @@ void add_display_options(CLI::App* cmd, RunRaw* raw) {
        "SPI mode (default " + std::to_string(fxr::tools::kDefaultSpiMode) +
            "; CS-less ST7789 modules need 3)"},
       {"speed", "HZ",
-       "SPI clock in Hz (default " + std::to_string(fxr::hal::kDefaultSpiClockHz) + ")"},
+       "SPI clock: Hz, or with a unit: 62.5MHz, 500kHz (default " +
+           std::to_string(fxr::hal::kDefaultSpiClockHz) + " Hz)"},
       {"rotate", "DEG", "Panel rotation: 0, 90, 180 or 270"},
       {"usb", "VID:PID|BUS/ADDR", "Which GUD display (--display gud): 1d50:614d or 1/5"},
   };
@@ -538,6 +541,60 @@ void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_format(raw.format, format));
 }
 
+/// The long option names of `cmd` ("--display", ...), --help included.
+std::vector<std::string> long_option_names(const CLI::App* cmd) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : cmd->get_options()) {
+    for (const std::string& n : opt->get_lnames()) {
+      names.push_back("--" + n);
+    }
+  }
+  return names;
+}
+
+/// After a usage error: the nearest subcommand to a misspelt one, and the nearest option to
+/// each unknown one ("" when nothing is close), as the scene-file errors suggest keys.
+std::string typo_hints(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') {
+    return "";
+  }
+  const std::string given = argv[1];
+  const CLI::App* cmd = nullptr;
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    commands.push_back(sub->get_name());
+    if (sub->get_name() == given) {
+      cmd = sub;
+    }
+  }
+  if (cmd == nullptr) {
+    const std::string near = fxr::tools::nearest_name(given, commands);
+    return "fxr: '" + given + "' is not a command" +
+           (near.empty() ? "" : "; did you mean '" + near + "'?") + "\n";
+  }
+  std::string hints;
+  const std::vector<std::string> names = long_option_names(cmd);
+  for (int i = 2; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--") {
+      break;
+    }
+    if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
+      continue;
+    }
+    arg = arg.substr(0, arg.find('='));
+    if (std::find(names.begin(), names.end(), arg) != names.end()) {
+      continue;
+    }
+    const std::string near = fxr::tools::nearest_name(arg, names);
+    hints += "fxr " + given + ": unknown option '" + arg + "'" +
+             (near.empty() ? " (fxr " + given + " --help lists them)"
+                           : "; did you mean '" + near + "'?") +
+             "\n";
+  }
+  return hints;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app("fxr: fixed-point triangle rasterizer for small displays (host tool)", "fxr");
   app.set_version_flag("--version", std::string("fxr ") + FXR_VERSION_STRING);
@@ -561,7 +618,12 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // help and version exit 0, usage errors 2
+    const int status = app.exit(e);
+    if (status == 0) {
+      return 0;  // help and version
+    }
+    std::cerr << typo_hints(app, argc, argv);
+    return 2;  // usage errors
   }
   if (raster->parsed()) {
     convert(raster_raw, &raster_options.size, &raster_options.format);

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "options/cli_text.hpp"
+
 namespace fxr::tools {
 namespace {
 
@@ -101,8 +103,9 @@ bool set_display_setting(const std::string& key, const std::string& value, Displ
     return true;
   }
   if (key == "speed") {
-    if (!parse_uint(value, 1000, 200'000'000, &n)) {
-      *error = key + ": '" + value + "' is not a whole number of Hz in 1000..200000000";
+    if (!parse_hertz(value, &n) || n < 1000 || n > 200'000'000) {
+      *error = key + ": '" + value +
+               "' is not a whole number of Hz in 1000..200000000 (units Hz, kHz, MHz: 62.5MHz)";
       return false;
     }
     s->speed_hz = static_cast<uint32_t>(n);
