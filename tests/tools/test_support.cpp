@@ -78,6 +78,10 @@ RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch) 
   std::vector<std::string> command = emulator_prefix();
   command.emplace_back(FXR_TOOL_PATH);
   command.insert(command.end(), args.begin(), args.end());
+  return run_program(command, scratch);
+}
+
+RunResult run_program(std::vector<std::string> command, const TempDir& scratch) {
   std::vector<char*> argv;
   for (std::string& a : command) {
     argv.push_back(a.data());

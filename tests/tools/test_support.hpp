@@ -38,6 +38,9 @@ struct RunResult {
 /// capturing stdout and stderr in files inside `scratch`.
 RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch);
 
+/// Run `command` (searched on PATH, natively) the same way; exit_code -1 when it cannot start.
+RunResult run_program(std::vector<std::string> command, const TempDir& scratch);
+
 }  // namespace fxr::test
 
 #endif  // FXR_TESTS_TOOLS_TEST_SUPPORT_HPP

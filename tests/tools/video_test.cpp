@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -134,14 +133,29 @@ TEST(Video, HeadersNameTheRangeAndTheSiting) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
-bool have_ffmpeg() { return std::system("ffmpeg -version >/dev/null 2>&1") == 0; }
+bool have_ffmpeg() {
+  const TempDir scratch;
+  return run_program({"ffmpeg", "-version"}, scratch).exit_code == 0;
+}
 
 /// Decode every frame of `video` with ffmpeg's defaults (plus `filter`, if any) into
 /// `stem`_001.png ...
-void ffmpeg_decode(const std::string& video, const std::string& filter, const std::string& stem) {
-  const std::string cmd = "ffmpeg -nostdin -loglevel error -y -i '" + video + "' " +
-                          (filter.empty() ? "" : "-vf " + filter + " ") + "'" + stem + "_%03d.png'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+void ffmpeg_decode(const std::string& video, const std::string& filter, const std::string& stem,
+                   const TempDir& dir) {
+  std::vector<std::string> cmd = {"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-i", video};
+  if (!filter.empty()) {
+    cmd.insert(cmd.end(), {"-vf", filter});
+  }
+  cmd.push_back(stem + "_%03d.png");
+  const RunResult r = run_program(cmd, dir);
+  ASSERT_EQ(r.exit_code, 0) << "ffmpeg on " << video << ": " << r.err;
+}
+
+/// "dec_001.png" for frame 0 (ffmpeg counts from 1).
+std::string decoded_name(int frame) {
+  std::string number = std::to_string(frame + 1);
+  number.insert(0, number.size() < 3 ? 3 - number.size() : 0, '0');
+  return "dec_" + number + ".png";
 }
 
 double psnr_db(const Image& a, const Image& b) {
@@ -162,10 +176,9 @@ double psnr_db(const Image& a, const Image& b) {
 template <class FrameName>
 void expect_decoded_psnr(const std::string& video, const std::string& filter, const TempDir& dir,
                          int frames, FrameName frame_png, double min_db) {
-  ffmpeg_decode(video, filter, dir.file("dec"));
+  ffmpeg_decode(video, filter, dir.file("dec"), dir);
   for (int k = 0; k < frames; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "dec_%03d.png", k + 1);
+    const std::string name = decoded_name(k);
     Image want;
     Image got;
     ASSERT_TRUE(host_sim::read_image(frame_png(k), &want).ok()) << frame_png(k);
@@ -178,9 +191,8 @@ void expect_decoded_psnr(const std::string& video, const std::string& filter, co
     EXPECT_GE(db, min_db) << video << " frame " << k << ": ffmpeg's decode is " << db << " dB from "
                           << frame_png(k);
   }
-  char extra[32];
-  std::snprintf(extra, sizeof(extra), "dec_%03d.png", frames + 1);
-  EXPECT_FALSE(file_exists(dir.file(extra))) << "ffmpeg decoded more than " << frames << " frames";
+  EXPECT_FALSE(file_exists(dir.file(decoded_name(frames))))
+      << "ffmpeg decoded more than " << frames << " frames";
 }
 
 TEST(VideoFfmpeg, RunVideoDecodesToThePngFrames) {

@@ -587,10 +587,12 @@ std::string typo_hints(const CLI::App& app, int argc, char** argv) {
       continue;
     }
     const std::string near = fxr::tools::nearest_name(arg, names);
-    hints += "fxr " + given + ": unknown option '" + arg + "'" +
-             (near.empty() ? " (fxr " + given + " --help lists them)"
-                           : "; did you mean '" + near + "'?") +
-             "\n";
+    hints.append("fxr ").append(given).append(": unknown option '").append(arg).append("'");
+    if (near.empty()) {
+      hints.append(" (fxr ").append(given).append(" --help lists them)\n");
+    } else {
+      hints.append("; did you mean '").append(near).append("'?\n");
+    }
   }
   return hints;
 }
