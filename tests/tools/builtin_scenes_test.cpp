@@ -66,6 +66,10 @@ TEST(BuiltinScenes, PinwheelRefusesTheMeshOptions) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--compact do not apply"), std::string::npos) << r.err;
   EXPECT_FALSE(file_exists(dir.file("p.png")));
+  // Its vertices are snapped for 8 bits whatever --profile says, and bench says so.
+  r = run_fxr({"bench", "pinwheel", "--frames", "1", "--profile", "32"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nprofile 64\n"), std::string::npos) << r.out;
 }
 
 }  // namespace

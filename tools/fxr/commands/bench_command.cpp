@@ -150,7 +150,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       << "size " << desc.width << "x" << desc.height << "\n"
       << "format " << format_info(o.format).name << (o.dither ? " dithered" : "") << " depth D16\n"
       << "renderer " << (o.compact ? "compact" : "full") << "\n"
-      << "profile " << (o.subpixel_bits == kProfile32 ? 32 : 64) << "\n"
+      << "profile " << (o.subpixel_bits == kProfile32 && !pinwheel ? 32 : 64) << "\n"
       << "band_rows " << band_rows << "\n"
       << "frames " << o.frames << "\n"
       << "bands_per_frame " << counts.bands / o.frames << "\n"
