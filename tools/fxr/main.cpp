@@ -2,9 +2,12 @@
 // plain options struct, so the commands are usable (and testable) without CLI11.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,11 +17,15 @@
 #include "commands/raster_command.hpp"
 #include "commands/render_command.hpp"
 #include "commands/run_command.hpp"
+#include "fxr/compare/vertex_bounds.hpp"
 #include "fxr/hal/bus.hpp"
+#include "fxr/host_sim/y4m.hpp"
 #include "fxr_tools/version.hpp"
+#include "options/cli_text.hpp"
 #include "options/frame_size.hpp"
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
+#include "render/scene_source.hpp"
 
 #include <unistd.h>
 
@@ -52,6 +59,13 @@ std::string format_list() {
     text += "  " + name + f.description + (f.ditherable ? " (--dither applies)" : "") + "\n";
   }
   return text;
+}
+
+/// "<what>: a built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file", the
+/// one list of every command (builtin_scene_list()).
+std::string scene_help(const std::string& what) {
+  return what + ": a built-in scene (" + fxr::tools::builtin_scene_text() +
+         ") or a .json scene file";
 }
 
 /// Option texts that main() converts once CLI11 has validated them.
@@ -92,6 +106,25 @@ CLI::Option* add_profile_option(CLI::App* cmd, int* subpixel_bits) {
           "32-bit cores' profile: 4 subpixel bits, int32 edge functions, frames to 1016 px)")
       ->check(CLI::IsMember({"64", "32"}).description(""))
       ->type_name("64|32");
+}
+
+/// --video-matrix bt601|bt709|ycgco: the planes of a .y4m video.
+CLI::Option* add_video_matrix_option(CLI::App* cmd,
+                                     std::optional<fxr::host_sim::VideoMatrix>* matrix,
+                                     const std::string& ycgco_note) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--video-matrix",
+          [matrix](const std::string& text) {
+            fxr::host_sim::VideoMatrix m{};
+            static_cast<void>(fxr::host_sim::parse_video_matrix(text, &m));
+            *matrix = m;
+          },
+          "Planes of the .y4m video: bt601 (the default: YCbCr 4:2:0, limited range, what "
+          "players assume), bt709 (Y4M cannot say so: tell the player), or ycgco (" +
+              ycgco_note + ")")
+      ->check(CLI::IsMember({"bt601", "bt709", "ycgco"}).description(""))
+      ->type_name("bt601|bt709|ycgco");
 }
 
 void add_reference_flag(CLI::App* cmd, bool* reference) {
@@ -146,6 +179,7 @@ struct RunRaw {
   std::map<std::string, std::string> display;  ///< run_config keys given on the command line
   bool backlight_active_low = false;
   std::string render_cost;
+  std::optional<fxr::host_sim::VideoMatrix> video_matrix;
 };
 
 /// Checks a display setting with the same validator the config file uses.
@@ -179,7 +213,8 @@ void add_display_options(CLI::App* cmd, RunRaw* raw) {
        "SPI mode (default " + std::to_string(fxr::tools::kDefaultSpiMode) +
            "; CS-less ST7789 modules need 3)"},
       {"speed", "HZ",
-       "SPI clock in Hz (default " + std::to_string(fxr::hal::kDefaultSpiClockHz) + ")"},
+       "SPI clock: Hz, or with a unit: 62.5MHz, 500kHz (default " +
+           std::to_string(fxr::hal::kDefaultSpiClockHz) + " Hz)"},
       {"rotate", "DEG", "Panel rotation: 0, 90, 180 or 270"},
       {"usb", "VID:PID|BUS/ADDR", "Which GUD display (--display gud): 1d50:614d or 1/5"},
   };
@@ -201,9 +236,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
                   "Display settings file: 'key = value' lines with the option names above "
                   "(command-line options win)")
       ->type_name("FILE");
-  cmd->add_option("--scene", o->scene,
-                  "Built-in scene (demo, torus-2304, shapes, pinwheel) or a .json scene file")
-      ->capture_default_str();
+  cmd->add_option("--scene", o->scene, scene_help("Scene"))->capture_default_str();
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
@@ -218,8 +251,11 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
                   "Render and send in bands of N rows (same picture; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))
       ->type_name("N");
-  cmd->add_flag(
+  CLI::Option* no_video = cmd->add_flag(
       "--no-video", [o](int64_t) { o->video = false; }, "Do not write video.y4m");
+  add_video_matrix_option(cmd, &raw->video_matrix,
+                          "the core's 4:2:0 encoder; players show its chroma wrong")
+      ->excludes(no_video);
   cmd->add_option("--band-buffers", o->band_buffers,
                   "Simulated panels: band buffers (2: render the next band while DMA sends "
                   "this one; 1: no overlap)")
@@ -228,10 +264,13 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
       ->capture_default_str();
   cmd->add_option("--render-cost", raw->render_cost,
                   "Simulated panels: render time model in ns, per band, per pixel, per fragment "
-                  "(default " +
+                  "and (optional, else 0) per vertex, per triangle set up (default " +
                       std::to_string(default_cost.per_band_ns) + "," +
                       std::to_string(default_cost.per_pixel_ns) + "," +
-                      std::to_string(default_cost.per_fragment_ns) + ")")
+                      std::to_string(default_cost.per_fragment_ns) + "," +
+                      std::to_string(default_cost.per_vertex_ns) + "," +
+                      std::to_string(default_cost.per_triangle_ns) +
+                      ": a Cortex-M4 at 168 MHz, from the boards' instruction counts)")
       ->check(CLI::Validator(
           [](std::string& text) {
             fxr::host_sim::RenderCost cost;
@@ -239,7 +278,7 @@ CLI::App* add_run(CLI::App& app, fxr::tools::RunOptions* o, RunRaw* raw) {
             return fxr::tools::parse_render_cost(text, &cost, &error) ? std::string() : error;
           },
           "", "render-cost"))
-      ->type_name("B,P,F");
+      ->type_name("B,P,F[,V,T]");
   cmd->add_option("--size", raw->size,
                   "Frame size for --display file (default " +
                       frame_size_text(fxr::tools::kDefaultFileSize) + ")")
@@ -275,6 +314,9 @@ void convert_run(const RunRaw& raw, CLI::App* cmd, fxr::tools::RunOptions* o) {
   if (raw.backlight_active_low) {
     o->display.backlight_active_low = true;
   }
+  if (raw.video_matrix) {
+    o->video_matrix = *raw.video_matrix;
+  }
   if (!raw.render_cost.empty()) {
     std::string error;  // validated by the option's check
     static_cast<void>(fxr::tools::parse_render_cost(raw.render_cost, &o->render_cost, &error));
@@ -290,10 +332,9 @@ struct RenderRaw {
 
 CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw) {
   CLI::App* cmd = app.add_subcommand("render", "Render a 3D scene (built-in or JSON file)");
-  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, shapes) or a .json file")
-      ->required();
+  cmd->add_option("SCENE", o->scene, scene_help("Scene"))->required();
   cmd->add_option("-o,--output", o->output,
-                  ".png or .ppm (with --frames N: name_000.png ...), or a .y4m YCgCo video")
+                  ".png or .ppm (with --frames N: name_000.png ...), or a .y4m video")
       ->required()
       ->type_name("OUT");
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
@@ -308,6 +349,9 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
       ->type_name("flat|gouraud|phong");
   add_format_options(cmd, &raw->base, &o->dither);
+  add_video_matrix_option(cmd, &o->video_matrix,
+                          "the bytes of --format ycgco420 or ycgco444, the default with those "
+                          "formats; players show its chroma wrong");
   cmd->add_flag("--perspective", o->perspective_correct, "Perspective-correct interpolation");
   add_reference_flag(cmd, &o->reference);
   add_profile_option(cmd, &o->subpixel_bits);
@@ -359,13 +403,72 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   return cmd;
 }
 
+/// Scene mode: the vertex stage's limits, by default its documented bounds
+/// (fxr/compare/vertex_bounds.hpp, the README's table).
+void add_vertex_bound_options(CLI::App* cmd, fxr::tools::CompareOptions* o) {
+  namespace c = fxr::compare;
+  auto bound = [](double b64, double b32) {
+    std::ostringstream text;
+    text << " (default: the profile's documented bound, " << b64 << ", or " << b32
+         << " with --profile 32; negative: unchecked)";
+    return text.str();
+  };
+  struct Limit {
+    const char* name;
+    std::optional<double>* value;
+    std::string help;
+  };
+  const Limit limits[] = {
+      {"--max-position-error", &o->max_position_error,
+       "Scene mode: largest vertex position error, subpixels" +
+           bound(c::kVertexBounds64.position, c::kVertexBounds32.position)},
+      {"--max-position-error-on-screen", &o->max_position_error_on_screen,
+       "Scene mode: the same over vertices inside the frame" +
+           bound(c::kVertexBounds64.position_on_screen, c::kVertexBounds32.position_on_screen)},
+      {"--max-vertex-colour-error", &o->max_vertex_colour_error,
+       "Scene mode: largest lit vertex colour error, LSB" +
+           bound(c::kVertexBounds64.colour, c::kVertexBounds32.colour)},
+      {"--max-vertex-depth-error", &o->max_vertex_depth_error,
+       "Scene mode: largest vertex window depth error, D16 LSB" +
+           bound(c::kVertexBounds64.depth, c::kVertexBounds32.depth)},
+  };
+  for (const Limit& l : limits) {
+    std::optional<double>* value = l.value;
+    cmd->add_option_function<double>(
+           l.name, [value](double v) { *value = v; }, l.help)
+        ->type_name("X");
+  }
+}
+
+/// compare's two modes exclude each other, and an option of one mode needs it: nothing given
+/// on the command line is silently ignored.
+void add_compare_conflicts(CLI::App* cmd) {
+  CLI::Option* scene = cmd->get_option("--scene");
+  for (const char* image_only : {"A", "B", "--heatmap"}) {
+    cmd->get_option(image_only)->excludes(scene);
+  }
+  for (const char* scene_only :
+       {"--frame", "--profile", "--max-position-error", "--max-position-error-on-screen",
+        "--max-vertex-colour-error", "--max-vertex-depth-error", "--max-coverage-mismatch",
+        "--max-depth-error"}) {
+    cmd->get_option(scene_only)->needs(scene);
+  }
+  // --bit-exact sets every limit it knows to 0.
+  CLI::Option* bit_exact = cmd->get_option("--bit-exact");
+  for (const char* limit : {"--max-channel-error", "--max-coverage-mismatch", "--max-depth-error",
+                            "--max-differing-pixels", "--min-psnr"}) {
+    cmd->get_option(limit)->excludes(bit_exact);
+  }
+}
+
 CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "Compare two images, or the core against the reference on a scene");
   cmd->add_option("A", o->a, "First image (.png, .ppm, .pgm)");
   cmd->add_option("B", o->b, "Second image");
   cmd->add_option("--scene", o->scene,
-                  "Core vs floating-point reference, stage by stage, on a scene");
+                  scene_help("Core vs floating-point reference, stage by stage, on a scene") +
+                      " (the pinwheel: its triangles through both rasterizers, 240x240)");
   cmd->add_option("--frame", o->frame, "Animation frame of --scene")->capture_default_str();
   add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--json", o->json, "Also write the report as JSON");
@@ -382,9 +485,9 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   cmd->add_option("--max-differing-pixels", o->thresholds.max_differing_pixels,
                   "Largest allowed count of differing pixels (negative: unchecked)");
   cmd->add_option("--min-psnr", o->thresholds.min_psnr_db, "Smallest allowed PSNR in dB");
-  cmd->add_option("--max-position-error", o->max_position_error,
-                  "Scene mode: largest vertex position error, subpixels");
+  add_vertex_bound_options(cmd, o);
   cmd->add_flag("--bit-exact", o->thresholds.bit_exact, "Any difference fails");
+  add_compare_conflicts(cmd);
   cmd->footer("Exit status: 0 within the thresholds, 1 beyond them, 2 on an error.");
   return cmd;
 }
@@ -398,8 +501,7 @@ struct BenchRaw {
 CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Render a scene N times into memory only and print counts (for callgrind)");
-  cmd->add_option("SCENE", o->scene, "A built-in scene (torus-2304, demo) or a .json file")
-      ->required();
+  cmd->add_option("SCENE", o->scene, scene_help("Scene"))->required();
   cmd->add_option("--frames", o->frames, "Number of frames, 1..100000")
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
@@ -439,6 +541,62 @@ void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_format(raw.format, format));
 }
 
+/// The long option names of `cmd` ("--display", ...), --help included.
+std::vector<std::string> long_option_names(const CLI::App* cmd) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : cmd->get_options()) {
+    for (const std::string& n : opt->get_lnames()) {
+      names.push_back("--" + n);
+    }
+  }
+  return names;
+}
+
+/// After a usage error: the nearest subcommand to a misspelt one, and the nearest option to
+/// each unknown one ("" when nothing is close), as the scene-file errors suggest keys.
+std::string typo_hints(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') {
+    return "";
+  }
+  const std::string given = argv[1];
+  const CLI::App* cmd = nullptr;
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    commands.push_back(sub->get_name());
+    if (sub->get_name() == given) {
+      cmd = sub;
+    }
+  }
+  if (cmd == nullptr) {
+    const std::string near = fxr::tools::nearest_name(given, commands);
+    return "fxr: '" + given + "' is not a command" +
+           (near.empty() ? "" : "; did you mean '" + near + "'?") + "\n";
+  }
+  std::string hints;
+  const std::vector<std::string> names = long_option_names(cmd);
+  for (int i = 2; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--") {
+      break;
+    }
+    if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
+      continue;
+    }
+    arg = arg.substr(0, arg.find('='));
+    if (std::find(names.begin(), names.end(), arg) != names.end()) {
+      continue;
+    }
+    const std::string near = fxr::tools::nearest_name(arg, names);
+    hints.append("fxr ").append(given).append(": unknown option '").append(arg).append("'");
+    if (near.empty()) {
+      hints.append(" (fxr ").append(given).append(" --help lists them)\n");
+    } else {
+      hints.append("; did you mean '").append(near).append("'?\n");
+    }
+  }
+  return hints;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app("fxr: fixed-point triangle rasterizer for small displays (host tool)", "fxr");
   app.set_version_flag("--version", std::string("fxr ") + FXR_VERSION_STRING);
@@ -462,7 +620,12 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // help and version exit 0, usage errors 2
+    const int status = app.exit(e);
+    if (status == 0) {
+      return 0;  // help and version
+    }
+    std::cerr << typo_hints(app, argc, argv);
+    return 2;  // usage errors
   }
   if (raster->parsed()) {
     convert(raster_raw, &raster_options.size, &raster_options.format);

@@ -5,6 +5,7 @@
 
 #include "commands/output_files.hpp"
 #include "commands/progress_bar.hpp"
+#include "fxr/app/demo_scene.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
 #include "options/profile_option.hpp"
@@ -43,12 +44,22 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     return 1;
   };
   const bool video = ends_with(o.output, ".y4m");
-  // The reference has no 4:2:0 encoder, so its videos default to 4:4:4.
-  const FormatId video_format = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
-  const FormatId format = o.format.value_or(video ? video_format : FormatId::kRgb565);
-  if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
-    return fail(Result::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
-                                         "or ycgco444"));
+  if (!video && o.video_matrix) {
+    return fail(Result::error("--video-matrix applies to a .y4m output, not " + o.output));
+  }
+  const bool ycgco_format = o.format == FormatId::kYcgco420 || o.format == FormatId::kYcgco444;
+  const host_sim::VideoMatrix matrix = o.video_matrix.value_or(
+      ycgco_format ? host_sim::VideoMatrix::kYcgco : host_sim::VideoMatrix::kBt601);
+  const bool ycgco_video = video && matrix == host_sim::VideoMatrix::kYcgco;
+  // A YCgCo video holds the format's bytes; the reference has no 4:2:0 encoder, so its YCgCo
+  // videos default to 4:4:4. A YCbCr video is encoded from the frame's RGB.
+  const FormatId ycgco_default = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
+  const FormatId format = o.format.value_or(ycgco_video ? ycgco_default
+                                            : video     ? FormatId::kRgb888
+                                                        : FormatId::kRgb565);
+  if (ycgco_video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
+    return fail(Result::error(o.output + ": a YCgCo video holds the format's planes: use "
+                                         "--format ycgco420 or ycgco444"));
   }
   if (o.reference) {
     Result s = check_reference_format(format);
@@ -78,30 +89,62 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   if (const Result writable = outputs.check_writable(); !writable.ok()) {
     return fail(writable);
   }
+  const bool pinwheel = is_pinwheel(o.scene);
   scene::Scene desc;
-  Result s = load_scene_by_name(o.scene, &desc);
-  if (!s.ok()) {
-    return fail(s);
-  }
-  apply_overrides(o, &desc);
-  if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
-    return fail(s);
+  Result s;
+  if (pinwheel) {
+    if (o.shading || o.perspective_correct) {
+      return fail(
+          Result::error("pinwheel: a screen-space scene, always Gouraud: --shading and "
+                        "--perspective do not apply"));
+    }
+    desc.name = o.scene;
+    desc.width = o.size ? o.size->width : kPinwheelSize.width;
+    desc.height = o.size ? o.size->height : kPinwheelSize.height;
+  } else {
+    s = load_scene_by_name(o.scene, &desc);
+    if (!s.ok()) {
+      return fail(s);
+    }
+    apply_overrides(o, &desc);
+    if (s = check_frame_fits_profile(o.scene, desc.width, desc.height, o.subpixel_bits); !s.ok()) {
+      return fail(s);
+    }
   }
   scene::FixedScene fixed;
   std::string error;
-  if (!fixed.load(desc, &error)) {
+  if (!pinwheel && !fixed.load(desc, &error)) {
     return fail(Result::error(o.scene + ": " + error));
   }
   scene::SceneRenderer renderer(fixed, o.subpixel_bits);
-  host_sim::Y4mVideo y4m(
-      desc.width, desc.height,
-      format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444 : host_sim::Y4mChroma::k420, 25);
+  host_sim::Y4mVideo y4m(desc.width, desc.height,
+                         ycgco_video && format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444
+                                                                      : host_sim::Y4mChroma::k420,
+                         25, matrix);
   // Images are rendered first and written at the end, so an error leaves no partial set.
   std::vector<host_sim::Image> images;
   RasterStats total{};
   for (uint32_t i = 0; i < o.frames; ++i) {
     RenderedFrame frame;
-    if (o.reference) {
+    if (pinwheel) {
+      const std::vector<RasterVertex> vertices =
+          pinwheel_vertices(o.first_frame + i, desc.width, desc.height);
+      if (o.reference) {
+        s = render_reference_triangles(vertices, desc.width, desc.height, app::kDemoSubpixelBits,
+                                       format, o.dither, &frame);
+      } else {
+        RenderRequest request;
+        request.vertices = vertices.data();
+        request.vertex_count = vertices.size();
+        request.width = desc.width;
+        request.height = desc.height;
+        request.format = format;
+        request.dither = o.dither;
+        request.band_height = o.band_height;
+        request.subpixel_bits = app::kDemoSubpixelBits;
+        s = render_frame(request, &frame);
+      }
+    } else if (o.reference) {
       s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
                                        o.subpixel_bits);
     } else {
@@ -121,7 +164,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     total.fragments += frame.stats.fragments;
     total.written += frame.stats.written;
     if (video) {
-      s = y4m.add_frame(frame.raw);
+      s = y4m.add_frame(ycgco_video ? frame.raw : host_sim::ycbcr420_planes(frame.rgb, matrix));
       if (!s.ok()) {
         return fail(s);
       }

@@ -9,7 +9,7 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
                                    int subpixel_bits) {
   width_ = width;
   height_ = height;
-  if (name == "pinwheel") {
+  if (is_pinwheel(name)) {
     return host_sim::Result();
   }
   scene::Scene desc;
@@ -29,6 +29,17 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
   }
   renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_, subpixel_bits);
   return host_sim::Result();
+}
+
+uint32_t FrameSource::vertex_count() const {
+  if (!fixed_) {
+    return count_;
+  }
+  uint32_t n = 0;
+  for (const scene::FixedObject& o : fixed_->objects()) {
+    n += static_cast<uint32_t>(o.mesh.positions.size());
+  }
+  return n;
 }
 
 void FrameSource::prepare(uint32_t frame) {
