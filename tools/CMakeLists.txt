@@ -14,6 +14,7 @@ configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tool
 
 add_library(fxr_cli STATIC
   fxr/options/frame_size.cpp
+  fxr/options/numeric_checks.cpp
   fxr/options/profile_option.cpp
   fxr/options/run_config.cpp
   fxr/render/exact_decimal.cpp
@@ -33,6 +34,8 @@ add_library(fxr_cli STATIC
   fxr/commands/convert_command.cpp
   fxr/commands/compare_command.cpp
   fxr/commands/output_files.cpp
+  fxr/commands/frame_set.cpp
+  fxr/commands/interrupt.cpp
   fxr/commands/bench_command.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)

@@ -1,11 +1,14 @@
 #include "fxr/host_sim/atomic_file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <string>
 
 namespace fxr::host_sim {
 namespace {
@@ -24,16 +27,18 @@ std::string file_name_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-/// Create a fresh temporary file beside `path`. The name is unique per process and call;
-/// O_EXCL guarantees we never open somebody else's file. Returns the fd or -1 (errno set).
+/// Create a fresh temporary file beside `path`: ".fxr-tmp-<pid>-<n>-<name>", unique per
+/// process and call, and recognisable by a later run (remove_stale_temporaries) if this
+/// process dies before it renames or removes it. O_EXCL guarantees we never open somebody
+/// else's file. Returns the fd or -1 (errno set).
 int create_temporary(const std::string& path, std::string* tmp_path) {
   static std::atomic<unsigned> counter{0};
   const std::string prefix =
-      directory_of(path) + "/." + file_name_of(path) + ".tmp-" + std::to_string(getpid()) + "-";
+      directory_of(path) + "/" + kTemporaryPrefix + std::to_string(getpid()) + "-";
   for (int attempt = 0; attempt < 100; ++attempt) {
-    *tmp_path = prefix + std::to_string(counter.fetch_add(1));
+    *tmp_path = prefix + std::to_string(counter.fetch_add(1)) + "-" + file_name_of(path);
     // 0666 so that the umask, not us, decides the final permissions (as for any new file).
-    const int fd = open(tmp_path->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int fd = ::open(tmp_path->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0 || errno != EEXIST) {
       return fd;
     }
@@ -66,44 +71,177 @@ void sync_directory(const std::string& dir) {
   }
 }
 
-/// Remove the temporary file after a failure, keeping the errno of that failure.
-Result fail_and_remove(const std::string& path, const std::string& tmp, const char* what) {
-  const int errnum = errno;
-  static_cast<void>(unlink(tmp.c_str()));
-  return os_error(path, what, errnum);
+/// What `st` (from lstat) is, when it is not a regular file.
+const char* kind_of(const struct stat& st) {
+  if (S_ISLNK(st.st_mode)) {
+    return "a symbolic link";
+  }
+  if (S_ISCHR(st.st_mode)) {
+    return "a character device";
+  }
+  if (S_ISBLK(st.st_mode)) {
+    return "a block device";
+  }
+  if (S_ISFIFO(st.st_mode)) {
+    return "a FIFO";
+  }
+  if (S_ISDIR(st.st_mode)) {
+    return "a directory";
+  }
+  if (S_ISSOCK(st.st_mode)) {
+    return "a socket";
+  }
+  return "not a regular file";
+}
+
+/// The replaceability rule on lstat's answer for an existing `path`.
+Result check_existing(const std::string& path, const struct stat& st) {
+  if (S_ISLNK(st.st_mode)) {
+    return Result::error(echo_path(path) +
+                         ": is a symbolic link: refusing to replace it (fxr does not write "
+                         "through links; name the file itself)");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    return Result::error(echo_path(path) + ": is " + kind_of(st) +
+                         ", not a regular file: refusing to replace it");
+  }
+  if (st.st_nlink > 1) {
+    return Result::error(echo_path(path) + ": has " + std::to_string(st.st_nlink) +
+                         " hard links: refusing to replace it (the new file would not be "
+                         "seen under its other names)");
+  }
+  return Result();
 }
 
 }  // namespace
 
-Result write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size) {
+Result check_replaceable(const std::string& path) {
+  struct stat st {};
+  if (lstat(path.c_str(), &st) != 0) {
+    // ENOENT: nothing to replace. Other errors (EACCES, ENOTDIR) show when writing.
+    return Result();
+  }
+  return check_existing(path, st);
+}
+
+AtomicWriter::~AtomicWriter() { abort(); }
+
+Result AtomicWriter::open(const std::string& path) {
+  abort();
   if (path.empty() || path.back() == '/') {
-    return Result::error("'" + path + "': not a file name");
+    return Result::error("'" + echo_path(path) + "': not a file name");
   }
-  std::string tmp;
-  const int fd = create_temporary(path, &tmp);
+  struct stat old {};
+  const bool replacing = lstat(path.c_str(), &old) == 0;
+  if (replacing) {
+    if (Result s = check_existing(path, old); !s.ok()) {
+      return s;
+    }
+  }
+  const int fd = create_temporary(path, &tmp_);
   if (fd < 0) {
-    return os_error(path, "cannot create a temporary file in '" + directory_of(path) + "'", errno);
+    return os_error(
+        path, "cannot create a temporary file in '" + echo_path(directory_of(path)) + "'", errno);
   }
-  if (!write_all(fd, data, size)) {
-    const int errnum = errno;
-    static_cast<void>(close(fd));
-    errno = errnum;
-    return fail_and_remove(path, tmp, "cannot write");
+  fd_ = fd;
+  path_ = path;
+  // The file being replaced keeps its permissions (a 0600 file must not become 0644) and,
+  // when we may set them, its owner and group.
+  if (replacing) {
+    if (geteuid() == 0) {
+      static_cast<void>(fchown(fd_, old.st_uid, old.st_gid));
+    }
+    if (fchmod(fd_, old.st_mode & 07777) != 0) {
+      return fail("cannot set the permissions of the temporary file");
+    }
   }
-  if (fsync(fd) != 0) {
-    const int errnum = errno;
-    static_cast<void>(close(fd));
-    errno = errnum;
-    return fail_and_remove(path, tmp, "cannot flush to disk");
-  }
-  if (close(fd) != 0) {
-    return fail_and_remove(path, tmp, "cannot close");
-  }
-  if (rename(tmp.c_str(), path.c_str()) != 0) {
-    return fail_and_remove(path, tmp, "cannot rename the temporary file into place");
-  }
-  sync_directory(directory_of(path));
   return Result();
+}
+
+Result AtomicWriter::write(const uint8_t* data, std::size_t size) {
+  if (fd_ < 0) {
+    return Result::error("AtomicWriter: not open");
+  }
+  return write_all(fd_, data, size) ? Result() : fail("cannot write");
+}
+
+Result AtomicWriter::commit() {
+  if (fd_ < 0) {
+    return Result::error("AtomicWriter: not open");
+  }
+  if (fsync(fd_) != 0) {
+    return fail("cannot flush to disk");
+  }
+  const int fd = fd_;
+  fd_ = -1;
+  if (close(fd) != 0) {
+    return fail("cannot close");
+  }
+  if (rename(tmp_.c_str(), path_.c_str()) != 0) {
+    return fail("cannot rename the temporary file into place");
+  }
+  tmp_.clear();
+  sync_directory(directory_of(path_));
+  return Result();
+}
+
+void AtomicWriter::abort() {
+  if (fd_ >= 0) {
+    static_cast<void>(close(fd_));
+    fd_ = -1;
+  }
+  if (!tmp_.empty()) {
+    static_cast<void>(unlink(tmp_.c_str()));
+    tmp_.clear();
+  }
+}
+
+Result AtomicWriter::fail(const char* what) {
+  const int errnum = errno;
+  abort();
+  return os_error(path_, what, errnum);
+}
+
+Result write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size) {
+  AtomicWriter file;
+  Result s = file.open(path);
+  if (s.ok()) {
+    s = file.write(data, size);
+  }
+  return s.ok() ? file.commit() : s;
+}
+
+std::size_t remove_stale_temporaries(const std::string& dir) {
+  DIR* d = opendir(dir.empty() ? "." : dir.c_str());
+  if (d == nullptr) {
+    return 0;
+  }
+  std::size_t removed = 0;
+  const std::string prefix = kTemporaryPrefix;
+  while (const dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.compare(0, prefix.size(), prefix) != 0) {
+      continue;
+    }
+    // ".fxr-tmp-<pid>-<n>-<name>": remove it when process <pid> is gone (kill(pid, 0) says
+    // ESRCH); a live process's file, even another program's, stays.
+    const std::size_t digits = name.find_first_not_of("0123456789", prefix.size());
+    if (digits == prefix.size() || digits == std::string::npos || name[digits] != '-' ||
+        digits - prefix.size() > 9) {
+      continue;
+    }
+    const auto pid = static_cast<pid_t>(std::stol(name.substr(prefix.size(), digits)));
+    if (pid <= 0 || pid == getpid() || kill(pid, 0) == 0 || errno != ESRCH) {
+      continue;
+    }
+    const std::string path = (dir.empty() ? "." : dir) + "/" + name;
+    struct stat st {};
+    if (lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && unlink(path.c_str()) == 0) {
+      ++removed;
+    }
+  }
+  closedir(d);
+  return removed;
 }
 
 Result read_file(const std::string& path, std::vector<uint8_t>* out) {
@@ -120,7 +258,7 @@ Result read_file(const std::string& path, std::vector<uint8_t>* out) {
   }
   if (!S_ISREG(st.st_mode)) {
     static_cast<void>(close(fd));
-    return Result::error(path + ": not a regular file");
+    return Result::error(echo_path(path) + ": not a regular file");
   }
   out->clear();
   out->reserve(static_cast<std::size_t>(st.st_size));

@@ -50,8 +50,8 @@ Result decode(ImageFileType type, const std::vector<uint8_t>& bytes, const std::
   const bool want_ppm = type == ImageFileType::kPpm;
   const uint8_t other = want_ppm ? '5' : '6';
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == other) {
-    return Result::error(path + (want_ppm ? ": a .ppm file must hold P6, found P5"
-                                          : ": a .pgm file must hold P5, found P6"));
+    return Result::error(echo_path(path) + (want_ppm ? ": a .ppm file must hold P6, found P5"
+                                                     : ": a .pgm file must hold P5, found P6"));
   }
   return decode_pnm(bytes.data(), bytes.size(), path, image);
 }
@@ -67,7 +67,7 @@ Result image_file_type(const std::string& path, ImageFileType* type) {
   } else if (ext == ".png") {
     *type = ImageFileType::kPng;
   } else {
-    return Result::error(path + ": unknown image file extension '" + ext +
+    return Result::error(echo_path(path) + ": unknown image file extension '" + echo_input(ext) +
                          "' (use .ppm, .pgm or .png)");
   }
   return Result();
@@ -84,21 +84,21 @@ Result write_image(const std::string& path, const Image& image) {
     return status;
   }
   if (!image.valid()) {
-    return Result::error(path + ": invalid image (size, channels or bit depth)");
+    return Result::error(echo_path(path) + ": invalid image (size, channels or bit depth)");
   }
   if (!file_type_holds(type, image.channels)) {
-    return Result::error(path + ": a " + type_name(type) + " file cannot hold a" +
+    return Result::error(echo_path(path) + ": a " + type_name(type) + " file cannot hold a" +
                          (image.channels == 1 ? " grey" : "n RGB") + " image");
   }
   try {
     std::vector<uint8_t> bytes;
     status = encode(type, image, &bytes);
     if (!status.ok()) {
-      return Result::error(path + ": " + status.message());
+      return Result::error(echo_path(path) + ": " + status.message());
     }
     return write_file_atomic(path, bytes);
   } catch (const std::bad_alloc&) {
-    return Result::error(path + ": out of memory");
+    return Result::error(echo_path(path) + ": out of memory");
   }
 }
 
@@ -116,7 +116,7 @@ Result read_image(const std::string& path, Image* image) {
     }
     return decode(type, bytes, path, image);
   } catch (const std::bad_alloc&) {
-    return Result::error(path + ": out of memory");
+    return Result::error(echo_path(path) + ": out of memory");
   }
 }
 

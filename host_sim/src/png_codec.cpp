@@ -165,29 +165,29 @@ Result encode_png(const Image& image, std::vector<uint8_t>* out) {
 
 Result decode_png(const uint8_t* data, std::size_t size, const std::string& name, Image* out) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) {
-    return Result::error(name + ": not a PNG file");
+    return Result::error(echo_path(name) + ": not a PNG file");
   }
   PngIo io;
   io.source = data;
   io.source_size = size;
   ReadHandles handles(&io);
   if (handles.info == nullptr) {
-    return Result::error(name + ": libpng: cannot create the read structures");
+    return Result::error(echo_path(name) + ": libpng: cannot create the read structures");
   }
   png_set_read_fn(handles.png, &io, read_bytes);
   PngShape shape;
   if (!read_png_header(handles.png, handles.info, &shape)) {
-    return Result::error(name + ": " + io.error);
+    return Result::error(echo_path(name) + ": " + io.error);
   }
   if ((shape.channels != 1 && shape.channels != 3) ||
       (shape.bit_depth != 8 && shape.bit_depth != 16)) {
-    return Result::error(name + ": unsupported PNG layout");
+    return Result::error(echo_path(name) + ": unsupported PNG layout");
   }
   Image image = Image::make(static_cast<int32_t>(shape.width), static_cast<int32_t>(shape.height),
                             shape.channels, shape.bit_depth);
   std::vector<png_bytep> rows = row_pointers(&image);
   if (!read_png_rows(handles.png, handles.info, rows.data())) {
-    return Result::error(name + ": " + io.error);
+    return Result::error(echo_path(name) + ": " + io.error);
   }
   *out = std::move(image);
   return Result();

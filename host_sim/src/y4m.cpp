@@ -11,6 +11,12 @@ Y4mVideo::Y4mVideo(int32_t width, int32_t height, Y4mChroma chroma, int32_t fps)
                              (chroma == Y4mChroma::k420 ? "C420jpeg XYSCSS=420JPEG" : "C444") +
                              " XCOLORRANGE=FULL XFXR_MATRIX=YCgCo\n";
   bytes_.assign(header.begin(), header.end());
+  header_bytes_ = bytes_.size();
+}
+
+std::vector<uint8_t> Y4mVideo::header() const {
+  return std::vector<uint8_t>(bytes_.begin(),
+                              bytes_.begin() + static_cast<std::ptrdiff_t>(header_bytes_));
 }
 
 std::size_t Y4mVideo::frame_bytes() const {
@@ -33,5 +39,32 @@ Result Y4mVideo::add_frame(const std::vector<uint8_t>& planes) {
 }
 
 Result Y4mVideo::write(const std::string& path) const { return write_file_atomic(path, bytes_); }
+
+Y4mStream::Y4mStream(int32_t width, int32_t height, Y4mChroma chroma, int32_t fps)
+    : layout_(width, height, chroma, fps) {}
+
+Result Y4mStream::open(const std::string& path) {
+  frames_ = 0;
+  Result s = file_.open(path);
+  if (s.ok()) {
+    const std::vector<uint8_t> header = layout_.header();
+    s = file_.write(header.data(), header.size());
+  }
+  return s;
+}
+
+Result Y4mStream::add_frame(const std::vector<uint8_t>& planes) {
+  if (planes.size() != frame_bytes()) {
+    return Result::error("y4m: frame of " + std::to_string(planes.size()) + " bytes, expected " +
+                         std::to_string(frame_bytes()));
+  }
+  static constexpr char kFrame[] = "FRAME\n";
+  Result s = file_.write(reinterpret_cast<const uint8_t*>(kFrame), sizeof(kFrame) - 1);
+  if (s.ok()) {
+    s = file_.write(planes.data(), planes.size());
+  }
+  frames_ += s.ok() ? 1 : 0;
+  return s;
+}
 
 }  // namespace fxr::host_sim

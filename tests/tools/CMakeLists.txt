@@ -9,6 +9,8 @@ add_executable(fxr_tools_tests
   demo_scene_test.cpp
   cli_test.cpp
   cli_error_paths_test.cpp
+  cli_hardening_test.cpp
+  cli_frame_sets_test.cpp
   reference_flag_test.cpp
   run_pipeline_test.cpp
   profile_option_test.cpp

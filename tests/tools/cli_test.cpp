@@ -274,7 +274,8 @@ TEST(Cli, RunWritesTheDemoFrames) {
     names.push_back(e.path().filename().string());
   }
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_001.png", "frame_002.png"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_001.png", "frame_002.png",
+                                             "frame_manifest.txt"}));
   const Image first = read_ok(out + "/frame_000.png");
   const Image second = read_ok(out + "/frame_001.png");
   EXPECT_EQ(first.width, 64);
@@ -322,8 +323,8 @@ TEST(Cli, RunGlassOfASimulatedOledIsGrey) {
 
 TEST(Cli, ConvertWritesAMeshHeader) {
   TempDir dir;
-  const RunResult r =
-      run_fxr({"convert", "torus-2304", "--header", dir.file("torus.hpp"), "--namespace", "m"}, dir);
+  const RunResult r = run_fxr(
+      {"convert", "torus-2304", "--header", dir.file("torus.hpp"), "--namespace", "m"}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("1152 vertices, 2304 triangles"), std::string::npos) << r.out;
   const std::string text = read_text(dir.file("torus.hpp"));

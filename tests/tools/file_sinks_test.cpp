@@ -162,7 +162,9 @@ TEST(FileSinks, RenameOntoADirectoryFailsAndLeavesNoTemporary) {
   ASSERT_EQ(mkdir(dir.file("target.png").c_str(), 0755), 0);
   const Result s = write_image(dir.file("target.png"), pattern(2, 2, 3, 8));
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("cannot rename"), std::string::npos) << s.message();
+  // Refused before any temporary file is made: only a regular file is ever replaced.
+  EXPECT_NE(s.message().find("target.png: is a directory, not a regular file"), std::string::npos)
+      << s.message();
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"keep", "target.png"}));
 }
 

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -74,7 +75,8 @@ std::vector<std::string> emulator_prefix() {
 
 }  // namespace
 
-RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch) {
+StartedFxr start_fxr(const std::vector<std::string>& args, const TempDir& scratch,
+                     const std::string* stdout_path) {
   std::vector<std::string> command = emulator_prefix();
   command.emplace_back(FXR_TOOL_PATH);
   command.insert(command.end(), args.begin(), args.end());
@@ -84,31 +86,66 @@ RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch) 
   }
   argv.push_back(nullptr);
 
-  const std::string out_path = scratch.file(".fxr-stdout");
-  const std::string err_path = scratch.file(".fxr-stderr");
+  StartedFxr started;
+  started.own_stdout = stdout_path == nullptr;
+  started.out_path = stdout_path != nullptr ? *stdout_path : scratch.file(".fxr-stdout");
+  started.err_path = scratch.file(".fxr-stderr");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+  posix_spawn_file_actions_addopen(&actions, 1, started.out_path.c_str(),
+                                   started.own_stdout ? O_WRONLY | O_CREAT | O_TRUNC : O_WRONLY,
                                    0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_addopen(&actions, 2, started.err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int rc = posix_spawnp(&started.pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  RunResult result;
   if (rc != 0) {
-    result.err = "posix_spawn failed for " + command[0];
+    started.pid = -1;
+    started.error = "posix_spawn failed for " + command[0];
+  }
+  return started;
+}
+
+RunResult wait_fxr(const StartedFxr& started, long* peak_rss_kb) {
+  RunResult result;
+  if (started.pid <= 0) {
+    result.err = started.error;
     return result;
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  struct rusage usage {};
+  while (wait4(started.pid, &status, 0, &usage) < 0 && errno == EINTR) {
+  }
+  if (peak_rss_kb != nullptr) {
+    *peak_rss_kb = usage.ru_maxrss;
   }
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_text(out_path);
-  result.err = read_text(err_path);
-  std::filesystem::remove(out_path);
-  std::filesystem::remove(err_path);
+  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  if (started.own_stdout) {
+    result.out = read_text(started.out_path);
+    std::filesystem::remove(started.out_path);
+  }
+  result.err = read_text(started.err_path);
+  std::filesystem::remove(started.err_path);
   return result;
+}
+
+namespace {
+
+RunResult run_fxr_to(const std::vector<std::string>& args, const TempDir& scratch,
+                     const std::string* stdout_path) {
+  return wait_fxr(start_fxr(args, scratch, stdout_path));
+}
+
+}  // namespace
+
+RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch) {
+  return run_fxr_to(args, scratch, nullptr);
+}
+
+RunResult run_fxr_with_stdout(const std::vector<std::string>& args, const TempDir& scratch,
+                              const std::string& stdout_path) {
+  return run_fxr_to(args, scratch, &stdout_path);
 }
 
 }  // namespace fxr::test

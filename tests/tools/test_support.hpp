@@ -2,6 +2,8 @@
 #ifndef FXR_TESTS_TOOLS_TEST_SUPPORT_HPP
 #define FXR_TESTS_TOOLS_TEST_SUPPORT_HPP
 
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ bool file_exists(const std::string& path);
 
 struct RunResult {
   int exit_code = -1;  ///< the exit status, or -1 if the process did not exit normally
+  int signal = 0;      ///< the signal that ended it, or 0
   std::string out;
   std::string err;
 };
@@ -37,6 +40,26 @@ struct RunResult {
 /// Run the built fxr binary with `args` (through the cross emulator if there is one),
 /// capturing stdout and stderr in files inside `scratch`.
 RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch);
+
+/// The same with stdout going to `stdout_path` (opened for writing, not created: /dev/full);
+/// RunResult::out stays empty.
+RunResult run_fxr_with_stdout(const std::vector<std::string>& args, const TempDir& scratch,
+                              const std::string& stdout_path);
+
+/// A started fxr process (start_fxr), for tests that signal it or measure it.
+struct StartedFxr {
+  pid_t pid = -1;
+  std::string out_path;
+  std::string err_path;
+  bool own_stdout = true;
+  std::string error;  ///< why it did not start
+};
+
+/// Start fxr as run_fxr does (stdout to `stdout_path` when given), without waiting.
+StartedFxr start_fxr(const std::vector<std::string>& args, const TempDir& scratch,
+                     const std::string* stdout_path = nullptr);
+/// Wait for it; `peak_rss_kb`: its peak resident set in KiB (wait4's rusage), when not null.
+RunResult wait_fxr(const StartedFxr& started, long* peak_rss_kb = nullptr);
 
 }  // namespace fxr::test
 

@@ -2,9 +2,13 @@
 // plain options struct, so the commands are usable (and testable) without CLI11.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,8 +19,10 @@
 #include "commands/render_command.hpp"
 #include "commands/run_command.hpp"
 #include "fxr/hal/bus.hpp"
+#include "fxr/host_sim/result.hpp"
 #include "fxr_tools/version.hpp"
 #include "options/frame_size.hpp"
+#include "options/numeric_checks.hpp"
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 
@@ -27,14 +33,29 @@ namespace {
 using fxr::tools::FormatId;
 using fxr::tools::FrameSize;
 
+/// The longest line of a command-line error (CLI11's own messages quote the whole value).
+constexpr std::size_t kCliMessageBytes = 400;
+
 const CLI::Validator kFrameSizeCheck(
     [](std::string& text) {
       FrameSize size;
       return fxr::tools::parse_frame_size(text, &size)
                  ? std::string()
-                 : "expected WxH with each side 1..2048, got '" + text + "'";
+                 : "expected WxH with each side 1..2048, got '" + fxr::host_sim::echo_input(text) +
+                       "'";
     },
     "", "frame size");
+
+/// Every threshold option: a finite number >= 0 (options/numeric_checks.hpp).
+const CLI::Validator kThresholdCheck(
+    [](std::string& text) { return fxr::tools::threshold_error(text); }, "", "threshold");
+
+/// A floating-point option within [lo, hi], NaN refused (CLI::Range lets NaN through).
+CLI::Validator number_range(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) { return fxr::tools::number_range_error(text, lo, hi); }, "",
+      "range");
+}
 
 std::vector<std::string> format_names() {
   std::vector<std::string> names;
@@ -300,7 +321,9 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--first-frame", o->first_frame, "Animation frame to start at")->type_name("K");
+  cmd->add_option("--first-frame", o->first_frame,
+                  "Animation frame to start at (frames are numbered 0..4294967295)")
+      ->type_name("K");
   cmd->add_option("--size", raw->size, "Override the scene's frame size")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
@@ -354,7 +377,7 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--crease-angle", o->crease_angle_degrees,
                   "Degrees: sharper edges keep one normal per face (0 flat, 180 smooth)")
-      ->check(CLI::Range(0.0, 180.0).description(""))
+      ->check(number_range(0.0, 180.0))
       ->capture_default_str();
   return cmd;
 }
@@ -370,20 +393,29 @@ CLI::App* add_compare(CLI::App& app, fxr::tools::CompareOptions* o) {
   add_profile_option(cmd, &o->subpixel_bits);
   cmd->add_option("--json", o->json, "Also write the report as JSON");
   cmd->add_option("--heatmap", o->heatmap, "Write a diff heat map (images)");
+  // Thresholds are finite and >= 0 (kThresholdCheck): no value switches a check off; a
+  // check is off only while its option is not given (the ones without a default).
   cmd->add_option("--max-channel-error", o->thresholds.max_channel_error,
-                  "Largest allowed channel error, LSB (negative: unchecked)")
+                  "Largest allowed channel error, LSB (255: any)")
+      ->check(kThresholdCheck)
       ->capture_default_str();
   cmd->add_option("--max-coverage-mismatch", o->thresholds.max_coverage_mismatches,
                   "Largest allowed count of coverage mismatches")
+      ->check(kThresholdCheck)
       ->capture_default_str();
   cmd->add_option("--max-depth-error", o->thresholds.max_depth_error,
                   "Largest allowed D16 depth error, LSB")
+      ->check(kThresholdCheck)
       ->capture_default_str();
   cmd->add_option("--max-differing-pixels", o->thresholds.max_differing_pixels,
-                  "Largest allowed count of differing pixels (negative: unchecked)");
-  cmd->add_option("--min-psnr", o->thresholds.min_psnr_db, "Smallest allowed PSNR in dB");
+                  "Largest allowed count of differing pixels (default: not checked)")
+      ->check(kThresholdCheck);
+  cmd->add_option("--min-psnr", o->thresholds.min_psnr_db,
+                  "Smallest allowed PSNR in dB (default: not checked)")
+      ->check(kThresholdCheck);
   cmd->add_option("--max-position-error", o->max_position_error,
-                  "Scene mode: largest vertex position error, subpixels");
+                  "Scene mode: largest vertex position error, subpixels (default: not checked)")
+      ->check(kThresholdCheck);
   cmd->add_flag("--bit-exact", o->thresholds.bit_exact, "Any difference fails");
   cmd->footer("Exit status: 0 within the thresholds, 1 beyond them, 2 on an error.");
   return cmd;
@@ -404,7 +436,9 @@ CLI::App* add_bench(CLI::App& app, fxr::tools::BenchOptions* o, BenchRaw* raw) {
       ->check(CLI::Range(1, 100000).description(""))
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--first-frame", o->first_frame, "Animation frame to start at")->type_name("K");
+  cmd->add_option("--first-frame", o->first_frame,
+                  "Animation frame to start at (frames are numbered 0..4294967295)")
+      ->type_name("K");
   cmd->add_option("--size", raw->size, "Override the scene's frame size")
       ->check(kFrameSizeCheck)
       ->type_name("WxH");
@@ -439,7 +473,28 @@ void convert(const RawOptions& raw, FrameSize* size, FormatId* format) {
   static_cast<void>(fxr::tools::parse_format(raw.format, format));
 }
 
-int run_cli(int argc, char** argv) {
+/// The exit status once stdout and stderr are flushed: a write that failed on either (a full
+/// disk, /dev/full, a closed pipe) makes a successful `status` `error_status`, with a message
+/// (on stderr, if stderr still works). Without this, output lost at exit would exit 0.
+int finish_output(int status, int error_status) {
+  errno = 0;
+  std::cout.flush();  // through to stdout's FILE (synced with stdio): its fflush reports
+  const bool flush_failed = std::fflush(stdout) != 0 || !std::cout;
+  const int flush_errno = errno;
+  const bool out_failed = flush_failed || std::ferror(stdout) != 0;
+  if (out_failed) {
+    std::cerr << "fxr: cannot write to standard output"
+              << (flush_errno != 0 ? std::string(": ") + std::strerror(flush_errno) : std::string())
+              << "\n";
+  }
+  std::cerr.flush();
+  const bool err_failed = std::fflush(stderr) != 0 || !std::cerr || std::ferror(stderr) != 0;
+  return (out_failed || err_failed) && status == 0 ? error_status : status;
+}
+
+/// `*output_error_status`: the exit status of a failed write to stdout (compare: 2, its error
+/// status; the other commands: 1).
+int run_cli(int argc, char** argv, int* output_error_status) {
   CLI::App app("fxr: fixed-point triangle rasterizer for small displays (host tool)", "fxr");
   app.set_version_flag("--version", std::string("fxr ") + FXR_VERSION_STRING);
   app.require_subcommand(1);
@@ -462,7 +517,15 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // help and version exit 0, usage errors 2
+    // CLI11's messages quote the values as given: each line escaped and cut like every echo
+    // of user input (a value can be 128 KB of anything).
+    std::ostringstream message;
+    const int status = app.exit(e, std::cout, message);
+    std::istringstream lines(message.str());
+    for (std::string line; std::getline(lines, line);) {
+      std::cerr << fxr::host_sim::echo_input(line, kCliMessageBytes) << "\n";
+    }
+    return status == 0 ? 0 : 2;  // help and version exit 0, usage errors 2
   }
   if (raster->parsed()) {
     convert(raster_raw, &raster_options.size, &raster_options.format);
@@ -477,6 +540,7 @@ int run_cli(int argc, char** argv) {
     return fxr::tools::run_render(render_options, std::cout, std::cerr, isatty(2) != 0);
   }
   if (compare_cmd->parsed()) {
+    *output_error_status = 2;
     return fxr::tools::run_compare(compare_options, std::cout, std::cerr);
   }
   if (bench_cmd->parsed()) {
@@ -494,12 +558,14 @@ int run_cli(int argc, char** argv) {
 int main(int argc, char** argv) {
   // The commands report their errors as statuses; only running out of memory (or a bug)
   // throws, and that must still end in a message and an exit status, not std::terminate.
+  int output_error_status = 1;
   try {
-    return run_cli(argc, argv);
+    const int status = run_cli(argc, argv, &output_error_status);
+    return finish_output(status, output_error_status);
   } catch (const std::exception& e) {
     std::cerr << "fxr: internal error: " << e.what() << "\n";
   } catch (...) {
     std::cerr << "fxr: internal error\n";
   }
-  return 1;
+  return finish_output(1, 1);
 }

@@ -9,9 +9,11 @@
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 #include "options/frame_size.hpp"
+#include "options/numeric_checks.hpp"
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/frame_assembly.hpp"
+#include "render/frame_counts.hpp"
 #include "render/scene_source.hpp"
 
 namespace fxr::tools {
@@ -20,7 +22,7 @@ namespace {
 constexpr int32_t kCompactBandRows = 8;
 
 struct BenchCounts {
-  RasterStats stats;
+  FrameCounts stats;  ///< all frames: 64 bits, added up per band
   uint64_t bands = 0;
   std::size_t colour_bytes = 0;  ///< one band's colour planes
   std::size_t depth_bytes = 0;   ///< one band's D16 buffer
@@ -44,9 +46,10 @@ void bench_frames(const scene::FixedScene& fixed, const BenchOptions& o, int32_t
     }
     return true;
   };
+  BandCounter<Renderer> counted(*renderer, &counts->stats);
   for (uint32_t i = 0; i < o.frames; ++i) {
     renderer->prepare(o.first_frame + i);
-    static_cast<void>(render_bands(width, height, band.buffers(), *renderer, take, &counts->stats));
+    static_cast<void>(render_bands(width, height, band.buffers(), counted, take));
   }
 }
 
@@ -59,6 +62,9 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   };
   if (o.frames == 0) {
     return fail("--frames must be at least 1");
+  }
+  if (const std::string e = frame_range_error(o.first_frame, o.frames); !e.empty()) {
+    return fail(e);
   }
   scene::Scene desc;
   const Result loaded = load_scene_by_name(o.scene, &desc);
@@ -84,7 +90,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(desc, &error)) {
-    return fail(o.scene + ": " + error);
+    return fail(host_sim::echo_path(o.scene) + ": " + error);
   }
   // The compact renderer's default band: 8 rows, its 16 KB configuration for torus-2304.
   const int32_t default_rows = o.compact ? kCompactBandRows : desc.height;
@@ -124,7 +130,7 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   // (compact: pass 1's bucket bytes and the vertex cache).
   const std::size_t scratch = o.compact ? compact_own_bytes : vertices * sizeof(ShadedVertex);
   const double frames = o.frames;
-  const RasterStats& s = counts.stats;
+  const FrameCounts& s = counts.stats;
   out << "scene " << desc.name << "\n"
       << "size " << desc.width << "x" << desc.height << "\n"
       << "format " << format_info(o.format).name << (o.dither ? " dithered" : "") << " depth D16\n"

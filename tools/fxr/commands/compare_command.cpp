@@ -99,7 +99,7 @@ int compare_scene(const CompareOptions& o, std::ostream& out, std::ostream& err)
   compare::StageOptions stage_options;
   stage_options.subpixel_bits = o.subpixel_bits;
   if (!compare::compare_scene_stages(desc, o.frame, stage_options, &report, &error)) {
-    err << o.scene << ": " << error << "\n";
+    err << host_sim::echo_path(o.scene) << ": " << error << "\n";
     return kTrouble;
   }
   compare::StageThresholds limits;

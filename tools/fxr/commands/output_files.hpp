@@ -17,7 +17,12 @@ class OutputFiles {
   /// a file is there already.
   void expect(const std::string& path);
   /// Before anything is written: every output's folder exists and is writable, so the usual
-  /// mistakes (a missing folder, no permission) fail before the first file appears.
+  /// mistakes (a missing folder, no permission) fail before the first file appears; no output
+  /// is something write_file_atomic refuses to replace (a device, a FIFO, a symbolic link, a
+  /// file with several hard links); and no two outputs are the same file (the same path, or
+  /// two names of one existing file), which would overwrite one with the other.
+  /// Also removes the temporary files that killed fxr processes left in those folders
+  /// (host_sim::remove_stale_temporaries).
   host_sim::Result check_writable() const;
   /// After a failure: remove the outputs this run created. A file that existed before keeps
   /// whatever complete content it has (it is never left partial).

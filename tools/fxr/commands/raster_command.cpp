@@ -22,7 +22,7 @@ Result check_image_output(const std::string& path, int channels, const char* wha
     return s;
   }
   if (!host_sim::file_type_holds(type, channels)) {
-    return Result::error(path + ": the " + std::string(what) + " must be " +
+    return Result::error(host_sim::echo_path(path) + ": the " + std::string(what) + " must be " +
                          (channels == 3 ? ".ppm or .png" : ".pgm or .png"));
   }
   return Result();
@@ -69,7 +69,7 @@ Result write_outputs(const RasterOptions& o, const RenderedFrame& frame) {
   return s;
 }
 
-void print_summary(const RasterOptions& o, std::size_t triangles, const RasterStats& st,
+void print_summary(const RasterOptions& o, std::size_t triangles, const FrameCounts& st,
                    std::ostream& err) {
   err << "fxr raster" << (o.reference ? " (reference)" : "") << ": " << o.input << ": " << triangles
       << " triangles: " << st.drawn << " drawn, " << st.culled << " culled, " << st.degenerate

@@ -1,12 +1,16 @@
 #include "commands/render_command.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
+#include "commands/frame_set.hpp"
+#include "commands/interrupt.hpp"
 #include "commands/output_files.hpp"
 #include "commands/progress_bar.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/host_sim/y4m.hpp"
+#include "options/numeric_checks.hpp"
 #include "options/profile_option.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/reference_frames.hpp"
@@ -37,6 +41,11 @@ std::string numbered_file_name(const std::string& path, uint32_t frame) {
   return (p.parent_path() / (p.stem().string() + "_" + number + p.extension().string())).string();
 }
 
+std::string frame_set_manifest_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_manifest.txt")).string();
+}
+
 int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, bool progress) {
   auto fail = [&err](const Result& s) {
     err << s.message() << "\n";
@@ -47,8 +56,9 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   const FormatId video_format = o.reference ? FormatId::kYcgco444 : FormatId::kYcgco420;
   const FormatId format = o.format.value_or(video ? video_format : FormatId::kRgb565);
   if (video && format != FormatId::kYcgco420 && format != FormatId::kYcgco444) {
-    return fail(Result::error(o.output + ": a .y4m video holds YCgCo: use --format ycgco420 "
-                                         "or ycgco444"));
+    return fail(Result::error(host_sim::echo_path(o.output) +
+                              ": a .y4m video holds YCgCo: use --format ycgco420 "
+                              "or ycgco444"));
   }
   if (o.reference) {
     Result s = check_reference_format(format);
@@ -71,9 +81,18 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   if (o.frames == 0) {
     return fail(Result::error("--frames must be at least 1"));
   }
+  if (const std::string e = frame_range_error(o.first_frame, o.frames); !e.empty()) {
+    return fail(Result::error("fxr render: " + e));
+  }
+  // Several image frames form a set with a manifest (frame_set.hpp); a video is one file.
+  const bool numbered = !video && o.frames > 1;
+  FrameSet set(o.output, frame_set_manifest_path(o.output));
   OutputFiles outputs;
-  for (uint32_t i = 0; i < (video ? 1u : o.frames); ++i) {
-    outputs.expect(video || o.frames == 1 ? o.output : numbered_file_name(o.output, i));
+  for (uint32_t i = 0; i < (numbered ? o.frames : 1u); ++i) {
+    outputs.expect(numbered ? set.frame_path(i) : o.output);
+  }
+  if (numbered) {
+    outputs.expect(set.manifest_path());
   }
   if (const Result writable = outputs.check_writable(); !writable.ok()) {
     return fail(writable);
@@ -90,16 +109,30 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   scene::FixedScene fixed;
   std::string error;
   if (!fixed.load(desc, &error)) {
-    return fail(Result::error(o.scene + ": " + error));
+    return fail(Result::error(host_sim::echo_path(o.scene) + ": " + error));
   }
   scene::SceneRenderer renderer(fixed, o.subpixel_bits);
-  host_sim::Y4mVideo y4m(
+  // Frames go to their files as they are rendered: memory holds one frame, whatever --frames.
+  host_sim::Y4mStream y4m(
       desc.width, desc.height,
       format == FormatId::kYcgco444 ? host_sim::Y4mChroma::k444 : host_sim::Y4mChroma::k420, 25);
-  // Images are rendered first and written at the end, so an error leaves no partial set.
-  std::vector<host_sim::Image> images;
-  RasterStats total{};
-  for (uint32_t i = 0; i < o.frames; ++i) {
+  if (video) {
+    s = y4m.open(o.output);
+  } else if (numbered) {
+    s = set.begin();
+  }
+  if (!s.ok()) {
+    return fail(s);
+  }
+  // SIGINT / SIGTERM end a run of several frames after the frame in flight (interrupt.hpp).
+  std::optional<InterruptGuard> interrupts;
+  if (o.frames > 1) {
+    interrupts.emplace();
+  }
+  FrameCounts total{};
+  uint32_t done = 0;
+  for (; s.ok() && done < o.frames && InterruptGuard::signal_received() == 0; ++done) {
+    const uint32_t i = done;
     RenderedFrame frame;
     if (o.reference) {
       s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
@@ -115,33 +148,39 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
       request.band_height = o.band_height;
       s = render_scene_frame(request, &frame);
     }
-    if (!s.ok()) {
-      return fail(s);
+    if (s.ok()) {
+      total.add(frame.stats);
+      s = video      ? y4m.add_frame(frame.raw)
+          : numbered ? set.add(frame.rgb)
+                     : host_sim::write_image(o.output, frame.rgb);
     }
-    total.fragments += frame.stats.fragments;
-    total.written += frame.stats.written;
-    if (video) {
-      s = y4m.add_frame(frame.raw);
-      if (!s.ok()) {
-        return fail(s);
-      }
-    } else {
-      images.push_back(std::move(frame.rgb));
-    }
-    if (progress && o.frames > 1) {
+    if (s.ok() && progress && o.frames > 1) {
       print_progress(err, "rendering", i + 1, o.frames);
     }
+    if (!s.ok()) {
+      break;
+    }
   }
-  if (video) {
-    s = y4m.write(o.output);
-  }
-  for (uint32_t i = 0; s.ok() && i < images.size(); ++i) {
-    s = host_sim::write_image(o.frames == 1 ? o.output : numbered_file_name(o.output, i),
-                              images[i]);
+  const int stopped_by = InterruptGuard::signal_received();
+  if (s.ok() && video) {
+    s = y4m.commit();
+  } else if (s.ok() && numbered) {
+    s = set.finish(o.frames, {},
+                   stopped_by != 0 ? InterruptGuard::signal_name(stopped_by) : nullptr);
   }
   if (!s.ok()) {
-    outputs.remove_created();  // all frames or none
+    y4m.abort();
+    set.abandon();  // a set of several frames: whole or none
     return fail(s);
+  }
+  if (stopped_by != 0) {
+    err << (progress ? "\n" : "") << "fxr render: interrupted by "
+        << InterruptGuard::signal_name(stopped_by) << " after " << done << " of " << o.frames
+        << " frames: "
+        << (video ? host_sim::echo_path(o.output) + " holds them"
+                  : host_sim::echo_path(set.manifest_path()) + " lists them")
+        << "\n";
+    return 128 + stopped_by;
   }
   if (o.verbose) {
     err << "fxr render: " << desc.name << (o.reference ? " (reference)" : "") << ", " << o.frames

@@ -30,9 +30,15 @@ struct RenderOptions {
   bool verbose = false;
 };
 
-/// Returns the process exit status: 0 on success, 1 on any error (one line on `err`).
+/// Returns the process exit status: 0 on success, 1 on any error (one line on `err`), 128 +
+/// the signal's number after SIGINT or SIGTERM (several frames: the frames done are kept as
+/// a whole set, frame_set.hpp; a video holds them). Frames are written as they are rendered.
 /// Progress goes to `err` when it is a terminal and more than one frame is rendered.
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err, bool progress);
+
+/// "name.png" -> "name_manifest.txt": the manifest of the frame set name_000.png ...
+/// (frame_set.hpp), written last, listing how many frames the set holds.
+std::string frame_set_manifest_path(const std::string& path);
 
 /// "name.png" -> "name_007.png" for frame 7 (at least three digits).
 std::string numbered_file_name(const std::string& path, uint32_t frame);

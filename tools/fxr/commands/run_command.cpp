@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <memory>
 
+#include "commands/interrupt.hpp"
 #include "commands/progress_bar.hpp"
 #include "commands/run_recording.hpp"
 #include "fxr/band_driver.hpp"
 #include "render/frame_assembly.hpp"
+#include "render/frame_counts.hpp"
 #include "render/frame_source.hpp"
 
 namespace fxr::tools {
@@ -63,14 +65,14 @@ Result open_display(const RunOptions& o, std::unique_ptr<RunDisplay>* out) {
 /// The prepared frame through the core's band driver into `display`, in its format, in bands
 /// of `band_height` rows (<= 0: the whole frame in one).
 Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_height, bool dither,
-                   RasterStats* stats) {
+                   FrameCounts* counts) {
   return dispatch_format(display.format(), dither, [&](auto tag) {
     using Format = typename OutputTraits<decltype(tag)>::RasterFormat;
     const int32_t w = display.width();
     const int32_t h = display.height();
     BandStorage<Format> storage(w, band_height <= 0 ? h : std::min(band_height, h));
     Result sent;
-    uint32_t fragments_before = stats->fragments;
+    BandCounter<const FrameSource> counted(source, counts);
     auto take = [&](const RenderTarget<Format, DepthD16>& target) {
       Band band;
       band.y0 = target.band_y0;
@@ -79,12 +81,11 @@ Result render_into(const FrameSource& source, RunDisplay& display, int32_t band_
         band.plane[p] = target.plane[p];
         band.stride[p] = target.plane_stride[p];
       }
-      band.fragments = stats->fragments - fragments_before;
-      fragments_before = stats->fragments;
+      band.fragments = counted.last().fragments;
       sent = display.take_band(band);
       return sent.ok();
     };
-    if (!render_bands(w, h, storage.buffers(), source, take, stats) && sent.ok()) {
+    if (!render_bands(w, h, storage.buffers(), counted, take) && sent.ok()) {
       return Result::error("fxr run: " + display.name() + ": " + std::to_string(w) + "x" +
                            std::to_string(h) + " makes no valid render target");
     }
@@ -105,7 +106,7 @@ bool parse_render_cost(const std::string& text, host_sim::RenderCost* cost, std:
               part.find_first_not_of("0123456789") == std::string::npos;
     v[i] = ok ? std::stoull(part) : 0;
     if (!ok || v[i] > kMaxCostNs) {
-      *error = "'" + text +
+      *error = "'" + host_sim::echo_input(text) +
                "' is not PER_BAND,PER_PIXEL,PER_FRAGMENT: three whole numbers of nanoseconds "
                "in 0..10000000 (e.g. 20000,10,100)";
       return false;
@@ -134,11 +135,15 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
   // Images come from files and simulated glass; a real display's glass is out of reach.
   const bool images = display->shown() != nullptr;
   RunRecording recording(o.out_dir, o.video);
-  if (images && !(s = recording.open()).ok()) {
+  if (images && !(s = recording.open(o.frames)).ok()) {
     return fail(s);
   }
-  RasterStats stats{};
-  for (uint32_t i = 0; s.ok() && i < o.frames; ++i) {
+  // SIGINT / SIGTERM end the run after the frame in flight (interrupt.hpp).
+  const InterruptGuard interrupts;
+  FrameCounts stats{};
+  uint32_t done = 0;
+  for (; s.ok() && done < o.frames && InterruptGuard::signal_received() == 0; ++done) {
+    const uint32_t i = done;
     display->begin_frame();
     source.prepare(i);
     s = render_into(source, *display, o.band_height, o.dither, &stats);
@@ -149,15 +154,33 @@ int run_main_job(const RunOptions& o, std::ostream& out, std::ostream& err, bool
     if (s.ok() && shown != nullptr) {
       s = recording.add(*shown);
     }
-    if (s.ok() && progress && o.frames > 1) {
+    if (!s.ok()) {
+      break;
+    }
+    if (progress && o.frames > 1) {
       print_progress(err, "fxr run", i + 1, o.frames);
     }
   }
+  const int stopped_by = InterruptGuard::signal_received();
   if (s.ok() && images) {
-    s = recording.write();
+    s = recording.finish(o.frames,
+                         stopped_by != 0 ? InterruptGuard::signal_name(stopped_by) : nullptr);
   }
   if (!s.ok()) {
+    if (images) {
+      recording.abandon();  // frames, video and manifest: a whole set or none
+    }
     return fail(s);
+  }
+  if (stopped_by != 0) {
+    err << (progress ? "\n" : "") << "fxr run: interrupted by "
+        << InterruptGuard::signal_name(stopped_by) << " after " << done << " of " << o.frames
+        << " frames"
+        << (images
+                ? ": " + host_sim::echo_path(recording.prefix()) + "frame_manifest.txt lists them"
+                : std::string())
+        << "\n";
+    return 128 + stopped_by;
   }
   const std::string& prefix = recording.prefix();
   out << "fxr run: " << o.frames << (o.frames == 1 ? " frame" : " frames") << " of '" << o.scene

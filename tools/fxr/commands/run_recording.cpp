@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "commands/frame_set.hpp"
 #include "commands/output_files.hpp"
 #include "commands/render_command.hpp"
 #include "fxr/host_sim/image_file.hpp"
@@ -45,51 +46,70 @@ std::string demo_frame_file_name(uint32_t frame) { return numbered_file_name("fr
 RunRecording::RunRecording(const std::string& out_dir, bool video)
     : dir_(out_dir),
       prefix_(!out_dir.empty() && out_dir.back() == '/' ? out_dir : out_dir + "/"),
-      video_wanted_(video) {}
+      video_wanted_(video),
+      set_(prefix_ + "frame.png", frame_set_manifest_path(prefix_ + "frame.png")) {}
 
-host_sim::Result RunRecording::open() const {
+host_sim::Result RunRecording::open(uint32_t frames) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) {
-    return host_sim::Result::error(dir_ + ": cannot create the directory: " + ec.message());
+    return host_sim::Result::error(host_sim::echo_path(dir_) +
+                                   ": cannot create the directory: " + ec.message());
   }
-  return host_sim::Result();
+  OutputFiles outputs;
+  for (uint32_t i = 0; i < frames; ++i) {
+    outputs.expect(set_.frame_path(i));
+  }
+  if (video_wanted_) {
+    outputs.expect(prefix_ + "video.y4m");
+  }
+  outputs.expect(set_.manifest_path());
+  host_sim::Result s = outputs.check_writable();
+  return s.ok() ? set_.begin() : s;
 }
 
-host_sim::Result RunRecording::add(host_sim::Image frame) {
+host_sim::Result RunRecording::add(const host_sim::Image& frame) {
   if (video_wanted_) {
     if (!video_) {
-      video_ = std::make_unique<host_sim::Y4mVideo>(frame.width, frame.height,
-                                                    host_sim::Y4mChroma::k420, 25);
+      video_ = std::make_unique<host_sim::Y4mStream>(frame.width, frame.height,
+                                                     host_sim::Y4mChroma::k420, 25);
+      if (host_sim::Result s = video_->open(prefix_ + "video.y4m"); !s.ok()) {
+        return s;
+      }
     }
-    host_sim::Result s = video_->add_frame(ycgco420_planes(frame));
-    if (!s.ok()) {
+    if (host_sim::Result s = video_->add_frame(ycgco420_planes(frame)); !s.ok()) {
       return s;
     }
   }
-  frames_.push_back(std::move(frame));
-  return host_sim::Result();
+  return set_.add(frame);
 }
 
-host_sim::Result RunRecording::write() const {
-  OutputFiles outputs;
-  for (uint32_t i = 0; i < frames_.size(); ++i) {
-    outputs.expect(prefix_ + demo_frame_file_name(i));
-  }
+host_sim::Result RunRecording::finish(uint32_t requested, const char* stopped_by) {
+  std::vector<std::string> extra;
   if (video_) {
-    outputs.expect(prefix_ + "video.y4m");
+    host_sim::Result s = video_->commit();
+    if (!s.ok()) {
+      return s;
+    }
+    extra.push_back("video video.y4m");
+    extra.push_back("video_frames " + std::to_string(video_->frame_count()));
+  } else if (video_wanted_) {
+    // No frame came (interrupted before the first): no video either, and none of an earlier run.
+    std::error_code ec;
+    std::filesystem::remove(prefix_ + "video.y4m", ec);
   }
-  host_sim::Result s = outputs.check_writable();
-  for (uint32_t i = 0; s.ok() && i < frames_.size(); ++i) {
-    s = host_sim::write_image(prefix_ + demo_frame_file_name(i), frames_[i]);
+  return set_.finish(requested, extra, stopped_by);
+}
+
+void RunRecording::abandon() {
+  if (video_) {
+    video_->abort();
   }
-  if (s.ok() && video_) {
-    s = video_->write(prefix_ + "video.y4m");
+  if (video_wanted_) {  // an earlier run's video would not match the frames (none) left
+    std::error_code ec;
+    std::filesystem::remove(prefix_ + "video.y4m", ec);
   }
-  if (!s.ok()) {
-    outputs.remove_created();
-  }
-  return s;
+  set_.abandon();
 }
 
 }  // namespace fxr::tools

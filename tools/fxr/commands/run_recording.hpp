@@ -1,6 +1,7 @@
 // What `fxr run` keeps of the frames a display showed: frame_000.png ... and video.y4m (YCgCo
-// 4:2:0) in the output folder. The files are written at the end, all or none: a failed write
-// removes the files this run created.
+// 4:2:0) in the output folder, written as the frames come (memory holds none of them), and
+// frame_manifest.txt written last (frame_set.hpp): the frames and the video are one whole set
+// when the manifest is there. A failed write removes the set (frames, video, manifest).
 #ifndef FXR_TOOLS_RUN_RECORDING_HPP
 #define FXR_TOOLS_RUN_RECORDING_HPP
 
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/frame_set.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/result.hpp"
 #include "fxr/host_sim/y4m.hpp"
@@ -23,20 +25,25 @@ class RunRecording {
   /// "fxr-out/": the folder with a final '/'.
   const std::string& prefix() const { return prefix_; }
   bool has_video() const { return video_wanted_; }
+  uint32_t frame_count() const { return set_.frame_count(); }
 
-  /// Create the folder. Before the first frame, so a bad --out fails before any rendering.
-  host_sim::Result open() const;
-  /// Keep the next frame (and encode it for the video).
-  host_sim::Result add(host_sim::Image frame);
-  /// Write every frame kept, then the video.
-  host_sim::Result write() const;
+  /// Before the first frame, so a bad --out fails before any rendering: create the folder,
+  /// check the outputs of `frames` frames, and begin the set (FrameSet::begin).
+  host_sim::Result open(uint32_t frames);
+  /// Write the next frame (and encode it into the video).
+  host_sim::Result add(const host_sim::Image& frame);
+  /// The frames so far as a whole set: the video in place, the frames of an earlier longer
+  /// run removed, the manifest last. `stopped_by`: the signal's name after an interruption.
+  host_sim::Result finish(uint32_t requested, const char* stopped_by);
+  /// After a failure: no frames, no video, no manifest of this run are left.
+  void abandon();
 
  private:
   std::string dir_;
   std::string prefix_;
   bool video_wanted_;
-  std::unique_ptr<host_sim::Y4mVideo> video_;
-  std::vector<host_sim::Image> frames_;
+  FrameSet set_;
+  std::unique_ptr<host_sim::Y4mStream> video_;
 };
 
 /// "frame_007.png": at least three digits, more when the frame number needs them.

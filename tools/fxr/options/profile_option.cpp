@@ -21,7 +21,7 @@ host_sim::Result check_frame_fits_profile(const std::string& what, int32_t width
   const int32_t side = max_frame_side(subpixel_bits);
   if (width > side || height > side) {
     return host_sim::Result::error(
-        what + ": " + std::to_string(width) + "x" + std::to_string(height) +
+        host_sim::echo_path(what) + ": " + std::to_string(width) + "x" + std::to_string(height) +
         " is larger than the " + std::to_string(subpixel_bits == kProfile32 ? 32 : 64) +
         "-bit profile's frames (at most " + std::to_string(side) + " px a side)");
   }

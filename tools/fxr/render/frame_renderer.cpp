@@ -22,7 +22,7 @@ class FrameOutcomes {
     o = o == TriangleResult::kDrawn ? o : band_result;
   }
 
-  void count(RasterStats* stats) const {
+  void count(FrameCounts* stats) const {
     for (const TriangleResult r : outcome_) {
       stats->drawn += r == TriangleResult::kDrawn ? 1u : 0u;
       stats->culled += r == TriangleResult::kCulled ? 1u : 0u;
@@ -46,7 +46,8 @@ void copy_depth(const RenderTarget<Format, DepthD16>& band, host_sim::Image* dep
   }
 }
 
-/// Draws a triangle list into each band; fragments add up over the bands.
+/// Draws a triangle list into each band; fragments add up over the bands and triangles in 64
+/// bits (the core counts one call in 32: 2,500 triangles filling 2048x2048 would wrap).
 template <int S>
 class TriangleListDrawer {
  public:
@@ -54,23 +55,29 @@ class TriangleListDrawer {
       : request_(request), outcomes_(request.vertex_count / 3) {}
 
   template <class Format>
-  void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* stats) {
+  void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* /*unused*/) {
     clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
     const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
     const RasterVertex* v = request_.vertices;
-    RasterStats band{};
     for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
-      outcomes_.record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &band));
+      RasterStats triangle{};  // at most one frame's pixels: no wrap in 32 bits
+      outcomes_.record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &triangle));
+      fragments_ += triangle.fragments;
+      written_ += triangle.written;
     }
-    stats->fragments += band.fragments;
-    stats->written += band.written;
   }
 
-  void finish(RasterStats* stats) const { outcomes_.count(stats); }
+  void finish(FrameCounts* stats) const {
+    outcomes_.count(stats);
+    stats->fragments += fragments_;
+    stats->written += written_;
+  }
 
  private:
   const RenderRequest& request_;
   FrameOutcomes outcomes_;
+  uint64_t fragments_ = 0;
+  uint64_t written_ = 0;
 };
 
 /// The frame in bands of `band_height` rows (<= 0: whole) through the core's band driver,
@@ -85,13 +92,14 @@ bool render_banded_frame(int32_t width, int32_t height, int32_t band_height, Sce
   BandStorage<Format> band(width, band_rows);
   typename Traits::Assembler frame(width, height);
   out->depth = host_sim::Image::make(width, height, 1, 16);
-  out->stats = RasterStats{};
+  out->stats = FrameCounts{};
+  BandCounter<Scene> counted(scene, &out->stats);
   auto take = [&](const RenderTarget<Format, DepthD16>& target) {
     frame.take_band(target);
     copy_depth(target, &out->depth);
     return true;
   };
-  if (!render_bands(width, height, band.buffers(), scene, take, &out->stats)) {
+  if (!render_bands(width, height, band.buffers(), counted, take)) {
     return false;
   }
   frame.finish(out);

@@ -14,6 +14,7 @@
 #include "fxr/scan_conversion.hpp"
 #include "fxr/scene/scene_renderer.hpp"
 #include "render/format_dispatch.hpp"
+#include "render/frame_counts.hpp"
 
 namespace fxr::tools {
 
@@ -35,7 +36,7 @@ struct RenderedFrame {
   std::vector<uint8_t> raw;  ///< the format's bytes, planes concatenated, rows unpadded
   host_sim::Image rgb;       ///< RGB888 decoded through the format (what the panel shows)
   host_sim::Image depth;     ///< the D16 buffer as a 16-bit grey image
-  RasterStats stats;         ///< per frame: each triangle counted once, fragments of all bands
+  FrameCounts stats;         ///< per frame: each triangle counted once, fragments of all bands
 };
 
 /// Render the request into `out`; fails only on an invalid request.

@@ -25,7 +25,7 @@ host_sim::Result FrameSource::load(const std::string& name, int32_t width, int32
   std::string error;
   fixed_ = std::make_unique<scene::FixedScene>();
   if (!fixed_->load(desc, &error)) {
-    return host_sim::Result::error(name + ": " + error);
+    return host_sim::Result::error(host_sim::echo_path(name) + ": " + error);
   }
   renderer_ = std::make_unique<scene::SceneRenderer>(*fixed_, subpixel_bits);
   return host_sim::Result();

@@ -44,19 +44,16 @@ host_sim::Image depth_image(const std::vector<uint16_t>& depth, int32_t width, i
   return img;
 }
 
-uint32_t saturate32(uint64_t v) { return v > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(v); }
-
-/// The counts in the core's shape (RasterStats counts in 32 bits; a frame of fxr has far
-/// fewer, the clamp only keeps a pathological list from wrapping). The reference draws one
-/// target, the whole frame, so no triangle is "outside the target" of a band.
-RasterStats to_stats(const reference::RasterCounts& c) {
-  RasterStats s{};
-  s.drawn = saturate32(c.drawn);
-  s.culled = saturate32(c.culled);
-  s.degenerate = saturate32(c.degenerate);
-  s.outside_guard_band = saturate32(c.outside_guard_band);
-  s.fragments = saturate32(c.fragments);
-  s.written = saturate32(c.written);
+/// The counts in the tools' 64-bit shape. The reference draws one target, the whole frame,
+/// so no triangle is "outside the target" of a band.
+FrameCounts to_stats(const reference::RasterCounts& c) {
+  FrameCounts s{};
+  s.drawn = c.drawn;
+  s.culled = c.culled;
+  s.degenerate = c.degenerate;
+  s.outside_guard_band = c.outside_guard_band;
+  s.fragments = c.fragments;
+  s.written = c.written;
   return s;
 }
 

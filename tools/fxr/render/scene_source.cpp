@@ -21,7 +21,7 @@ host_sim::Result load_scene_by_name(const std::string& name, scene::Scene* scene
     for (const std::string& n : scene::builtin_scene_names()) {
       names += (names.empty() ? "" : ", ") + n;
     }
-    return host_sim::Result::error(name + ": not a built-in scene (" + names +
+    return host_sim::Result::error(host_sim::echo_path(name) + ": not a built-in scene (" + names +
                                    ") nor a scene file (.json)");
   }
   std::string error;

@@ -2,6 +2,12 @@
 // directory, which is flushed to disk (fsync) and then renamed over the destination, so a
 // reader sees the old file or the complete new one, never a partial one. On any failure the
 // temporary file is removed and nothing is left at the destination.
+//
+// Only a regular file is ever replaced: a destination that is a device node, a FIFO, a
+// directory or a socket, a symbolic link (fxr does not write through links: it would replace
+// the link, not its target) or a file with more than one hard link (the new file would split
+// it from its other names) is refused with an error, untouched. A replaced file keeps its
+// permission bits (and, for root, its owner and group).
 #ifndef FXR_HOST_SIM_ATOMIC_FILE_HPP
 #define FXR_HOST_SIM_ATOMIC_FILE_HPP
 
@@ -14,7 +20,45 @@
 
 namespace fxr::host_sim {
 
-/// Replace `path` with exactly `size` bytes of `data` (new files get mode 0666 & ~umask).
+/// Ok when `path` may be written by write_file_atomic: it does not exist, or it is a regular
+/// file with one link (the checks above; done again by write_file_atomic itself).
+Result check_replaceable(const std::string& path);
+
+/// The start of every temporary file's name: ".fxr-tmp-<pid>-<n>-<destination's name>".
+inline constexpr const char* kTemporaryPrefix = ".fxr-tmp-";
+
+/// A file written in pieces and then put in place atomically (what write_file_atomic does in
+/// one call): open() creates the temporary file, write() appends, commit() flushes it to disk
+/// and renames it over the destination. Any failure, abort() or the destructor before
+/// commit() removes the temporary file; the destination is then as it was.
+class AtomicWriter {
+ public:
+  AtomicWriter() = default;
+  ~AtomicWriter();
+  AtomicWriter(const AtomicWriter&) = delete;
+  AtomicWriter& operator=(const AtomicWriter&) = delete;
+
+  /// Check `path` (check_replaceable) and create its temporary file.
+  Result open(const std::string& path);
+  Result write(const uint8_t* data, std::size_t size);
+  Result commit();
+  void abort();
+  bool is_open() const { return fd_ >= 0; }
+
+ private:
+  Result fail(const char* what);  ///< abort, and the error of `what` with errno
+
+  std::string path_;
+  std::string tmp_;
+  int fd_ = -1;
+};
+
+/// Remove the temporary files in `dir` that processes which no longer exist left behind
+/// (killed before they could rename or remove them); returns how many.
+std::size_t remove_stale_temporaries(const std::string& dir);
+
+/// Replace `path` with exactly `size` bytes of `data` (new files get mode 0666 & ~umask; a
+/// replaced file keeps its mode).
 Result write_file_atomic(const std::string& path, const uint8_t* data, std::size_t size);
 
 inline Result write_file_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {

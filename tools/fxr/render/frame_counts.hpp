@@ -1,0 +1,69 @@
+// The tools' counts of triangles and fragments, in 64 bits. The core's RasterStats counts in
+// 32 bits by design (a microcontroller's frame is far below 2^32 fragments), but one 2048x2048
+// band with more than ~1000 frame-filling triangles already passes 2^32, and a run of many
+// frames passes it sooner; so the tools take the core's counts per band (or per triangle,
+// where they call the core per triangle) and add them up here.
+#ifndef FXR_TOOLS_FRAME_COUNTS_HPP
+#define FXR_TOOLS_FRAME_COUNTS_HPP
+
+#include <cstdint>
+
+#include "fxr/raster_types.hpp"
+
+namespace fxr::tools {
+
+struct FrameCounts {
+  uint64_t drawn = 0;
+  uint64_t culled = 0;
+  uint64_t degenerate = 0;
+  uint64_t outside_guard_band = 0;
+  uint64_t outside_target = 0;
+  uint64_t fragments = 0;  ///< covered pixel centres scanned (before the depth test)
+  uint64_t written = 0;    ///< fragments that passed the depth test
+
+  void add(const RasterStats& s) {
+    drawn += s.drawn;
+    culled += s.culled;
+    degenerate += s.degenerate;
+    outside_guard_band += s.outside_guard_band;
+    outside_target += s.outside_target;
+    fragments += s.fragments;
+    written += s.written;
+  }
+  void add(const FrameCounts& c) {
+    drawn += c.drawn;
+    culled += c.culled;
+    degenerate += c.degenerate;
+    outside_guard_band += c.outside_guard_band;
+    outside_target += c.outside_target;
+    fragments += c.fragments;
+    written += c.written;
+  }
+};
+
+/// A scene view (draw_band(target, stats)) for fxr::render_bands whose every band is counted
+/// from zero in the core's RasterStats and added to `totals` in 64 bits. last() is the band
+/// just drawn. (A single band of more than 2^32 fragments would still wrap in the core's
+/// counter: 1025+ triangles covering all of a 2048x2048 band.)
+template <class Scene>
+class BandCounter {
+ public:
+  BandCounter(Scene& scene, FrameCounts* totals) : scene_(scene), totals_(totals) {}
+
+  template <class Target>
+  void draw_band(const Target& target, RasterStats* /*unused: counted here*/) {
+    last_ = RasterStats{};
+    scene_.draw_band(target, &last_);
+    totals_->add(last_);
+  }
+  const RasterStats& last() const { return last_; }
+
+ private:
+  Scene& scene_;
+  FrameCounts* totals_;
+  RasterStats last_{};
+};
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_FRAME_COUNTS_HPP
