@@ -90,7 +90,6 @@ TYPED_TEST(DepthTest, ClearSetsTheFarValueOrTheGivenOne) {
   }
   // A depth range's near value as the clear: nothing is LESS than 0.
   fxr::clear_target(s.target(), Rgb8{0, 0, 0}, 0);
-  fxr::RasterStats stats;
   const fxr::RasterState state;  // LESS, write on: the defaults
   EXPECT_EQ(state.depth_func, DepthFunc::kLess);
   EXPECT_TRUE(state.depth_write);

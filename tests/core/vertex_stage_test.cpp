@@ -265,9 +265,14 @@ TEST(VertexStage, CachedLightingEqualsUncached) {
   Rng rng(905);
   int lit_channels = 0;
   for (int i = 0; i < 4000; ++i) {
-    fxr::Light lights[3];
-    const uint32_t count = static_cast<uint32_t>(rng.uniform(0, 3));
-    for (fxr::Light& l : lights) {
+    // make_lighting_cache reads lights[i] for i < light_count and i < kLights; GCC -O3
+    // unrolls that loop kLights times without knowing count <= 3 (-Warray-bounds on a
+    // 3-light array): the array holds kLights lights, the first 3 random, count of them used.
+    fxr::Light lights[fxr::LightingCache::kLights];
+    constexpr int kRandomLights = 3;
+    const uint32_t count = static_cast<uint32_t>(rng.uniform(0, kRandomLights));
+    for (int light = 0; light < kRandomLights; ++light) {
+      fxr::Light& l = lights[light];
       l.type = static_cast<fxr::LightType>(rng.uniform(0, 2));
       l.to_light = random_unit(rng);
       l.position = Vec3{static_cast<int32_t>(rng.log_uniform(22, true)),

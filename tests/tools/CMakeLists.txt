@@ -40,3 +40,13 @@ check_cxx_compiler_flag(-mgeneral-regs-only FXR_HAVE_GENERAL_REGS_ONLY)
 if(FXR_HAVE_GENERAL_REGS_ONLY)
   target_compile_options(fxr_demo_scene_freestanding PRIVATE -mgeneral-regs-only)
 endif()
+
+# A project that adds fxr with add_subdirectory must not inherit -Werror (cmake/FxrWarnings.cmake:
+# FXR_WARNINGS_AS_ERRORS is ON only when fxr is the top-level project). Configures
+# tests/tools/consumer, which fails its configure if it finds -Werror.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME tools.consumer_inherits_no_werror
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -B ${CMAKE_CURRENT_BINARY_DIR}/consumer -DFXR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+endif()

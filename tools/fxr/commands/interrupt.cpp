@@ -1,7 +1,5 @@
 #include "commands/interrupt.hpp"
 
-#include <signal.h>
-
 #include <csignal>
 
 namespace fxr::tools {

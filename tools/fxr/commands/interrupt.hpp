@@ -14,6 +14,8 @@ class InterruptGuard {
   ~InterruptGuard();  ///< restore the previous ones
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
+  InterruptGuard(InterruptGuard&&) = delete;
+  InterruptGuard& operator=(InterruptGuard&&) = delete;
 
   /// The signal received (SIGINT or SIGTERM), or 0.
   static int signal_received();

@@ -1,8 +1,8 @@
 #include "options/numeric_checks.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include "fxr/host_sim/result.hpp"
 
@@ -35,9 +35,9 @@ std::string threshold_error(std::string_view text) {
 std::string number_range_error(std::string_view text, double lo, double hi) {
   double v = 0;
   if (!parse_number(text, &v) || !std::isfinite(v) || !(v >= lo && v <= hi)) {
-    char range[64];
-    std::snprintf(range, sizeof range, "%g..%g", lo, hi);
-    return std::string("expected a number in ") + range + ", got " + quoted(text);
+    std::ostringstream range;
+    range << lo << ".." << hi;
+    return "expected a number in " + range.str() + ", got " + quoted(text);
   }
   return std::string();
 }

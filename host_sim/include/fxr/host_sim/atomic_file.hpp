@@ -37,6 +37,8 @@ class AtomicWriter {
   ~AtomicWriter();
   AtomicWriter(const AtomicWriter&) = delete;
   AtomicWriter& operator=(const AtomicWriter&) = delete;
+  AtomicWriter(AtomicWriter&&) = delete;
+  AtomicWriter& operator=(AtomicWriter&&) = delete;
 
   /// Check `path` (check_replaceable) and create its temporary file.
   Result open(const std::string& path);
