@@ -243,6 +243,25 @@ TEST(FrameSets, AShorterRunRemovesTheFramesOfALongerOne) {
   EXPECT_EQ(value_of("\n" + read_text(dir.file("out/frame_manifest.txt")), "frames"), 2);
 }
 
+/// Start fxr with files limited to `bytes` (RLIMIT_FSIZE, SIGXFSZ ignored: a write past it
+/// fails with EFBIG, as on a full disk).
+StartedFxr start_with_file_limit(const std::vector<std::string>& args, const TempDir& dir,
+                                 rlim_t bytes) {
+  struct rlimit old {};
+  getrlimit(RLIMIT_FSIZE, &old);
+  struct rlimit small = old;
+  small.rlim_cur = bytes;
+  struct sigaction ignore {};
+  struct sigaction previous {};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGXFSZ, &ignore, &previous);
+  setrlimit(RLIMIT_FSIZE, &small);
+  StartedFxr started = start_fxr(args, dir);
+  setrlimit(RLIMIT_FSIZE, &old);
+  sigaction(SIGXFSZ, &previous, nullptr);
+  return started;
+}
+
 TEST(FrameSets, AFailedRunLeavesNoFrames) {
   TempDir dir;
   const std::vector<std::string> run = {"run",      "--display", "file",  "--size",       "64x64",
@@ -250,18 +269,7 @@ TEST(FrameSets, AFailedRunLeavesNoFrames) {
   ASSERT_EQ(run_fxr(run, dir).exit_code, 0);  // an earlier, complete set
   // Files may grow to 100,000 bytes: the video (6,150 bytes a frame) fails at frame 16, as
   // on a full disk (EFBIG instead of ENOSPC; SIGXFSZ ignored, so the write returns it).
-  struct rlimit old {};
-  getrlimit(RLIMIT_FSIZE, &old);
-  struct rlimit small = old;
-  small.rlim_cur = 100000;
-  struct sigaction ignore {};
-  struct sigaction previous {};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGXFSZ, &ignore, &previous);
-  setrlimit(RLIMIT_FSIZE, &small);
-  const StartedFxr started = start_fxr(run, dir);
-  setrlimit(RLIMIT_FSIZE, &old);
-  sigaction(SIGXFSZ, &previous, nullptr);
+  const StartedFxr started = start_with_file_limit(run, dir, 100000);
   const RunResult r = wait_fxr(started);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("video.y4m: cannot write: File too large"), std::string::npos) << r.err;
@@ -270,6 +278,21 @@ TEST(FrameSets, AFailedRunLeavesNoFrames) {
     left.push_back(e.path().filename().string());
   }
   EXPECT_TRUE(left.empty()) << left.size() << " files left, the first " << left.front();
+}
+
+TEST(FrameSets, AFailedSingleFrameLeavesTheSetOfItsNameAlone) {
+  TempDir dir;
+  ASSERT_EQ(
+      run_fxr({"render", "shapes", "--size", "32x32", "--frames", "2", "-o", dir.file("f.ppm")},
+              dir)
+          .exit_code,
+      0);
+  // One frame to f.ppm (3,087 bytes) fails at 1,000 bytes: f_000.ppm, f_001.ppm and their
+  // manifest are another output's, and stay.
+  const RunResult r = wait_fxr(start_with_file_limit(
+      {"render", "shapes", "--size", "32x32", "-o", dir.file("f.ppm")}, dir, 1000));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"f_000.ppm", "f_001.ppm", "f_manifest.txt"}));
 }
 
 }  // namespace

@@ -170,7 +170,9 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
   }
   if (!s.ok()) {
     y4m.abort();
-    set.abandon();  // a set of several frames: whole or none
+    if (numbered) {
+      set.abandon();  // a set of several frames: whole or none
+    }
     return fail(s);
   }
   if (stopped_by != 0) {
