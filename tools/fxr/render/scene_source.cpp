@@ -44,8 +44,8 @@ host_sim::Result load_scene_by_name(const std::string& name, scene::Scene* scene
     return host_sim::Result::error(name + ": the screen-space pinwheel has no 3D scene here");
   }
   if (!ends_with(name, ".json")) {
-    return host_sim::Result::error(name + ": not a built-in scene (" + builtin_scene_text() +
-                                   ") nor a scene file (.json)");
+    return host_sim::Result::error(host_sim::echo_path(name) + ": not a built-in scene (" +
+                                   builtin_scene_text() + ") nor a scene file (.json)");
   }
   std::string error;
   if (!scene::load_scene_file(name, scene, &error)) {
