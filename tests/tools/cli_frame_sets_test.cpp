@@ -69,6 +69,9 @@ long peak_rss_kb(const std::vector<std::string>& args, const TempDir& dir) {
 }
 
 TEST(FrameSets, FramesStreamToTheirFilesInBoundedMemory) {
+  if (kSanitizedBuild) {
+    GTEST_SKIP() << "the sanitizers' quarantine keeps freed frames: peak RSS grows with --frames";
+  }
   TempDir dir;
   // 512x512: a frame is 768 KiB as RGB888 and 384 KiB in the video. Holding 60 more frames
   // costs 45 MiB (images) or 22 MiB (video); streaming costs nothing per frame.

@@ -30,6 +30,22 @@ void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 bool file_exists(const std::string& path);
 
+/// Whether this build (and so the fxr it tests) runs under a sanitizer: they reserve
+/// terabytes of address space and keep freed memory in quarantine, so address-space limits
+/// and peak-RSS bounds do not apply.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizedBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || \
+    __has_feature(thread_sanitizer)
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+
 struct RunResult {
   int exit_code = -1;  ///< the exit status, or -1 if the process did not exit normally
   int signal = 0;      ///< the signal that ended it, or 0
