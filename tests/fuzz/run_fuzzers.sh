@@ -11,7 +11,8 @@
 # New interesting inputs go to build/fuzz/corpus/<target>/ (kept between runs; the seed
 # corpus in tests/fuzz/corpus/ is only read). A finding is saved as
 # build/fuzz/findings/<target>/crash-* (or timeout-*, oom-*) and its log next to it;
-# replay it with build/fuzz/tests/fuzz/fuzz_<target> FILE.
+# replay it with build/fuzz/tests/fuzz/fuzz_<target> FILE. At the end a table gives each
+# target's executions and executions per second in this run (libFuzzer's final stats).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -26,7 +27,11 @@ jobs="${FXR_FUZZ_JOBS:-1}"
 
 cd "$root"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${CMAKE_BUILD_PARALLEL_LEVEL:-2}"
+build_targets=()
+for t in "${targets[@]}"; do
+  build_targets+=(--target "fuzz_$t")
+done
+cmake --build --preset fuzz -j "${CMAKE_BUILD_PARALLEL_LEVEL:-2}" "${build_targets[@]}"
 
 build="$root/build/fuzz"
 export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0"
@@ -35,6 +40,7 @@ run_one() {
   local work="$build/corpus/$t" findings="$build/findings/$t"
   mkdir -p "$work" "$findings"
   local log="$findings/last_run.log"
+  rm -f "$findings/last_result"
   # -timeout: a single input running over 10 s is an unbounded loop for these targets.
   # -rss_limit_mb: an input that allocates without bound is a finding too.
   if "$exe" "$work" "$root/tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 \
@@ -43,12 +49,33 @@ run_one() {
     local stats
     stats="$(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$log" | tail -1 || true)"
     echo "fuzz $t: ok in ${seconds} s: ${stats}"
-    grep -E 'stat::number_of_executed_units' "$log" || true
+    echo ok >"$findings/last_result"
     return 0
   fi
+  echo FINDING >"$findings/last_result"
   echo "fuzz $t: FINDING (log: $log)"
   grep -E 'ERROR|property violated|runtime error|SUMMARY|Test unit written' "$log" | head -20
   return 1
+}
+
+# The final stats of a log (-print_final_stats=1), "-" when absent (a run cut short).
+final_stat() {
+  local value
+  value="$(sed -n "s/^stat::$2: *\([0-9][0-9]*\).*/\1/p" "$1" 2>/dev/null | tail -1)"
+  echo "${value:--}"
+}
+summary() {
+  echo
+  printf '%-18s %-8s %12s %10s %8s\n' target result executions exec/s corpus
+  local t log result
+  for t in "${targets[@]}"; do
+    log="$build/findings/$t/last_run.log"
+    result="$(cat "$build/findings/$t/last_result" 2>/dev/null || echo '-')"
+    printf '%-18s %-8s %12s %10s %8s\n' "$t" "$result" \
+      "$(final_stat "$log" number_of_executed_units)" "$(final_stat "$log" average_exec_per_sec)" \
+      "$(find "$build/corpus/$t" "$root/tests/fuzz/corpus/$t" -type f | wc -l)"
+  done
+  echo "(${seconds} s per target; corpus: files in the working and the seed corpus)"
 }
 
 failed=0
@@ -69,6 +96,7 @@ while ((running > 0)); do
   wait -n || failed=1
   running=$((running - 1))
 done
+summary
 if ((failed != 0)); then
   echo "fuzz: findings above"
   exit 1
