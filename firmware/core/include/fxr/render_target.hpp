@@ -170,9 +170,9 @@ inline void repeat_block(uint8_t* block, uint32_t n) {
 inline bool repeats_first_block(const uint8_t* p, uint32_t n) {
   uint32_t i = 32;
   if ((reinterpret_cast<uintptr_t>(p) & 3u) == 0) {
-    // Word-aligned (every plane the core allocates): word loads through the may_alias
-    // block, where the 4-byte copies below are a library call each on ARMv6-M (no
-    // unaligned loads there, and the alignment unknown to the compiler).
+    // A word-aligned plane (the usual case): word loads through the may_alias block. The
+    // 4-byte copies below are a library call each on ARMv6-M, which has no unaligned loads
+    // and to whose compiler the alignment is unknown.
     const WordBlock* blocks = static_cast<const WordBlock*>(static_cast<const void*>(p));
     for (; i + 4 <= n; i += 4) {
       if (blocks[i / 32].w[(i / 4) % 8] != blocks[0].w[(i / 4) % 8]) {
