@@ -159,7 +159,8 @@ constexpr Unit3 normalize_raw_by(int64_t x, int64_t y, int64_t z) {
 /// significant bits; then |v| = isqrt(sum of squares) (< 2^31.8) has relative error
 /// < 2^-30. A zero vector gives (0, 0, 0).
 constexpr Unit3 normalize_raw(int64_t x, int64_t y, int64_t z) {
-  return detail::normalize_raw_by < detail::kDivideInParts || detail::kStepsOnArmV6M > (x, y, z);
+  constexpr bool kInParts = detail::kDivideInParts || detail::kStepsOnArmV6M;
+  return detail::normalize_raw_by<kInParts>(x, y, z);
 }
 
 constexpr Unit3 normalize(const Vec3& v) { return normalize_raw(v.x, v.y, v.z); }
