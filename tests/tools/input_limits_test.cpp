@@ -171,9 +171,10 @@ TEST(InputLimits, ConfigIsARegularFileOfAtMostOneMiB) {
   std::filesystem::create_directory(dir.file("folder.conf"));
   const std::string sparse = dir.file("sparse.conf");
   {
-    const int fd = open(sparse.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // 4 GiB of holes: off64_t, since off_t is 32-bit on armhf.
+    const int fd = open64(sparse.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ASSERT_GE(fd, 0);
-    ASSERT_EQ(ftruncate(fd, off_t{4} << 30), 0) << std::strerror(errno);  // 4 GiB of holes
+    ASSERT_EQ(ftruncate64(fd, off64_t{4} << 30), 0) << std::strerror(errno);
     close(fd);
   }
   // Before: the FIFO hung, the folder ran as an empty config (exit 0), /dev/zero grew to
