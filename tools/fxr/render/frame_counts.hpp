@@ -21,7 +21,9 @@ struct FrameCounts {
   uint64_t fragments = 0;  ///< covered pixel centres scanned (before the depth test)
   uint64_t written = 0;    ///< fragments that passed the depth test
 
-  void add(const RasterStats& s) {
+  /// Adds the core's RasterStats (32-bit) or another FrameCounts, member by member.
+  template <class Counts>
+  void add(const Counts& s) {
     drawn += s.drawn;
     culled += s.culled;
     degenerate += s.degenerate;
@@ -29,15 +31,6 @@ struct FrameCounts {
     outside_target += s.outside_target;
     fragments += s.fragments;
     written += s.written;
-  }
-  void add(const FrameCounts& c) {
-    drawn += c.drawn;
-    culled += c.culled;
-    degenerate += c.degenerate;
-    outside_guard_band += c.outside_guard_band;
-    outside_target += c.outside_target;
-    fragments += c.fragments;
-    written += c.written;
   }
 };
 
