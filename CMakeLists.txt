@@ -60,6 +60,10 @@ include(cmake/FxrWarnings.cmake)
 if(FXR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Executables link without PIE here: the sanitizers' data for every check site holds
+  # millions of pointers that a PIE relocates at each start (half of a 0.6 s start of the
+  # fxr command, which the CLI tests start hundreds of times).
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 if(FXR_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
