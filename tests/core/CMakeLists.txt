@@ -14,7 +14,8 @@ set(FXR_CORE_TESTS
     depth
     bands
     band_bins
-    vertex_stage)
+    vertex_stage
+    texture)
 
 add_custom_target(fxr_core_tests)
 

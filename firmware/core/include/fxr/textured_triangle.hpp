@@ -1,0 +1,119 @@
+// Textured triangles (contract rule 13): the texel coordinates and the shaded colour are
+// varyings of draw_triangle_varying, interpolated affinely in screen space or, perspective-
+// correctly, as a q and a q with q = w_min / w; each pixel samples the texture
+// (fxr/texture.hpp) and combines the texel with the colour.
+#ifndef FXR_TEXTURED_TRIANGLE_HPP
+#define FXR_TEXTURED_TRIANGLE_HPP
+
+#include <stdint.h>
+
+#include "fxr/scan_conversion.hpp"
+#include "fxr/texture.hpp"
+#include "fxr/wide_math.hpp"
+
+namespace fxr {
+
+/// A vertex's texture data: texel coordinates (Q16.16 texels) and its perspective weight
+/// q = w_min / w in Q1.30 (perspective_q30), read only by a perspective-correct draw.
+struct TexturedVertex {
+  TexCoord u = 0;
+  TexCoord v = 0;
+  int32_t q = int32_t{1} << 30;
+};
+
+/// q_i = round(w_min 2^30 / w_i) for the three w > 0 of a triangle (any common unit): each
+/// in (0, 2^30], 2^30 at the vertex nearest the eye.
+inline void perspective_q30(const int64_t w[3], int32_t q[3]) {
+  int64_t w_min = w[0];
+  for (int i = 1; i < 3; ++i) {
+    w_min = w[i] < w_min ? w[i] : w_min;
+  }
+  for (int i = 0; i < 3; ++i) {
+    q[i] = static_cast<int32_t>(mul_div_round(w_min, int64_t{1} << 30, w[i]));
+  }
+}
+
+namespace scan {
+
+/// Per-pixel colour of a textured triangle. Varyings r, g, b (Q8.8) and u, v (Q16.16
+/// texels); perspective: each weighted by q, and q as the sixth, divided back first.
+template <bool kPerspective>
+struct TextureShader {
+  static constexpr int kVaryings = kPerspective ? 6 : 5;
+  const Texture& texture;
+  const TextureSampler& sampler;
+  void operator()(const int64_t (&v)[kVaryings], uint32_t rgb[3]) const {
+    int64_t a[5];
+    for (int i = 0; i < 5; ++i) {
+      if constexpr (kPerspective) {
+        // |a q| < 2^31 and q <= 2^30 (Q1.30): the product < 2^61 before the divide.
+        a[i] = v[5] <= 0 ? 0 : div_round(v[i] * (int64_t{1} << 30), v[5]);
+      } else {
+        a[i] = v[i];
+      }
+    }
+    uint32_t shaded[3];
+    for (int c = 0; c < 3; ++c) {
+      shaded[c] = a[c] < 0 ? 0u : a[c] > kChannelFull ? kChannelFull : static_cast<uint32_t>(a[c]);
+    }
+    // The pixel's coordinate lies between the vertices' up to rounding; saturating keeps
+    // it a TexCoord whatever the rounding did at the ends of the range.
+    const FilteredTexel t =
+        sample_texture(texture, sampler, saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]));
+    combine_texel(sampler.combine, t, shaded, rgb);
+  }
+};
+
+}  // namespace scan
+
+/// Draw one textured triangle: the vertices' colours (Gouraud, or v0's when state.shade is
+/// flat) combined per pixel with the texture sampled at the interpolated texel coordinates
+/// `tex` (given in the order of v0, v1, v2). `perspective`: interpolate colour and texel
+/// coordinates perspective-correctly with the vertices' q; depth is affine either way.
+/// Returns as draw_triangle does; an invalid texture draws nothing (kOutsideTarget).
+/// Cost per pixel: 5 (6) 64-bit adds, 5 divides when perspective, the texel fetches
+/// (1 nearest, 4 bilinear) and the combine.
+template <int S = kDefaultSubpixelBits, class Format, class Depth>
+TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
+                                      const RasterState& state, const RasterVertex& v0,
+                                      const RasterVertex& v1, const RasterVertex& v2,
+                                      const TexturedVertex (&tex)[3], const Texture& texture,
+                                      const TextureSampler& sampler, bool perspective,
+                                      RasterStats* stats = nullptr) {
+  if (!texture.valid()) {
+    if (stats != nullptr) {
+      ++stats->outside_target;
+    }
+    return TriangleResult::kOutsideTarget;
+  }
+  const RasterVertex* v[3] = {&v0, &v1, &v2};
+  const bool flat = state.shade == ShadeModel::kFlat;
+  const auto channel = [&](int i, int c) -> int32_t {
+    const RasterVertex& s = flat ? v0 : *v[i];
+    return c == 0 ? s.r : c == 1 ? s.g : s.b;
+  };
+  if (perspective) {
+    VertexVaryings<6> vv[3];
+    for (int i = 0; i < 3; ++i) {
+      const int64_t q = tex[i].q;
+      // |a| < 2^31, 0 < q <= 2^30: a q / 2^30 fits int32.
+      const auto weigh = [q](int32_t a) {
+        return static_cast<int32_t>(shift_round(int64_t{a} * q, 30));
+      };
+      vv[i] = VertexVaryings<6>{{weigh(channel(i, 0)), weigh(channel(i, 1)), weigh(channel(i, 2)),
+                                 weigh(tex[i].u), weigh(tex[i].v), tex[i].q}};
+    }
+    return draw_triangle_varying<S>(target, state, v0, v1, v2, vv[0], vv[1], vv[2],
+                                    scan::TextureShader<true>{texture, sampler}, stats);
+  }
+  VertexVaryings<5> vv[3];
+  for (int i = 0; i < 3; ++i) {
+    vv[i] = VertexVaryings<5>{{channel(i, 0), channel(i, 1), channel(i, 2), tex[i].u, tex[i].v}};
+  }
+  return draw_triangle_varying<S>(target, state, v0, v1, v2, vv[0], vv[1], vv[2],
+                                  scan::TextureShader<false>{texture, sampler}, stats);
+}
+
+}  // namespace fxr
+
+#endif  // FXR_TEXTURED_TRIANGLE_HPP
