@@ -21,6 +21,8 @@ add_library(fxr_cli STATIC
   fxr/options/run_config.cpp
   fxr/render/exact_decimal.cpp
   fxr/render/triangle_list.cpp
+  fxr/render/texture_file.cpp
+  fxr/render/textured_draw.cpp
   fxr/render/frame_renderer.cpp
   fxr/render/scene_source.cpp
   fxr/render/reference_frames.cpp

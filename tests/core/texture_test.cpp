@@ -286,34 +286,21 @@ void check_triangle(const TexturedTri& t, const Texture& texture,
   std::vector<fxr::reference::Fragment> fragments;
   fxr::reference::rasterize_triangle(fxr_test::snapped(t.v[0], t.v[1], t.v[2]), S, w, h,
                                      fxr::CullMode::kNone, fxr::ShadeModel::kGouraud, &fragments);
-  const double q[3] = {t.tex[0].q / 1073741824.0, t.tex[1].q / 1073741824.0,
-                       t.tex[2].q / 1073741824.0};
-  const double* qp = perspective ? q : nullptr;
+  std::array<fxr::reference::TexturedCorner, 3> corners;
+  for (int k = 0; k < 3; ++k) {
+    corners[k].colour = {t.v[k].r / 256.0, t.v[k].g / 256.0, t.v[k].b / 256.0};
+    corners[k].u = t.tex[k].u / 65536.0;
+    corners[k].v = t.tex[k].v / 65536.0;
+    corners[k].q = t.tex[k].q / 1073741824.0;
+  }
   for (const fxr::reference::Fragment& f : fragments) {
     ++report->pixels;
-    std::array<double, 3> shaded{};
-    for (int c = 0; c < 3; ++c) {
-      const double a[3] = {(c == 0   ? t.v[0].r
-                            : c == 1 ? t.v[0].g
-                                     : t.v[0].b) /
-                               256.0,
-                           (c == 0   ? t.v[1].r
-                            : c == 1 ? t.v[1].g
-                                     : t.v[1].b) /
-                               256.0,
-                           (c == 0   ? t.v[2].r
-                            : c == 1 ? t.v[2].g
-                                     : t.v[2].b) /
-                               256.0};
-      shaded[static_cast<size_t>(c)] = fxr::reference::interpolate_fragment(f.weight, a, qp);
-    }
-    const double us[3] = {t.tex[0].u / 65536.0, t.tex[1].u / 65536.0, t.tex[2].u / 65536.0};
-    const double vs[3] = {t.tex[0].v / 65536.0, t.tex[1].v / 65536.0, t.tex[2].v / 65536.0};
-    const double u = fxr::reference::interpolate_fragment(f.weight, us, qp);
-    const double v = fxr::reference::interpolate_fragment(f.weight, vs, qp);
-    const fxr::reference::TextureSample s = fxr::reference::sample_texture(image, sampler, u, v);
-    const std::array<double, 3> ideal =
-        fxr::reference::combine_texel(sampler.combine, s.rgba, shaded);
+    const fxr::reference::TexturedFragment r =
+        fxr::reference::shade_textured_fragment(f.weight, corners, perspective, image, sampler);
+    const fxr::reference::TextureSample& s = r.sample;
+    const double u = r.u;
+    const double v = r.v;
+    const std::array<double, 3>& ideal = r.colour;
     const fxr::Rgb8 got = surface.load(f.x, f.y);
     const uint32_t g[3] = {got.r, got.g, got.b};
     if (identity) {

@@ -25,6 +25,7 @@ add_executable(fxr_tools_tests
   quick_look_test.cpp
   raycast_compare_test.cpp
   raytrace_render_test.cpp
+  textured_raster_test.cpp
 )
 # fxr_golden_set: the golden manifests the profile tests render against; nlohmann_json reads
 # the JSON reports back.
@@ -37,6 +38,7 @@ target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app fxr_g
 string(REPLACE ";" "|" fxr_test_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 target_compile_definitions(fxr_tools_tests PRIVATE
   FXR_TOOL_PATH="$<TARGET_FILE:fxr>"
+  FXR_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   FXR_TOOL_EMULATOR="${fxr_test_emulator}"
   FXR_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(fxr_tools_tests fxr)

@@ -55,6 +55,58 @@ TEST(TriangleList, ParsesAndSnapsEveryField) {
   EXPECT_EQ(c.b, 768);
 }
 
+TEST(TriangleList, TheLongFormCarriesWAndTextureCoordinates) {
+  std::istringstream in(
+      "1 2 0.5 2.5 255 0 0 0.25 1.5   10 0 1 1 0 255 0 -0.125 0.0000000004656612873077392578125"
+      "   0 10 0 0.0000152587890625 0 0 255 1 0\n");
+  TriangleList list;
+  const Result s = parse_triangle_list(in, "long.tris", 8, &list);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_EQ(list.vertices.size(), 3u);
+  ASSERT_EQ(list.extras.size(), 3u);
+  EXPECT_EQ(list.vertices[0].x, 256);
+  EXPECT_EQ(list.vertices[0].r, 65280);
+  EXPECT_EQ(list.vertices[1].g, 65280);
+  EXPECT_EQ(list.extras[0].w, 5 << 15);           // 2.5 in Q16.16
+  EXPECT_EQ(list.extras[0].u, int64_t{1} << 29);  // 0.25 in units of 2^-31
+  EXPECT_EQ(list.extras[0].v, int64_t{3} << 30);
+  EXPECT_EQ(list.extras[1].u, -(int64_t{1} << 28));
+  EXPECT_EQ(list.extras[1].v, 1);  // 2^-31 exactly
+  EXPECT_EQ(list.extras[2].w, 1);  // 2^-16, the smallest w
+  // The texel coordinate: u * side to 2^-16, half to even.
+  int32_t t = 0;
+  ASSERT_TRUE(texel_coordinate(int64_t{1} << 29, 8, &t).ok());
+  EXPECT_EQ(t, 2 << 16);  // 0.25 of 8 texels
+  ASSERT_TRUE(texel_coordinate(int64_t{1} << 14, 1, &t).ok());
+  EXPECT_EQ(t, 0);  // half of 2^-16: a tie, to even
+  ASSERT_TRUE(texel_coordinate(int64_t{3} << 14, 1, &t).ok());
+  EXPECT_EQ(t, 2);  // one and a half: to even
+  ASSERT_TRUE(texel_coordinate(-(int64_t{1} << 14), 1, &t).ok());
+  EXPECT_EQ(t, 0);
+  EXPECT_FALSE(texel_coordinate(int64_t{4096} << 31, 8, &t).ok());  // 32768 texels
+  ASSERT_TRUE(texel_coordinate((int64_t{4096} << 31) - (int64_t{1} << 16), 8, &t).ok());
+}
+
+TEST(TriangleList, OneFormPerListAndAPositiveW) {
+  const std::string short_line = "0 0 0 0 0 0  1 0 0 0 0 0  0 1 0 0 0 0\n";
+  const std::string long_line = "0 0 0 1 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0 0\n";
+  Parsed p = parse(short_line + long_line);
+  EXPECT_FALSE(p.status.ok());
+  EXPECT_EQ(
+      p.status.message(),
+      "scene.tris:2: a line of 27 numbers, but line 1 has 18: a list holds lines of one form");
+  p = parse("0 0 0 0 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0 0\n");
+  EXPECT_FALSE(p.status.ok());
+  EXPECT_NE(p.status.message().find("v0.w = '0': w must be positive"), std::string::npos)
+      << p.status.message();
+  p = parse("0 0 0 0.00000762939453125 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0 0\n");
+  EXPECT_FALSE(p.status.ok()) << "2^-17 rounds to w = 0";
+  p = parse("0 0 0 1 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0\n");
+  EXPECT_EQ(p.status.message(),
+            "scene.tris:1: expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of x y z w r g "
+            "b u v), found 26");
+}
+
 TEST(TriangleList, NegativePositionsAndOtherSubpixelBits) {
   Parsed p = parse(line_with_x("-0.005859375"));
   ASSERT_TRUE(p.status.ok()) << p.status.message();
@@ -104,7 +156,9 @@ void expect_error(const std::string& text, int line, const std::string& what) {
 }
 
 TEST(TriangleList, WrongCountOfNumbers) {
-  expect_error("# c\n\n1 2 3\n", 3, "expected 18 numbers (3 vertices of x y z r g b), found 3");
+  expect_error(
+      "# c\n\n1 2 3\n", 3,
+      "expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of x y z w r g b u v), found 3");
   expect_error(std::string(kValidLine) + "0 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0 7\n", 2, "found 19");
 }
 

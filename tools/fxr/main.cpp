@@ -185,15 +185,44 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
           ->capture_default_str();
   add_profile_option(cmd, &o->subpixel_bits)->excludes(bits);
   add_reference_flag(cmd, &o->reference);
+  cmd->add_option("--texture", o->texture,
+                  "Texture image (.png, .ppm or .pgm, at most 1024x1024) sampled at the lines' u v")
+      ->type_name("FILE");
+  const std::map<std::string, fxr::TextureFilter> filters = {
+      {"nearest", fxr::TextureFilter::kNearest}, {"bilinear", fxr::TextureFilter::kBilinear}};
+  const std::map<std::string, fxr::TextureWrap> wraps = {
+      {"repeat", fxr::TextureWrap::kRepeat},
+      {"clamp", fxr::TextureWrap::kClampToEdge},
+      {"mirror", fxr::TextureWrap::kMirroredRepeat}};
+  const std::map<std::string, fxr::TextureCombine> combines = {
+      {"modulate", fxr::TextureCombine::kModulate},
+      {"replace", fxr::TextureCombine::kReplace},
+      {"decal", fxr::TextureCombine::kDecal}};
+  cmd->add_option("--filter", o->sampler.filter, "Texture filter (default nearest)")
+      ->transform(CLI::CheckedTransformer(filters).description(""))
+      ->type_name("nearest|bilinear");
+  cmd->add_option_function<fxr::TextureWrap>(
+         "--wrap", [o](fxr::TextureWrap w) { o->sampler.wrap_u = o->sampler.wrap_v = w; },
+         "Texture wrap mode, both axes (default repeat)")
+      ->transform(CLI::CheckedTransformer(wraps).description(""))
+      ->type_name("repeat|clamp|mirror");
+  cmd->add_option("--combine", o->sampler.combine,
+                  "Texel with the vertex colour (default modulate)")
+      ->transform(CLI::CheckedTransformer(combines).description(""))
+      ->type_name("modulate|replace|decal");
+  cmd->add_flag("--perspective", o->perspective,
+                "Perspective-correct colour and texture coordinates (the lines' w)");
   cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(
       "Triangle list: '#' starts a comment; every other non-blank line holds three vertices\n"
-      "of 'x y z r g b': x, y in pixels (y down, origin top-left; they must snap into\n"
-      "[-2048, 2048), or [-1024, 1024) at S = 4), z window depth in [0, 1], r g b in 0..255;\n"
-      "decimals and exponents\n"
-      "are exact (round half to even: x, y to S bits, z to Q1.30, r g b to Q8.8).\n"
+      "of 'x y z r g b' or of 'x y z w r g b u v' (one form a list): x, y in pixels (y down,\n"
+      "origin top-left; they must snap into [-2048, 2048), or [-1024, 1024) at S = 4), z\n"
+      "window depth in [0, 1], r g b in 0..255, w > 0 the clip-space w, u v texture\n"
+      "coordinates (texel (i, j) of a WxH texture centred at ((i + 1/2) / W, (j + 1/2) / H),\n"
+      "v down the image); decimals and exponents are exact (round half to even: x, y to S\n"
+      "bits, z to Q1.30, r g b to Q8.8, w to Q16.16, u v times the texture's side to 2^-16).\n"
       "Depth test LESS against a cleared depth of 1.0 (D16), no culling, black background,\n"
-      "Gouraud shading.\n\n" +
+      "Gouraud shading, textured with --texture (nearest, repeat, modulate by default).\n\n" +
       format_list());
   return cmd;
 }

@@ -8,6 +8,8 @@
 #include "options/profile_option.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/reference_frames.hpp"
+#include "render/texture_file.hpp"
+#include "render/textured_draw.hpp"
 #include "render/triangle_list.hpp"
 
 namespace fxr::tools {
@@ -78,6 +80,42 @@ void print_summary(const RasterOptions& o, std::size_t triangles, const FrameCou
       << o.size.height << " " << format_info(o.format).name << ")\n";
 }
 
+/// The list's texturing for the draw: texel coordinates on the texture's sides and each
+/// triangle's q from its w. Fails when the list has no w, u, v (the 18-number form).
+Result make_textured_vertices(const RasterOptions& o, const TriangleList& list,
+                              const Texture& texture, std::vector<TexturedVertex>* out) {
+  if (list.extras.size() != list.vertices.size()) {
+    return Result::error(host_sim::echo_path(o.input) + ": " +
+                         (o.texture.empty() ? "--perspective" : "--texture") +
+                         " needs lines of 27 numbers (3 vertices of x y z w r g b u v)");
+  }
+  out->assign(list.vertices.size(), TexturedVertex{});
+  for (std::size_t i = 0; i + 3 <= list.extras.size(); i += 3) {
+    int64_t w[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const ListVertexExtras& e = list.extras[i + k];
+      TexturedVertex& t = (*out)[i + k];
+      Result s = texel_coordinate(e.u, texture.width, &t.u);
+      if (s.ok()) {
+        s = texel_coordinate(e.v, texture.height, &t.v);
+      }
+      if (!s.ok()) {
+        return Result::error(host_sim::echo_path(o.input) + ": triangle " +
+                             std::to_string(i / 3 + 1) + ", vertex " + std::to_string(k) + ": " +
+                             s.message() + " (texture " + std::to_string(texture.width) + "x" +
+                             std::to_string(texture.height) + ")");
+      }
+      w[k] = e.w;
+    }
+    int32_t q[3];
+    perspective_q30(w, q);
+    for (std::size_t k = 0; k < 3; ++k) {
+      (*out)[i + k].q = q[k];
+    }
+  }
+  return Result();
+}
+
 }  // namespace
 
 int run_raster(const RasterOptions& options, std::ostream& err) {
@@ -89,14 +127,30 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
   if (s.ok()) {
     s = outputs.check_writable();
   }
-  std::vector<RasterVertex> vertices;
+  TriangleList list;
   if (s.ok()) {
-    s = load_triangle_list(options.input, options.subpixel_bits, &vertices);
+    s = load_triangle_list(options.input, options.subpixel_bits, &list);
+  }
+  const std::vector<RasterVertex>& vertices = list.vertices;
+  TextureFile texture_file;
+  if (s.ok() && !options.texture.empty()) {
+    s = load_texture_file(options.texture, &texture_file);
+  }
+  const bool textured = !options.texture.empty() || options.perspective;
+  std::vector<TexturedVertex> textured_vertices;
+  TexturedDraw draw;
+  if (s.ok() && textured) {
+    draw.texture = options.texture.empty() ? &white_texel() : &texture_file.texture;
+    draw.sampler = options.sampler;
+    draw.perspective = options.perspective;
+    s = make_textured_vertices(options, list, *draw.texture, &textured_vertices);
+    draw.vertices = textured_vertices.data();
   }
   RenderedFrame frame;
   if (s.ok() && options.reference) {
     s = render_reference_triangles(vertices, options.size.width, options.size.height,
-                                   options.subpixel_bits, options.format, options.dither, &frame);
+                                   options.subpixel_bits, options.format, options.dither, &frame,
+                                   textured ? &draw : nullptr);
   } else if (s.ok()) {
     RenderRequest request;
     request.vertices = vertices.data();
@@ -107,6 +161,7 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     request.dither = options.dither;
     request.band_height = options.band_height;
     request.subpixel_bits = options.subpixel_bits;
+    request.textured = textured ? &draw : nullptr;
     s = render_frame(request, &frame);
   }
   if (s.ok()) {

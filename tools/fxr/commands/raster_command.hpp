@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string>
 
+#include "fxr/texture.hpp"
+
 #include "options/frame_size.hpp"
 #include "render/format_dispatch.hpp"
 
@@ -17,11 +19,14 @@ struct RasterOptions {
   std::string depth_output;  ///< optional .pgm or .png: D16 as 16-bit grey
   std::string raw_output;    ///< optional: the format's bytes, planes concatenated
   FormatId format = FormatId::kRgb565;
-  bool dither = false;     ///< no effect on formats with 8 or more bits per channel
-  int band_height = 0;     ///< rows per band; 0 (or >= height) renders the frame whole
-  int subpixel_bits = 8;   ///< 4..8
-  bool reference = false;  ///< draw with the double-precision reference (reference_frames.hpp)
-  bool verbose = false;    ///< one-line summary on `err`
+  bool dither = false;       ///< no effect on formats with 8 or more bits per channel
+  int band_height = 0;       ///< rows per band; 0 (or >= height) renders the frame whole
+  int subpixel_bits = 8;     ///< 4..8
+  bool reference = false;    ///< draw with the double-precision reference (reference_frames.hpp)
+  bool verbose = false;      ///< one-line summary on `err`
+  std::string texture;       ///< optional image file: the lines' u, v sample it
+  TextureSampler sampler;    ///< --filter, --wrap, --combine
+  bool perspective = false;  ///< interpolate colour and u, v perspective-correctly with w
 };
 
 /// Run the command; errors go to `err` as one line naming the file (and line) at fault.

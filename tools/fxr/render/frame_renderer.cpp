@@ -58,13 +58,26 @@ class TriangleListDrawer {
   void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* /*unused*/) {
     clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
     const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
-    const RasterVertex* v = request_.vertices;
     for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
       RasterStats triangle{};  // at most one frame's pixels: no wrap in 32 bits
-      outcomes_.record(i / 3, draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], &triangle));
+      outcomes_.record(i / 3, draw_one(target, state, i, &triangle));
       fragments_ += triangle.fragments;
       written_ += triangle.written;
     }
+  }
+
+  /// The triangle of vertices i, i + 1, i + 2, textured when the request says so.
+  template <class Format>
+  TriangleResult draw_one(const RenderTarget<Format, DepthD16>& target, const RasterState& state,
+                          std::size_t i, RasterStats* stats) const {
+    const RasterVertex* v = request_.vertices;
+    const TexturedDraw* t = request_.textured;
+    if (t == nullptr) {
+      return draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], stats);
+    }
+    const TexturedVertex tex[3] = {t->vertices[i], t->vertices[i + 1], t->vertices[i + 2]};
+    return draw_triangle_textured<S>(target, state, v[i], v[i + 1], v[i + 2], tex, *t->texture,
+                                     t->sampler, t->perspective, stats);
   }
 
   void finish(FrameCounts* stats) const {

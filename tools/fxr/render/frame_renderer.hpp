@@ -15,6 +15,7 @@
 #include "fxr/scene/scene_renderer.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/frame_counts.hpp"
+#include "render/textured_draw.hpp"
 
 namespace fxr::tools {
 
@@ -30,6 +31,9 @@ struct RenderRequest {
   bool dither = false;
   int32_t band_height = 0;  ///< rows per band; <= 0 or >= height renders the frame whole
   int subpixel_bits = 8;    ///< 4..8
+  /// Textured (or perspective-correct) lists: draw_triangle_textured with these, one
+  /// TexturedVertex per vertex; null: draw_triangle's Gouraud.
+  const TexturedDraw* textured = nullptr;
 };
 
 struct RenderedFrame {

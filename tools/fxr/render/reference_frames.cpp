@@ -1,5 +1,8 @@
 #include "render/reference_frames.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -7,6 +10,7 @@
 #include "fxr/reference/pipeline.hpp"
 #include "fxr/reference/raster.hpp"
 #include "fxr/reference/raytrace.hpp"
+#include "fxr/reference/texture.hpp"
 
 namespace fxr::tools {
 namespace {
@@ -119,7 +123,7 @@ Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, F
 
 Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
-                                  RenderedFrame* out) {
+                                  RenderedFrame* out, const TexturedDraw* textured) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
     return check_reference_format(format);
@@ -136,7 +140,31 @@ Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int
   }
   reference::RasterOptions options;  // LESS, depth writes, no culling, Gouraud, black, 1.0
   options.subpixel_bits = subpixel_bits;
-  const reference::RasterFrame frame = reference::render_snapped(triangles, width, height, options);
+  reference::FragmentShader shader;
+  reference::TextureImage image;
+  if (textured != nullptr) {
+    image = reference::decode_texture(*textured->texture);
+    shader = [&](size_t triangle, reference::Fragment* fragment) {
+      std::array<reference::TexturedCorner, 3> corners;
+      for (size_t k = 0; k < 3; ++k) {
+        const RasterVertex& v = vertices[3 * triangle + k];
+        const TexturedVertex& t = textured->vertices[3 * triangle + k];
+        corners[k].colour = {v.r / 256.0, v.g / 256.0, v.b / 256.0};
+        corners[k].u = t.u / 65536.0;
+        corners[k].v = t.v / 65536.0;
+        corners[k].q = t.q / 1073741824.0;
+      }
+      const reference::TexturedFragment r = reference::shade_textured_fragment(
+          fragment->weight, corners, textured->perspective, image, textured->sampler);
+      for (size_t c = 0; c < 3; ++c) {
+        fragment->colour[c] = r.colour[c];
+        fragment->rgb[c] =
+            static_cast<uint8_t>(std::min(255.0, std::max(0.0, std::floor(r.colour[c] + 0.5))));
+      }
+    };
+  }
+  const reference::RasterFrame frame =
+      reference::render_snapped(triangles, width, height, options, shader);
   finish_frame(frame, f, dither, out);
   return Result();
 }

@@ -41,9 +41,11 @@ Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, F
 /// `fxr raster` semantics (black, depth 1.0, LESS, no culling, Gouraud) through the
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions
 /// snapped to `subpixel_bits`, z in Q1.30 and colour in Q8.8, all exact in double.
+/// `textured` (optional): the list's texturing, each fragment's colour then the reference's
+/// exact textured colour (fxr/reference/texture.hpp), rounded.
 Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
-                                  RenderedFrame* out);
+                                  RenderedFrame* out, const TexturedDraw* textured = nullptr);
 
 }  // namespace fxr::tools
 

@@ -14,15 +14,22 @@ namespace fxr::tools {
 namespace {
 
 using Triangle = std::array<RasterVertex, 3>;
+using TriangleExtras = std::array<ListVertexExtras, 3>;
 
-constexpr int kNumbersPerLine = 18;
-constexpr int kNumbersPerVertex = 6;
-constexpr const char* kFieldNames[kNumbersPerVertex] = {"x", "y", "z", "r", "g", "b"};
+/// The two forms of a line: 6 numbers a vertex, or 9 with w, u and v.
+struct LineForm {
+  int per_vertex;
+  const char* const* names;
+  const char* description;
+};
+constexpr const char* kPlainNames[] = {"x", "y", "z", "r", "g", "b"};
+constexpr const char* kTexturedNames[] = {"x", "y", "z", "w", "r", "g", "b", "u", "v"};
+constexpr LineForm kPlain{6, kPlainNames, "x y z r g b"};
+constexpr LineForm kTextured{9, kTexturedNames, "x y z w r g b u v"};
 
-/// "v1.z": which vertex and field number `index` (0..17) of a line is.
-std::string field_label(int index) {
-  return "v" + std::to_string(index / kNumbersPerVertex) + "." +
-         kFieldNames[index % kNumbersPerVertex];
+/// "v1.z": which vertex and field number `index` of a line is.
+std::string field_label(const LineForm& form, int index) {
+  return "v" + std::to_string(index / form.per_vertex) + "." + form.names[index % form.per_vertex];
 }
 
 /// Split a line into blank-separated tokens, dropping a '#' comment and a trailing '\r'.
@@ -57,14 +64,17 @@ class LineParser {
  public:
   explicit LineParser(int subpixel_bits) : subpixel_bits_(subpixel_bits) {}
 
-  Result parse(const std::vector<std::string_view>& tokens, Triangle* out) const {
-    if (tokens.size() != kNumbersPerLine) {
-      return Result::error("expected 18 numbers (3 vertices of x y z r g b), found " +
-                           std::to_string(tokens.size()));
-    }
-    for (int i = 0; i < kNumbersPerLine; ++i) {
-      const auto vertex = static_cast<std::size_t>(i / kNumbersPerVertex);
-      Result s = parse_field(tokens[static_cast<std::size_t>(i)], i, &(*out)[vertex]);
+  /// The line's form from its number count, or null when it has neither.
+  static const LineForm* form_of(std::size_t tokens) {
+    return tokens == 18 ? &kPlain : tokens == 27 ? &kTextured : nullptr;
+  }
+
+  Result parse(const std::vector<std::string_view>& tokens, const LineForm& form, Triangle* out,
+               TriangleExtras* extras) const {
+    for (int i = 0; i < 3 * form.per_vertex; ++i) {
+      const auto vertex = static_cast<std::size_t>(i / form.per_vertex);
+      Result s = parse_field(tokens[static_cast<std::size_t>(i)], form, i, &(*out)[vertex],
+                             &(*extras)[vertex]);
       if (!s.ok()) {
         return s;
       }
@@ -73,8 +83,9 @@ class LineParser {
   }
 
  private:
-  Result parse_field(std::string_view token, int index, RasterVertex* v) const {
-    const std::string label = field_label(index) + " = '" + std::string(token) + "'";
+  Result parse_field(std::string_view token, const LineForm& form, int index, RasterVertex* v,
+                     ListVertexExtras* e) const {
+    const std::string label = field_label(form, index) + " = '" + std::string(token) + "'";
     ExactDecimal value;
     switch (parse_exact_decimal(token, &value)) {
       case DecimalError::kOk:
@@ -84,18 +95,42 @@ class LineParser {
       case DecimalError::kNotANumber:
         return Result::error(label + " is not a number");
     }
-    switch (index % kNumbersPerVertex) {
-      case 0:
-        return snap_position(value, label, &v->x);
-      case 1:
-        return snap_position(value, label, &v->y);
-      case 2:
-        return convert_depth(value, label, v);
-      default:
-        return convert_channel(value, label, index % kNumbersPerVertex - 3, v);
+    const std::string_view name = form.names[index % form.per_vertex];
+    if (name == "x") {
+      return snap_position(value, label, &v->x);
     }
+    if (name == "y") {
+      return snap_position(value, label, &v->y);
+    }
+    if (name == "z") {
+      return convert_depth(value, label, v);
+    }
+    if (name == "w") {
+      return convert_w(value, label, &e->w);
+    }
+    if (name == "u" || name == "v") {
+      return convert_texture_coordinate(value, label, name == "u" ? &e->u : &e->v);
+    }
+    return convert_channel(value, label, name == "r" ? 0 : name == "g" ? 1 : 2, v);
   }
-
+  /// w > 0 after rounding to Q16.16.
+  static Result convert_w(const ExactDecimal& value, const std::string& label, int64_t* out) {
+    const int64_t raw = value.too_large ? 0 : round_half_even_to_fixed(value, 16);
+    if (value.too_large || raw <= 0 || value.negative) {
+      return Result::error(label + ": w must be positive, at least 2^-16 and below 10^9");
+    }
+    *out = raw;
+    return Result();
+  }
+  /// u, v to 2^-31 (|value| < 10^9 here; the texture's size limits it further).
+  static Result convert_texture_coordinate(const ExactDecimal& value, const std::string& label,
+                                           int64_t* out) {
+    if (value.too_large) {
+      return Result::error(label + ": texture coordinates must lie in (-32768, 32768)");
+    }
+    *out = round_half_even_to_fixed(value, 31);
+    return Result();
+  }
   /// Round to S subpixel bits; the snapped value must lie in the profile's guard band
   /// ([-2048, 2048) px, [-1024, 1024) at S = 4), so every accepted triangle is rasterized
   /// exactly (never dropped).
@@ -140,13 +175,17 @@ class LineParser {
 }  // namespace
 
 Result parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
-                           std::vector<RasterVertex>* out) {
-  out->clear();
+                           TriangleList* out) {
+  out->vertices.clear();
+  out->extras.clear();
   if (subpixel_bits < 4 || subpixel_bits > 8) {
     return Result::error("subpixel bits must be 4..8, got " + std::to_string(subpixel_bits));
   }
   const LineParser parser(subpixel_bits);
   std::vector<RasterVertex> vertices;
+  std::vector<ListVertexExtras> extras;
+  const LineForm* list_form = nullptr;  // the first line's
+  long first_line = 0;
   std::string line;
   line.reserve(kMaxTriangleListLineBytes + 1);
   std::streambuf* bytes = in.rdbuf();
@@ -175,14 +214,61 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
     if (tokens.empty()) {
       continue;  // blank or comment
     }
+    const std::string where = name + ":" + std::to_string(line_number) + ": ";
+    const LineForm* form = LineParser::form_of(tokens.size());
+    if (form == nullptr) {
+      return Result::error(where + "expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of " +
+                           "x y z w r g b u v), found " + std::to_string(tokens.size()));
+    }
+    if (list_form == nullptr) {
+      list_form = form;
+      first_line = line_number;
+    } else if (form != list_form) {
+      return Result::error(where + "a line of " + std::to_string(tokens.size()) +
+                           " numbers, but line " + std::to_string(first_line) + " has " +
+                           std::to_string(3 * list_form->per_vertex) +
+                           ": a list holds lines of one form");
+    }
     Triangle triangle{};
-    Result s = parser.parse(tokens, &triangle);
+    TriangleExtras triangle_extras{};
+    Result s = parser.parse(tokens, *form, &triangle, &triangle_extras);
     if (!s.ok()) {
-      return Result::error(name + ":" + std::to_string(line_number) + ": " + s.message());
+      return Result::error(where + s.message());
     }
     vertices.insert(vertices.end(), triangle.begin(), triangle.end());
+    if (form == &kTextured) {
+      extras.insert(extras.end(), triangle_extras.begin(), triangle_extras.end());
+    }
   }
-  *out = std::move(vertices);
+  out->vertices = std::move(vertices);
+  out->extras = std::move(extras);
+  return Result();
+}
+
+Result parse_triangle_list(std::istream& in, const std::string& name, int subpixel_bits,
+                           std::vector<RasterVertex>* out) {
+  TriangleList list;
+  Result s = parse_triangle_list(in, name, subpixel_bits, &list);
+  *out = std::move(list.vertices);
+  return s;
+}
+
+Result texel_coordinate(int64_t c, uint32_t side, int32_t* out) {
+  // |c| < 2^46 / side keeps c * side inside int64; the result must be below 2^31 anyway.
+  const int64_t limit = (int64_t{1} << 46) / side;
+  if (c <= -limit || c >= limit) {
+    return Result::error("texture coordinate times the texture side must lie in (-32768, 32768)");
+  }
+  // c * side / 2^15, half to even: c * side in units of 2^-31 texel, to 2^-16.
+  const int64_t n = c * static_cast<int64_t>(side);
+  const int64_t q = n >> 15;  // floor
+  const int64_t r = n - (q << 15);
+  const int64_t half = int64_t{1} << 14;
+  const int64_t rounded = r > half || (r == half && (q & 1) != 0) ? q + 1 : q;
+  if (rounded <= -(int64_t{1} << 31) || rounded >= (int64_t{1} << 31)) {
+    return Result::error("texture coordinate times the texture side must lie in (-32768, 32768)");
+  }
+  *out = static_cast<int32_t>(rounded);
   return Result();
 }
 
@@ -220,7 +306,15 @@ class FdBuffer : public std::streambuf {
 
 Result load_triangle_list(const std::string& path, int subpixel_bits,
                           std::vector<RasterVertex>* out) {
-  out->clear();
+  TriangleList list;
+  Result s = load_triangle_list(path, subpixel_bits, &list);
+  *out = std::move(list.vertices);
+  return s;
+}
+
+Result load_triangle_list(const std::string& path, int subpixel_bits, TriangleList* out) {
+  out->vertices.clear();
+  out->extras.clear();
   int fd = -1;
   Result s = host_sim::open_regular_file(path, &fd);  // rejects directories and FIFOs
   if (!s.ok()) {
@@ -232,7 +326,8 @@ Result load_triangle_list(const std::string& path, int subpixel_bits,
   const int errnum = buffer.error();
   static_cast<void>(close(fd));
   if (s.ok() && errnum != 0) {
-    out->clear();
+    out->vertices.clear();
+    out->extras.clear();
     return host_sim::os_error(path, "cannot read", errnum);
   }
   return s;

@@ -152,4 +152,24 @@ double interpolate_fragment(const double weight[3], const double a[3], const dou
 
 double distance_to_texel_boundary(double u) { return std::fabs(u - std::nearbyint(u)); }
 
+TexturedFragment shade_textured_fragment(const double weight[3],
+                                         const std::array<TexturedCorner, 3>& corners,
+                                         bool perspective, const TextureImage& image,
+                                         const TextureSampler& sampler) {
+  const double q[3] = {corners[0].q, corners[1].q, corners[2].q};
+  const double* qp = perspective ? q : nullptr;
+  TexturedFragment f;
+  for (size_t c = 0; c < 3; ++c) {
+    const double a[3] = {corners[0].colour[c], corners[1].colour[c], corners[2].colour[c]};
+    f.shaded[c] = interpolate_fragment(weight, a, qp);
+  }
+  const double us[3] = {corners[0].u, corners[1].u, corners[2].u};
+  const double vs[3] = {corners[0].v, corners[1].v, corners[2].v};
+  f.u = interpolate_fragment(weight, us, qp);
+  f.v = interpolate_fragment(weight, vs, qp);
+  f.sample = sample_texture(image, sampler, f.u, f.v);
+  f.colour = combine_texel(sampler.combine, f.sample.rgba, f.shaded);
+  return f;
+}
+
 }  // namespace fxr::reference

@@ -57,6 +57,31 @@ double interpolate_fragment(const double weight[3], const double a[3], const dou
 /// Distance from u (texels) to the nearest texel boundary (an integer).
 double distance_to_texel_boundary(double u);
 
+/// One vertex of a textured triangle for the reference: colour 0..255 per channel, texel
+/// coordinates in texels, q the perspective weight (read when perspective).
+struct TexturedCorner {
+  std::array<double, 3> colour{};
+  double u = 0;
+  double v = 0;
+  double q = 1;
+};
+
+/// What a textured fragment is exactly: its shaded colour, texel coordinates, the sample
+/// there and the combined colour (0..255, unrounded).
+struct TexturedFragment {
+  std::array<double, 3> shaded{};
+  double u = 0;
+  double v = 0;
+  TextureSample sample;
+  std::array<double, 3> colour{};
+};
+
+/// The textured fragment at barycentric weights `weight` (vertex order of `corners`).
+TexturedFragment shade_textured_fragment(const double weight[3],
+                                         const std::array<TexturedCorner, 3>& corners,
+                                         bool perspective, const TextureImage& image,
+                                         const TextureSampler& sampler);
+
 }  // namespace fxr::reference
 
 #endif  // FXR_REFERENCE_TEXTURE_HPP
