@@ -17,7 +17,8 @@ add_executable(fxr_scene_tests
   colour_models_test.cpp
   placement_test.cpp
   examples_test.cpp
-  mesh_header_test.cpp)
+  mesh_header_test.cpp
+  texture_header_test.cpp)
 target_link_libraries(fxr_scene_tests PRIVATE fxr_scene GTest::gtest_main)
 target_compile_definitions(fxr_scene_tests PRIVATE
   FXR_SCENE_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tools/scene/examples")
@@ -27,6 +28,9 @@ gtest_discover_tests(fxr_scene_tests TEST_PREFIX "scene." DISCOVERY_TIMEOUT 60)
 set(fxr_mesh_header_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(fxr_mesh_headers ${fxr_mesh_header_dir}/torus_2304_mesh.hpp
                      ${fxr_mesh_header_dir}/ico_flat_mesh.hpp)
+foreach(format rgb565 argb1555 argb4444 rgb888 rgba8888 gray8 index8 index4)
+  list(APPEND fxr_mesh_headers ${fxr_mesh_header_dir}/texture_${format}.hpp)
+endforeach()
 add_executable(fxr_gen_test_mesh_headers gen_test_mesh_headers.cpp)
 target_link_libraries(fxr_gen_test_mesh_headers PRIVATE fxr_scene)
 add_custom_command(

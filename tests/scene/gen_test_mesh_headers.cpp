@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fxr/scene/mesh_header.hpp"
+#include "fxr/scene/texture_header.hpp"
 #include "fxr/scene/vertex_normals.hpp"
 #include "test_mesh_definitions.hpp"
 
@@ -20,6 +21,27 @@ bool write(const std::string& path, const fxr::scene::MeshData& mesh, const std:
     return false;
   }
   std::ofstream out(path, std::ios::binary);
+  out << text.str();
+  return static_cast<bool>(out);
+}
+
+/// texture_<format>.hpp: texture_source() in that format, named texture_<format>.
+bool write_texture(const std::string& dir, const std::string& format_name) {
+  fxr::TexelFormat format{};
+  fxr::scene::EncodedTexture texture;
+  std::ostringstream text;
+  std::string error;
+  fxr::scene::MeshHeaderOptions options;
+  options.name_space = "fxr_test::textures";
+  options.description = "texture_source() of tests/scene/test_mesh_definitions.hpp";
+  if (!fxr::scene::parse_texel_format(format_name, &format) ||
+      !fxr::scene::encode_texture(fxr::scene::test::texture_source(), format, &texture, &error) ||
+      !fxr::scene::write_texture_header(texture, "texture_" + format_name, text, &error,
+                                        options)) {
+    std::cerr << format_name << ": " << error << "\n";
+    return false;
+  }
+  std::ofstream out(dir + "/texture_" + format_name + ".hpp", std::ios::binary);
   out << text.str();
   return static_cast<bool>(out);
 }
@@ -41,5 +63,9 @@ int main(int argc, char** argv) {
       write(dir + "/torus_2304_mesh.hpp", fxr::scene::test::torus_2304_mesh(), "torus_2304",
             torus) &&
       write(dir + "/ico_flat_mesh.hpp", fxr::scene::test::ico_flat_mesh(), "ico_flat", ico);
-  return ok ? 0 : 1;
+  bool textures = true;
+  for (const char* format : fxr::scene::test::kTextureFormats) {
+    textures = write_texture(dir, format) && textures;
+  }
+  return ok && textures ? 0 : 1;
 }

@@ -2,9 +2,20 @@
 // usable in constant expressions, and hold exactly what FixedScene loads for the same mesh.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "fxr/scene/fixed_scene.hpp"
+#include "fxr/scene/texture_header.hpp"
 #include "ico_flat_mesh.hpp"
 #include "test_mesh_definitions.hpp"
+#include "texture_argb1555.hpp"
+#include "texture_argb4444.hpp"
+#include "texture_gray8.hpp"
+#include "texture_index4.hpp"
+#include "texture_index8.hpp"
+#include "texture_rgb565.hpp"
+#include "texture_rgb888.hpp"
+#include "texture_rgba8888.hpp"
 #include "torus_2304_mesh.hpp"
 
 namespace fxr::scene {
@@ -49,6 +60,47 @@ TEST(MeshHeaderCompile, TorusHeaderHoldsTheQuantizedTorus) {
 
 TEST(MeshHeaderCompile, NamespacedIcosphereHeaderHoldsTheQuantizedMesh) {
   expect_equal(fxr_test::meshes::ico_flat_view(), test::ico_flat_mesh());
+}
+
+// Texture headers: usable in constant expressions, and the bytes of encode_texture.
+static_assert(fxr_test::textures::texture_index4_texture.width == 13);
+static_assert(fxr_test::textures::texture_index4_texture.row_bytes == 7, "13 nibbles a row");
+static_assert(fxr_test::textures::texture_rgb565_texture.format == TexelFormat::kRgb565);
+
+void expect_texture(const Texture& header, const std::string& format_name) {
+  TexelFormat format{};
+  ASSERT_TRUE(parse_texel_format(format_name, &format));
+  EncodedTexture encoded;
+  std::string error;
+  ASSERT_TRUE(encode_texture(test::texture_source(), format, &encoded, &error)) << error;
+  EXPECT_EQ(header.format, format) << format_name;
+  EXPECT_EQ(header.width, encoded.width);
+  EXPECT_EQ(header.height, encoded.height);
+  EXPECT_EQ(header.row_bytes, encoded.row_bytes);
+  ASSERT_TRUE(header.valid()) << format_name;
+  EXPECT_EQ(std::vector<uint8_t>(header.texels, header.texels + encoded.texels.size()),
+            encoded.texels)
+      << format_name;
+  if (!encoded.palette.empty()) {
+    ASSERT_NE(header.palette, nullptr);
+    EXPECT_EQ(std::vector<uint8_t>(header.palette, header.palette + encoded.palette.size()),
+              encoded.palette)
+        << format_name;
+  } else {
+    EXPECT_EQ(header.palette, nullptr);
+  }
+}
+
+TEST(TextureHeader, CompiledHeadersHoldTheEncodedBytes) {
+  namespace t = fxr_test::textures;
+  expect_texture(t::texture_rgb565_texture, "rgb565");
+  expect_texture(t::texture_argb1555_texture, "argb1555");
+  expect_texture(t::texture_argb4444_texture, "argb4444");
+  expect_texture(t::texture_rgb888_texture, "rgb888");
+  expect_texture(t::texture_rgba8888_texture, "rgba8888");
+  expect_texture(t::texture_gray8_texture, "gray8");
+  expect_texture(t::texture_index8_texture, "index8");
+  expect_texture(t::texture_index4_texture, "index4");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // where the compiler can, -mgeneral-regs-only): generated mesh headers need nothing but the
 // core. A function with external linkage keeps the arrays referenced.
 #include "ico_flat_mesh.hpp"
+#include "texture_index4.hpp"
+#include "texture_rgb565.hpp"
 #include "torus_2304_mesh.hpp"
 
 extern "C" const void* fxr_mesh_header_freestanding_probe(uint32_t which) {
@@ -19,6 +21,10 @@ extern "C" const void* fxr_mesh_header_freestanding_probe(uint32_t which) {
       return ico.positions;
     case 4:
       return ico.normals;
+    case 5:
+      return fxr_test::textures::texture_rgb565_texture.texels;
+    case 6:
+      return fxr_test::textures::texture_index4_texture.palette;
     default:
       return ico.indices;
   }

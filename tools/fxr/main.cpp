@@ -491,10 +491,19 @@ void convert_render(const RenderRaw& raw, CLI::App* cmd, fxr::tools::RenderOptio
 }
 
 CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
-  CLI::App* cmd =
-      app.add_subcommand("convert", "Write a mesh as a C++ header of fixed-point arrays");
-  cmd->add_option("MESH", o->mesh, "A .obj, .stl, .ply, .gltf or .glb file, or torus-2304")
+  CLI::App* cmd = app.add_subcommand(
+      "convert", "Write a mesh or a texture as a C++ header of constexpr arrays for flash");
+  cmd->add_option("MESH", o->mesh,
+                  "A .obj, .stl, .ply, .gltf or .glb file, or torus-2304; or an image (.png, "
+                  ".ppm, .pgm, at most 1024x1024) for a texture")
       ->required();
+  cmd->add_option("--texel-format", o->texel_format,
+                  "Images: the texture's texel format (index8 and index4 quantise to a palette)")
+      ->check(CLI::IsMember({"rgb565", "argb1555", "argb4444", "rgb888", "rgba8888", "gray8",
+                             "index8", "index4"})
+                  .description(""))
+      ->type_name("rgb565|argb1555|argb4444|rgb888|rgba8888|gray8|index8|index4")
+      ->capture_default_str();
   cmd->add_option("--header", o->header, "The header to write (.hpp)")->required();
   cmd->add_option("--name", o->name,
                   "Identifier prefix (default: from the file's stem, stanford-bunny.obj -> "

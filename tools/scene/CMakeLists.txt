@@ -17,7 +17,9 @@ add_library(fxr_scene STATIC
   src/mesh_placement.cpp
   src/quick_look.cpp
   src/scene_file.cpp
-  src/mesh_header.cpp)
+  src/mesh_header.cpp
+  src/palette_quantizer.cpp
+  src/texture_header.cpp)
 target_include_directories(fxr_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fxr_scene PUBLIC fxr_core
                                 PRIVATE assimp::assimp nlohmann_json::nlohmann_json)

@@ -4,11 +4,83 @@
 
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/scene/mesh_header.hpp"
+#include "fxr/host_sim/image.hpp"
+#include "fxr/host_sim/image_file.hpp"
 #include "fxr/scene/mesh_import.hpp"
+#include "fxr/scene/texture_header.hpp"
 
 namespace fxr::tools {
 
+namespace {
+
+bool is_image_path(const std::string& path) {
+  host_sim::ImageFileType type{};
+  return host_sim::image_file_type(path, &type).ok();
+}
+
+/// Write `text` to the header atomically; one line on `err` on failure.
+bool write_header(const std::string& path, const std::string& text, std::ostream& err) {
+  const host_sim::Result s = host_sim::write_file_atomic(
+      path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  if (!s.ok()) {
+    err << s.message() << "\n";
+  }
+  return s.ok();
+}
+
+int run_convert_texture(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
+  TexelFormat format{};
+  if (!scene::parse_texel_format(o.texel_format, &format)) {
+    err << "--texel-format '" << host_sim::echo_input(o.texel_format) << "' is not a texel format\n";
+    return 1;
+  }
+  host_sim::Image image;
+  const host_sim::Result read = host_sim::read_image(o.mesh, &image);
+  if (!read.ok()) {
+    err << read.message() << "\n";
+    return 1;
+  }
+  scene::TextureSource source;
+  source.width = image.width;
+  source.height = image.height;
+  source.channels = image.channels;
+  for (int32_t y = 0; y < image.height; ++y) {
+    for (int32_t x = 0; x < image.width; ++x) {
+      for (int c = 0; c < image.channels; ++c) {
+        const uint32_t v = image.sample(x, y, c);
+        // 16-bit samples to 8 bits, nearest.
+        source.samples.push_back(
+            static_cast<uint8_t>(image.bit_depth == 16 ? (v * 255u + 32767u) / 65535u : v));
+      }
+    }
+  }
+  scene::EncodedTexture texture;
+  std::string error;
+  const std::string name = o.name.empty() ? scene::mesh_name_from_path(o.mesh) : o.name;
+  std::ostringstream text;
+  scene::MeshHeaderOptions options;
+  options.name_space = o.name_space;
+  options.description = "from " + o.mesh;
+  if (!scene::encode_texture(source, format, &texture, &error) ||
+      !scene::write_texture_header(texture, name, text, &error, options)) {
+    err << host_sim::echo_path(o.mesh) << ": " << error << "\n";
+    return 1;
+  }
+  if (!write_header(o.header, text.str(), err)) {
+    return 1;
+  }
+  out << "fxr convert: " << o.header << ": " << name << "_texture (" << texture.width << "x"
+      << texture.height << " " << scene::texel_format_name(format) << ", "
+      << texture.texels.size() + texture.palette.size() << " bytes)\n";
+  return 0;
+}
+
+}  // namespace
+
 int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
+  if (is_image_path(o.mesh)) {
+    return run_convert_texture(o, out, err);
+  }
   scene::MeshData mesh;
   std::string name = o.name;
   if (o.mesh == "torus-2304") {
@@ -40,11 +112,7 @@ int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
     err << o.mesh << ": " << error << "\n";
     return 1;
   }
-  const std::string bytes = text.str();
-  const host_sim::Result s = host_sim::write_file_atomic(
-      o.header, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-  if (!s.ok()) {
-    err << s.message() << "\n";
+  if (!write_header(o.header, text.str(), err)) {
     return 1;
   }
   out << "fxr convert: " << o.header << ": " << name << " (" << mesh.positions.size()

@@ -22,7 +22,16 @@ constexpr const char* kKeywords =
     "try typedef typeid typename union unsigned using virtual void volatile wchar_t while "
     "xor xor_eq ";
 
-bool valid_namespace(const std::string& ns) {
+std::string upper(const std::string& s) {
+  std::string r = s;
+  std::transform(r.begin(), r.end(), r.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return r;
+}
+
+}  // namespace
+
+bool is_valid_namespace(const std::string& ns) {
   size_t start = 0;
   while (true) {
     const size_t end = ns.find("::", start);
@@ -36,14 +45,17 @@ bool valid_namespace(const std::string& ns) {
   }
 }
 
-std::string upper(const std::string& s) {
-  std::string r = s;
-  std::transform(r.begin(), r.end(), r.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return r;
+std::string header_guard(const std::string& kind, const std::string& name_space,
+                         const std::string& name) {
+  const std::string guard =
+      "FXR_" + kind + "_" + (name_space.empty() ? "" : upper(name_space) + "_") + upper(name) +
+      "_HPP";
+  std::string clean;
+  for (const char c : guard) {
+    clean += c == ':' ? '_' : c;
+  }
+  return clean;
 }
-
-}  // namespace
 
 bool is_valid_mesh_name(const std::string& name) {
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0])) != 0) {
@@ -101,7 +113,7 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
   if (!is_valid_mesh_name(name)) {
     return fail("not a valid C++ identifier (letters, digits and '_', not a keyword)");
   }
-  if (!options.name_space.empty() && !valid_namespace(options.name_space)) {
+  if (!options.name_space.empty() && !is_valid_namespace(options.name_space)) {
     return fail("namespace \"" + options.name_space + "\" is not a valid C++ namespace name");
   }
   if (options.description.find_first_of("\r\n") != std::string::npos) {
@@ -140,13 +152,7 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
   s.imbue(std::locale::classic());  // no digit grouping, whatever the global locale
   const size_t vertices = q.positions.size();
   const size_t triangles = q.indices.size() / 3;
-  const std::string guard = "FXR_MESH_" +
-                            (options.name_space.empty() ? "" : upper(options.name_space) + "_") +
-                            upper(name) + "_HPP";
-  std::string guard_clean;
-  for (const char c : guard) {
-    guard_clean += c == ':' ? '_' : c;
-  }
+  const std::string guard_clean = header_guard("MESH", options.name_space, name);
   s << "// " << name << ": a mesh for the fxr core, written by fxr::scene::write_mesh_header."
     << " Do not edit.\n";
   if (!options.description.empty()) {

@@ -34,6 +34,14 @@ struct MeshHeaderOptions {
 /// reserved (no "__", no leading "_" + capital) and not a C++ keyword.
 bool is_valid_mesh_name(const std::string& name);
 
+/// True when `ns` is a C++ namespace name: valid names joined by "::".
+bool is_valid_namespace(const std::string& ns);
+
+/// The include guard of a generated header: FXR_<KIND>_<NAMESPACE>_<NAME>_HPP in capitals,
+/// "::" as "__" (kind "MESH" or "TEXTURE").
+std::string header_guard(const std::string& kind, const std::string& name_space,
+                         const std::string& name);
+
 /// A valid mesh name made from a file name's stem: "stanford-bunny.obj" -> "stanford_bunny".
 /// Every character but [A-Za-z0-9_] becomes '_', runs of '_' become one, leading and trailing
 /// '_' go; a name that starts with a digit gets "mesh_" before it, a keyword "_mesh" after it,
