@@ -49,6 +49,18 @@ add_custom_command(
   COMMENT "Generating the golden set's tables for the frame-report firmware"
   VERBATIM)
 add_custom_target(fxr_fw_golden_source DEPENDS ${golden_source})
+# The textured golden frames (tests/tools/data/textured) as tables: `fxr_textured_source`.
+set(textured_source ${CMAKE_CURRENT_BINARY_DIR}/golden/textured_frames.cpp)
+set(textured_data ${PROJECT_SOURCE_DIR}/tests/tools/data/textured)
+add_custom_command(
+  OUTPUT ${textured_source}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/golden
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_textured_source> ${textured_source}
+  DEPENDS fxr_textured_source ${textured_data}/manifest.txt ${textured_data}/floor.tris
+          ${textured_data}/checker.png
+  COMMENT "Generating the textured frames' tables for the frame-report firmware"
+  VERBATIM)
+add_custom_target(fxr_fw_textured_source DEPENDS ${textured_source})
 # The frame-report firmware (frame_report/) on each board: name, CPU, the clock its ticks
 # count (SysTick's processor clock; on RISC-V minstret, one tick an instruction, 10^9 a
 # second under -icount shift=0), linker script, start-up.
@@ -77,18 +89,25 @@ foreach(board IN ITEMS mps2_an385:cortex-m3:25000000:mps2/mps2:cortex_m
     list(GET parts 1 rows)
     list(GET parts 2 subpixel_bits)
     set(fw fxr_fw_${board_name}_${kind})
+    # The textured frames' hashes are the 64-bit profile's: only its builds draw them.
+    set(textured 0)
+    set(textured_sources)
+    if(subpixel_bits EQUAL 8)
+      set(textured 1)
+      set(textured_sources ${boards}/frame_report/textured_render.cpp ${textured_source})
+    endif()
     fxr_add_firmware(${fw}
       CPU ${cpu}
       LINKER_SCRIPT ${boards}/${ld}.ld
       SOURCES ${${start}_start} ${boards}/frame_report/main.cpp
               ${boards}/frame_report/golden_render.cpp ${boards}/frame_report/compact_render.cpp
-              ${golden_source}
+              ${golden_source} ${textured_sources}
       DEFINES FXR_BAND_ROWS=${rows} "FXR_BOARD_NAME=\"${printed_name}\"" FXR_CORE_HZ=${core_hz}u
-              FXR_SUBPIXEL_BITS=${subpixel_bits}
+              FXR_SUBPIXEL_BITS=${subpixel_bits} FXR_TEXTURED=${textured}
       INCLUDES ${boards}/frame_report
       OPT -O2)
     if(TARGET ${fw})  # fxr_add_firmware skips cross builds and missing toolchains
-      add_dependencies(${fw} fxr_fw_golden_source)
+      add_dependencies(${fw} fxr_fw_golden_source fxr_fw_textured_source)
     endif()
   endforeach()
 endforeach()

@@ -42,14 +42,21 @@ endforeach()
 # against the manifest.
 add_executable(fxr_board_frame_hashes frame_hashes.cpp)
 target_link_libraries(fxr_board_frame_hashes PRIVATE fxr_app)
+set(fxr_textured_args --textured-manifest
+                      ${PROJECT_SOURCE_DIR}/tests/tools/data/textured/manifest.txt)
 foreach(image an385 an386 an500 an505 an521)
+  # The frame-report firmware draws the textured frames; the two-core one (an521) does not.
+  set(textured_args ${fxr_textured_args})
+  if(image STREQUAL "an521")
+    set(textured_args)
+  endif()
   foreach(kind banded fullframe)
     add_test(NAME boards.mps2-${image}.hashes_${kind}
              COMMAND ${fxr_python} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_hash_test.py
                      --qemu ${FXR_QEMU_SYSTEM_ARM} --machine mps2-${image}
                      --elf ${fw_dir}/fxr_fw_mps2_${image}_${kind}.elf
                      --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
-                     --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt)
+                     --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt ${textured_args})
     set_tests_properties(boards.mps2-${image}.hashes_${kind} PROPERTIES LABELS "boards;qemu"
                          TIMEOUT 55)
   endforeach()
@@ -62,7 +69,7 @@ foreach(kind banded fullframe)
                    --qemu ${FXR_QEMU_SYSTEM_RISCV32} --machine virt --bios-none
                    --elf ${fw_dir}/fxr_fw_riscv_virt_${kind}.elf
                    --host $<TARGET_FILE:fxr_board_frame_hashes> --frames 8 --timeout 40
-                   --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt)
+                   --manifest ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt ${fxr_textured_args})
   set_tests_properties(boards.riscv-virt.hashes_${kind} PROPERTIES LABELS "boards;qemu"
                        TIMEOUT 55)
 endforeach()

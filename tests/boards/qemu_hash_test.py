@@ -4,7 +4,9 @@ demo frame hashes it prints equal the host's (fxr_board_frame_hashes), that with
 the golden frames it prints ("fxr: golden <name> <W>x<H> hash 0x<fnv1a64> ...") are exactly
 the entries of tests/golden/manifest.txt with their sizes and hashes (and so are its
 "fxr: compact ..." lines, the compact banded renderer's; with --compact-only, the
-micro:bit's build, only those), and that it exits 0.
+micro:bit's build, only those), with --textured-manifest that its textured frames ("fxr: textured
+<name> 240x160 hash 0x<fnv1a64> ...") are the entries of tests/tools/data/textured/manifest.txt,
+and that it exits 0.
 Timeout on the whole run; QEMU is killed on timeout. A missing qemu-system-arm fails.
 """
 import argparse
@@ -51,6 +53,18 @@ def manifest_entries(path):
     return out
 
 
+def textured_entries(path):
+    """(name, size, hash) of the textured manifest's entries (name hash options...), in order."""
+    out = []
+    for line in open(path):
+        words = line.split("#", 1)[0].split()
+        if words:
+            if len(words) < 2:
+                fail("%s: malformed line: %s" % (path, line.rstrip()))
+            out.append((words[0], "240x160", words[1]))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--qemu", default="qemu-system-arm")
@@ -62,6 +76,8 @@ def main():
     ap.add_argument("--frames", type=int, default=8)
     ap.add_argument("--timeout", type=float, default=40.0)
     ap.add_argument("--manifest", help="tests/golden/manifest.txt: check the golden frames")
+    ap.add_argument("--textured-manifest",
+                    help="tests/tools/data/textured/manifest.txt: check the textured frames")
     ap.add_argument("--compact-only", action="store_true",
                     help="the firmware renders the golden set through the compact renderer only")
     a = ap.parse_args()
@@ -123,6 +139,15 @@ def main():
                 a.manifest, len(compact), len(want), "\n".join(diff)))
         print("PASS: %d golden frames through the compact renderer hash as %s records"
               % (len(compact), a.manifest))
+    if a.textured_manifest:
+        got, want = golden_lines(output, "textured"), textured_entries(a.textured_manifest)
+        if got != want:
+            diff = difflib.unified_diff(["%s %s %s" % w for w in want],
+                                        ["%s %s %s" % g for g in got],
+                                        "manifest", "firmware", lineterm="")
+            fail("textured frames differ from %s (%d firmware lines, %d entries):\n%s" % (
+                a.textured_manifest, len(got), len(want), "\n".join(diff)))
+        print("PASS: %d textured frames hash as %s records" % (len(got), a.textured_manifest))
 
 
 if __name__ == "__main__":

@@ -36,8 +36,7 @@ bool write_texture(const std::string& dir, const std::string& format_name) {
   options.description = "texture_source() of tests/scene/test_mesh_definitions.hpp";
   if (!fxr::scene::parse_texel_format(format_name, &format) ||
       !fxr::scene::encode_texture(fxr::scene::test::texture_source(), format, &texture, &error) ||
-      !fxr::scene::write_texture_header(texture, "texture_" + format_name, text, &error,
-                                        options)) {
+      !fxr::scene::write_texture_header(texture, "texture_" + format_name, text, &error, options)) {
     std::cerr << format_name << ": " << error << "\n";
     return false;
   }

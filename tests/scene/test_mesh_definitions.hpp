@@ -31,7 +31,7 @@ inline TextureSource texture_source() {
 }
 
 /// The formats the generator writes texture_<name>.hpp for.
-constexpr const char* kTextureFormats[] = {"rgb565", "argb1555", "argb4444", "rgb888",
+constexpr const char* kTextureFormats[] = {"rgb565",   "argb1555", "argb4444", "rgb888",
                                            "rgba8888", "gray8",    "index8",   "index4"};
 
 }  // namespace fxr::scene::test

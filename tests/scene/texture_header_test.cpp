@@ -150,8 +150,7 @@ TEST(TextureHeader, TextNamesTheFormatAndRefusesBadNames) {
   options.name_space = "app::tex";
   ASSERT_TRUE(write_texture_header(t, "wall", out, &error, options)) << error;
   const std::string text = out.str();
-  EXPECT_NE(text.find("alignas(4) inline constexpr uint8_t wall_texels[49] = {"),
-            std::string::npos)
+  EXPECT_NE(text.find("alignas(4) inline constexpr uint8_t wall_texels[49] = {"), std::string::npos)
       << text;
   EXPECT_NE(text.find("inline constexpr uint8_t wall_palette[64] = {"), std::string::npos);
   EXPECT_NE(text.find("inline constexpr fxr::Texture wall_texture{wall_texels, wall_palette, 7, "

@@ -26,6 +26,7 @@ add_executable(fxr_tools_tests
   raycast_compare_test.cpp
   raytrace_render_test.cpp
   textured_raster_test.cpp
+  textured_manifest.cpp
 )
 # fxr_golden_set: the golden manifests the profile tests render against; nlohmann_json reads
 # the JSON reports back.
@@ -38,7 +39,7 @@ target_link_libraries(fxr_tools_tests PRIVATE fxr_cli fxr_host_sim fxr_app fxr_g
 string(REPLACE ";" "|" fxr_test_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 target_compile_definitions(fxr_tools_tests PRIVATE
   FXR_TOOL_PATH="$<TARGET_FILE:fxr>"
-  FXR_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  FXR_TEXTURED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/textured"
   FXR_TOOL_EMULATOR="${fxr_test_emulator}"
   FXR_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(fxr_tools_tests fxr)
@@ -91,3 +92,11 @@ if(NOT CMAKE_CROSSCOMPILING)
                    -B ${CMAKE_CURRENT_BINARY_DIR}/consumer -DFXR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
 endif()
+
+# fxr_textured_source: writes the textured golden frames (data/textured) as the frame-report
+# firmware's tables (firmware/boards/frame_report/textured_frames.hpp), run at build time by
+# firmware/boards/CMakeLists.txt.
+add_executable(fxr_textured_source textured_source.cpp textured_manifest.cpp)
+target_link_libraries(fxr_textured_source PRIVATE fxr_cli)
+target_compile_definitions(fxr_textured_source PRIVATE
+  FXR_TEXTURED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/textured")

@@ -15,43 +15,26 @@
 #include "fxr/host_sim/image_file.hpp"
 #include "golden_set.hpp"
 #include "test_support.hpp"
+#include "textured_manifest.hpp"
 
 namespace fxr::test {
 namespace {
 
-const std::string kData = std::string(FXR_TEST_SOURCE_DIR) + "/data/textured";
+const std::string kData = textured_data_dir();
 
-struct TexturedCase {
-  const char* name;
-  std::vector<std::string> options;
-  uint64_t hash;
-  bool nearest;  ///< nearest filtering: a texel within 2^-6 of a boundary may flip
-};
+std::vector<TexturedEntry> manifest() {
+  std::vector<TexturedEntry> entries;
+  std::string error;
+  if (!read_textured_manifest(kData + "/manifest.txt", &entries, &error)) {
+    ADD_FAILURE() << error;
+  }
+  return entries;
+}
 
-// The hashes are those of the committed frames/<name>.png (regenerate both together with
-// the commands in data/textured/README.md).
-const TexturedCase kCases[] = {
-    {"nearest-repeat-affine", {}, 0x28e609d09b9e8a17, true},
-    {"nearest-repeat-perspective", {"--perspective"}, 0x23f576e29c85dd09, true},
-    {"bilinear-repeat-perspective",
-     {"--perspective", "--filter", "bilinear"},
-     0xee4ba9f8252c6bd0,
-     false},
-    {"bilinear-clamp-perspective",
-     {"--perspective", "--filter", "bilinear", "--wrap", "clamp"},
-     0xa7776f6e268ca37c,
-     false},
-    {"bilinear-mirror-perspective",
-     {"--perspective", "--filter", "bilinear", "--wrap", "mirror"},
-     0xbafa63765a3fad2d,
-     false},
-    {"nearest-replace-perspective",
-     {"--perspective", "--combine", "replace"},
-     0x7ea56e52780b3229,
-     true},
-};
+/// A manifest entry, or a case of the tests below (hash 0: none).
+using TexturedCase = TexturedEntry;
 
-void PrintTo(const TexturedCase& c, std::ostream* os) { *os << c.name; }
+bool nearest(const TexturedCase& c) { return c.sampler.filter == TextureFilter::kNearest; }
 
 std::vector<std::string> raster_args(const TexturedCase& c, const std::string& out,
                                      bool with_texture) {
@@ -123,7 +106,7 @@ TEST_P(TexturedRaster, FrameEqualsItsGoldenAndHoldsTheContract) {
   int max_error = 0;
   size_t over_one = 0;
   difference(got, read(ref), &max_error, &over_one);
-  if (c.nearest) {
+  if (nearest(c)) {
     EXPECT_LE(over_one, got.data.size() / 1000)
         << c.name << ": " << over_one << " channels differ from the reference by more than 1";
   } else {
@@ -131,7 +114,7 @@ TEST_P(TexturedRaster, FrameEqualsItsGoldenAndHoldsTheContract) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Terms, TexturedRaster, ::testing::ValuesIn(kCases),
+INSTANTIATE_TEST_SUITE_P(Terms, TexturedRaster, ::testing::ValuesIn(manifest()),
                          [](const ::testing::TestParamInfo<TexturedCase>& param_info) {
                            std::string n = param_info.param.name;
                            for (char& ch : n) {
@@ -142,7 +125,9 @@ INSTANTIATE_TEST_SUITE_P(Terms, TexturedRaster, ::testing::ValuesIn(kCases),
 
 TEST(TexturedRasterOptions, PerspectiveWithoutATextureIsTheReferencesColour) {
   TempDir dir;
-  const TexturedCase c{"colour", {"--perspective"}, 0, false};
+  TexturedCase c;
+  c.name = "colour";
+  c.options = {"--perspective"};
   RunResult r = run_fxr(raster_args(c, dir.file("core.png"), false), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> ref_args = raster_args(c, dir.file("ref.png"), false);
@@ -154,8 +139,7 @@ TEST(TexturedRasterOptions, PerspectiveWithoutATextureIsTheReferencesColour) {
   difference(read(dir.file("core.png")), read(dir.file("ref.png")), &max_error, &over_one);
   EXPECT_LE(max_error, 1);
   // And it is not the affine frame: the floor's colour bends with depth.
-  r = run_fxr(raster_args(TexturedCase{"affine", {}, 0, false}, dir.file("affine.png"), false),
-              dir);
+  r = run_fxr(raster_args(TexturedCase{}, dir.file("affine.png"), false), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   difference(read(dir.file("core.png")), read(dir.file("affine.png")), &max_error, &over_one);
   EXPECT_GT(over_one, 1000u);

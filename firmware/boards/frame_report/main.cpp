@@ -55,6 +55,9 @@
 #endif
 #include "golden_frames.hpp"
 #include "golden_render.hpp"
+#if FXR_TEXTURED
+#include "textured_render.hpp"
+#endif
 
 #ifndef FXR_BAND_ROWS
 #define FXR_BAND_ROWS 16
@@ -67,6 +70,10 @@
 #endif
 #ifndef FXR_COMPACT_ONLY
 #define FXR_COMPACT_ONLY 0
+#endif
+// FXR_TEXTURED: the build links the textured frames (textured_frames.cpp, 64-bit profile).
+#ifndef FXR_TEXTURED
+#define FXR_TEXTURED 0
 #endif
 
 // The stack's bounds (bare_metal_sections.ld).
@@ -235,6 +242,44 @@ bool run_golden() {
 }
 #endif
 
+#if FXR_TEXTURED
+/// "fxr: textured <name> <W>x<H> hash 0x<fnv1a64> ticks <t> hash_ticks <h> triangles <n>
+/// fragments <f>" for each textured golden frame (tests/tools/data/textured/manifest.txt).
+bool run_textured() {
+  uint32_t count = 0;
+  const fxr::boards::TexturedFrame* frames = fxr::boards::textured_frames(&count);
+  const fxr::boards::TexturedScene& scene = fxr::boards::textured_scene();
+  for (uint32_t i = 0; i < count; ++i) {
+    TimedHash timed{{}, 0};
+    const fxr::boards::GoldenBandSink sink{&TimedHash::band, &timed};
+    fxr::RasterStats stats;
+    const uint64_t t0 = g_clock.ticks();
+    const bool ok = scene.width <= kMaxWidth &&
+                    fxr::boards::render_textured_frame(scene, frames[i], g_colour, g_depth,
+                                                       kBandRows, sink, &stats);
+    const uint64_t t1 = g_clock.ticks();
+    g_out.str(ok ? "fxr: textured " : "fxr: FAIL textured ");
+    g_out.str(frames[i].name);
+    if (!ok) {
+      g_out.str("\n");
+      return false;
+    }
+    g_out.str(" ");
+    g_out.dec(static_cast<uint32_t>(scene.width));
+    g_out.str("x");
+    g_out.dec(static_cast<uint32_t>(scene.height));
+    g_out.str(" hash ");
+    g_out.hex64(timed.hash.value);
+    g_out.figure(" ticks ", t1 - t0 - timed.ticks)
+        .figure(" hash_ticks ", timed.ticks)
+        .figure(" triangles ", stats.drawn)
+        .figure(" fragments ", stats.fragments)
+        .str("\n");
+  }
+  return true;
+}
+#endif
+
 bool run_compact() {
   return fxr::boards::each_golden_frame(g_only, [](const fxr::app::CompiledFrame& f) {
     TimedHash timed{{}, 0};
@@ -328,6 +373,9 @@ int main() {
                                  "rgb565-240x240", 240, 240, vertices)));
 #if !FXR_COMPACT_ONLY
   ok = ok && run_golden();
+#endif
+#if FXR_TEXTURED
+  ok = ok && (g_only != 0 || run_textured());
 #endif
   ok = ok && run_compact() && report_stack();
   g_out.str(ok ? "fxr: done\n" : "fxr: FAIL\n");

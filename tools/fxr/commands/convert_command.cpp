@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "fxr/host_sim/atomic_file.hpp"
-#include "fxr/scene/mesh_header.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/image_file.hpp"
+#include "fxr/scene/mesh_header.hpp"
 #include "fxr/scene/mesh_import.hpp"
 #include "fxr/scene/texture_header.hpp"
 
@@ -20,8 +20,8 @@ bool is_image_path(const std::string& path) {
 
 /// Write `text` to the header atomically; one line on `err` on failure.
 bool write_header(const std::string& path, const std::string& text, std::ostream& err) {
-  const host_sim::Result s = host_sim::write_file_atomic(
-      path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  const host_sim::Result s =
+      host_sim::write_file_atomic(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
   if (!s.ok()) {
     err << s.message() << "\n";
   }
@@ -31,7 +31,8 @@ bool write_header(const std::string& path, const std::string& text, std::ostream
 int run_convert_texture(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
   TexelFormat format{};
   if (!scene::parse_texel_format(o.texel_format, &format)) {
-    err << "--texel-format '" << host_sim::echo_input(o.texel_format) << "' is not a texel format\n";
+    err << "--texel-format '" << host_sim::echo_input(o.texel_format)
+        << "' is not a texel format\n";
     return 1;
   }
   host_sim::Image image;

@@ -47,9 +47,9 @@ bool is_valid_namespace(const std::string& ns) {
 
 std::string header_guard(const std::string& kind, const std::string& name_space,
                          const std::string& name) {
-  const std::string guard =
-      "FXR_" + kind + "_" + (name_space.empty() ? "" : upper(name_space) + "_") + upper(name) +
-      "_HPP";
+  const std::string guard = "FXR_" + kind + "_" +
+                            (name_space.empty() ? "" : upper(name_space) + "_") + upper(name) +
+                            "_HPP";
   std::string clean;
   for (const char c : guard) {
     clean += c == ':' ? '_' : c;

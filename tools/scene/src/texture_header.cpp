@@ -61,8 +61,8 @@ bool encode_texture(const TextureSource& source, TexelFormat format, EncodedText
   const auto max_side = static_cast<int32_t>(kMaxTextureSide);
   if (source.width < 1 || source.height < 1 || source.width > max_side ||
       source.height > max_side) {
-    *error = "a texture is 1..1024 texels a side, this image is " +
-             std::to_string(source.width) + "x" + std::to_string(source.height);
+    *error = "a texture is 1..1024 texels a side, this image is " + std::to_string(source.width) +
+             "x" + std::to_string(source.height);
     return false;
   }
   if ((source.channels != 1 && source.channels != 3) ||
@@ -113,8 +113,7 @@ bool encode_texture(const TextureSource& source, TexelFormat format, EncodedText
       const uint32_t b = rgb[k][2];
       switch (format) {
         case TexelFormat::kRgb565:
-          put16(t.texels, row + 2 * i,
-                quantize(r, 5) << 11 | quantize(g, 6) << 5 | quantize(b, 5));
+          put16(t.texels, row + 2 * i, quantize(r, 5) << 11 | quantize(g, 6) << 5 | quantize(b, 5));
           break;
         case TexelFormat::kArgb1555:
           put16(t.texels, row + 2 * i,
@@ -143,8 +142,8 @@ bool encode_texture(const TextureSource& source, TexelFormat format, EncodedText
           break;
         case TexelFormat::kIndex4:
           // The even texel of a pair in the high nibble.
-          t.texels[row + i / 2] |= static_cast<uint8_t>(
-              (i % 2 == 0) ? palette.indices[k] << 4 : palette.indices[k]);
+          t.texels[row + i / 2] |=
+              static_cast<uint8_t>((i % 2 == 0) ? palette.indices[k] << 4 : palette.indices[k]);
           break;
       }
     }
@@ -153,9 +152,8 @@ bool encode_texture(const TextureSource& source, TexelFormat format, EncodedText
   return true;
 }
 
-bool write_texture_header(const EncodedTexture& texture, const std::string& name,
-                          std::ostream& out, std::string* error,
-                          const MeshHeaderOptions& options) {
+bool write_texture_header(const EncodedTexture& texture, const std::string& name, std::ostream& out,
+                          std::string* error, const MeshHeaderOptions& options) {
   if (!is_valid_mesh_name(name)) {
     *error = "\"" + name + "\" is not a valid C++ identifier";
     return false;

@@ -44,11 +44,10 @@ struct TextureShader {
   const TextureSampler& sampler;
   void operator()(const int64_t (&v)[kVaryings], uint32_t rgb[3]) const {
     int64_t a[5];
-    for (int i = 0; i < 5; ++i) {
-      if constexpr (kPerspective) {
-        // |a q| < 2^31 and q <= 2^30 (Q1.30): the product < 2^61 before the divide.
-        a[i] = v[5] <= 0 ? 0 : div_round(v[i] * (int64_t{1} << 30), v[5]);
-      } else {
+    if constexpr (kPerspective) {
+      divide_back(v, a);
+    } else {
+      for (int i = 0; i < 5; ++i) {
         a[i] = v[i];
       }
     }
@@ -61,6 +60,32 @@ struct TextureShader {
     const FilteredTexel t =
         sample_texture(texture, sampler, saturate_to<int32_t>(a[3]), saturate_to<int32_t>(a[4]));
     combine_texel(sampler.combine, t, shaded, rgb);
+  }
+
+  /// a_i = round(v_i 2^30 / q), ties away from zero, q = v[5] (0 when q <= 0). |a q| < 2^31
+  /// and q <= 2^30 (Q1.30, up to rounding): each numerator < 2^61 and q < 2^32, so a 32-bit
+  /// core prepares q once and takes the five quotients by multiplying with its reciprocal
+  /// (the same quotients as dividing: div_round_pos_invariant).
+  static void divide_back(const int64_t (&v)[6], int64_t a[5]) {
+    const int64_t q = v[5];
+    if (q <= 0) {
+      for (int i = 0; i < 5; ++i) {
+        a[i] = 0;
+      }
+      return;
+    }
+    if constexpr (detail::kDivideInParts) {
+      if (q < (int64_t{1} << 32)) {
+        const detail::InvariantDivisor inv = detail::prepare_divisor(static_cast<uint32_t>(q));
+        for (int i = 0; i < 5; ++i) {
+          a[i] = detail::div_round_pos_invariant(v[i] * (int64_t{1} << 30), inv);
+        }
+        return;
+      }
+    }
+    for (int i = 0; i < 5; ++i) {
+      a[i] = div_round_pos(v[i] * (int64_t{1} << 30), q);
+    }
   }
 };
 

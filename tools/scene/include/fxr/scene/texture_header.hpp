@@ -42,8 +42,9 @@ struct EncodedTexture {
 
   /// The texture over these bytes (valid while this object lives, unmoved).
   Texture view() const {
-    return Texture{texels.data(), palette.empty() ? nullptr : palette.data(), row_bytes, width,
-                   height, format};
+    return Texture{texels.data(), palette.empty() ? nullptr : palette.data(),
+                   row_bytes,     width,
+                   height,        format};
   }
 };
 
@@ -58,9 +59,8 @@ bool encode_texture(const TextureSource& source, TexelFormat format, EncodedText
 
 /// Write the header; the options' namespace and description as for meshes (subpixel_bits is
 /// not used). False with `error` for an invalid name or namespace.
-bool write_texture_header(const EncodedTexture& texture, const std::string& name,
-                          std::ostream& out, std::string* error,
-                          const MeshHeaderOptions& options = {});
+bool write_texture_header(const EncodedTexture& texture, const std::string& name, std::ostream& out,
+                          std::string* error, const MeshHeaderOptions& options = {});
 
 }  // namespace fxr::scene
 
