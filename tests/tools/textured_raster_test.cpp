@@ -188,5 +188,40 @@ TEST(TexturedRasterOptions, TexelCoordinatesBeyondTheRangeNameTheTriangle) {
   EXPECT_FALSE(file_exists(dir.file("o.png")));
 }
 
+TEST(TexturedRasterOptions, ATextureLargerThan1024IsRefusedByRasterAndConvert) {
+  TempDir dir;
+  // A 1025 x 1 binary PGM.
+  write_text(dir.file("wide.pgm"), "P5\n1025 1\n255\n" + std::string(1025, '\x80'));
+  RunResult r = run_fxr({"raster", kData + "/floor.tris", "--size", "16x16", "-o",
+                         dir.file("o.png"), "--texture", dir.file("wide.pgm")},
+                        dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("at most 1024x1024 texels, this image is 1025x1"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(file_exists(dir.file("o.png")));
+  r = run_fxr({"convert", dir.file("wide.pgm"), "--header", dir.file("t.hpp")}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("1025x1"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir.file("t.hpp")));
+}
+
+TEST(TexturedRasterOptions, ConvertWritesATextureHeader) {
+  TempDir dir;
+  const RunResult r = run_fxr({"convert", kData + "/checker.png", "--header", dir.file("t.hpp"),
+                               "--texel-format", "index4", "--namespace", "app"},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("checker_texture (8x8 index4, 96 bytes)"), std::string::npos) << r.out;
+  const std::string text = read_text(dir.file("t.hpp"));
+  EXPECT_NE(text.find("inline constexpr fxr::Texture checker_texture{checker_texels, "
+                      "checker_palette, 4, 8, 8, fxr::TexelFormat::kIndex4};"),
+            std::string::npos)
+      << text;
+  // Three colours: the palette holds them exactly, sorted.
+  EXPECT_NE(text.find("0x28, 0x3c, 0xa0, 0xff, 0xe6, 0xe6, 0xe6, 0xff, 0xff, 0x00, 0x00, 0xff"),
+            std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace fxr::test
