@@ -57,7 +57,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/golden
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_textured_source> ${textured_source}
   DEPENDS fxr_textured_source ${textured_data}/manifest.txt ${textured_data}/floor.tris
-          ${textured_data}/checker.png
+          ${textured_data}/checker.png ${textured_data}/checker64.png
   COMMENT "Generating the textured frames' tables for the frame-report firmware"
   VERBATIM)
 add_custom_target(fxr_fw_textured_source DEPENDS ${textured_source})

@@ -441,4 +441,60 @@ TEST(TexturedTriangle, InvalidTextureDrawsNothing) {
   }
 }
 
+TEST(Mipmaps, LevelSwitchesExactlyWhereLambdaCrossesAHalf) {
+  // A right triangle of legs L px (S = 8) with texel legs T: R = (T / L)^2 texels a pixel^2,
+  // lambda = log2(T / L). Level k starts at lambda = k - 1/2, i.e. T / L = 2^(k - 1/2):
+  // R = 2^(2k - 1) exactly when T^2 = 2^(2k - 1) L^2; with L = 16 px and T^2 = 2^(2k-1) 256
+  // the boundary falls on integer areas for odd 2k - 1 only through A_tex, so test around it.
+  constexpr int S = 8;
+  const int64_t legs_px = 16;
+  const RasterVertex v0 = fxr_test::vtx(0, 0);
+  const RasterVertex v1 = fxr_test::vtx(static_cast<int32_t>(legs_px << S), 0);
+  const RasterVertex v2 = fxr_test::vtx(0, static_cast<int32_t>(legs_px << S));
+  for (uint32_t k = 1; k <= 6; ++k) {
+    // A_tex (2^-16 texel^2) = A_scr 2^(2k - 1 + 16 - 2S): the texel legs t (Q16.8, 2^-8 texel)
+    // with t^2 = (legs_px 2^S)^2 2^(2k - 1 + 16 - 2S), i.e. t = legs_px 2^8 2^(k - 1/2).
+    const double t_exact = legs_px * 256.0 * std::pow(2.0, k - 0.5);
+    for (int delta : {-1, 0, 1, 2}) {
+      const auto t = static_cast<int64_t>(std::floor(t_exact)) + delta;
+      const TexturedVertex tex[3] = {{0, 0, 1 << 30},
+                                     {static_cast<int32_t>(t << 8), 0, 1 << 30},
+                                     {0, static_cast<int32_t>(t << 8), 1 << 30}};
+      const uint32_t level = fxr::mip_level<S>(v0, v1, v2, tex, 11);
+      const int64_t a_tex = t * t;
+      const int64_t a_scr = (legs_px << S) * (legs_px << S);
+      const bool at_or_past = a_tex >= (a_scr << (2 * k - 1 + 16 - 2 * S));
+      EXPECT_EQ(level, at_or_past ? k : k - 1) << "k " << k << " t " << t;
+      // The reference agrees away from the boundary.
+      const double xy[3][2] = {{0, 0}, {double(legs_px), 0}, {0, double(legs_px)}};
+      const double uv[3][2] = {{0, 0}, {t / 256.0, 0}, {0, t / 256.0}};
+      double lambda = 0;
+      const int ref = fxr::reference::mip_level(xy, uv, 11, &lambda);
+      if (std::fabs(lambda - (k - 0.5)) > 1e-6) {
+        EXPECT_EQ(static_cast<int>(level), ref) << "k " << k << " t " << t << " lambda " << lambda;
+      }
+    }
+  }
+  // Clamped to the last level, and a magnified triangle takes level 0.
+  const TexturedVertex huge[3] = {{0, 0, 1 << 30}, {1 << 30, 0, 1 << 30}, {0, 1 << 30, 1 << 30}};
+  EXPECT_EQ(fxr::mip_level<S>(v0, v1, v2, huge, 4), 3u);
+  const TexturedVertex tiny[3] = {{0, 0, 1 << 30}, {1 << 16, 0, 1 << 30}, {0, 1 << 16, 1 << 30}};
+  EXPECT_EQ(fxr::mip_level<S>(v0, v1, v2, tiny, 4), 0u);
+}
+
+TEST(Mipmaps, ChainValidity) {
+  OwnedTexture base = identity_texture(8, 2);
+  OwnedTexture l1 = identity_texture(4, 1);
+  OwnedTexture l2 = identity_texture(2, 1);
+  OwnedTexture l3 = identity_texture(1, 1);
+  const Texture levels[5] = {base.texture, l1.texture, l2.texture, l3.texture, l3.texture};
+  EXPECT_TRUE((fxr::MipmappedTexture{levels, 4}.valid()));
+  EXPECT_TRUE((fxr::MipmappedTexture{levels, 1}.valid()));
+  EXPECT_FALSE((fxr::MipmappedTexture{levels, 5}.valid())) << "a level past 1 x 1";
+  const Texture wrong[2] = {base.texture, l2.texture};
+  EXPECT_FALSE((fxr::MipmappedTexture{wrong, 2}.valid())) << "level 1 of 8 x 2 is 4 x 1";
+  OwnedTexture npot = identity_texture(6, 2);
+  EXPECT_FALSE((fxr::MipmappedTexture{&npot.texture, 1}.valid()));
+}
+
 }  // namespace

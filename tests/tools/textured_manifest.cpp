@@ -40,9 +40,9 @@ bool read_textured_manifest(const std::string& path, std::vector<TexturedEntry>*
     e.hash = std::stoull(hash, nullptr, 16);
     std::string w;
     while (words >> w) {
-      e.options.push_back(w);
-      if (w == "--perspective") {
-        e.perspective = true;
+      if (w == "--perspective" || w == "--mipmap") {
+        e.options.push_back(w);
+        (w == "--perspective" ? e.perspective : e.mipmap) = true;
         continue;
       }
       std::string value;
@@ -50,6 +50,11 @@ bool read_textured_manifest(const std::string& path, std::vector<TexturedEntry>*
         *error = where + w + " needs a value";
         return false;
       }
+      if (w == "--texture") {
+        e.texture = value;
+        continue;
+      }
+      e.options.push_back(w);
       e.options.push_back(value);
       if (w == "--filter" && filters.count(value) != 0) {
         e.sampler.filter = filters.at(value);

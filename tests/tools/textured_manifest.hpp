@@ -1,5 +1,6 @@
 // The textured golden frames' manifest (tests/tools/data/textured/manifest.txt): one frame a
-// line, `name hash options...`, '#' starting a comment. Read by the textured raster test and
+// line, `name hash options...` (`fxr raster` options; --texture names a file of the folder,
+// checker.png by default), '#' starting a comment. Read by the textured raster test and
 // by the generator of the frame-report firmware's tables (textured_source.cpp).
 #ifndef FXR_TESTS_TOOLS_TEXTURED_MANIFEST_HPP
 #define FXR_TESTS_TOOLS_TEXTURED_MANIFEST_HPP
@@ -16,9 +17,11 @@ namespace fxr::test {
 struct TexturedEntry {
   std::string name;
   uint64_t hash = 0;
-  std::vector<std::string> options;  ///< as given to `fxr raster`
-  TextureSampler sampler;            ///< the options' --filter, --wrap, --combine
-  bool perspective = false;          ///< --perspective
+  std::vector<std::string> options;     ///< as given to `fxr raster`, but --texture
+  std::string texture = "checker.png";  ///< --texture: a file of the data folder
+  TextureSampler sampler;               ///< the options' --filter, --wrap, --combine
+  bool perspective = false;             ///< --perspective
+  bool mipmap = false;                  ///< --mipmap
 };
 
 /// GoogleTest prints an entry by its name.

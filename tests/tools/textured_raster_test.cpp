@@ -42,7 +42,7 @@ std::vector<std::string> raster_args(const TexturedCase& c, const std::string& o
       "raster", kData + "/floor.tris", "--size", "240x160", "--format", "rgb888", "-o", out};
   if (with_texture) {
     args.push_back("--texture");
-    args.push_back(kData + "/checker.png");
+    args.push_back(kData + "/" + c.texture);
   }
   args.insert(args.end(), c.options.begin(), c.options.end());
   return args;

@@ -60,10 +60,6 @@ int main(int argc, char** argv) {
   }
   fxr::tools::TriangleList list;
   fxr::host_sim::Result s = fxr::tools::load_triangle_list(dir + "/floor.tris", 8, &list);
-  fxr::tools::TextureFile texture;
-  if (s.ok()) {
-    s = fxr::tools::load_texture_file(dir + "/checker.png", &texture);
-  }
   if (!s.ok()) {
     return fail(s.message());
   }
@@ -78,43 +74,84 @@ int main(int argc, char** argv) {
     o << "    {" << v.x << ", " << v.y << ", " << v.z.raw() << ", " << v.r << ", " << v.g << ", "
       << v.b << "},\n";
   }
-  o << "};\n\nconstexpr TexturedVertex kTextured[" << list.vertices.size() << "] = {\n";
-  for (std::size_t i = 0; i < list.extras.size(); i += 3) {
-    int64_t w[3];
-    fxr::TexturedVertex t[3];
-    for (std::size_t k = 0; k < 3; ++k) {
-      const fxr::tools::ListVertexExtras& e = list.extras[i + k];
-      s = fxr::tools::texel_coordinate(e.u, texture.texture.width, &t[k].u);
-      if (s.ok()) {
-        s = fxr::tools::texel_coordinate(e.v, texture.texture.height, &t[k].v);
-      }
-      if (!s.ok()) {
-        return fail(s.message());
-      }
-      w[k] = e.w;
+  o << "};\n\n";
+  // Each texture the manifest names, once: its mipmap levels (level 0 alone when no entry
+  // mipmaps it) and the floor's texel coordinates on it.
+  std::vector<std::string> textures;
+  for (const fxr::test::TexturedEntry& e : entries) {
+    bool known = false;
+    for (const std::string& t : textures) {
+      known = known || t == e.texture;
     }
-    int32_t q[3];
-    fxr::perspective_q30(w, q);
-    for (std::size_t k = 0; k < 3; ++k) {
-      o << "    {" << t[k].u << ", " << t[k].v << ", " << q[k] << "},\n";
+    if (!known) {
+      textures.push_back(e.texture);
     }
   }
-  o << "};\n\nalignas(4) constexpr uint8_t kTexels[" << texture.texels.size() << "] = {";
-  for (std::size_t i = 0; i < texture.texels.size(); ++i) {
-    o << (i % 16 == 0 ? "\n    " : " ") << int{texture.texels[i]} << ",";
+  for (std::size_t n = 0; n < textures.size(); ++n) {
+    fxr::tools::TextureFile texture;
+    s = fxr::tools::load_texture_file(dir + "/" + textures[n], &texture);
+    fxr::tools::MipmapChain chain;
+    if (s.ok()) {
+      s = fxr::tools::build_mipmaps(texture.texture, &chain);
+    }
+    if (!s.ok()) {
+      return fail(textures[n] + ": " + s.message());
+    }
+    o << "// " << textures[n] << "\n";
+    for (std::size_t k = 0; k < chain.levels.size(); ++k) {
+      const std::vector<uint8_t>& bytes = chain.texels[k];
+      o << "alignas(4) constexpr uint8_t kTexels" << n << "_" << k << "[" << bytes.size()
+        << "] = {";
+      for (std::size_t i = 0; i < bytes.size(); ++i) {
+        o << (i % 16 == 0 ? "\n    " : " ") << int{bytes[i]} << ",";
+      }
+      o << "\n};\n";
+    }
+    o << "constexpr Texture kLevels" << n << "[" << chain.levels.size() << "] = {\n";
+    for (std::size_t k = 0; k < chain.levels.size(); ++k) {
+      const fxr::Texture& t = chain.levels[k];
+      o << "    {kTexels" << n << "_" << k << ", nullptr, " << t.row_bytes << ", " << t.width
+        << ", " << t.height << ", "
+        << (t.format == fxr::TexelFormat::kGray8 ? "TexelFormat::kGray8" : "TexelFormat::kRgb888")
+        << "},\n";
+    }
+    o << "};\nconstexpr MipmappedTexture kTexture" << n << "{kLevels" << n << ", "
+      << chain.levels.size() << "};\n";
+    o << "constexpr TexturedVertex kTextured" << n << "[" << list.vertices.size() << "] = {\n";
+    for (std::size_t i = 0; i < list.extras.size(); i += 3) {
+      int64_t w[3];
+      fxr::TexturedVertex t[3];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const fxr::tools::ListVertexExtras& e = list.extras[i + k];
+        s = fxr::tools::texel_coordinate(e.u, texture.texture.width, &t[k].u);
+        if (s.ok()) {
+          s = fxr::tools::texel_coordinate(e.v, texture.texture.height, &t[k].v);
+        }
+        if (!s.ok()) {
+          return fail(s.message());
+        }
+        w[k] = e.w;
+      }
+      int32_t q[3];
+      fxr::perspective_q30(w, q);
+      for (std::size_t k = 0; k < 3; ++k) {
+        o << "    {" << t[k].u << ", " << t[k].v << ", " << q[k] << "},\n";
+      }
+    }
+    o << "};\n\n";
   }
-  const fxr::Texture& t = texture.texture;
-  o << "\n};\n\nconstexpr Texture kTexture{kTexels, nullptr, " << t.row_bytes << ", " << t.width
-    << ", " << t.height << ", "
-    << (t.format == fxr::TexelFormat::kGray8 ? "TexelFormat::kGray8" : "TexelFormat::kRgb888")
-    << "};\n\n";
-  o << "constexpr TexturedScene kScene{240, 160, kVertices, kTextured, " << list.vertices.size()
-    << ", &kTexture};\n\n";
+  o << "constexpr TexturedScene kScene{240, 160, kVertices, " << list.vertices.size() << "};\n\n";
   o << "constexpr TexturedFrame kFrames[" << entries.size() << "] = {\n";
   for (const fxr::test::TexturedEntry& e : entries) {
+    std::size_t n = 0;
+    while (textures[n] != e.texture) {
+      ++n;
+    }
     o << "    {\"" << e.name << "\", {" << filter_name(e.sampler.filter) << ", "
       << wrap_name(e.sampler.wrap_u) << ", " << wrap_name(e.sampler.wrap_v) << ", "
-      << combine_name(e.sampler.combine) << "}, " << (e.perspective ? "true" : "false") << "},\n";
+      << combine_name(e.sampler.combine) << "}, " << (e.perspective ? "true" : "false")
+      << ", &kTexture" << n << ", " << (e.mipmap ? "true" : "false") << ", kTextured" << n
+      << "},\n";
   }
   o << "};\n\n}  // namespace\n\n"
     << "const TexturedScene& textured_scene() { return kScene; }\n\n"

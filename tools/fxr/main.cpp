@@ -212,6 +212,8 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
       ->type_name("modulate|replace|decal");
   cmd->add_flag("--perspective", o->perspective,
                 "Perspective-correct colour and texture coordinates (the lines' w)");
+  cmd->add_flag("--mipmap", o->mipmap,
+                "Mipmap levels of the texture (sides powers of two), one level a triangle");
   cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(
       "Triangle list: '#' starts a comment; every other non-blank line holds three vertices\n"

@@ -1,7 +1,8 @@
 // The textured golden frames compiled into the frame-report firmware: the floor of
-// tests/tools/data/textured (its triangles as `fxr raster` snaps them, its texel coordinates
-// and perspective weights, the checker texture's RGB888 texels, all in flash) and one entry per
-// line of that folder's manifest.txt, in order. The definition is generated at build time
+// tests/tools/data/textured (its triangles as `fxr raster` snaps them; per texture its texel
+// coordinates and perspective weights, its RGB888 texels and mipmap levels, all in flash) and
+// one entry per line of that folder's manifest.txt, in order. The definition is generated at build
+// time
 // (`fxr_textured_source`, tests/tools/textured_source.cpp) into textured_frames.cpp.
 #ifndef FXR_BOARDS_FRAME_REPORT_TEXTURED_FRAMES_HPP
 #define FXR_BOARDS_FRAME_REPORT_TEXTURED_FRAMES_HPP
@@ -16,15 +17,16 @@ struct TexturedFrame {
   const char* name;
   TextureSampler sampler;
   bool perspective;
+  const MipmappedTexture* texture;  ///< one level, or the mipmaps (draw_triangle_mipmapped)
+  bool mipmap;
+  const TexturedVertex* textured;  ///< the scene's texel coordinates on this texture
 };
 
 struct TexturedScene {
   int32_t width;
   int32_t height;
   const int32_t (*vertices)[6];  ///< x, y (S = 8 subpixels), z (Q1.30), r, g, b (Q8.8)
-  const TexturedVertex* textured;
-  uint32_t vertex_count;  ///< 3 a triangle
-  const Texture* texture;
+  uint32_t vertex_count;         ///< 3 a triangle
 };
 
 const TexturedScene& textured_scene();

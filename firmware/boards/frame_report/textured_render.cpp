@@ -28,10 +28,17 @@ bool fxr::boards::render_textured_frame(const TexturedScene& scene, const Textur
                             static_cast<ChannelQ8_8>(a[4]),
                             static_cast<ChannelQ8_8>(a[5])};
       }
-      const TexturedVertex tex[3] = {scene.textured[i], scene.textured[i + 1],
-                                     scene.textured[i + 2]};
-      draw_triangle_textured<FXR_SUBPIXEL_BITS>(band, state, v[0], v[1], v[2], tex, *scene.texture,
-                                                frame.sampler, frame.perspective, stats);
+      const TexturedVertex tex[3] = {frame.textured[i], frame.textured[i + 1],
+                                     frame.textured[i + 2]};
+      if (frame.mipmap) {
+        draw_triangle_mipmapped<FXR_SUBPIXEL_BITS>(band, state, v[0], v[1], v[2], tex,
+                                                   *frame.texture, frame.sampler, frame.perspective,
+                                                   stats);
+      } else {
+        draw_triangle_textured<FXR_SUBPIXEL_BITS>(band, state, v[0], v[1], v[2], tex,
+                                                  frame.texture->levels[0], frame.sampler,
+                                                  frame.perspective, stats);
+      }
     }
     if (!sink(band)) {
       return false;

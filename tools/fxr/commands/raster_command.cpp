@@ -136,6 +136,14 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
   if (s.ok() && !options.texture.empty()) {
     s = load_texture_file(options.texture, &texture_file);
   }
+  MipmapChain mipmaps;
+  if (s.ok() && options.mipmap) {
+    s = options.texture.empty() ? Result::error("--mipmap needs a --texture")
+                                : build_mipmaps(texture_file.texture, &mipmaps);
+    if (!s.ok() && !options.texture.empty()) {
+      s = Result::error(host_sim::echo_path(options.texture) + ": " + s.message());
+    }
+  }
   const bool textured = !options.texture.empty() || options.perspective;
   std::vector<TexturedVertex> textured_vertices;
   TexturedDraw draw;
@@ -143,6 +151,7 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     draw.texture = options.texture.empty() ? &white_texel() : &texture_file.texture;
     draw.sampler = options.sampler;
     draw.perspective = options.perspective;
+    draw.mipmaps = options.mipmap ? &mipmaps.chain : nullptr;
     s = make_textured_vertices(options, list, *draw.texture, &textured_vertices);
     draw.vertices = textured_vertices.data();
   }

@@ -27,6 +27,7 @@ struct RasterOptions {
   std::string texture;       ///< optional image file: the lines' u, v sample it
   TextureSampler sampler;    ///< --filter, --wrap, --combine
   bool perspective = false;  ///< interpolate colour and u, v perspective-correctly with w
+  bool mipmap = false;       ///< mipmap levels of the texture, one a triangle
 };
 
 /// Run the command; errors go to `err` as one line naming the file (and line) at fault.

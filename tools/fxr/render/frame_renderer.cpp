@@ -76,6 +76,10 @@ class TriangleListDrawer {
       return draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], stats);
     }
     const TexturedVertex tex[3] = {t->vertices[i], t->vertices[i + 1], t->vertices[i + 2]};
+    if (t->mipmaps != nullptr) {
+      return draw_triangle_mipmapped<S>(target, state, v[i], v[i + 1], v[i + 2], tex, *t->mipmaps,
+                                        t->sampler, t->perspective, stats);
+    }
     return draw_triangle_textured<S>(target, state, v[i], v[i + 1], v[i + 2], tex, *t->texture,
                                      t->sampler, t->perspective, stats);
   }

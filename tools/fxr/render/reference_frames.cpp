@@ -141,11 +141,20 @@ Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int
   reference::RasterOptions options;  // LESS, depth writes, no culling, Gouraud, black, 1.0
   options.subpixel_bits = subpixel_bits;
   reference::FragmentShader shader;
-  reference::TextureImage image;
+  std::vector<reference::TextureImage> levels;
   if (textured != nullptr) {
-    image = reference::decode_texture(*textured->texture);
-    shader = [&](size_t triangle, reference::Fragment* fragment) {
+    if (textured->mipmaps != nullptr) {
+      for (uint32_t k = 0; k < textured->mipmaps->level_count; ++k) {
+        levels.push_back(reference::decode_texture(textured->mipmaps->levels[k]));
+      }
+    } else {
+      levels.push_back(reference::decode_texture(*textured->texture));
+    }
+    const double scale = std::ldexp(1.0, -subpixel_bits);
+    shader = [&, scale](size_t triangle, reference::Fragment* fragment) {
       std::array<reference::TexturedCorner, 3> corners;
+      double xy[3][2];
+      double uv[3][2];
       for (size_t k = 0; k < 3; ++k) {
         const RasterVertex& v = vertices[3 * triangle + k];
         const TexturedVertex& t = textured->vertices[3 * triangle + k];
@@ -153,6 +162,19 @@ Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int
         corners[k].u = t.u / 65536.0;
         corners[k].v = t.v / 65536.0;
         corners[k].q = t.q / 1073741824.0;
+        xy[k][0] = v.x * scale;
+        xy[k][1] = v.y * scale;
+        uv[k][0] = corners[k].u;
+        uv[k][1] = corners[k].v;
+      }
+      const int level = reference::mip_level(xy, uv, static_cast<int>(levels.size()));
+      const reference::TextureImage& image = levels[static_cast<size_t>(level)];
+      // Level k's texels are 2^k of level 0's along each side that is still above 1.
+      const double su = static_cast<double>(levels[0].width / image.width);
+      const double sv = static_cast<double>(levels[0].height / image.height);
+      for (reference::TexturedCorner& c : corners) {
+        c.u /= su;
+        c.v /= sv;
       }
       const reference::TexturedFragment r = reference::shade_textured_fragment(
           fragment->weight, corners, textured->perspective, image, textured->sampler);

@@ -25,6 +25,22 @@ struct TextureFile {
 /// Read `path` into `out`; errors name the file.
 host_sim::Result load_texture_file(const std::string& path, TextureFile* out);
 
+/// A texture's mipmap levels (fxr::MipmappedTexture): level k + 1 is level k halved, each
+/// texel the mean of the 2 x 2 texels it covers (2 x 1 or 1 x 2 once a side is 1), per channel,
+/// rounded half up. The chain points into `texels` and `levels`: keep it in place.
+struct MipmapChain {
+  std::vector<std::vector<uint8_t>> texels;
+  std::vector<Texture> levels;
+  MipmappedTexture chain;
+  MipmapChain() = default;
+  MipmapChain(const MipmapChain&) = delete;
+  MipmapChain& operator=(const MipmapChain&) = delete;
+};
+
+/// Every level of `base` (an RGB888 or Gray8 texture) down to 1 x 1. Fails unless both sides
+/// are powers of two.
+host_sim::Result build_mipmaps(const Texture& base, MipmapChain* out);
+
 }  // namespace fxr::tools
 
 #endif  // FXR_TOOLS_TEXTURE_FILE_HPP

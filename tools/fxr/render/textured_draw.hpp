@@ -14,6 +14,8 @@ struct TexturedDraw {
   const Texture* texture = nullptr;          ///< never null (a white texel for colour only)
   TextureSampler sampler{};
   bool perspective = false;  ///< interpolate with the vertices' q, else affinely
+  /// With mipmaps (one level a triangle, draw_triangle_mipmapped): levels[0] is *texture.
+  const MipmappedTexture* mipmaps = nullptr;
 };
 
 /// One white opaque texel: modulate with it gives the shaded colour, rounded as Gouraud

@@ -150,6 +150,27 @@ double interpolate_fragment(const double weight[3], const double a[3], const dou
   return q == nullptr ? num : num / den;
 }
 
+int mip_level(const double xy[3][2], const double uv[3][2], int level_count, double* lambda) {
+  const auto area = [](const double p[3][2]) {
+    return std::fabs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                     (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+  };
+  const double screen = area(xy);
+  const double texel = area(uv);
+  if (screen == 0 || texel == 0) {
+    if (lambda != nullptr) {
+      *lambda = screen == 0 ? 0 : -INFINITY;
+    }
+    return 0;
+  }
+  const double l = 0.5 * std::log2(texel / screen);
+  if (lambda != nullptr) {
+    *lambda = l;
+  }
+  const double k = std::floor(l + 0.5);
+  return k < 0 ? 0 : k > level_count - 1 ? level_count - 1 : static_cast<int>(k);
+}
+
 double distance_to_texel_boundary(double u) { return std::fabs(u - std::nearbyint(u)); }
 
 TexturedFragment shade_textured_fragment(const double weight[3],

@@ -88,6 +88,37 @@ struct Texture {
   }
 };
 
+/// A texture and its mipmap levels: levels[0] the texture (sides powers of two), level k
+/// max(1, width >> k) x max(1, height >> k), at most log2(max side) + 1 levels.
+struct MipmappedTexture {
+  const Texture* levels = nullptr;
+  uint32_t level_count = 0;
+
+  bool valid() const {
+    if (levels == nullptr || level_count == 0 || !levels[0].valid()) {
+      return false;
+    }
+    const uint32_t w = levels[0].width;
+    const uint32_t h = levels[0].height;
+    if ((w & (w - 1)) != 0 || (h & (h - 1)) != 0) {
+      return false;
+    }
+    // Powers of two: log2 of the larger side is its count of trailing zeros.
+    const auto max_levels = static_cast<uint32_t>(__builtin_ctz(w > h ? w : h)) + 1;
+    if (level_count > max_levels) {
+      return false;
+    }
+    for (uint32_t k = 0; k < level_count; ++k) {
+      const uint32_t wk = w >> k == 0 ? 1 : w >> k;
+      const uint32_t hk = h >> k == 0 ? 1 : h >> k;
+      if (!levels[k].valid() || levels[k].width != wk || levels[k].height != hk) {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
 enum class TextureFilter : uint8_t { kNearest, kBilinear };
 enum class TextureWrap : uint8_t { kRepeat, kClampToEdge, kMirroredRepeat };
 enum class TextureCombine : uint8_t { kModulate, kReplace, kDecal };

@@ -139,6 +139,80 @@ TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
                                   scan::TextureShader<false>{texture, sampler}, stats);
 }
 
+namespace detail {
+
+/// floor(log2(n)) for n >= 1.
+constexpr uint32_t log2_floor(uint32_t n) { return 31u - static_cast<uint32_t>(__builtin_clz(n)); }
+
+}  // namespace detail
+
+/// The mipmap level of a triangle (contract rule 13): with A_scr twice its snapped screen area
+/// (subpixels^2) and A_tex twice its area in level-0 texels (from the texel coordinates floored
+/// to 2^-8 texel, so in units of 2^-16 texel^2), the ratio R = texels per pixel^2 and
+/// lambda = log2(R) / 2; level k >= 1 is taken while lambda >= k - 1/2, i.e. while
+/// A_tex >= A_scr 2^(2k - 1 + 16 - 2S), up to the last level. Evaluated exactly as
+/// floor(A_tex / 2^(2k - 1 + 16 - 2S)) >= A_scr (both integers). One level per triangle,
+/// whatever its perspective: it depends on the vertices only, so bands agree.
+template <int S>
+uint32_t mip_level(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                   const TexturedVertex (&tex)[3], uint32_t level_count) {
+  // Subpixel differences below 2^20 in the guard band: products below 2^40.
+  const int64_t ax = int64_t{v1.x} - v0.x;
+  const int64_t ay = int64_t{v1.y} - v0.y;
+  const int64_t bx = int64_t{v2.x} - v0.x;
+  const int64_t by = int64_t{v2.y} - v0.y;
+  const int64_t screen = ax * by - ay * bx;
+  const int64_t a_scr = screen < 0 ? -screen : screen;
+  // Texel coordinates floored to Q.8: differences below 2^24, products below 2^48.
+  const auto q8 = [](TexCoord c) { return int64_t{c >> 8}; };
+  const int64_t au = q8(tex[1].u) - q8(tex[0].u);
+  const int64_t av = q8(tex[1].v) - q8(tex[0].v);
+  const int64_t bu = q8(tex[2].u) - q8(tex[0].u);
+  const int64_t bv = q8(tex[2].v) - q8(tex[0].v);
+  const int64_t texel = au * bv - av * bu;
+  const int64_t a_tex = texel < 0 ? -texel : texel;
+  uint32_t level = 0;
+  while (a_scr > 0 && level + 1 < level_count) {
+    const int shift = 2 * static_cast<int>(level + 1) - 1 + 16 - 2 * S;  // 1..35 for S <= 8
+    if ((a_tex >> shift) < a_scr) {
+      break;
+    }
+    ++level;
+  }
+  return level;
+}
+
+/// draw_triangle_textured with mipmaps: the triangle's level (mip_level), its texel
+/// coordinates scaled to that level, U_k = floor(U / 2^min(k, log2 width)) and the same for V
+/// with the height, then drawn with that level as the texture.
+template <int S = kDefaultSubpixelBits, class Format, class Depth>
+TriangleResult draw_triangle_mipmapped(const RenderTarget<Format, Depth>& target,
+                                       const RasterState& state, const RasterVertex& v0,
+                                       const RasterVertex& v1, const RasterVertex& v2,
+                                       const TexturedVertex (&tex)[3],
+                                       const MipmappedTexture& texture,
+                                       const TextureSampler& sampler, bool perspective,
+                                       RasterStats* stats = nullptr) {
+  if (!texture.valid()) {
+    if (stats != nullptr) {
+      ++stats->outside_target;
+    }
+    return TriangleResult::kOutsideTarget;
+  }
+  const uint32_t level = mip_level<S>(v0, v1, v2, tex, texture.level_count);
+  const uint32_t lw = detail::log2_floor(texture.levels[0].width);
+  const uint32_t lh = detail::log2_floor(texture.levels[0].height);
+  const uint32_t su = level < lw ? level : lw;
+  const uint32_t sv = level < lh ? level : lh;
+  TexturedVertex scaled[3] = {tex[0], tex[1], tex[2]};
+  for (TexturedVertex& t : scaled) {
+    t.u >>= su;  // arithmetic: floor
+    t.v >>= sv;
+  }
+  return draw_triangle_textured<S>(target, state, v0, v1, v2, scaled, texture.levels[level],
+                                   sampler, perspective, stats);
+}
+
 }  // namespace fxr
 
 #endif  // FXR_TEXTURED_TRIANGLE_HPP

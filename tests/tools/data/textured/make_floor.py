@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the textured `fxr raster` test data: floor.tris, a floor plane of 32 triangles
-receding from w = 1 to w = 8 (vertex colours warm near, cool far), and checker.png, an 8x8
-checkerboard with one red texel at (0, 0). Run it here to regenerate both (the tests' golden
+receding from w = 1 to w = 8 (vertex colours warm near, cool far), checker.png, an 8x8
+checkerboard with one red texel at (0, 0), and checker64.png, 64x64 texels in 4x4 squares (for
+the mipmaps). Run it here to regenerate both (the tests' golden
 hashes then change deliberately)."""
 import struct
 import zlib
@@ -36,8 +37,13 @@ def floor_vertex(x, z):
     return f"{sx:.4f} {sy:.4f} 0.5 {z:.4f} {r:.1f} {g:.1f} {b:.1f} {u:.5f} {v:.5f}"
 
 
+def checker64(x, y):
+    return (230, 230, 230) if (x // 4 + y // 4) % 2 == 0 else (40, 60, 160)
+
+
 def main():
     write_png("checker.png", 8, 8, checker)
+    write_png("checker64.png", 64, 64, checker64)
     lines = ["# floor plane, 4 x 4 quads: x y z w r g b u v per vertex (make_floor.py)"]
     n = 4
     for i in range(n):

@@ -57,6 +57,13 @@ double interpolate_fragment(const double weight[3], const double a[3], const dou
 /// Distance from u (texels) to the nearest texel boundary (an integer).
 double distance_to_texel_boundary(double u);
 
+/// The mipmap level of a triangle: lambda = log2(A_tex / A_scr) / 2 with A_tex its area in
+/// level-0 texels (from `uv`, texels) and A_scr its screen area (from `xy`, pixels); the level
+/// floor(lambda + 1/2) clamped to [0, level_count - 1] (0 for a zero area). `lambda` (optional)
+/// receives lambda.
+int mip_level(const double xy[3][2], const double uv[3][2], int level_count,
+              double* lambda = nullptr);
+
 /// One vertex of a textured triangle for the reference: colour 0..255 per channel, texel
 /// coordinates in texels, q the perspective weight (read when perspective).
 struct TexturedCorner {
