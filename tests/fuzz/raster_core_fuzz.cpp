@@ -1,12 +1,16 @@
 // Fuzz target: the raster core (firmware/core: triangle setup, scan conversion, clipping and
 // the mesh pipeline) on arbitrary fixed-point vertices anywhere in the 32-bit range.
-// Input: byte 0 picks the case, byte 1 the subpixel bits (4 or 8), then the case's data.
+// Input: byte 0 picks the case (below), byte 1 the subpixel bits (4 or 8), then the case's data.
 //   case 0  snapped screen vertices straight into draw_triangle (no clipping), random raster
 //           state, RGB565 + D16 or Gray4 (two pixels a byte) + D24
 //   case 1  clip-space vertices (x, y, z, w any int32) through the mesh pipeline's clipping
 //   case 2  a closed fan: a centre and rim points around a rectangle that holds the frame
 //   case 3  a closed grid: a jittered (nx+1) x (ny+1) grid over a rectangle that holds the
 //           frame, each cell split into two triangles along a fuzzed diagonal
+//   case 4  textured triangles (draw_triangle_textured / _mipmapped): any texel coordinates
+//           and q, a fuzzed texture of any texel format and size (bytes and palette from the
+//           input), any filter, wrap, combine; the texture is read-only and bounds-checked
+//           by ASan (its bytes live in a vector of exactly the size the format needs)
 // Properties: no store outside the buffers (every row is padded with canary bytes, and the
 // buffers have canary blocks before and after); the frame rendered band by band (any band
 // height) gives the bytes of the whole frame; for the closed meshes every pixel is covered
@@ -19,6 +23,7 @@
 
 #include "fuzz_support.hpp"
 #include "fxr/core.hpp"
+#include "fxr/textured_triangle.hpp"
 
 namespace {
 
@@ -362,6 +367,76 @@ void closed_grid(ByteReader& in, int32_t w, int32_t h, int32_t band) {
 }
 
 template <int S>
+void textured_triangles(ByteReader& in, int32_t w, int32_t h, int32_t band) {
+  const fxr::RasterState state = raster_state(in);
+  const uint8_t mode = in.u8();
+  const auto format = static_cast<fxr::TexelFormat>(mode % 8);
+  fxr::TextureSampler sampler;
+  sampler.filter = (mode & 8) != 0 ? fxr::TextureFilter::kBilinear : fxr::TextureFilter::kNearest;
+  const uint8_t wraps = in.u8();
+  sampler.wrap_u = static_cast<fxr::TextureWrap>((wraps & 3) % 3);
+  sampler.wrap_v = static_cast<fxr::TextureWrap>(((wraps >> 2) & 3) % 3);
+  sampler.combine = static_cast<fxr::TextureCombine>(((wraps >> 4) & 3) % 3);
+  const bool perspective = (wraps & 0x40) != 0;
+  const bool mipmap = (wraps & 0x80) != 0;
+  // Mipmapped: power-of-two sides and every level; else any size up to 40 x 40.
+  const uint32_t log_w = in.u8() % 6;
+  const uint32_t log_h = in.u8() % 6;
+  const auto tw = static_cast<uint16_t>(mipmap ? 1u << log_w : 1 + in.u8() % 40);
+  const auto th = static_cast<uint16_t>(mipmap ? 1u << log_h : 1 + in.u8() % 40);
+  std::vector<std::vector<uint8_t>> bytes;
+  std::vector<fxr::Texture> levels;
+  std::vector<uint8_t> palette(4 * fxr::palette_entries(format));
+  for (uint8_t& b : palette) {
+    b = in.u8();
+  }
+  const uint32_t count = mipmap ? std::max(log_w, log_h) + 1 : 1;
+  for (uint32_t k = 0; k < count; ++k) {
+    const auto lw = static_cast<uint16_t>(std::max(1, tw >> k));
+    const auto lh = static_cast<uint16_t>(std::max(1, th >> k));
+    const uint32_t row = (lw * fxr::texel_bits(format) + 7) / 8;
+    bytes.emplace_back(size_t{row} * lh);
+    for (uint8_t& b : bytes.back()) {
+      b = in.u8();
+    }
+    levels.push_back(fxr::Texture{bytes.back().data(), palette.empty() ? nullptr : palette.data(),
+                                  row, lw, lh, format});
+  }
+  const fxr::MipmappedTexture chain{levels.data(), count};
+  std::vector<RasterVertex> v;
+  std::vector<fxr::TexturedVertex> t;
+  while (in.remaining() >= 4 && v.size() < 3 * 12) {
+    RasterVertex r{};
+    r.x = coordinate(in, w, S);
+    r.y = coordinate(in, h, S);
+    r.z = fxr::WindowDepth::from_raw(in.i32());
+    r.r = in.u16();
+    r.g = in.u16();
+    r.b = in.u16();
+    v.push_back(r);
+    fxr::TexturedVertex tv;
+    tv.u = in.i32();
+    tv.v = in.i32();
+    tv.q = static_cast<int32_t>(in.range(1, int64_t{1} << 30));  // perspective_q30's range
+    t.push_back(tv);
+  }
+  auto draw = [&](const auto& target) {
+    for (size_t i = 0; i + 3 <= v.size(); i += 3) {
+      const fxr::TexturedVertex tex[3] = {t[i], t[i + 1], t[i + 2]};
+      if (mipmap) {
+        fxr::draw_triangle_mipmapped<S>(target, state, v[i], v[i + 1], v[i + 2], tex, chain,
+                                        sampler, perspective);
+      } else {
+        fxr::draw_triangle_textured<S>(target, state, v[i], v[i + 1], v[i + 2], tex, levels[0],
+                                       sampler, perspective);
+      }
+    }
+  };
+  frame_equals_bands<fxr::FormatRgb565<>, fxr::DepthD16>(
+      w, h, band, draw, "textured triangles S=" + std::to_string(S));
+}
+
+template <int S>
 void run_case(int which, ByteReader& in) {
   const int32_t w = 1 + in.u8() % 48;
   const int32_t h = 1 + in.u8() % 40;
@@ -373,8 +448,10 @@ void run_case(int which, ByteReader& in) {
       return clipped_triangles<S>(in, w, h, band);
     case 2:
       return closed_fan<S>(in, w, h, band);
-    default:
+    case 3:
       return closed_grid<S>(in, w, h, band);
+    default:
+      return textured_triangles<S>(in, w, h, band);
   }
 }
 
@@ -385,7 +462,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   ByteReader in(data, size);
-  const int which = in.u8() % 4;
+  // Cases 0..3 by the first byte mod 4, as before the textured case; 0xF0..0xFF: case 4
+  // (so the corpus keeps its meaning but for inputs starting with those bytes).
+  const uint8_t first = in.u8();
+  const int which = first < 0xF0 ? first % 4 : 4;
   if ((in.u8() & 1) != 0) {
     run_case<8>(which, in);
   } else {
