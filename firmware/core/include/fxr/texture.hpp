@@ -283,18 +283,16 @@ inline void combine_texel(TextureCombine mode, const FilteredTexel& t, const uin
   constexpr uint32_t kHalf = kDivisor / 2;   // ties up: (n + kHalf) / kDivisor
   const uint32_t tc[3] = {t.r, t.g, t.b};
   for (int c = 0; c < 3; ++c) {
-    switch (mode) {
-      case TextureCombine::kModulate:
-        // T C <= 65280^2 = 4,261,478,400; + kHalf < 2^32.
-        rgb[c] = (tc[c] * shaded[c] + kHalf) / kDivisor;
-        break;
-      case TextureCombine::kReplace:
-        rgb[c] = (tc[c] + 128) >> 8;
-        break;
-      case TextureCombine::kDecal:
-        // T A + C (65280 - A) <= 65280^2, as above.
-        rgb[c] = (tc[c] * t.a + shaded[c] * (kFull - t.a) + kHalf) / kDivisor;
-        break;
+    // An if chain, not a switch: every path writes the channel (a value outside the enum
+    // modulates), which the optimiser can see.
+    if (mode == TextureCombine::kReplace) {
+      rgb[c] = (tc[c] + 128) >> 8;
+    } else if (mode == TextureCombine::kDecal) {
+      // T A + C (65280 - A) <= 65280^2 = 4,261,478,400; + kHalf < 2^32.
+      rgb[c] = (tc[c] * t.a + shaded[c] * (kFull - t.a) + kHalf) / kDivisor;
+    } else {
+      // T C <= 65280^2, as above.
+      rgb[c] = (tc[c] * shaded[c] + kHalf) / kDivisor;
     }
   }
 }
