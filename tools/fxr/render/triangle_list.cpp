@@ -261,8 +261,8 @@ Result texel_coordinate(int64_t c, uint32_t side, int32_t* out) {
   }
   // c * side / 2^15, half to even: c * side in units of 2^-31 texel, to 2^-16.
   const int64_t n = c * static_cast<int64_t>(side);
-  const int64_t q = n >> 15;  // floor
-  const int64_t r = n - (q << 15);
+  const int64_t q = n >> 15;                       // floor
+  const int64_t r = n & ((int64_t{1} << 15) - 1);  // n - 2^15 q, in [0, 2^15)
   const int64_t half = int64_t{1} << 14;
   const int64_t rounded = r > half || (r == half && (q & 1) != 0) ? q + 1 : q;
   if (rounded <= -(int64_t{1} << 31) || rounded >= (int64_t{1} << 31)) {
