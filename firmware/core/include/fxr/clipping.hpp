@@ -237,6 +237,20 @@ constexpr int32_t scaled_reciprocal(uint32_t r, uint32_t s_norm) {
 /// floor(p / 2^sh + 1/2) for 1 <= sh <= 62: round half up.
 constexpr int64_t shift_round_half_up(int64_t p, int sh) { return ((p >> (sh - 1)) + 1) >> 1; }
 
+/// The low 32 bits of shift_round_half_up(p, sh) for |p| < 2^62 and 1 <= sh <= 62, all the
+/// projection's int32 results keep of it. It is floor((p + 2^(sh-1)) / 2^sh) (the floor of
+/// a floor halved is the floor of the half), and for sh >= 33 the addend 2^(sh-1) has no
+/// bit in the low word: then the high word alone, plus 2^(sh-33) (|high| < 2^30, so no
+/// overflow), shifted by sh - 32 gives it, two 32-bit operations instead of a 64-bit shift
+/// by a variable amount. Smaller shifts take the 64-bit form.
+constexpr uint32_t shift_round_half_up_low_word(int64_t p, int sh) {
+  if (sh >= 33) {
+    const int32_t high = static_cast<int32_t>(p >> 32) + (int32_t{1} << (sh - 33));
+    return static_cast<uint32_t>(high >> (sh - 32));
+  }
+  return static_cast<uint32_t>(shift_round_half_up(p, sh));
+}
+
 /// The 32-bit profile's projection (S = 4): one reciprocal of w, then products; no 64-bit
 /// divide. Defined for w > 0, any int32 x, y, z and sides 1..4095 px.
 ///
@@ -269,7 +283,8 @@ constexpr RasterVertex project_position_narrow(const ClipVertex& v, const Viewpo
     const int b = 32 - __builtin_clz(n);
     const int32_t k = scaled_reciprocal(r, n << (15 - b));
     const int64_t p = mul_i32(c, k);
-    return static_cast<int32_t>(int64_t{n} + shift_round_half_up(down ? -p : p, 62 - s - b));
+    // The int32 of n + the rounded quotient: its low word is the sum of the low words.
+    return static_cast<int32_t>(n + shift_round_half_up_low_word(down ? -p : p, 62 - s - b));
   };
   RasterVertex out{};
   out.x = axis(vp.width, v.x, false);

@@ -14,7 +14,9 @@
 
 #include <stdint.h>
 
+#include "fxr/code_size.hpp"
 #include "fxr/raster_types.hpp"
+#include "fxr/scan/codegen_hints.hpp"
 #include "fxr/vec_math.hpp"
 
 namespace fxr {
@@ -88,8 +90,14 @@ struct LightingCache {
   Unit3 half[kLights] = {};
   bool has_half[kLights] = {};
   bool has_ambient = false;  ///< ambient holds the material's k_a I_a (Q2.30)
+  /// The material's k_d and k_s are all below 2^27 in magnitude (2048.0): light_vertex may
+  /// then form each light's terms from 32 x 32-bit products (the same integers).
+  bool narrow_terms = false;
   int64_t ambient[3] = {0, 0, 0};
 };
+
+/// Magnitude bound of k_d and k_s for LightingCache::narrow_terms.
+constexpr int32_t kNarrowTermLimit = int32_t{1} << 27;
 
 /// k_a,c I_a,c in Q2.30, the start of light_vertex's sum.
 constexpr int64_t ambient_term(const LightingModel& model, const Material& mat, int c) {
@@ -106,6 +114,14 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model,
       cache.ambient[c] = ambient_term(model, *material, c);
     }
     cache.has_ambient = true;
+    bool narrow = true;
+    for (int c = 0; c < 3; ++c) {
+      const int32_t d = material->diffuse[c];
+      const int32_t k = material->specular[c];
+      narrow = narrow && d > -kNarrowTermLimit && d < kNarrowTermLimit && k > -kNarrowTermLimit &&
+               k < kNarrowTermLimit;
+    }
+    cache.narrow_terms = narrow;
   }
   if (model.specular != SpecularModel::kBlinn || !model.viewer_at_infinity) {
     return cache;
@@ -155,7 +171,13 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
                  ? 0
                  : pow_unit(cos_angle < 0 ? 0 : cos_angle, light.spot_falloff);
     }
-    const int64_t ndotl = dot_unit(n, l);
+    int32_t ndotl32 = dot_unit(n, l);
+    if constexpr (UINTPTR_MAX <= 0xFFFFFFFFu) {
+      // Held as a 32-bit word: GCC otherwise carries the dot on as the 64-bit sum shifted,
+      // and lit_narrow's products with it become 64 x 64-bit ones.
+      scan::keep_as_value(ndotl32);
+    }
+    const int64_t ndotl = ndotl32;
     if (ndotl <= 0 || spot == 0) {
       continue;
     }
@@ -182,18 +204,39 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
           shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
       return shift_round(shift_round(term, 14) * light.intensity[c], 16);
     };
-    // The channel loops unrolled (measured on x86-64: 19 instructions fewer a lit vertex).
-    if (light.type == LightType::kSpot) {
+    // lit's integers from 32 x 32-bit products (one SMULL each on a 32-bit core, where the
+    // products with an int64 take three multiplies), when every factor fits int32: the dots
+    // do (ndotl; spec when it is below 2^31, as pow_unit's result on a unit cosine is), and
+    // with |k| < 2^27 (narrow_terms) |term| < 2 * 2^27 2^31 / 2^16 + 2 = 2^43 + 2, so
+    // shift_round(term, 14) <= 2^29 + 1.
+    const auto spec32 = static_cast<int32_t>(spec);
+    auto lit_narrow = [&](int c) {
+      const int64_t term = shift_round(mul_i32(mat.diffuse[c], ndotl32), 16) +
+                           shift_round(mul_i32(mat.specular[c], spec32), 16);
+      return shift_round(mul_i32(static_cast<int32_t>(shift_round(term, 14)), light.intensity[c]),
+                         16);
+    };
+    auto add_light = [&](auto lit_channel) {
+      // The channel loops unrolled (measured on x86-64: 19 instructions fewer a lit vertex).
+      if (light.type == LightType::kSpot) {
 #pragma GCC unroll 3
-      for (int c = 0; c < 3; ++c) {
-        sum[c] += shift_round(lit(c) * spot, 16);
+        for (int c = 0; c < 3; ++c) {
+          sum[c] += shift_round(lit_channel(c) * spot, 16);
+        }
+      } else {
+        // No spot factor: 1.0 (2^30) times lit, shifted by 16, is lit * 2^14 exactly.
+#pragma GCC unroll 3
+        for (int c = 0; c < 3; ++c) {
+          sum[c] += lit_channel(c) * (1 << 14);
+        }
       }
+    };
+    const bool narrow = kFastPaths && cache != nullptr && cache->has_ambient &&
+                        cache->narrow_terms && spec == int64_t{spec32};
+    if (narrow) {
+      add_light(lit_narrow);
     } else {
-      // No spot factor: 1.0 (2^30) times lit, shifted by 16, is lit * 2^14 exactly.
-#pragma GCC unroll 3
-      for (int c = 0; c < 3; ++c) {
-        sum[c] += lit(c) * (1 << 14);
-      }
+      add_light(lit);
     }
   }
 #pragma GCC unroll 3

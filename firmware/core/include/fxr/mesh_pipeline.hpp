@@ -20,6 +20,7 @@
 
 #include "fxr/clipping.hpp"
 #include "fxr/lighting.hpp"
+#include "fxr/scan/codegen_hints.hpp"
 #include "fxr/scan_conversion.hpp"
 #include "fxr/transform.hpp"
 
@@ -83,7 +84,15 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
                   const VertexStageSetup& setup, uint32_t i, ShadedVertex& sv) {
   const Vec4 view4 = setup.affine ? affine_transform_point(draw.model_view, mesh.positions[i])
                                   : mat4_transform_point(draw.model_view, mesh.positions[i]);
-  const Vec3 view{view4.x, view4.y, view4.z};
+  Vec3 view{view4.x, view4.y, view4.z};
+  if constexpr (UINTPTR_MAX <= 0xFFFFFFFFu) {
+    // Held as 32-bit words: GCC otherwise carries each coordinate on as the 64-bit row sum
+    // shifted (in range it is the same number), and every product of the projection below
+    // becomes a 64 x 64-bit one (three multiplies and a sign, not one SMULL).
+    scan::keep_as_value(view.x);
+    scan::keep_as_value(view.y);
+    scan::keep_as_value(view.z);
+  }
   const Vec4 clip = setup.perspective ? perspective_transform_point(draw.projection, view)
                                       : mat4_transform_point(draw.projection, view);
   // Stored field by field: no ClipVertex temporary.
