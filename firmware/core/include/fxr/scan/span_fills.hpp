@@ -18,6 +18,7 @@
 
 #include "fxr/depth_buffer.hpp"
 #include "fxr/render_target.hpp"
+#include "fxr/scan/codegen_hints.hpp"
 #include "fxr/scan/fast_span.hpp"
 #include "fxr/triangle_setup.hpp"
 
@@ -210,7 +211,8 @@ struct PackedSpans {
 /// Span fill of the unclamped path where a 64-bit add costs two (32-bit cores) or depth
 /// does not fit a lane (D24): each channel its own uint32_t ramp, scaled by 2^8 so the
 /// channel is the top byte (one shift, no mask), and depth its own DepthInt ramp.
-template <class Format, class Depth, bool kColourRamps>
+/// kOpaqueRow: each span start multiplies by its row as an opaque value (see fill).
+template <class Format, class Depth, bool kColourRamps, bool kOpaqueRow = false>
 struct ChannelSpans {
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   static constexpr bool kRowUnused = false;  ///< fill() forms each span from its row
@@ -236,7 +238,14 @@ struct ChannelSpans {
     const auto y = static_cast<int32_t>(iy);
     const PlaneRows rows = valid_rows_at(target, band_row);
     const uint32_t ulo = static_cast<uint32_t>(lo);
-    const uint32_t uiy = static_cast<uint32_t>(iy);
+    uint32_t uiy = static_cast<uint32_t>(iy);
+    if constexpr (kOpaqueRow) {
+      // The row as an opaque value: GCC otherwise strength-reduces each ddy * iy into a sum
+      // stepped every row, four more values the M4's 32-bit profile loop (NarrowFixedBound)
+      // spills and reloads on every row, spans or not: measured 2.3 % fewer instructions a
+      // frame there, and 0.5 % more in the 64-bit profile's loop (ColumnBound<int32_t>).
+      keep_as_value(uiy);
+    }
     uint32_t r = c[0];
     uint32_t g = c[1];
     uint32_t b = c[2];

@@ -101,7 +101,11 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
                                                      spans, counts);
     }
   } else {
-    using DepthInt = typename ChannelSpans<Format, Depth, kColourRamps>::DepthInt;
+    // The 32-bit profile's loop with NarrowFixedBound forms its span starts from an opaque
+    // row (ChannelSpans' kOpaqueRow).
+    constexpr bool kNarrowWalk = Profile<S>::kNarrow && detail::kDivideInParts;
+    using Spans = ChannelSpans<Format, Depth, kColourRamps, kNarrowWalk && !kWide>;
+    using DepthInt = typename Spans::DepthInt;
     auto u32 = [](int64_t v) { return static_cast<uint32_t>(v); };
     // Colour starts modulo 2^32 from 32-bit products (the ramps' c is then dead code).
     auto colour_c = [&](int c) {
@@ -111,18 +115,17 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
         return u32(ramp[1 + c].c) << 8;
       }
     };
-    const ChannelSpans<Format, Depth, kColourRamps> spans{
-        target,
-        {colour_c(0), colour_c(1), colour_c(2)},
-        {u32(ramp[1].ddx) << 8, u32(ramp[2].ddx) << 8, u32(ramp[3].ddx) << 8},
-        {u32(ramp[1].ddy) << 8, u32(ramp[2].ddy) << 8, u32(ramp[3].ddy) << 8},
-        static_cast<DepthInt>(ramp[0].c),
-        static_cast<DepthInt>(ramp[0].ddx),
-        static_cast<DepthInt>(ramp[0].ddy)};
+    const Spans spans{target,
+                      {colour_c(0), colour_c(1), colour_c(2)},
+                      {u32(ramp[1].ddx) << 8, u32(ramp[2].ddx) << 8, u32(ramp[3].ddx) << 8},
+                      {u32(ramp[1].ddy) << 8, u32(ramp[2].ddy) << 8, u32(ramp[3].ddy) << 8},
+                      static_cast<DepthInt>(ramp[0].c),
+                      static_cast<DepthInt>(ramp[0].ddx),
+                      static_cast<DepthInt>(ramp[0].ddy)};
     if constexpr (kWide) {
       walk_triangle_rows<S, false, ColumnBound<int64_t>>(t, row_first, row_last, col_first,
                                                          col_last, spans, counts);
-    } else if constexpr (Profile<S>::kNarrow && detail::kDivideInParts) {
+    } else if constexpr (kNarrowWalk) {
       if (t.ix_min >= 0 && t.ix_max < target.frame_width) {
         walk_triangle_rows<S, false, NarrowFixedBound, decltype(spans), false>(
             t, row_first, row_last, col_first, col_last, spans, counts);
