@@ -324,6 +324,77 @@ TEST(VertexStage, CachedLightingEqualsUncached) {
   EXPECT_GT(lit_channels, 40000) << "too few lit vertices to compare";
 }
 
+TEST(VertexStage, NarrowLightTermsEqualTheWideOnes) {
+  // light_vertex with a material's cache forms the lit terms from 32 x 32-bit products when
+  // the cache's narrow_terms holds (|k_d|, |k_s| < 2^27): the same integers as the 64-bit
+  // terms of the uncached call, on both sides of that limit. Coefficients up to 2^29 and
+  // intensities up to 2^17 keep the reference's own 64-bit sums from overflowing.
+  Rng rng(4127);
+  int narrow = 0;
+  int wide = 0;
+  int lit_channels = 0;
+  auto coefficient = [&rng]() {
+    return static_cast<int32_t>(rng.percent(20) ? rng.uniform(-(1 << 27) - 2, (1 << 27) + 2)
+                                                : rng.log_uniform(29, true));
+  };
+  for (int i = 0; i < 3000; ++i) {
+    fxr::Light lights[fxr::LightingCache::kLights];
+    const uint32_t count = static_cast<uint32_t>(rng.uniform(1, 2));
+    for (uint32_t light = 0; light < count; ++light) {
+      fxr::Light& l = lights[light];
+      l.type = static_cast<fxr::LightType>(rng.uniform(0, 2));
+      l.to_light = random_unit(rng);
+      l.position = Vec3{static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true)),
+                        static_cast<int32_t>(rng.log_uniform(22, true))};
+      l.spot_direction = random_unit(rng);
+      l.spot_cos_cutoff = static_cast<int32_t>(rng.uniform(-fxr::kOneQ30, fxr::kOneQ30));
+      l.spot_falloff = static_cast<uint16_t>(rng.uniform(0, 8));
+      for (int32_t& c : l.intensity) {
+        c = static_cast<int32_t>(rng.log_uniform(17, true));
+      }
+    }
+    fxr::LightingModel model;
+    model.lights = &lights[0];
+    model.light_count = count;
+    model.specular = rng.coin() ? fxr::SpecularModel::kBlinn : fxr::SpecularModel::kPhong;
+    model.viewer_at_infinity = rng.percent(70);
+    fxr::Material mat;
+    for (int c = 0; c < 3; ++c) {
+      mat.ambient[c] = random_coefficient(rng);
+      mat.diffuse[c] = coefficient();
+      mat.specular[c] = coefficient();
+    }
+    mat.shininess = static_cast<uint16_t>(rng.uniform(0, 64));
+    const fxr::LightingCache cache = fxr::make_lighting_cache(model, &mat);
+    bool in_limit = true;
+    for (int c = 0; c < 3; ++c) {
+      for (const int32_t k : {mat.diffuse[c], mat.specular[c]}) {
+        in_limit = in_limit && k > -fxr::kNarrowTermLimit && k < fxr::kNarrowTermLimit;
+      }
+    }
+    ASSERT_EQ(cache.narrow_terms, in_limit) << "case " << i;
+    (in_limit ? narrow : wide) += 1;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p{static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true)),
+                   static_cast<int32_t>(rng.log_uniform(22, true))};
+      const Unit3 n = random_unit(rng);
+      fxr::ChannelQ8_8 want[3];
+      fxr::ChannelQ8_8 got[3];
+      fxr::light_vertex(model, mat, p, n, &want[0]);
+      fxr::light_vertex(model, mat, p, n, &got[0], &cache);
+      for (int c = 0; c < 3; ++c) {
+        lit_channels += want[c] != 0 && want[c] != fxr::kChannelFull ? 1 : 0;
+        ASSERT_EQ(got[c], want[c]) << "case " << i << "." << k << " channel " << c;
+      }
+    }
+  }
+  EXPECT_GT(narrow, 500) << "too few materials within the narrow limit";
+  EXPECT_GT(wide, 500) << "too few materials beyond it";
+  EXPECT_GT(lit_channels, 1000) << "too few channels strictly between 0 and full";
+}
+
 // --- normalization ----------------------------------------------------------------------------
 
 /// normalize_raw as the plain 64-bit arithmetic states it (the reference for the 32-bit
@@ -465,6 +536,36 @@ TEST(VertexStage, NarrowReciprocalStaysWithinItsBound) {
     check(wn);
   }
   EXPECT_GT(worst, kBound / 4);  // the bound is not loose by more than a factor 4
+}
+
+TEST(VertexStage, RoundedShiftLowWordIsTheShiftsLowWord) {
+  // shift_round_half_up_low_word: the low 32 bits of shift_round_half_up for |p| < 2^62 and
+  // every shift 1..62 (the projection's 62 - s - b lies in 16..57, its depth's 33 - s in
+  // 2..32), at the word boundaries, ties and the extremes of p included.
+  Rng rng(6221);
+  constexpr int64_t kLimit = (int64_t{1} << 62) - 1;
+  int64_t checked = 0;
+  auto check = [&checked](int64_t p, int sh) {
+    const auto want = static_cast<uint32_t>(fxr::detail::shift_round_half_up(p, sh));
+    ASSERT_EQ(fxr::detail::shift_round_half_up_low_word(p, sh), want) << "p " << p << " sh " << sh;
+    ++checked;
+  };
+  for (int sh = 1; sh <= 62; ++sh) {
+    const int64_t half = int64_t{1} << (sh - 1);
+    for (const int64_t p : {int64_t{0}, int64_t{1}, int64_t{-1}, kLimit, -kLimit, half, -half,
+                            half - 1, -half - 1, 3 * half, -3 * half}) {
+      check(std::clamp(p, -kLimit, kLimit), sh);
+    }
+    for (int i = 0; i < 4000; ++i) {
+      int64_t p = rng.log_uniform(62, true);
+      p = std::clamp(p, -kLimit, kLimit);
+      if (rng.percent(20)) {  // an odd multiple of the half: a tie
+        p = (rng.uniform(-(int64_t{1} << (62 - sh)) + 1, (int64_t{1} << (62 - sh)) - 1) | 1) * half;
+      }
+      check(p, sh);
+    }
+  }
+  EXPECT_EQ(checked, int64_t{62} * (11 + 4000));
 }
 
 TEST(VertexStage, NarrowProjectionIsTheExactPositionWithinItsBound) {

@@ -253,18 +253,42 @@ template <int S>
   return steep_gradient<S>(num, area.area2);
 }
 
-/// The plane's `direct` flag from its gradients. Direct evaluation multiplies a gradient by a
-/// distance < 2^(12+S) subpixels: with |gradient| < 2^40 the two products stay < 2^60 and
-/// their sum < 2^61.
-[[gnu::always_inline]] inline bool direct_gradients(int64_t ddx, int64_t ddy) {
+/// Whether a gradient allows the plane's direct evaluation (its `direct` flag is that of both
+/// gradients). Direct evaluation multiplies a gradient by a distance < 2^(12+S) subpixels:
+/// with |gradient| < 2^40 the two products stay < 2^60 and their sum < 2^61.
+[[gnu::always_inline]] inline bool direct_gradient(int64_t g) {
   // -2^40 < g < 2^40 as one unsigned compare: g + 2^40 - 1 in [0, 2^41 - 1).
   constexpr uint64_t kDirectLimit = uint64_t{1} << 40;
-  auto small = [](int64_t g) {
-    return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
-  };
-  const bool ddx_small = small(ddx);
-  const bool ddy_small = small(ddy);
+  return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
+}
+
+/// The plane's `direct` flag from its gradients.
+[[gnu::always_inline]] inline bool direct_gradients(int64_t ddx, int64_t ddy) {
+  const bool ddx_small = direct_gradient(ddx);
+  const bool ddy_small = direct_gradient(ddy);
   return ddx_small && ddy_small;
+}
+
+/// A gradient and direct_gradient's answer for it.
+struct PlaneGradient {
+  int64_t value;
+  bool direct;
+};
+
+/// plane_gradient_in_range with direct_gradient's test of its value. Where the prepared
+/// reciprocal's one step gives it, the quotient's magnitude is below 2^32 < 2^40, so the
+/// test is known to pass there and only the other paths make it (on the M4, 10 instructions
+/// fewer a plane in the 32-bit profile).
+template <int S>
+[[gnu::always_inline]] inline PlaneGradient plane_gradient_tested(int64_t num,
+                                                                  const AreaDivisor& area) {
+  if constexpr (kPreparedGradients<S>) {
+    if (abs_u64(num) < area.scaled.limit) {
+      return PlaneGradient{div_round_scaled_in_limit(num, area.scaled), true};
+    }
+  }
+  const int64_t g = plane_gradient_in_range<S>(num, area);
+  return PlaneGradient{g, direct_gradient(g)};
 }
 
 /// `kMaxDiff` > 0: a bound on |a1 - a0| and |a2 - a0| known at compile time (0: none). Where
@@ -285,9 +309,17 @@ template <int S, int64_t kMaxDiff = 0>
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
   const int64_t num_x = p.d1 * e1.a + p.d2 * e2.a;
   const int64_t num_y = p.d1 * e1.b + p.d2 * e2.b;
-  p.ddx = kInRange ? plane_gradient_in_range<S>(num_x, area) : plane_gradient<S>(num_x, area);
-  p.ddy = kInRange ? plane_gradient_in_range<S>(num_y, area) : plane_gradient<S>(num_y, area);
-  p.direct = direct_gradients(p.ddx, p.ddy);
+  if constexpr (kInRange) {
+    const PlaneGradient gx = plane_gradient_tested<S>(num_x, area);
+    const PlaneGradient gy = plane_gradient_tested<S>(num_y, area);
+    p.ddx = gx.value;
+    p.ddy = gy.value;
+    p.direct = gx.direct && gy.direct;
+  } else {
+    p.ddx = plane_gradient<S>(num_x, area);
+    p.ddy = plane_gradient<S>(num_y, area);
+    p.direct = direct_gradients(p.ddx, p.ddy);
+  }
   return p;
 }
 
@@ -309,9 +341,11 @@ template <int S>
   p.at_v0 = a0;
   p.d1 = d1;
   p.d2 = d2;
-  p.ddx = plane_gradient_in_range<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
-  p.ddy = plane_gradient_in_range<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
-  p.direct = direct_gradients(p.ddx, p.ddy);
+  const PlaneGradient gx = plane_gradient_tested<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
+  const PlaneGradient gy = plane_gradient_tested<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
+  p.ddx = gx.value;
+  p.ddy = gy.value;
+  p.direct = gx.direct && gy.direct;
   return p;
 }
 
