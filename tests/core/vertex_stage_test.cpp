@@ -420,6 +420,33 @@ Unit3 normalize_by_64_bit_steps(int64_t x, int64_t y, int64_t z) {
                static_cast<int32_t>(fxr::mul_div_round(s[2], fxr::kOneQ30, len))};
 }
 
+TEST(VertexStage, WordRoundedShiftEqualsTheShift) {
+  // shift_round_to_word (normalize_raw's scaling on 32-bit cores) against shift_round, for
+  // every k in 1..31 over its domain |v| < 2^(30 + k): its ends, ties and random values.
+  Rng rng(907);
+  int64_t checked = 0;
+  auto check = [&checked](int64_t v, int k) {
+    ASSERT_EQ(fxr::detail::shift_round_to_word(v, k), static_cast<int32_t>(fxr::shift_round(v, k)))
+        << "v " << v << " k " << k;
+    ++checked;
+  };
+  for (int k = 1; k <= 31; ++k) {
+    const int64_t limit = (int64_t{1} << (30 + k)) - 1;
+    const int64_t half = int64_t{1} << (k - 1);
+    for (const int64_t v : {int64_t{0}, int64_t{1}, int64_t{-1}, limit, -limit, half, -half,
+                            half - 1, -half - 1, limit - half, -limit + half}) {
+      check(v, k);
+    }
+    for (int i = 0; i < 4000; ++i) {
+      const int64_t v = rng.percent(20)
+                            ? (rng.uniform(-(int64_t{1} << 30), (int64_t{1} << 30) - 1) | 1) * half
+                            : std::clamp(rng.log_uniform(30 + k, true), -limit, limit);
+      check(v, k);
+    }
+  }
+  EXPECT_EQ(checked, int64_t{31} * (11 + 4000));
+}
+
 TEST(VertexStage, LengthQuotientEqualsTheRoundedDivide) {
   Rng rng(906);
   auto check = [](int32_t s, uint32_t d) {

@@ -104,13 +104,28 @@ namespace detail {
 /// normalized division is r 2^shift, so the rounding test r >= d - r reads the same on it.
 [[gnu::always_inline]] constexpr int32_t div_q30_by_length(int32_t s, const InvariantDivisor& inv) {
   const uint32_t mag = s < 0 ? 0u - static_cast<uint32_t>(s) : static_cast<uint32_t>(s);
-  // d >= 2^29 gives shift <= 2: |s| 2^(30 + shift) <= 2^62, and its high word < dn.
-  const uint64_t n = static_cast<uint64_t>(mag) << (30 + inv.shift);
+  // d >= 2^29 gives shift <= 2: |s| 2^(30 + shift) <= 2^62, and its high word < dn. Its
+  // words as 32-bit shifts by at most 2 and 32 (a 64-bit shift by a variable amount costs
+  // more): mag >> (2 - shift), and mag << (30 + shift) modulo 2^32 in two steps (the second
+  // by 1..3, so no shift by 32).
+  const uint32_t n_high = mag >> (2 - inv.shift);
+  const uint32_t n_low = (mag << 29) << (1 + inv.shift);
   uint32_t r = 0;
-  uint32_t q =
-      divide_by_invariant_narrow(static_cast<uint32_t>(n >> 32), static_cast<uint32_t>(n), inv, &r);
+  uint32_t q = divide_by_invariant_narrow(n_high, n_low, inv, &r);
   q += r >= inv.dn - r ? 1u : 0u;  // q <= 2^30
   return s < 0 ? -static_cast<int32_t>(q) : static_cast<int32_t>(q);
+}
+
+/// static_cast<int32_t>(shift_round(v, k)) for 1 <= k <= 31 and |v| < 2^(30 + k) (the
+/// result then fits int32, and |v| < 2^62), from 32-bit words where a 64-bit shift by a
+/// variable amount is several instructions: v + 2^(k-1) is one add with carry, and the
+/// result is bits k .. k + 31 of the sum, the low word's top 32 - k and the high word's
+/// low k.
+constexpr int32_t shift_round_to_word(int64_t v, int k) {
+  const uint64_t sum = static_cast<uint64_t>(v) + (uint32_t{1} << (k - 1));
+  const auto low = static_cast<uint32_t>(sum);
+  const auto high = static_cast<uint32_t>(sum >> 32);
+  return static_cast<int32_t>((low >> k) | (high << (32 - k)));
 }
 
 /// normalize_raw with the quotients as 64-bit divides (kInParts false) or as reciprocal
@@ -125,6 +140,11 @@ constexpr Unit3 normalize_raw_by(int64_t x, int64_t y, int64_t z) {
   // The scaled components fit int32 (rounding down a shift can reach 2^30, not beyond), so
   // the squares are 32x32->64 products (one SMULL each on 32-bit cores).
   auto scale = [shift](int64_t v) {
+    if constexpr (sizeof(void*) < 8) {
+      if (shift < 0 && shift >= -31) {
+        return shift_round_to_word(v, -shift);  // |v| < 2^(30 - shift)
+      }
+    }
     return static_cast<int32_t>(shift >= 0 ? v * (int64_t{1} << shift) : shift_round(v, -shift));
   };
   const int32_t sx = scale(x);
