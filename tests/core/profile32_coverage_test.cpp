@@ -157,6 +157,26 @@ TEST(Profile32Coverage, EdgeValuesAtTheGuardBandExtremesAreExactInInt32) {
   EXPECT_GT(largest, (int64_t{1} << 30) / 100 * 99) << "the extremes should come near the bound";
 }
 
+/// ceil_fraction_2_32 (NarrowFixedBound's fractions) against the 64-bit ceiling division for
+/// every divisor of the scan's domain 1 <= d < 2^19 at both ends of r (0 and d - 1), and at
+/// random remainders: its two-digit form below 2^16 and its three-digit form above.
+TEST(Profile32Coverage, CeilFractionIsTheCeilingDivision) {
+  uint64_t state = 0x2545F4914F6CDD1Du;
+  uint64_t checked = 0;
+  auto check = [&checked](uint32_t r, uint32_t d) {
+    const uint64_t want = ((uint64_t{r} << 32) + d - 1) / d;
+    ASSERT_EQ(fxr::scan::ceil_fraction_2_32(r, d), want) << "r " << r << " d " << d;
+    ++checked;
+  };
+  for (uint32_t d = 1; d < (uint32_t{1} << 19); ++d) {
+    check(0, d);
+    check(d - 1, d);
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    check(static_cast<uint32_t>((state >> 33) % d), d);
+  }
+  EXPECT_EQ(checked, uint64_t{3} * ((uint64_t{1} << 19) - 1));
+}
+
 /// NarrowFixedBound on every row of the largest frame and the step past it, for edges between
 /// any two points of the guard band (its corners often): the bound equals floor((E - bias) /
 /// d) on each row, as column_bounds.hpp proves (k + 1 <= 1017 < 2^32 / d, |q| <= 2^26 + 1).

@@ -202,8 +202,18 @@ struct FixedColumnBound {
 
 /// ceil(r 2^32 / d) for 0 <= r < d < 2^19, from three 32-bit divides (a long division in
 /// digits of 13, 13 and 6 bits: each partial numerator is below d 2^13 < 2^32). Below 2^32,
-/// since r 2^32 / d <= 2^32 - 2^32 / d and 2^32 / d > 1.
+/// since r 2^32 / d <= 2^32 - 2^32 / d and 2^32 / d > 1. For d < 2^16 (|a| < 2^12, an edge
+/// of fewer than 256 rows: most of a mesh's) two digits of 16 bits do (each partial
+/// numerator below d 2^16 < 2^32, each digit below 2^16), one divide fewer.
 [[gnu::always_inline]] inline uint32_t ceil_fraction_2_32(uint32_t r, uint32_t d) {
+  if (d < (uint32_t{1} << 16)) {
+    uint32_t m = r << 16;
+    const uint32_t p1 = m / d;
+    m = (m - p1 * d) << 16;
+    const uint32_t p2 = m / d;
+    const uint32_t left = m - p2 * d;
+    return ((p1 << 16) | p2) + (left != 0 ? 1u : 0u);
+  }
   uint32_t n = r << 13;
   const uint32_t q1 = n / d;
   n = (n - q1 * d) << 13;
