@@ -373,7 +373,7 @@ TEST(VertexStage, NarrowLightTermsEqualTheWideOnes) {
         in_limit = in_limit && k > -fxr::kNarrowTermLimit && k < fxr::kNarrowTermLimit;
       }
     }
-    ASSERT_EQ(cache.narrow_terms, in_limit) << "case " << i;
+    ASSERT_EQ(cache.narrow_terms, fxr::kFastPaths && in_limit) << "case " << i;
     (in_limit ? narrow : wide) += 1;
     for (int k = 0; k < 4; ++k) {
       const Vec3 p{static_cast<int32_t>(rng.log_uniform(22, true)),

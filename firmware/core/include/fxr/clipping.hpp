@@ -17,6 +17,7 @@
 
 #include <stdint.h>
 
+#include "fxr/code_size.hpp"
 #include "fxr/profile.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/vec_math.hpp"
@@ -283,8 +284,11 @@ constexpr RasterVertex project_position_narrow(const ClipVertex& v, const Viewpo
     const int b = 32 - __builtin_clz(n);
     const int32_t k = scaled_reciprocal(r, n << (15 - b));
     const int64_t p = mul_i32(c, k);
-    // The int32 of n + the rounded quotient: its low word is the sum of the low words.
-    return static_cast<int32_t>(n + shift_round_half_up_low_word(down ? -p : p, 62 - s - b));
+    if constexpr (kFastPaths) {
+      // The int32 of n + the rounded quotient: its low word is the sum of the low words.
+      return static_cast<int32_t>(n + shift_round_half_up_low_word(down ? -p : p, 62 - s - b));
+    }
+    return static_cast<int32_t>(int64_t{n} + shift_round_half_up(down ? -p : p, 62 - s - b));
   };
   RasterVertex out{};
   out.x = axis(vp.width, v.x, false);

@@ -114,7 +114,7 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model,
       cache.ambient[c] = ambient_term(model, *material, c);
     }
     cache.has_ambient = true;
-    bool narrow = true;
+    bool narrow = kFastPaths;  // without the fast paths light_vertex takes the 64-bit terms
     for (int c = 0; c < 3; ++c) {
       const int32_t d = material->diffuse[c];
       const int32_t k = material->specular[c];
@@ -172,7 +172,7 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
                  : pow_unit(cos_angle < 0 ? 0 : cos_angle, light.spot_falloff);
     }
     int32_t ndotl32 = dot_unit(n, l);
-    if constexpr (UINTPTR_MAX <= 0xFFFFFFFFu) {
+    if constexpr (kFastPaths && UINTPTR_MAX <= 0xFFFFFFFFu) {
       // Held as a 32-bit word: GCC otherwise carries the dot on as the 64-bit sum shifted,
       // and lit_narrow's products with it become 64 x 64-bit ones.
       scan::keep_as_value(ndotl32);

@@ -85,7 +85,7 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
   const Vec4 view4 = setup.affine ? affine_transform_point(draw.model_view, mesh.positions[i])
                                   : mat4_transform_point(draw.model_view, mesh.positions[i]);
   Vec3 view{view4.x, view4.y, view4.z};
-  if constexpr (UINTPTR_MAX <= 0xFFFFFFFFu) {
+  if constexpr (kFastPaths && UINTPTR_MAX <= 0xFFFFFFFFu) {
     // Held as 32-bit words: GCC otherwise carries each coordinate on as the 64-bit row sum
     // shifted (in range it is the same number), and every product of the projection below
     // becomes a 64 x 64-bit one (three multiplies and a sign, not one SMULL).

@@ -13,6 +13,7 @@
 
 #include <stdint.h>
 
+#include "fxr/code_size.hpp"
 #include "fxr/fixed.hpp"
 #include "fxr/wide_math.hpp"
 
@@ -140,7 +141,7 @@ constexpr Unit3 normalize_raw_by(int64_t x, int64_t y, int64_t z) {
   // The scaled components fit int32 (rounding down a shift can reach 2^30, not beyond), so
   // the squares are 32x32->64 products (one SMULL each on 32-bit cores).
   auto scale = [shift](int64_t v) {
-    if constexpr (sizeof(void*) < 8) {
+    if constexpr (kFastPaths && sizeof(void*) < 8) {
       if (shift < 0 && shift >= -31) {
         return shift_round_to_word(v, -shift);  // |v| < 2^(30 - shift)
       }
