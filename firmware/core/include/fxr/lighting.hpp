@@ -171,13 +171,13 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
                  ? 0
                  : pow_unit(cos_angle < 0 ? 0 : cos_angle, light.spot_falloff);
     }
-    int32_t ndotl32 = dot_unit(n, l);
+    const int64_t ndotl = dot_unit(n, l);
+    auto ndotl32 = static_cast<int32_t>(ndotl);  // a dot_unit: exact
     if constexpr (kFastPaths && UINTPTR_MAX <= 0xFFFFFFFFu) {
       // Held as a 32-bit word: GCC otherwise carries the dot on as the 64-bit sum shifted,
       // and lit_narrow's products with it become 64 x 64-bit ones.
       scan::keep_as_value(ndotl32);
     }
-    const int64_t ndotl = ndotl32;
     if (ndotl <= 0 || spot == 0) {
       continue;
     }
@@ -204,39 +204,49 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
           shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
       return shift_round(shift_round(term, 14) * light.intensity[c], 16);
     };
-    // lit's integers from 32 x 32-bit products (one SMULL each on a 32-bit core, where the
-    // products with an int64 take three multiplies), when every factor fits int32: the dots
-    // do (ndotl; spec when it is below 2^31, as pow_unit's result on a unit cosine is), and
-    // with |k| < 2^27 (narrow_terms) |term| < 2 * 2^27 2^31 / 2^16 + 2 = 2^43 + 2, so
-    // shift_round(term, 14) <= 2^29 + 1.
-    const auto spec32 = static_cast<int32_t>(spec);
-    auto lit_narrow = [&](int c) {
-      const int64_t term = shift_round(mul_i32(mat.diffuse[c], ndotl32), 16) +
-                           shift_round(mul_i32(mat.specular[c], spec32), 16);
-      return shift_round(mul_i32(static_cast<int32_t>(shift_round(term, 14)), light.intensity[c]),
-                         16);
-    };
-    auto add_light = [&](auto lit_channel) {
-      // The channel loops unrolled (measured on x86-64: 19 instructions fewer a lit vertex).
-      if (light.type == LightType::kSpot) {
+    // With the fast paths, lit's integers from 32 x 32-bit products where every factor fits
+    // int32 (lit_narrow).
+    if constexpr (kFastPaths) {
+      const auto spec32 = static_cast<int32_t>(spec);
+      if (cache != nullptr && cache->has_ambient && cache->narrow_terms &&
+          spec == int64_t{spec32}) {
+        // One SMULL each on a 32-bit core, where the products with an int64 take three
+        // multiplies: the dots fit (ndotl; spec when it is below 2^31, as pow_unit's result
+        // on a unit cosine is), and with |k| < 2^27 (narrow_terms) |term| < 2 * 2^27 2^31 /
+        // 2^16 + 2 = 2^43 + 2, so shift_round(term, 14) <= 2^29 + 1.
+        auto lit_narrow = [&](int c) {
+          const int64_t term = shift_round(mul_i32(mat.diffuse[c], ndotl32), 16) +
+                               shift_round(mul_i32(mat.specular[c], spec32), 16);
+          return shift_round(
+              mul_i32(static_cast<int32_t>(shift_round(term, 14)), light.intensity[c]), 16);
+        };
+        // The channel loops as below, with lit_narrow.
+        if (light.type == LightType::kSpot) {
 #pragma GCC unroll 3
-        for (int c = 0; c < 3; ++c) {
-          sum[c] += shift_round(lit_channel(c) * spot, 16);
-        }
-      } else {
-        // No spot factor: 1.0 (2^30) times lit, shifted by 16, is lit * 2^14 exactly.
+          for (int c = 0; c < 3; ++c) {
+            sum[c] += shift_round(lit_narrow(c) * spot, 16);
+          }
+        } else {
 #pragma GCC unroll 3
-        for (int c = 0; c < 3; ++c) {
-          sum[c] += lit_channel(c) * (1 << 14);
+          for (int c = 0; c < 3; ++c) {
+            sum[c] += lit_narrow(c) * (1 << 14);
+          }
         }
+        continue;
       }
-    };
-    const bool narrow = kFastPaths && cache != nullptr && cache->has_ambient &&
-                        cache->narrow_terms && spec == int64_t{spec32};
-    if (narrow) {
-      add_light(lit_narrow);
+    }
+    // The channel loops unrolled (measured on x86-64: 19 instructions fewer a lit vertex).
+    if (light.type == LightType::kSpot) {
+#pragma GCC unroll 3
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += shift_round(lit(c) * spot, 16);
+      }
     } else {
-      add_light(lit);
+      // No spot factor: 1.0 (2^30) times lit, shifted by 16, is lit * 2^14 exactly.
+#pragma GCC unroll 3
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += lit(c) * (1 << 14);
+      }
     }
   }
 #pragma GCC unroll 3

@@ -262,10 +262,14 @@ template <int S>
   return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
 }
 
-/// The plane's `direct` flag from its gradients.
+/// The plane's `direct` flag from its gradients (direct_gradient's test of each).
 [[gnu::always_inline]] inline bool direct_gradients(int64_t ddx, int64_t ddy) {
-  const bool ddx_small = direct_gradient(ddx);
-  const bool ddy_small = direct_gradient(ddy);
+  constexpr uint64_t kDirectLimit = uint64_t{1} << 40;
+  auto small = [](int64_t g) {
+    return static_cast<uint64_t>(g) + (kDirectLimit - 1) < 2 * kDirectLimit - 1;
+  };
+  const bool ddx_small = small(ddx);
+  const bool ddy_small = small(ddy);
   return ddx_small && ddy_small;
 }
 
@@ -275,10 +279,10 @@ struct PlaneGradient {
   bool direct;
 };
 
-/// plane_gradient_in_range with direct_gradient's test of its value. Where the prepared
-/// reciprocal's one step gives it, the quotient's magnitude is below 2^32 < 2^40, so the
-/// test is known to pass there and only the other paths make it (on the M4, 10 instructions
-/// fewer a plane in the 32-bit profile).
+/// plane_gradient_in_range with direct_gradient's test of its value (where
+/// kPreparedGradients). Where the prepared reciprocal's one step gives it, the quotient's magnitude
+/// is below 2^32 < 2^40, so the test is known to pass there and only the other paths make it (on
+/// the M4, 10 instructions fewer a plane in the 32-bit profile).
 template <int S>
 [[gnu::always_inline]] inline PlaneGradient plane_gradient_tested(int64_t num,
                                                                   const AreaDivisor& area) {
@@ -309,15 +313,15 @@ template <int S, int64_t kMaxDiff = 0>
   // covered pixel per row, and value + gradient must stay inside int64 for the step past it.
   const int64_t num_x = p.d1 * e1.a + p.d2 * e2.a;
   const int64_t num_y = p.d1 * e1.b + p.d2 * e2.b;
-  if constexpr (kInRange) {
+  if constexpr (kInRange && kPreparedGradients<S>) {
     const PlaneGradient gx = plane_gradient_tested<S>(num_x, area);
     const PlaneGradient gy = plane_gradient_tested<S>(num_y, area);
     p.ddx = gx.value;
     p.ddy = gy.value;
     p.direct = gx.direct && gy.direct;
   } else {
-    p.ddx = plane_gradient<S>(num_x, area);
-    p.ddy = plane_gradient<S>(num_y, area);
+    p.ddx = kInRange ? plane_gradient_in_range<S>(num_x, area) : plane_gradient<S>(num_x, area);
+    p.ddy = kInRange ? plane_gradient_in_range<S>(num_y, area) : plane_gradient<S>(num_y, area);
     p.direct = direct_gradients(p.ddx, p.ddy);
   }
   return p;
@@ -341,11 +345,17 @@ template <int S>
   p.at_v0 = a0;
   p.d1 = d1;
   p.d2 = d2;
-  const PlaneGradient gx = plane_gradient_tested<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
-  const PlaneGradient gy = plane_gradient_tested<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
-  p.ddx = gx.value;
-  p.ddy = gy.value;
-  p.direct = gx.direct && gy.direct;
+  if constexpr (kPreparedGradients<S>) {
+    const PlaneGradient gx = plane_gradient_tested<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
+    const PlaneGradient gy = plane_gradient_tested<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
+    p.ddx = gx.value;
+    p.ddy = gy.value;
+    p.direct = gx.direct && gy.direct;
+  } else {
+    p.ddx = plane_gradient_in_range<S>(int64_t{d1} * e1a + int64_t{d2} * e2a, area);
+    p.ddy = plane_gradient_in_range<S>(int64_t{d1} * e1b + int64_t{d2} * e2b, area);
+    p.direct = direct_gradients(p.ddx, p.ddy);
+  }
   return p;
 }
 
