@@ -383,7 +383,7 @@ TEST(VertexStage, NarrowLightTermsEqualTheWideOnes) {
       fxr::ChannelQ8_8 want[3];
       fxr::ChannelQ8_8 got[3];
       fxr::light_vertex(model, mat, p, n, &want[0]);
-      fxr::light_vertex(model, mat, p, n, &got[0], &cache);
+      fxr::light_vertex<true>(model, mat, p, n, &got[0], &cache);  // the narrow terms here too
       for (int c = 0; c < 3; ++c) {
         lit_channels += want[c] != 0 && want[c] != fxr::kChannelFull ? 1 : 0;
         ASSERT_EQ(got[c], want[c]) << "case " << i << "." << k << " channel " << c;

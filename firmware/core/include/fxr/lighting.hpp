@@ -142,6 +142,12 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model,
 /// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power
 /// (one fewer with a cache from make_lighting_cache: the same values, computed once; a
 /// cache with the ambient term must come from this material).
+/// kNarrowTerms: with a cache whose narrow_terms holds, each light's terms from 32 x 32-bit
+/// products (the same integers). By default on 32-bit cores with the fast paths, where a
+/// product with an int64 takes three multiplies; on 64-bit hosts the int64 products are one
+/// instruction each and the extra test cost more (measured: 8,300 instructions a torus-2304
+/// frame on x86-64). The tests take it there too.
+template <bool kNarrowTerms = kFastPaths&& UINTPTR_MAX <= 0xFFFFFFFFu>
 inline void light_vertex(const LightingModel& model, const Material& mat, const Vec3& p,
                          const Unit3& n, ChannelQ8_8 out[3], const LightingCache* cache = nullptr) {
   int64_t sum[3];  // Q2.30
@@ -173,7 +179,7 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
     }
     const int64_t ndotl = dot_unit(n, l);
     auto ndotl32 = static_cast<int32_t>(ndotl);  // a dot_unit: exact
-    if constexpr (kFastPaths && UINTPTR_MAX <= 0xFFFFFFFFu) {
+    if constexpr (kNarrowTerms && UINTPTR_MAX <= 0xFFFFFFFFu) {
       // Held as a 32-bit word: GCC otherwise carries the dot on as the 64-bit sum shifted,
       // and lit_narrow's products with it become 64 x 64-bit ones.
       scan::keep_as_value(ndotl32);
@@ -204,9 +210,9 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
           shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
       return shift_round(shift_round(term, 14) * light.intensity[c], 16);
     };
-    // With the fast paths, lit's integers from 32 x 32-bit products where every factor fits
-    // int32 (lit_narrow).
-    if constexpr (kFastPaths) {
+    // kNarrowTerms: lit's integers from 32 x 32-bit products where every factor fits int32
+    // (lit_narrow).
+    if constexpr (kNarrowTerms) {
       const auto spec32 = static_cast<int32_t>(spec);
       if (cache != nullptr && cache->has_ambient && cache->narrow_terms &&
           spec == int64_t{spec32}) {
