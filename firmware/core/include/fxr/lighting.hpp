@@ -14,7 +14,9 @@
 
 #include <stdint.h>
 
+#include "fxr/code_size.hpp"
 #include "fxr/raster_types.hpp"
+#include "fxr/scan/codegen_hints.hpp"
 #include "fxr/vec_math.hpp"
 
 namespace fxr {
@@ -88,8 +90,14 @@ struct LightingCache {
   Unit3 half[kLights] = {};
   bool has_half[kLights] = {};
   bool has_ambient = false;  ///< ambient holds the material's k_a I_a (Q2.30)
+  /// The material's k_d and k_s are all below 2^27 in magnitude (2048.0): light_vertex may
+  /// then form each light's terms from 32 x 32-bit products (the same integers).
+  bool narrow_terms = false;
   int64_t ambient[3] = {0, 0, 0};
 };
+
+/// Magnitude bound of k_d and k_s for LightingCache::narrow_terms.
+constexpr int32_t kNarrowTermLimit = int32_t{1} << 27;
 
 /// k_a,c I_a,c in Q2.30, the start of light_vertex's sum.
 constexpr int64_t ambient_term(const LightingModel& model, const Material& mat, int c) {
@@ -106,6 +114,14 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model,
       cache.ambient[c] = ambient_term(model, *material, c);
     }
     cache.has_ambient = true;
+    bool narrow = kFastPaths;  // without the fast paths light_vertex takes the 64-bit terms
+    for (int c = 0; c < 3; ++c) {
+      const int32_t d = material->diffuse[c];
+      const int32_t k = material->specular[c];
+      narrow = narrow && d > -kNarrowTermLimit && d < kNarrowTermLimit && k > -kNarrowTermLimit &&
+               k < kNarrowTermLimit;
+    }
+    cache.narrow_terms = narrow;
   }
   if (model.specular != SpecularModel::kBlinn || !model.viewer_at_infinity) {
     return cache;
@@ -126,6 +142,12 @@ constexpr LightingCache make_lighting_cache(const LightingModel& model,
 /// (0 .. 255.0) ready for the raster core. Cost per light: ~3 normalizations and a power
 /// (one fewer with a cache from make_lighting_cache: the same values, computed once; a
 /// cache with the ambient term must come from this material).
+/// kNarrowTerms: with a cache whose narrow_terms holds, each light's terms from 32 x 32-bit
+/// products (the same integers). By default on 32-bit cores with the fast paths, where a
+/// product with an int64 takes three multiplies; on 64-bit hosts the int64 products are one
+/// instruction each and the extra test cost more (measured: 8,300 instructions a torus-2304
+/// frame on x86-64). The tests take it there too.
+template <bool kNarrowTerms = kFastPaths&& UINTPTR_MAX <= 0xFFFFFFFFu>
 inline void light_vertex(const LightingModel& model, const Material& mat, const Vec3& p,
                          const Unit3& n, ChannelQ8_8 out[3], const LightingCache* cache = nullptr) {
   int64_t sum[3];  // Q2.30
@@ -156,6 +178,12 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
                  : pow_unit(cos_angle < 0 ? 0 : cos_angle, light.spot_falloff);
     }
     const int64_t ndotl = dot_unit(n, l);
+    auto ndotl32 = static_cast<int32_t>(ndotl);  // a dot_unit: exact
+    if constexpr (kNarrowTerms && UINTPTR_MAX <= 0xFFFFFFFFu) {
+      // Held as a 32-bit word: GCC otherwise carries the dot on as the 64-bit sum shifted,
+      // and lit_narrow's products with it become 64 x 64-bit ones.
+      scan::keep_as_value(ndotl32);
+    }
     if (ndotl <= 0 || spot == 0) {
       continue;
     }
@@ -182,6 +210,37 @@ inline void light_vertex(const LightingModel& model, const Material& mat, const 
           shift_round(mat.diffuse[c] * ndotl, 16) + shift_round(mat.specular[c] * spec, 16);
       return shift_round(shift_round(term, 14) * light.intensity[c], 16);
     };
+    // kNarrowTerms: lit's integers from 32 x 32-bit products where every factor fits int32
+    // (lit_narrow).
+    if constexpr (kNarrowTerms) {
+      const auto spec32 = static_cast<int32_t>(spec);
+      if (cache != nullptr && cache->has_ambient && cache->narrow_terms &&
+          spec == int64_t{spec32}) {
+        // One SMULL each on a 32-bit core, where the products with an int64 take three
+        // multiplies: the dots fit (ndotl; spec when it is below 2^31, as pow_unit's result
+        // on a unit cosine is), and with |k| < 2^27 (narrow_terms) |term| < 2 * 2^27 2^31 /
+        // 2^16 + 2 = 2^43 + 2, so shift_round(term, 14) <= 2^29 + 1.
+        auto lit_narrow = [&](int c) {
+          const int64_t term = shift_round(mul_i32(mat.diffuse[c], ndotl32), 16) +
+                               shift_round(mul_i32(mat.specular[c], spec32), 16);
+          return shift_round(
+              mul_i32(static_cast<int32_t>(shift_round(term, 14)), light.intensity[c]), 16);
+        };
+        // The channel loops as below, with lit_narrow.
+        if (light.type == LightType::kSpot) {
+#pragma GCC unroll 3
+          for (int c = 0; c < 3; ++c) {
+            sum[c] += shift_round(lit_narrow(c) * spot, 16);
+          }
+        } else {
+#pragma GCC unroll 3
+          for (int c = 0; c < 3; ++c) {
+            sum[c] += lit_narrow(c) * (1 << 14);
+          }
+        }
+        continue;
+      }
+    }
     // The channel loops unrolled (measured on x86-64: 19 instructions fewer a lit vertex).
     if (light.type == LightType::kSpot) {
 #pragma GCC unroll 3
