@@ -20,7 +20,7 @@ add_subdirectory(tools)
 add_subdirectory(freestanding)
 add_subdirectory(examples)
 
-foreach(suite hal reference scene golden banded linux usb boards fuzz cross_hashes package)
+foreach(suite hal reference radiosity scene golden banded linux usb boards fuzz cross_hashes package)
   if(NOT suite IN_LIST FXR_SKIPPED_SUITES)
     add_subdirectory(${suite})
   endif()

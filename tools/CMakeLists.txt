@@ -8,6 +8,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(scene)
 add_subdirectory(reference)
 add_subdirectory(compare)
+add_subdirectory(radiosity)
 
 configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tools/version.hpp
                @ONLY)
@@ -40,10 +41,11 @@ add_library(fxr_cli STATIC
   fxr/commands/frame_set.cpp
   fxr/commands/interrupt.cpp
   fxr/commands/bench_command.cpp
+  fxr/commands/bake_command.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
 target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display
-                                     fxr_hal_panel_catalog fxr_compare CLI11::CLI11)
+                                     fxr_hal_panel_catalog fxr_compare fxr_radiosity CLI11::CLI11)
 # Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb); without
 # it, a stand-in whose error says what to install. drm_display.cpp needs kernel_display.cpp,
 # built whenever fxr_hal_linux_drm is (it links fxr_hal_linux_display). The SPI and GUD

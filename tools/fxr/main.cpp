@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/bake_command.hpp"
 #include "commands/bench_command.hpp"
 #include "commands/compare_command.hpp"
 #include "commands/convert_command.hpp"
@@ -519,6 +520,45 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
   return cmd;
 }
 
+CLI::App* add_bake(CLI::App& app, fxr::tools::BakeOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "bake",
+      "Solve the scene's diffuse light transport (radiosity) and write the subdivided mesh with "
+      "a colour per vertex as a PLY file");
+  cmd->add_option("SCENE", o->scene,
+                  "A .json scene file whose materials give an emission (SCENE_FORMAT.md)")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "The .ply file to write")->required();
+  cmd->add_option("--max-edge", o->max_edge, "Longest patch edge, scene units")
+      ->check(number_range(1e-6, 16384.0))
+      ->capture_default_str();
+  cmd->add_option("--max-patches", o->max_patches, "Refuse a subdivision into more patches")
+      ->check(CLI::Range(1u, 1000000u))
+      ->capture_default_str();
+  cmd->add_option("--samples", o->source_samples,
+                  "Points per edge on a shooting patch (the square of it per patch)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--visibility-samples", o->target_samples,
+                  "Visibility rays per point: the square of this, to points on the receiver")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the sample points")->capture_default_str();
+  cmd->add_option("--tolerance", o->tolerance,
+                  "Stop when the unshot power is below this fraction of the emitted power")
+      ->check(number_range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", o->max_iterations, "Stop after this many shots")
+      ->check(CLI::Range(1u, 10000000u))
+      ->capture_default_str();
+  cmd->add_option("--exposure", o->exposure,
+                  "Radiosity to colour: 255 * min(1, exposure * B) per channel")
+      ->check(number_range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_flag("--ascii", o->ascii, "Write ASCII PLY instead of binary little-endian");
+  return cmd;
+}
+
 /// Scene mode: the vertex stage's limits, by default its documented bounds
 /// (fxr/compare/vertex_bounds.hpp, the README's table).
 void add_vertex_bound_options(CLI::App* cmd, fxr::tools::CompareOptions* o) {
@@ -774,6 +814,8 @@ int run_cli(int argc, char** argv, int* output_error_status) {
   fxr::tools::BenchOptions bench_options;
   BenchRaw bench_raw;
   CLI::App* bench_cmd = add_bench(app, &bench_options, &bench_raw);
+  fxr::tools::BakeOptions bake_options;
+  CLI::App* bake_cmd = add_bake(app, &bake_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -819,6 +861,9 @@ int run_cli(int argc, char** argv, int* output_error_status) {
   }
   if (convert_cmd->parsed()) {
     return fxr::tools::run_convert(convert_options, std::cout, std::cerr);
+  }
+  if (bake_cmd->parsed()) {
+    return fxr::tools::run_bake(bake_options, std::cerr);
   }
   return 2;  // unreachable: require_subcommand(1)
 }

@@ -401,12 +401,13 @@ LightDesc parse_light(const json& j, const std::string& path) {
 }
 
 MaterialDesc parse_material(const json& j, const std::string& path) {
-  const ObjectReader r(j, path, {"ambient", "diffuse", "specular", "shininess"});
+  const ObjectReader r(j, path, {"ambient", "diffuse", "specular", "shininess", "emission"});
   MaterialDesc m;
   r.rgb("ambient", &m.ambient);
   r.rgb("diffuse", &m.diffuse);
   r.rgb("specular", &m.specular);
   r.integer("shininess", 0, 65535, &m.shininess);
+  r.rgb("emission", &m.emission);
   return m;
 }
 

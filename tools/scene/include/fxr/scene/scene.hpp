@@ -39,6 +39,9 @@ struct MaterialDesc {
   Rgbd diffuse{0.8, 0.8, 0.8};
   Rgbd specular{0, 0, 0};
   int shininess = 1;
+  /// Light the surface gives off by itself, per unit area and channel (radiant exitance). Only
+  /// the radiosity bake (`fxr bake`, tools/radiosity) uses it; the renderers ignore it.
+  Rgbd emission{0, 0, 0};
 };
 
 /// Rotation per frame k: first `degrees_per_frame_first * k` about `axis_first`, then

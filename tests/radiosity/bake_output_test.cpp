@@ -1,0 +1,212 @@
+// Vertex radiosities, PLY bytes, the scene file's `emission`, and `fxr bake` (run_bake).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "commands/bake_command.hpp"
+#include "fxr/radiosity/patches.hpp"
+#include "fxr/radiosity/ply_writer.hpp"
+#include "fxr/radiosity/vertex_radiosity.hpp"
+#include "fxr/scene/scene_file.hpp"
+#include "radiosity_test_support.hpp"
+
+namespace fxr::radiosity {
+namespace {
+
+const std::string kExamples = FXR_SCENE_EXAMPLES_DIR;
+
+/// Two triangles sharing the edge (1, 2): areas 0.5 and 1.
+PatchMesh two_patches() {
+  PatchMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 2, 0}};
+  Patch a;
+  a.vertices = {0, 1, 2};
+  a.area = 0.5;
+  Patch b;
+  b.vertices = {1, 3, 2};
+  b.area = 1;
+  m.patches = {a, b};
+  return m;
+}
+
+TEST(VertexRadiosity, AreaWeightedMeanOfThePatchesAround) {
+  const PatchMesh m = two_patches();
+  const std::vector<Rgbd> v = vertex_radiosity(m, {Rgbd{0.3, 0, 1}, Rgbd{0.6, 0.9, 1}});
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0], (Rgbd{0.3, 0, 1}));
+  EXPECT_NEAR(v[1][0], (0.5 * 0.3 + 1 * 0.6) / 1.5, 1e-15);
+  EXPECT_NEAR(v[1][1], 0.9 / 1.5, 1e-15);
+  EXPECT_EQ(v[3], (Rgbd{0.6, 0.9, 1}));
+  const std::vector<Rgb8> c = vertex_colours(v, 1);
+  EXPECT_EQ(c[1], (Rgb8{128, 153, 255}));  // 127.5 -> 128 (half up), 153, 255
+  EXPECT_EQ(vertex_colours({Rgbd{2, -1, 0.5}}, 0.5)[0], (Rgb8{255, 0, 64}));  // 63.75 -> 64
+}
+
+TEST(PlyWriter, BinaryBytesAreTheHeaderThenLittleEndianRecords) {
+  const PatchMesh m = two_patches();
+  const std::vector<Rgb8> colours = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {10, 11, 12}};
+  const std::vector<uint8_t> bytes =
+      ply_bytes(m, colours, PlyEncoding::kBinaryLittleEndian, "test");
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\ncomment test\nelement vertex 4\n"
+      "property float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nelement face 2\n"
+      "property list uchar uint vertex_indices\nend_header\n";
+  ASSERT_EQ(bytes.size(), header.size() + 4 * 15 + 2 * 13);
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + static_cast<long>(header.size())), header);
+  // Vertex 1: x = 1.0f = 0x3F800000, y = z = 0, colour 4 5 6.
+  const uint8_t* v1 = bytes.data() + header.size() + 15;
+  const std::vector<uint8_t> expected_v1 = {0, 0, 0x80, 0x3F, 0, 0, 0, 0, 0, 0, 0, 0, 4, 5, 6};
+  EXPECT_EQ(std::vector<uint8_t>(v1, v1 + 15), expected_v1);
+  // Face 1: 3, then 1 3 2 as uint32 little-endian.
+  const uint8_t* f1 = bytes.data() + header.size() + 60 + 13;
+  const std::vector<uint8_t> expected_f1 = {3, 1, 0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0};
+  EXPECT_EQ(std::vector<uint8_t>(f1, f1 + 13), expected_f1);
+}
+
+TEST(PlyWriter, AsciiBody) {
+  const PatchMesh m = two_patches();
+  const std::vector<Rgb8> colours = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {10, 11, 12}};
+  const std::vector<uint8_t> bytes = ply_bytes(m, colours, PlyEncoding::kAscii, "");
+  const std::string text(bytes.begin(), bytes.end());
+  const std::string body = text.substr(text.find("end_header\n") + 11);
+  EXPECT_EQ(body, "0 0 0 1 2 3\n1 0 0 4 5 6\n0 1 0 7 8 9\n2 2 0 10 11 12\n3 0 1 2\n3 1 3 2\n");
+  EXPECT_EQ(text.rfind("ply\nformat ascii 1.0\nelement vertex 4\n", 0), 0u);
+}
+
+TEST(SceneEmission, ParsedValidatedAndDefaultZero) {
+  scene::Scene s;
+  std::string error;
+  ASSERT_TRUE(scene::parse_scene_text(
+      R"({"objects": [{"mesh": {"type": "cube"}, "material": {"emission": [1, 0.5, 16]}},
+                      {"mesh": {"type": "cube"}}]})",
+      "s.json", ".", &s, &error))
+      << error;
+  EXPECT_EQ(s.objects[0].material.emission, (Rgbd{1, 0.5, 16}));
+  EXPECT_EQ(s.objects[1].material.emission, (Rgbd{0, 0, 0}));
+  EXPECT_FALSE(scene::parse_scene_text(
+      R"({"objects": [{"mesh": {"type": "cube"}, "material": {"emission": [1, -1, 0]}}]})",
+      "s.json", ".", &s, &error));
+  EXPECT_EQ(error, "s.json: objects[0].material.emission[1]: expected a number in [0, 16], got -1");
+  EXPECT_FALSE(scene::parse_scene_text(
+      R"({"objects": [{"mesh": {"type": "cube"}, "material": {"emision": [1, 1, 0]}}]})", "s.json",
+      ".", &s, &error));
+  EXPECT_EQ(error, "s.json: objects[0].material.emision: unknown key (did you mean \"emission\"?)");
+}
+
+TEST(CornellBox, EveryWallFacesTheInsideAndTheCeilingLightEmits) {
+  scene::Scene s;
+  std::string error;
+  ASSERT_TRUE(scene::load_scene_file(kExamples + "/cornell-box.json", &s, &error)) << error;
+  PatchMesh mesh;
+  ASSERT_TRUE(build_patches(s, PatchOptions{}, &mesh, &error)) << error;
+  int emitting = 0;
+  for (const Patch& p : mesh.patches) {
+    if (p.object <= 4) {  // floor, ceiling, back, left, right: normals towards the centre
+      const double towards =
+          -(p.normal[0] * p.centre[0] + p.normal[1] * p.centre[1] + p.normal[2] * p.centre[2]);
+      EXPECT_NEAR(towards, 1, 1e-12) << "object " << p.object;
+    }
+    if (p.emission[0] > 0) {
+      ++emitting;
+      EXPECT_NEAR(p.normal[1], -1, 1e-12) << "the light faces down";
+    }
+  }
+  EXPECT_EQ(emitting, 18);  // 0.5 x 0.5: 2 triangles, diagonal 0.71 -> 3 parts: 9 each
+}
+
+std::string read_bytes(const std::string& path) {
+  std::string bytes;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    char chunk[4096];
+    for (size_t n; (n = std::fread(chunk, 1, sizeof(chunk), f)) > 0;) {
+      bytes.append(chunk, n);
+    }
+    std::fclose(f);
+  }
+  return bytes;
+}
+
+class BakeCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("fxr_bake_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  tools::BakeOptions coarse(const std::string& out) const {
+    tools::BakeOptions o;
+    o.scene = kExamples + "/cornell-box.json";
+    o.output = (dir_ / out).string();
+    o.max_edge = 1.5;  // coarse and quick: 240 patches, one point and one ray per pair
+    o.source_samples = 1;
+    o.target_samples = 1;
+    o.tolerance = 1e-2;
+    o.progress_every = 0;
+    return o;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(BakeCommand, WritesTheSameBytesTwice) {
+  std::ostringstream err;
+  ASSERT_EQ(tools::run_bake(coarse("a.ply"), err), 0) << err.str();
+  ASSERT_EQ(tools::run_bake(coarse("b.ply"), err), 0) << err.str();
+  const std::string a = read_bytes((dir_ / "a.ply").string());
+  EXPECT_EQ(a, read_bytes((dir_ / "b.ply").string()));
+  EXPECT_EQ(a.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(err.str().find("fxr bake: "), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("residual"), std::string::npos) << err.str();
+  // The walls' colours: the left wall is red, the right one green (channel order r g b).
+  tools::BakeOptions ascii = coarse("c.ply");
+  ascii.ascii = true;
+  ASSERT_EQ(tools::run_bake(ascii, err), 0) << err.str();
+  EXPECT_EQ(read_bytes((dir_ / "c.ply").string()).rfind("ply\nformat ascii 1.0\n", 0), 0u);
+}
+
+TEST_F(BakeCommand, BadInputIsOneLineAndNoFile) {
+  struct Case {
+    std::string scene_text;  ///< written to bad.json ("" : no file)
+    double max_edge;
+    std::string expected_end;
+  };
+  const std::vector<Case> cases = {
+      {"", 0.6, "no such file"},
+      {R"({"objects": [{"mesh": {"type": "cube"}}]})", 0.6,
+       "no material has an emission: there is no light to bake"},
+      {R"({"objects": [{"mesh": {"type": "cube"}, "material": {"diffuse": [1.5, 0, 0],
+          "emission": [1, 1, 1]}}]})",
+       0.6,
+       "objects[0].material.diffuse: a radiosity reflectance must be in [0, 1], got 1.5 in "
+       "channel 0"},
+      {R"({"objects": [{"mesh": {"type": "cube"}, "material": {"emission": [1, 1, 1]}}]})", 1e-4,
+       "use a longer edge"},
+  };
+  for (const Case& c : cases) {
+    const std::string scene = (dir_ / "bad.json").string();
+    std::filesystem::remove(scene);
+    if (!c.scene_text.empty()) {
+      std::ofstream(scene) << c.scene_text;
+    }
+    tools::BakeOptions o = coarse("out.ply");
+    o.scene = scene;
+    o.max_edge = c.max_edge;
+    std::ostringstream err;
+    EXPECT_EQ(tools::run_bake(o, err), 1) << err.str();
+    const std::string text = err.str();
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.find('\n'), text.size() - 1) << text;
+    EXPECT_NE(text.find(c.expected_end + "\n"), std::string::npos) << text;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out.ply")) << text;
+  }
+}
+
+}  // namespace
+}  // namespace fxr::radiosity

@@ -1,0 +1,48 @@
+// Scenes for the radiosity tests: rectangles and boxes built from corners, and the closed
+// forms the form factors are checked against.
+#ifndef FXR_TESTS_RADIOSITY_TEST_SUPPORT_HPP
+#define FXR_TESTS_RADIOSITY_TEST_SUPPORT_HPP
+
+#include "fxr/radiosity/patches.hpp"
+#include "fxr/scene/scene.hpp"
+
+namespace fxr::radiosity::test {
+
+/// The parallelogram o, o + u, o + u + v, o + v as two triangles; its front (counter-
+/// clockwise) side faces u x v.
+scene::ObjectDesc rectangle(const Vec3d& o, const Vec3d& u, const Vec3d& v, double reflectance,
+                            double emission);
+
+/// The six faces of the box [0, size]^3 facing inwards, faces in the order -x, +x, -y, +y,
+/// -z, +z (six objects); the +y face (the ceiling) emits `ceiling_emission`.
+scene::Scene closed_box(double size, double reflectance, double ceiling_emission);
+
+/// The form factor of two parallel, directly opposed rectangles a x b at distance c.
+double parallel_rectangles_form_factor(double a, double b, double c);
+
+/// The form factor from rectangle 1 (w wide, l along the shared edge) to rectangle 2 (h
+/// wide), perpendicular and sharing the edge of length l.
+double perpendicular_rectangles_form_factor(double w, double h, double l);
+
+/// F from the patches of object `from` to those of object `to`: sum_i A_i sum_j F_ij / A.
+template <typename Caster>
+double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, uint32_t to) {
+  double weighted = 0;
+  double area = 0;
+  for (uint32_t i = 0; i < mesh.patches.size(); ++i) {
+    if (mesh.patches[i].object != from) {
+      continue;
+    }
+    area += mesh.patches[i].area;
+    for (uint32_t j = 0; j < mesh.patches.size(); ++j) {
+      if (mesh.patches[j].object == to) {
+        weighted += mesh.patches[i].area * caster->pair(i, j);
+      }
+    }
+  }
+  return weighted / area;
+}
+
+}  // namespace fxr::radiosity::test
+
+#endif  // FXR_TESTS_RADIOSITY_TEST_SUPPORT_HPP

@@ -1,0 +1,113 @@
+#include "commands/bake_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "fxr/host_sim/atomic_file.hpp"
+#include "fxr/host_sim/result.hpp"
+#include "fxr/radiosity/form_factors.hpp"
+#include "fxr/radiosity/patches.hpp"
+#include "fxr/radiosity/ply_writer.hpp"
+#include "fxr/radiosity/progressive_solver.hpp"
+#include "fxr/radiosity/vertex_radiosity.hpp"
+#include "render/scene_source.hpp"
+
+namespace fxr::tools {
+namespace {
+
+/// "" when every material can be baked: reflectance (the diffuse coefficient) within [0, 1]
+/// (above 1 a surface would give back more than it receives) and some object emits.
+std::string check_materials(const scene::Scene& s) {
+  bool emits = false;
+  for (size_t o = 0; o < s.objects.size(); ++o) {
+    const scene::MaterialDesc& m = s.objects[o].material;
+    for (int c = 0; c < 3; ++c) {
+      if (m.diffuse[c] > 1) {
+        std::ostringstream text;
+        text << "objects[" << o << "].material.diffuse: a radiosity reflectance must be in [0, 1], "
+             << "got " << m.diffuse[c] << " in channel " << c;
+        return text.str();
+      }
+      emits = emits || m.emission[c] > 0;
+    }
+  }
+  return emits ? std::string() : "no material has an emission: there is no light to bake";
+}
+
+}  // namespace
+
+int run_bake(const BakeOptions& o, std::ostream& err) {
+  const std::string shown = host_sim::echo_path(o.scene);
+  scene::Scene s;
+  const host_sim::Result loaded = load_scene_by_name(o.scene, &s);
+  if (!loaded.ok()) {
+    err << loaded.message() << "\n";
+    return 1;
+  }
+  const std::string material_error = check_materials(s);
+  if (!material_error.empty()) {
+    err << shown << ": " << material_error << "\n";
+    return 1;
+  }
+  if (!(o.exposure >= 0) || !std::isfinite(o.exposure)) {
+    err << "--exposure must be a finite number >= 0\n";
+    return 1;
+  }
+  // Refuse an output that cannot be replaced before the work, not after it.
+  const host_sim::Result replaceable = host_sim::check_replaceable(o.output);
+  if (!replaceable.ok()) {
+    err << replaceable.message() << "\n";
+    return 1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  radiosity::PatchOptions patch_options;
+  patch_options.max_edge = o.max_edge;
+  patch_options.max_patches = o.max_patches;
+  radiosity::PatchMesh mesh;
+  std::string error;
+  if (!radiosity::build_patches(s, patch_options, &mesh, &error)) {
+    err << shown << ": " << error << "\n";
+    return 1;
+  }
+  radiosity::FormFactorOptions ff;
+  ff.source_samples = o.source_samples;
+  ff.target_samples = o.target_samples;
+  ff.seed = o.seed;
+  radiosity::FormFactorCaster caster(mesh, ff);
+  radiosity::SolverOptions solver;
+  solver.tolerance = o.tolerance;
+  solver.max_iterations = o.max_iterations;
+  err << "fxr bake: " << shown << ": " << mesh.patches.size() << " patches, "
+      << mesh.positions.size() << " vertices\n";
+  const radiosity::Solution solution =
+      radiosity::solve_progressive(mesh, &caster, solver, [&](const radiosity::IterationReport& r) {
+        if (o.progress_every > 0 && r.iteration % o.progress_every == 0) {
+          err << "fxr bake: shot " << r.iteration << ": unshot " << std::setprecision(4)
+              << r.residual << " of the emitted power\n";
+        }
+      });
+  const std::vector<radiosity::Rgb8> colours =
+      radiosity::vertex_colours(radiosity::vertex_radiosity(mesh, solution.radiosity), o.exposure);
+  const std::vector<uint8_t> bytes = radiosity::ply_bytes(
+      mesh, colours,
+      o.ascii ? radiosity::PlyEncoding::kAscii : radiosity::PlyEncoding::kBinaryLittleEndian,
+      "fxr bake: radiosity per vertex");
+  const host_sim::Result written = host_sim::write_file_atomic(o.output, bytes);
+  if (!written.ok()) {
+    err << written.message() << "\n";
+    return 1;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double residual = solution.residuals.empty() ? 0 : solution.residuals.back();
+  err << "fxr bake: " << host_sim::echo_path(o.output) << ": " << mesh.patches.size()
+      << " patches, " << solution.iterations << " shots (" << solution.rows_computed << " rows, "
+      << caster.rays_cast() << " rays), residual " << std::setprecision(4) << residual
+      << (solution.converged ? "" : " (not converged: the shot limit)") << ", " << std::fixed
+      << std::setprecision(2) << seconds << " s\n";
+  return 0;
+}
+
+}  // namespace fxr::tools

@@ -1,0 +1,34 @@
+// `fxr bake SCENE -o OUT.ply`: the scene's light transport solved once on the host
+// (tools/radiosity: patches, ray-cast form factors, progressive refinement) and written as
+// the subdivided mesh with one colour per vertex, for Gouraud shading without lights.
+#ifndef FXR_TOOLS_BAKE_COMMAND_HPP
+#define FXR_TOOLS_BAKE_COMMAND_HPP
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+namespace fxr::tools {
+
+struct BakeOptions {
+  std::string scene;   ///< a scene file (.json) whose materials have an emission
+  std::string output;  ///< the .ply to write
+  double max_edge = 0.25;
+  uint32_t max_patches = 20000;
+  int source_samples = 3;  ///< per edge: source_samples^2 points on a shooting patch
+  int target_samples = 2;  ///< per edge: target_samples^2 visibility rays per point
+  uint64_t seed = 1;
+  double tolerance = 1e-3;
+  uint32_t max_iterations = 100000;
+  double exposure = 1;
+  bool ascii = false;
+  uint32_t progress_every = 1000;  ///< a residual line on `err` every this many shots (0: none)
+};
+
+/// Returns the process exit status: 0 on success, 1 on any error (one line on `err`, and no
+/// output file). Progress, residuals and a summary go to `err`.
+int run_bake(const BakeOptions& options, std::ostream& err);
+
+}  // namespace fxr::tools
+
+#endif  // FXR_TOOLS_BAKE_COMMAND_HPP
