@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "commands/bake_command.hpp"
+#include "fxr/radiosity/form_factors.hpp"
 #include "fxr/radiosity/patches.hpp"
 #include "fxr/radiosity/ply_writer.hpp"
+#include "fxr/radiosity/progressive_solver.hpp"
 #include "fxr/radiosity/vertex_radiosity.hpp"
 #include "fxr/scene/scene_file.hpp"
 #include "radiosity_test_support.hpp"
@@ -117,6 +119,47 @@ TEST(CornellBox, EveryWallFacesTheInsideAndTheCeilingLightEmits) {
     }
   }
   EXPECT_EQ(emitting, 18);  // 0.5 x 0.5: 2 triangles, diagonal 0.71 -> 3 parts: 9 each
+}
+
+TEST(CornellBox, WallsTakeTheirColourAndBleedIt) {
+  scene::Scene s;
+  std::string error;
+  ASSERT_TRUE(scene::load_scene_file(kExamples + "/cornell-box.json", &s, &error)) << error;
+  PatchMesh mesh;
+  PatchOptions patch_options;
+  patch_options.max_edge = 0.5;
+  ASSERT_TRUE(build_patches(s, patch_options, &mesh, &error)) << error;
+  FormFactorOptions ff;
+  ff.source_samples = 1;
+  ff.target_samples = 1;
+  FormFactorCaster caster(mesh, ff);
+  SolverOptions solver;
+  solver.tolerance = 1e-2;
+  const Solution sol = solve_progressive(mesh, &caster, solver);
+  ASSERT_TRUE(sol.converged) << sol.residuals.back();
+  // Mean radiosity of the left (object 3) and right (4) walls, and of the back wall's
+  // (object 2) patches in its left and right quarters.
+  Rgbd left{};
+  Rgbd right{};
+  Rgbd back_left{};
+  Rgbd back_right{};
+  for (size_t i = 0; i < mesh.patches.size(); ++i) {
+    const Patch& p = mesh.patches[i];
+    Rgbd* into = p.object == 3                         ? &left
+                 : p.object == 4                       ? &right
+                 : p.object == 2 && p.centre[0] < -0.5 ? &back_left
+                 : p.object == 2 && p.centre[0] > 0.5  ? &back_right
+                                                       : nullptr;
+    for (int c = 0; into != nullptr && c < 3; ++c) {
+      (*into)[c] += p.area * sol.radiosity[i][c];
+    }
+  }
+  EXPECT_GT(left[0], 4 * left[1]) << "left wall r " << left[0] << " g " << left[1];
+  EXPECT_GT(right[1], 2 * right[0]) << "right wall r " << right[0] << " g " << right[1];
+  // The back wall is white: next to the red wall it is redder than next to the green one.
+  EXPECT_GT(back_left[0] / back_left[1], back_right[0] / back_right[1])
+      << "r/g " << back_left[0] / back_left[1] << " vs " << back_right[0] / back_right[1];
+  EXPECT_LT(back_left[1] / back_left[0], back_right[1] / back_right[0]);
 }
 
 std::string read_bytes(const std::string& path) {

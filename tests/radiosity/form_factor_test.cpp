@@ -129,6 +129,23 @@ TEST(FormFactors, PointToPointKernelIsWorseAtTheSharedEdge) {
   EXPECT_LT(pp_parallel.relative_error(), 0.02) << "F " << pp_parallel.value;
 }
 
+TEST(FormFactors, ErrorBySampleCount) {
+  // k_s^2 points on the source, k_t^2 = 4 rays each; the squares at max edge 0.25 (72
+  // patches each). Every count from 2 up stays within 1 %.
+  for (int k = 1; k <= 4; ++k) {
+    FormFactorOptions options;
+    options.source_samples = k;
+    const Measured perp = perpendicular(options, 0.25);
+    const Measured par = parallel(1, options, 0.25);
+    std::printf("k_s=%d: perpendicular error %.3g%%, parallel d=1 error %.3g%%\n", k,
+                100 * perp.relative_error(), 100 * par.relative_error());
+    if (k >= 2) {
+      EXPECT_LT(perp.relative_error(), 0.01) << "k_s " << k << ": F " << perp.value;
+      EXPECT_LT(par.relative_error(), 0.01) << "k_s " << k << ": F " << par.value;
+    }
+  }
+}
+
 TEST(FormFactors, SameSeedSameNumbersOtherSeedOtherNumbers) {
   const PatchMesh mesh = patches_of(perpendicular_squares(), 0.5);
   FormFactorOptions options;

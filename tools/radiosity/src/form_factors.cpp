@@ -176,7 +176,7 @@ double FormFactorCaster::pair_counted(uint32_t i, uint32_t j, uint64_t* rays) co
   return sum * pj.area / static_cast<double>(xs.size() * ys.size());
 }
 
-std::vector<double> FormFactorCaster::row(uint32_t i) {
+std::vector<double> FormFactorCaster::row(uint32_t i, const std::vector<bool>& skip) {
   const auto n = static_cast<uint32_t>(mesh_.patches.size());
   std::vector<double> f(n, 0.0);
   int threads = options_.threads;
@@ -189,7 +189,9 @@ std::vector<double> FormFactorCaster::row(uint32_t i) {
   std::vector<uint64_t> rays(static_cast<size_t>(threads), 0);
   auto work = [&](int t) {
     for (uint32_t j = static_cast<uint32_t>(t); j < n; j += static_cast<uint32_t>(threads)) {
-      f[j] = pair_counted(i, j, &rays[static_cast<size_t>(t)]);
+      if (skip.empty() || !skip[j]) {
+        f[j] = pair_counted(i, j, &rays[static_cast<size_t>(t)]);
+      }
     }
   };
   std::vector<std::thread> workers;

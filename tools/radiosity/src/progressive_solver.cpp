@@ -50,7 +50,17 @@ Solution solve_progressive(const PatchMesh& mesh, FormFactorCaster* caster,
     }
     auto found = rows.find(shooter);
     if (found == rows.end()) {
-      found = rows.emplace(shooter, caster->row(shooter)).first;
+      // Where j's row is known, reciprocity gives F_ij = F_ji A_j / A_i without rays: all
+      // rows together cost each pair once.
+      std::vector<bool> known(n, false);
+      for (const auto& [j, row_j] : rows) {
+        known[j] = true;
+      }
+      std::vector<double> f = caster->row(shooter, known);
+      for (const auto& [j, row_j] : rows) {
+        f[j] = row_j[shooter] * mesh.patches[j].area / mesh.patches[shooter].area;
+      }
+      found = rows.emplace(shooter, std::move(f)).first;
     }
     const std::vector<double>& f = found->second;
     const Rgbd shot = unshot[shooter];

@@ -52,8 +52,8 @@ class FormFactorCaster {
 
   /// F_ij (0 for i == j and for patches that face away from each other).
   double pair(uint32_t i, uint32_t j);
-  /// F_ij for every j.
-  std::vector<double> row(uint32_t i);
+  /// F_ij for every j; where `skip` (empty, or one flag per patch) is set, 0 and no rays.
+  std::vector<double> row(uint32_t i, const std::vector<bool>& skip = {});
 
   uint64_t rays_cast() const { return rays_; }
   const reference::ray::Bvh& bvh() const { return bvh_; }
