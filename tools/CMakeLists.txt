@@ -4,7 +4,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 # Host libraries the commands stand on: scenes and meshes, the floating-point reference,
-# comparison reports.
+# comparison reports, the radiosity bake.
 add_subdirectory(scene)
 add_subdirectory(reference)
 add_subdirectory(compare)

@@ -122,7 +122,7 @@ bool FormFactorCaster::visible(const Vec3d& from, const Vec3d& to, uint64_t* ray
   ray.t_min = 0;
   ray.t_max = 1;
   ++*rays;
-  return reference::ray::closest_hit(bvh_, ray).triangle == reference::ray::kNoHit;
+  return !reference::ray::any_hit(bvh_, ray);
 }
 
 double FormFactorCaster::pair(uint32_t i, uint32_t j) { return pair_counted(i, j, &rays_); }

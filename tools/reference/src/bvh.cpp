@@ -414,6 +414,41 @@ ClosestHit closest_hit(const Bvh& bvh, const Ray& ray, FaceCull cull, TraversalC
   return best;
 }
 
+bool any_hit(const Bvh& bvh, const Ray& ray, FaceCull cull) {
+  if (bvh.nodes.empty()) {
+    return false;
+  }
+  Point3 inv{};
+  for (size_t a = 0; a < 3; ++a) {
+    inv[a] = ray.direction[a] != 0 ? 1.0 / ray.direction[a] : 0.0;
+  }
+  thread_local std::vector<uint32_t> stack;  // pending nodes; at most max_depth + 1
+  stack.clear();
+  double near_t = 0;
+  if (!enter_box(bvh.nodes[0].box, ray, inv, &near_t)) {
+    return false;
+  }
+  stack.push_back(0);
+  while (!stack.empty()) {
+    const BvhNode& node = bvh.nodes[stack.back()];
+    stack.pop_back();
+    if (node.count != 0) {
+      for (uint32_t k = node.first; k < node.first + node.count; ++k) {
+        if (intersect(bvh.triangles[bvh.order[k]], ray, cull).hit) {
+          return true;
+        }
+      }
+      continue;
+    }
+    for (uint32_t child : {node.first, node.first + 1}) {
+      if (enter_box(bvh.nodes[child].box, ray, inv, &near_t)) {
+        stack.push_back(child);
+      }
+    }
+  }
+  return false;
+}
+
 ClosestHit closest_hit_brute_force(const std::vector<Triangle3>& triangles, const Ray& ray,
                                    FaceCull cull) {
   ClosestHit best;

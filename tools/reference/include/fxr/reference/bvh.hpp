@@ -88,6 +88,11 @@ struct TraversalCounts {
 ClosestHit closest_hit(const Bvh& bvh, const Ray& ray, FaceCull cull = FaceCull::kNone,
                        TraversalCounts* counts = nullptr);
 
+/// Whether any triangle is hit with t in [t_min, t_max] (the tie rule applies as in
+/// closest_hit): closest_hit(...).triangle != kNoHit, but it stops at the first hit found
+/// (shadow and visibility rays, e.g. tools/radiosity's form factors).
+bool any_hit(const Bvh& bvh, const Ray& ray, FaceCull cull = FaceCull::kNone);
+
 /// The same query testing every triangle in index order (what the BVH must reproduce).
 ClosestHit closest_hit_brute_force(const std::vector<Triangle3>& triangles, const Ray& ray,
                                    FaceCull cull = FaceCull::kNone);
