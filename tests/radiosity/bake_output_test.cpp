@@ -251,5 +251,12 @@ TEST_F(BakeCommand, BadInputIsOneLineAndNoFile) {
   }
 }
 
+TEST_F(BakeCommand, AnOutputInAMissingFolderIsRefusedBeforeTheWork) {
+  tools::BakeOptions o = coarse("no/such/folder/out.ply");
+  std::ostringstream err;
+  EXPECT_EQ(tools::run_bake(o, err), 1);
+  EXPECT_EQ(err.str(), o.output + ": no such folder: " + (dir_ / "no/such/folder").string() + "\n");
+}
+
 }  // namespace
 }  // namespace fxr::radiosity

@@ -157,6 +157,22 @@ TEST(FormFactors, SameSeedSameNumbersOtherSeedOtherNumbers) {
   EXPECT_NE(a.row(0), c.row(0));
 }
 
+TEST(FormFactors, RowsDoNotDependOnTheThreadCount) {
+  scene::Scene s = perpendicular_squares();
+  s.objects.push_back(test::rectangle({0.2, 0.2, 0.5}, {0.3, 0, 0}, {0, 0.3, 0}, 0, 0));
+  const PatchMesh mesh = patches_of(s, 0.25);
+  FormFactorOptions options;
+  options.threads = 1;
+  FormFactorCaster one(mesh, options);
+  options.threads = 3;
+  FormFactorCaster three(mesh, options);
+  for (uint32_t i : {0u, 5u, 80u}) {
+    EXPECT_EQ(one.row(i), three.row(i)) << "row " << i;
+  }
+  EXPECT_EQ(one.rays_cast(), three.rays_cast());
+  EXPECT_GT(one.rays_cast(), 0u);
+}
+
 TEST(FormFactors, AnOccluderBetweenParallelSquaresBlocksItsShare) {
   // A large plate halfway between two squares at distance 1 hides them from each other.
   scene::Scene s = parallel_squares(1);

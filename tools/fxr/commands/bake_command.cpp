@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <system_error>
 
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/result.hpp"
@@ -55,10 +57,17 @@ int run_bake(const BakeOptions& o, std::ostream& err) {
     err << "--exposure must be a finite number >= 0\n";
     return 1;
   }
-  // Refuse an output that cannot be replaced before the work, not after it.
+  // Refuse an output that cannot be written before the work, not after it.
   const host_sim::Result replaceable = host_sim::check_replaceable(o.output);
   if (!replaceable.ok()) {
     err << replaceable.message() << "\n";
+    return 1;
+  }
+  const std::filesystem::path folder = std::filesystem::path(o.output).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+    err << host_sim::echo_path(o.output)
+        << ": no such folder: " << host_sim::echo_path(folder.string()) << "\n";
     return 1;
   }
   const auto start = std::chrono::steady_clock::now();
