@@ -94,9 +94,9 @@ FormFactorCaster::FormFactorCaster(const PatchMesh& mesh, const FormFactorOption
   for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
     const Vec3d& n = mesh.patches[p].normal;
     source_points_[p] = triangle_samples(corners(p), options_.source_samples, options_.jitter,
-                                         options_.seed, 2 * p);
+                                         options_.seed, uint64_t{2} * p);
     target_points_[p] = triangle_samples(corners(p), options_.target_samples, options_.jitter,
-                                         options_.seed, 2 * p + 1);
+                                         options_.seed, uint64_t{2} * p + 1);
     for (Vec3d& v : source_points_[p]) {
       v = lifted(v, n, surface_offset_);
     }

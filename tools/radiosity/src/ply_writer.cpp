@@ -1,7 +1,9 @@
 #include "fxr/radiosity/ply_writer.hpp"
 
-#include <cstdio>
 #include <cstring>
+#include <iomanip>
+#include <locale>
+#include <sstream>
 
 namespace fxr::radiosity {
 namespace {
@@ -24,10 +26,12 @@ void append_f32_le(std::vector<uint8_t>* out, double v) {
   append_u32_le(out, bits);
 }
 
+/// The float's value with 9 significant digits (%.9g), whatever the global locale.
 std::string ascii_float(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", static_cast<double>(static_cast<float>(v)));
-  return text;
+  std::ostringstream text;
+  text.imbue(std::locale::classic());
+  text << std::setprecision(9) << static_cast<double>(static_cast<float>(v));
+  return text.str();
 }
 
 }  // namespace
