@@ -137,6 +137,15 @@ TEST(CornellBox, WallsTakeTheirColourAndBleedIt) {
   solver.tolerance = 1e-2;
   const Solution sol = solve_progressive(mesh, &caster, solver);
   ASSERT_TRUE(sol.converged) << sol.residuals.back();
+  // The front is open: power escapes, and the balance holds.
+  const double emitted = sol.emitted_power[0] + sol.emitted_power[1] + sol.emitted_power[2];
+  const double absorbed = sol.absorbed_power[0] + sol.absorbed_power[1] + sol.absorbed_power[2];
+  const double escaped = sol.escaped_power[0] + sol.escaped_power[1] + sol.escaped_power[2];
+  const double unshot = sol.unshot_power[0] + sol.unshot_power[1] + sol.unshot_power[2];
+  EXPECT_NEAR(emitted, 0.25 * (12 + 11 + 9), 1e-12);
+  EXPECT_NEAR(absorbed + escaped + unshot, emitted, 1e-9 * emitted)
+      << "absorbed " << absorbed << " escaped " << escaped << " unshot " << unshot;
+  EXPECT_GT(escaped, 0.1 * emitted) << escaped;
   // Mean radiosity of the left (object 3) and right (4) walls, and of the back wall's
   // (object 2) patches in its left and right quarters.
   Rgbd left{};
@@ -207,6 +216,9 @@ TEST_F(BakeCommand, WritesTheSameBytesTwice) {
   EXPECT_EQ(a.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_NE(err.str().find("fxr bake: "), std::string::npos) << err.str();
   EXPECT_NE(err.str().find("residual"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("fxr bake: power (channels summed): emitted 8, absorbed "),
+            std::string::npos)
+      << err.str();
   // The walls' colours: the left wall is red, the right one green (channel order r g b).
   tools::BakeOptions ascii = coarse("c.ply");
   ascii.ascii = true;

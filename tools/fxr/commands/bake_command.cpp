@@ -116,6 +116,11 @@ int run_bake(const BakeOptions& o, std::ostream& err) {
       << caster.rays_cast() << " rays), residual " << std::setprecision(4) << residual
       << (solution.converged ? "" : " (not converged: the shot limit)") << ", " << std::fixed
       << std::setprecision(2) << seconds << " s\n";
+  auto total = [](const radiosity::Rgbd& v) { return v[0] + v[1] + v[2]; };
+  err << "fxr bake: power (channels summed): emitted " << std::defaultfloat << std::setprecision(6)
+      << total(solution.emitted_power) << ", absorbed " << total(solution.absorbed_power)
+      << ", escaped " << total(solution.escaped_power) << ", unshot "
+      << total(solution.unshot_power) << "\n";
   return 0;
 }
 
