@@ -166,20 +166,26 @@ fxr::RasterState raster_state(ByteReader& in) {
   return s;
 }
 
+/// A snapped screen vertex: position near the frame or anywhere, any depth and colour.
+template <int S>
+RasterVertex screen_vertex(ByteReader& in, int32_t w, int32_t h) {
+  RasterVertex r{};
+  r.x = coordinate(in, w, S);
+  r.y = coordinate(in, h, S);
+  r.z = fxr::WindowDepth::from_raw(in.i32());
+  r.r = in.u16();
+  r.g = in.u16();
+  r.b = in.u16();
+  return r;
+}
+
 template <int S>
 void screen_triangles(ByteReader& in, int32_t w, int32_t h, int32_t band) {
   const fxr::RasterState state = raster_state(in);
   const bool gray4 = (in.u8() & 1) != 0;
   std::vector<RasterVertex> v;
   while (in.remaining() >= 4 && v.size() < 3 * 24) {
-    RasterVertex r{};
-    r.x = coordinate(in, w, S);
-    r.y = coordinate(in, h, S);
-    r.z = fxr::WindowDepth::from_raw(in.i32());
-    r.r = in.u16();
-    r.g = in.u16();
-    r.b = in.u16();
-    v.push_back(r);
+    v.push_back(screen_vertex<S>(in, w, h));
   }
   const auto count = static_cast<uint32_t>(v.size() / 3);
   auto draw = [&](const auto& target) { fxr::draw_triangles<S>(target, state, v.data(), count); };
@@ -406,14 +412,7 @@ void textured_triangles(ByteReader& in, int32_t w, int32_t h, int32_t band) {
   std::vector<RasterVertex> v;
   std::vector<fxr::TexturedVertex> t;
   while (in.remaining() >= 4 && v.size() < 3 * 12) {
-    RasterVertex r{};
-    r.x = coordinate(in, w, S);
-    r.y = coordinate(in, h, S);
-    r.z = fxr::WindowDepth::from_raw(in.i32());
-    r.r = in.u16();
-    r.g = in.u16();
-    r.b = in.u16();
-    v.push_back(r);
+    v.push_back(screen_vertex<S>(in, w, h));
     fxr::TexturedVertex tv;
     tv.u = in.i32();
     tv.v = in.i32();

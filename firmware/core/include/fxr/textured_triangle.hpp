@@ -33,6 +33,18 @@ inline void perspective_q30(const int64_t w[3], int32_t q[3]) {
   }
 }
 
+namespace detail {
+
+/// What a draw with an invalid texture returns: nothing drawn, counted as outside the target.
+inline TriangleResult refuse_texture(RasterStats* stats) {
+  if (stats != nullptr) {
+    ++stats->outside_target;
+  }
+  return TriangleResult::kOutsideTarget;
+}
+
+}  // namespace detail
+
 namespace scan {
 
 /// Per-pixel colour of a textured triangle. Varyings r, g, b (Q8.8) and u, v (Q16.16
@@ -106,10 +118,7 @@ TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
                                       const TextureSampler& sampler, bool perspective,
                                       RasterStats* stats = nullptr) {
   if (!texture.valid()) {
-    if (stats != nullptr) {
-      ++stats->outside_target;
-    }
-    return TriangleResult::kOutsideTarget;
+    return detail::refuse_texture(stats);
   }
   const RasterVertex* v[3] = {&v0, &v1, &v2};
   const bool flat = state.shade == ShadeModel::kFlat;
@@ -194,10 +203,7 @@ TriangleResult draw_triangle_mipmapped(const RenderTarget<Format, Depth>& target
                                        const TextureSampler& sampler, bool perspective,
                                        RasterStats* stats = nullptr) {
   if (!texture.valid()) {
-    if (stats != nullptr) {
-      ++stats->outside_target;
-    }
-    return TriangleResult::kOutsideTarget;
+    return detail::refuse_texture(stats);
   }
   const uint32_t level = mip_level<S>(v0, v1, v2, tex, texture.level_count);
   const uint32_t lw = detail::log2_floor(texture.levels[0].width);
