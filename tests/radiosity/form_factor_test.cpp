@@ -13,14 +13,7 @@ namespace {
 
 using test::object_form_factor;
 
-PatchMesh patches_of(const scene::Scene& s, double max_edge) {
-  PatchMesh mesh;
-  std::string error;
-  PatchOptions options;
-  options.max_edge = max_edge;
-  EXPECT_TRUE(build_patches(s, options, &mesh, &error)) << error;
-  return mesh;
-}
+using test::patches_of;
 
 /// Two unit squares facing each other at distance d (object 0 at z = 0 facing +z, object 1
 /// at z = d facing -z).

@@ -1,6 +1,9 @@
 #include "radiosity_test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <string>
 
 namespace fxr::radiosity::test {
 namespace {
@@ -57,6 +60,15 @@ double perpendicular_rectangles_form_factor(double w, double h, double l) {
                           h2 * std::log(h2 * (1 + h2 + w2) / ((1 + h2) * (h2 + w2)));
   return 1 / (kPi * ww) *
          (ww * std::atan(1 / ww) + hh * std::atan(1 / hh) - d * std::atan(1 / d) + log_term / 4);
+}
+
+PatchMesh patches_of(const scene::Scene& s, double max_edge) {
+  PatchMesh mesh;
+  std::string error;
+  PatchOptions options;
+  options.max_edge = max_edge;
+  EXPECT_TRUE(build_patches(s, options, &mesh, &error)) << error;
+  return mesh;
 }
 
 }  // namespace fxr::radiosity::test

@@ -24,6 +24,9 @@ double parallel_rectangles_form_factor(double a, double b, double c);
 /// wide), perpendicular and sharing the edge of length l.
 double perpendicular_rectangles_form_factor(double w, double h, double l);
 
+/// The scene's patches at `max_edge` (a failure is a test failure, with the error).
+PatchMesh patches_of(const scene::Scene& s, double max_edge);
+
 /// F from the patches of object `from` to those of object `to`: sum_i A_i sum_j F_ij / A.
 template <typename Caster>
 double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, uint32_t to) {

@@ -13,14 +13,7 @@ namespace {
 
 double channel_sum(const Rgbd& v) { return v[0] + v[1] + v[2]; }
 
-PatchMesh patches_of(const scene::Scene& s, double max_edge) {
-  PatchMesh mesh;
-  std::string error;
-  PatchOptions options;
-  options.max_edge = max_edge;
-  EXPECT_TRUE(build_patches(s, options, &mesh, &error)) << error;
-  return mesh;
-}
+using test::patches_of;
 
 class ClosedBoxSolve : public ::testing::Test {
  protected:
