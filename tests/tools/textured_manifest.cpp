@@ -1,7 +1,8 @@
 #include "textured_manifest.hpp"
 
+#include "render/textured_draw.hpp"
+
 #include <fstream>
-#include <map>
 #include <sstream>
 
 namespace fxr::test {
@@ -10,14 +11,9 @@ std::string textured_data_dir() { return std::string(FXR_TEXTURED_DATA_DIR); }
 
 bool read_textured_manifest(const std::string& path, std::vector<TexturedEntry>* out,
                             std::string* error) {
-  const std::map<std::string, TextureFilter> filters = {{"nearest", TextureFilter::kNearest},
-                                                        {"bilinear", TextureFilter::kBilinear}};
-  const std::map<std::string, TextureWrap> wraps = {{"repeat", TextureWrap::kRepeat},
-                                                    {"clamp", TextureWrap::kClampToEdge},
-                                                    {"mirror", TextureWrap::kMirroredRepeat}};
-  const std::map<std::string, TextureCombine> combines = {{"modulate", TextureCombine::kModulate},
-                                                          {"replace", TextureCombine::kReplace},
-                                                          {"decal", TextureCombine::kDecal}};
+  const auto& filters = tools::texture_filter_names();
+  const auto& wraps = tools::texture_wrap_names();
+  const auto& combines = tools::texture_combine_names();
   std::ifstream in(path);
   if (!in) {
     *error = path + ": cannot open";

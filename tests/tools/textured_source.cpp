@@ -10,6 +10,7 @@
 
 #include "fxr/textured_triangle.hpp"
 #include "render/texture_file.hpp"
+#include "render/textured_draw.hpp"
 #include "render/triangle_list.hpp"
 #include "textured_manifest.hpp"
 
@@ -117,26 +118,14 @@ int main(int argc, char** argv) {
     }
     o << "};\nconstexpr MipmappedTexture kTexture" << n << "{kLevels" << n << ", "
       << chain.levels.size() << "};\n";
-    o << "constexpr TexturedVertex kTextured" << n << "[" << list.vertices.size() << "] = {\n";
-    for (std::size_t i = 0; i < list.extras.size(); i += 3) {
-      int64_t w[3];
-      fxr::TexturedVertex t[3];
-      for (std::size_t k = 0; k < 3; ++k) {
-        const fxr::tools::ListVertexExtras& e = list.extras[i + k];
-        s = fxr::tools::texel_coordinate(e.u, texture.texture.width, &t[k].u);
-        if (s.ok()) {
-          s = fxr::tools::texel_coordinate(e.v, texture.texture.height, &t[k].v);
-        }
-        if (!s.ok()) {
-          return fail(s.message());
-        }
-        w[k] = e.w;
-      }
-      int32_t q[3];
-      fxr::perspective_q30(w, q);
-      for (std::size_t k = 0; k < 3; ++k) {
-        o << "    {" << t[k].u << ", " << t[k].v << ", " << q[k] << "},\n";
-      }
+    std::vector<fxr::TexturedVertex> textured;
+    s = fxr::tools::textured_vertices(list, texture.texture, &textured);
+    if (!s.ok()) {
+      return fail(textures[n] + ": " + s.message());
+    }
+    o << "constexpr TexturedVertex kTextured" << n << "[" << textured.size() << "] = {\n";
+    for (const fxr::TexturedVertex& t : textured) {
+      o << "    {" << t.u << ", " << t.v << ", " << t.q << "},\n";
     }
     o << "};\n\n";
   }

@@ -34,6 +34,7 @@
 #include "options/profile_option.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/scene_source.hpp"
+#include "render/textured_draw.hpp"
 
 #include <unistd.h>
 
@@ -189,16 +190,9 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
   cmd->add_option("--texture", o->texture,
                   "Texture image (.png, .ppm or .pgm, at most 1024x1024) sampled at the lines' u v")
       ->type_name("FILE");
-  const std::map<std::string, fxr::TextureFilter> filters = {
-      {"nearest", fxr::TextureFilter::kNearest}, {"bilinear", fxr::TextureFilter::kBilinear}};
-  const std::map<std::string, fxr::TextureWrap> wraps = {
-      {"repeat", fxr::TextureWrap::kRepeat},
-      {"clamp", fxr::TextureWrap::kClampToEdge},
-      {"mirror", fxr::TextureWrap::kMirroredRepeat}};
-  const std::map<std::string, fxr::TextureCombine> combines = {
-      {"modulate", fxr::TextureCombine::kModulate},
-      {"replace", fxr::TextureCombine::kReplace},
-      {"decal", fxr::TextureCombine::kDecal}};
+  const auto& filters = fxr::tools::texture_filter_names();
+  const auto& wraps = fxr::tools::texture_wrap_names();
+  const auto& combines = fxr::tools::texture_combine_names();
   cmd->add_option("--filter", o->sampler.filter, "Texture filter (default nearest)")
       ->transform(CLI::CheckedTransformer(filters).description(""))
       ->type_name("nearest|bilinear");

@@ -3,11 +3,11 @@
 #include <sstream>
 
 #include "fxr/host_sim/atomic_file.hpp"
-#include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/image_file.hpp"
 #include "fxr/scene/mesh_header.hpp"
 #include "fxr/scene/mesh_import.hpp"
 #include "fxr/scene/texture_header.hpp"
+#include "render/texture_file.hpp"
 
 namespace fxr::tools {
 
@@ -35,26 +35,17 @@ int run_convert_texture(const ConvertOptions& o, std::ostream& out, std::ostream
         << "' is not a texel format\n";
     return 1;
   }
-  host_sim::Image image;
-  const host_sim::Result read = host_sim::read_image(o.mesh, &image);
+  TextureFile file;  // the texels `fxr raster --texture` reads: RGB888 or Gray8
+  const host_sim::Result read = load_texture_file(o.mesh, &file);
   if (!read.ok()) {
     err << read.message() << "\n";
     return 1;
   }
   scene::TextureSource source;
-  source.width = image.width;
-  source.height = image.height;
-  source.channels = image.channels;
-  for (int32_t y = 0; y < image.height; ++y) {
-    for (int32_t x = 0; x < image.width; ++x) {
-      for (int c = 0; c < image.channels; ++c) {
-        const uint32_t v = image.sample(x, y, c);
-        // 16-bit samples to 8 bits, nearest.
-        source.samples.push_back(
-            static_cast<uint8_t>(image.bit_depth == 16 ? (v * 255u + 32767u) / 65535u : v));
-      }
-    }
-  }
+  source.width = file.texture.width;
+  source.height = file.texture.height;
+  source.channels = file.texture.format == TexelFormat::kGray8 ? 1 : 3;
+  source.samples = file.texels;
   scene::EncodedTexture texture;
   std::string error;
   const std::string name = o.name.empty() ? scene::mesh_name_from_path(o.mesh) : o.name;

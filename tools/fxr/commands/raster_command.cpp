@@ -80,42 +80,6 @@ void print_summary(const RasterOptions& o, std::size_t triangles, const FrameCou
       << o.size.height << " " << format_info(o.format).name << ")\n";
 }
 
-/// The list's texturing for the draw: texel coordinates on the texture's sides and each
-/// triangle's q from its w. Fails when the list has no w, u, v (the 18-number form).
-Result make_textured_vertices(const RasterOptions& o, const TriangleList& list,
-                              const Texture& texture, std::vector<TexturedVertex>* out) {
-  if (list.extras.size() != list.vertices.size()) {
-    return Result::error(host_sim::echo_path(o.input) + ": " +
-                         (o.texture.empty() ? "--perspective" : "--texture") +
-                         " needs lines of 27 numbers (3 vertices of x y z w r g b u v)");
-  }
-  out->assign(list.vertices.size(), TexturedVertex{});
-  for (std::size_t i = 0; i + 3 <= list.extras.size(); i += 3) {
-    int64_t w[3];
-    for (std::size_t k = 0; k < 3; ++k) {
-      const ListVertexExtras& e = list.extras[i + k];
-      TexturedVertex& t = (*out)[i + k];
-      Result s = texel_coordinate(e.u, texture.width, &t.u);
-      if (s.ok()) {
-        s = texel_coordinate(e.v, texture.height, &t.v);
-      }
-      if (!s.ok()) {
-        return Result::error(host_sim::echo_path(o.input) + ": triangle " +
-                             std::to_string(i / 3 + 1) + ", vertex " + std::to_string(k) + ": " +
-                             s.message() + " (texture " + std::to_string(texture.width) + "x" +
-                             std::to_string(texture.height) + ")");
-      }
-      w[k] = e.w;
-    }
-    int32_t q[3];
-    perspective_q30(w, q);
-    for (std::size_t k = 0; k < 3; ++k) {
-      (*out)[i + k].q = q[k];
-    }
-  }
-  return Result();
-}
-
 }  // namespace
 
 int run_raster(const RasterOptions& options, std::ostream& err) {
@@ -152,7 +116,14 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     draw.sampler = options.sampler;
     draw.perspective = options.perspective;
     draw.mipmaps = options.mipmap ? &mipmaps.chain : nullptr;
-    s = make_textured_vertices(options, list, *draw.texture, &textured_vertices);
+    s = fxr::tools::textured_vertices(list, *draw.texture, &textured_vertices);
+    if (!s.ok()) {
+      const bool short_form = list.extras.size() != list.vertices.size();
+      s = Result::error(
+          host_sim::echo_path(options.input) + ": " +
+          (short_form ? (options.texture.empty() ? "--perspective " : "--texture ") : "") +
+          s.message());
+    }
     draw.vertices = textured_vertices.data();
   }
   RenderedFrame frame;

@@ -4,8 +4,14 @@
 #ifndef FXR_TOOLS_TEXTURED_DRAW_HPP
 #define FXR_TOOLS_TEXTURED_DRAW_HPP
 
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fxr/host_sim/result.hpp"
 #include "fxr/texture.hpp"
 #include "fxr/textured_triangle.hpp"
+#include "render/triangle_list.hpp"
 
 namespace fxr::tools {
 
@@ -21,6 +27,18 @@ struct TexturedDraw {
 /// One white opaque texel: modulate with it gives the shaded colour, rounded as Gouraud
 /// rounds it, so a perspective-correct list without a texture draws through the same path.
 const Texture& white_texel();
+
+/// The sampler's settings by their command-line names (--filter, --wrap, --combine).
+const std::map<std::string, TextureFilter>& texture_filter_names();
+const std::map<std::string, TextureWrap>& texture_wrap_names();
+const std::map<std::string, TextureCombine>& texture_combine_names();
+
+/// The list's texturing on `texture`: texel coordinates on its sides (texel_coordinate) and
+/// each triangle's q from its w (perspective_q30), one TexturedVertex per vertex. Fails for a
+/// list without w, u, v (the 18-number form), or naming the triangle and vertex whose
+/// coordinate is out of range.
+host_sim::Result textured_vertices(const TriangleList& list, const Texture& texture,
+                                   std::vector<TexturedVertex>* out);
 
 }  // namespace fxr::tools
 
