@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "fxr/core.hpp"
+#include "fxr/textured_triangle.hpp"
 
 namespace {
 
@@ -24,6 +25,22 @@ TEST(CoreFindings, ClipOutcodeOfTheMostNegativeW) {
   EXPECT_NE(code & fxr::kOutsideRight, 0) << "outcode 0x" << std::hex << code;
   EXPECT_NE(code & fxr::kOutsideBottom, 0) << "outcode 0x" << std::hex << code;
   EXPECT_NE(code & fxr::kOutsideTop, 0) << "outcode 0x" << std::hex << code;
+}
+
+// Finding 2: mip_level() formed the doubled screen area of any three vertices in int64; a
+// triangle outside the guard band (which the draw then refuses) has differences up to 2^32
+// and products up to 2^64 (UBSan: "signed integer overflow: -6271208597105611038 -
+// 3802955302980394300", textured_triangle.hpp). Found by fuzz_raster_core, case 4 (textured
+// triangles, vertices in the full 32-bit range). The fix: level 0 outside the guard band.
+TEST(CoreFindings, MipLevelOfATriangleOutsideTheGuardBand) {
+  constexpr int S = fxr::kDefaultSubpixelBits;
+  const fxr::RasterVertex v0{INT32_MIN, INT32_MIN, {}, 0, 0, 0};
+  const fxr::RasterVertex v1{INT32_MAX, INT32_MIN, {}, 0, 0, 0};
+  const fxr::RasterVertex v2{INT32_MIN, INT32_MAX, {}, 0, 0, 0};
+  const fxr::TexturedVertex tex[3] = {
+      {0, 0, 1 << 30}, {INT32_MAX, 0, 1 << 30}, {0, INT32_MAX, 1 << 30}};
+  EXPECT_EQ(fxr::mip_level<S>(v0, v1, v2, tex, 8), 0u);
+  EXPECT_EQ(fxr::mip_level<S>(v0, v1, v2, tex, 1), 0u);
 }
 
 }  // namespace

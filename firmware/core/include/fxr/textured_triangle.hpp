@@ -165,6 +165,11 @@ constexpr uint32_t log2_floor(uint32_t n) { return 31u - static_cast<uint32_t>(_
 template <int S>
 uint32_t mip_level(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                    const TexturedVertex (&tex)[3], uint32_t level_count) {
+  // A triangle outside the guard band is refused by the draw; its level is never used, and
+  // its differences (up to 2^32) would overflow the products below.
+  if (!inside_guard_band<S>(v0) || !inside_guard_band<S>(v1) || !inside_guard_band<S>(v2)) {
+    return 0;
+  }
   // Subpixel differences below 2^20 in the guard band: products below 2^40.
   const int64_t ax = int64_t{v1.x} - v0.x;
   const int64_t ay = int64_t{v1.y} - v0.y;
