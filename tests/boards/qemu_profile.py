@@ -155,10 +155,12 @@ def count_segment(args, segment):
     trace = trace_segments(qemu_command(args.qemu, args.machine, args.elf, args.frames), [segment],
                            args.timeout)
     per_address = collections.Counter()
+    text = {}
     for block, n in trace.runs[segment].items():
         for insn in trace.blocks[block]:
             per_address[insn[0]] += n
-    return per_address
+            text[insn[0]] = "%s %s" % (insn[2], insn[3])
+    return per_address, text
 
 
 def symbols(nm, elf):
@@ -204,19 +206,28 @@ def main():
                         "shorter run: only those frames)")
     p.add_argument("--check", type=float, help="fail beyond PCT %% of ticks * 40")
     p.add_argument("--timeout", type=float, default=300)
+    p.add_argument("--annotate", metavar="REGEX",
+                   help="also list the instructions of the functions matching REGEX (their "
+                        "demangled names) with how often each ran, in address order")
     args = p.parse_args()
     for tool in (args.qemu, args.nm):
         if shutil.which(tool) is None:
             sys.exit("qemu_profile: %s not found (tools/apt-packages.txt lists its package)" %
                      tool)
     segment, frame_line = find_line(args)
-    per_address = count_segment(args, segment)
+    per_address, text = count_segment(args, segment)
     table = symbols(args.nm, args.elf)
     starts = [a for a, _ in table]
     per_function = collections.Counter()
     for address, n in per_address.items():
         i = bisect.bisect_right(starts, address) - 1
         per_function[table[i][1] if i >= 0 else "?"] += n
+    if args.annotate:
+        wanted = re.compile(args.annotate)
+        for address in sorted(per_address):
+            i = bisect.bisect_right(starts, address) - 1
+            if i >= 0 and wanted.search(table[i][1]):
+                print("%12d  %08x  %s" % (per_address[address], address, text[address]))
     exclude = re.compile(args.exclude)
     measured = {f: n for f, n in per_function.items() if not exclude.search(short_name(f))}
     apart = {f: n for f, n in per_function.items() if f not in measured}

@@ -426,6 +426,122 @@ TEST(TexturedBands, EveryBandHeightGivesTheWholeFramesBytes) {
   }
 }
 
+/// draw_triangle_textured's general loop for an affine draw (what it takes when the fast
+/// path of fxr/scan/textured_spans.hpp does not apply): the varyings through VaryingShading.
+template <int S, class Format, class Depth>
+void draw_general_affine(const fxr::RenderTarget<Format, Depth>& target,
+                         const fxr::RasterState& state, const TexturedTri& t,
+                         const Texture& texture, const TextureSampler& sampler,
+                         fxr::RasterStats* stats) {
+  fxr::VertexVaryings<5> vv[3];
+  for (int k = 0; k < 3; ++k) {
+    const RasterVertex& c = state.shade == fxr::ShadeModel::kFlat ? t.v[0] : t.v[k];
+    vv[k] = {{c.r, c.g, c.b, t.tex[k].u, t.tex[k].v}};
+  }
+  fxr::draw_triangle_varying<S>(target, state, t.v[0], t.v[1], t.v[2], vv[0], vv[1], vv[2],
+                                fxr::scan::TextureShader<false>{texture, sampler}, stats);
+}
+
+/// Whether the fast path takes the affine draw of `t` (the test of draw_triangle_textured).
+template <int S, class Format, class Depth>
+bool fast_path_applies(const fxr::RenderTarget<Format, Depth>& target,
+                       const fxr::RasterState& state, const TexturedTri& t, const Texture& texture,
+                       const TextureSampler& sampler) {
+  fxr::TriangleSetup setup{};
+  if (fxr::scan::setup_for_target<S>(target, state, t.v[0], t.v[1], t.v[2], &setup, nullptr) !=
+      fxr::TriangleResult::kDrawn) {
+    return false;
+  }
+  fxr::VertexVaryings<5> vv[3];
+  for (int k = 0; k < 3; ++k) {
+    const RasterVertex& c = state.shade == fxr::ShadeModel::kFlat ? t.v[0] : t.v[k];
+    vv[k] = {{c.r, c.g, c.b, t.tex[k].u, t.tex[k].v}};
+  }
+  fxr::AttributePlane planes[5];
+  fxr::make_varying_planes<S>(setup, vv[0], vv[1], vv[2], planes);
+  const int32_t uv[6] = {t.tex[0].u, t.tex[0].v, t.tex[1].u, t.tex[1].v, t.tex[2].u, t.tex[2].v};
+  return fxr::scan::textured_spans_apply<Depth>(state, setup, planes, texture, sampler, uv);
+}
+
+/// Draws `tris` once through draw_triangle_textured (affine) and once through the general loop
+/// into frames of Format and Depth; expects the same colour bytes, depth and pixel counts.
+template <int S, class Format, class Depth>
+void expect_fast_equals_general(const std::vector<TexturedTri>& tris, const Texture& texture,
+                                const TextureSampler& sampler, const fxr::RasterState& state,
+                                const std::string& what, uint64_t* fast_triangles) {
+  constexpr int32_t kW = 56;
+  constexpr int32_t kH = 40;
+  fxr_test::Surface<Format, Depth> fast(kW, kH);
+  fxr_test::Surface<Format, Depth> general(kW, kH);
+  fxr::RasterStats fast_stats;
+  fxr::RasterStats general_stats;
+  for (const TexturedTri& t : tris) {
+    *fast_triangles += fast_path_applies<S>(fast.target(), state, t, texture, sampler) ? 1 : 0;
+    fxr::draw_triangle_textured<S>(fast.target(), state, t.v[0], t.v[1], t.v[2], t.tex, texture,
+                                   sampler, false, &fast_stats);
+    draw_general_affine<S>(general.target(), state, t, texture, sampler, &general_stats);
+  }
+  for (int p = 0; p < Format::kPlanes; ++p) {
+    const std::vector<uint8_t>& a = fast.plane(p);
+    const std::vector<uint8_t>& b = general.plane(p);
+    size_t differ = 0;
+    size_t first = a.size();
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i] != b[i]) {
+        first = differ++ == 0 ? i : first;
+      }
+    }
+    EXPECT_EQ(differ, 0u) << what << ": plane " << p << ", first at byte " << first << " (fast "
+                          << (first < a.size() ? int{a[first]} : -1) << ", general "
+                          << (first < b.size() ? int{b[first]} : -1) << ")";
+  }
+  EXPECT_EQ(fast.depth(), general.depth()) << what;
+  EXPECT_EQ(fast_stats.fragments, general_stats.fragments) << what;
+  EXPECT_EQ(fast_stats.written, general_stats.written) << what;
+}
+
+TYPED_TEST(TexturedTriangles, FastPathGivesTheGeneralLoopsBytes) {
+  constexpr int S = TypeParam::value;
+  Rng rng(4242 + S);
+  uint64_t fast_triangles = 0;
+  uint64_t triangles = 0;
+  const std::array<uint16_t, 2> sizes[] = {{1, 1}, {2, 8}, {16, 16}, {256, 32}, {64, 256}};
+  for (TexelFormat format : kAllFormats) {
+    for (const auto& size : sizes) {
+      OwnedTexture t = random_texture(rng, format, size[0], size[1]);
+      for (TextureCombine combine :
+           {TextureCombine::kModulate, TextureCombine::kReplace, TextureCombine::kDecal}) {
+        std::vector<TexturedTri> tris;
+        for (int n = 0; n < 12; ++n) {
+          TexturedTri tri = random_textured<S>(rng, 56, 40, t.texture);
+          for (RasterVertex& v : tri.v) {  // colours up to the channel's 65535, past 255.0
+            v.r = static_cast<uint16_t>(rng.uniform(0, 65535));
+          }
+          tris.push_back(tri);
+        }
+        triangles += 3 * tris.size();
+        TextureSampler s;
+        s.combine = combine;
+        std::ostringstream what;
+        what << "format " << static_cast<int>(format) << " " << size[0] << "x" << size[1]
+             << " combine " << static_cast<int>(combine);
+        fxr::RasterState state;
+        expect_fast_equals_general<S, fxr::FormatRgb565<>, fxr::DepthD16>(
+            tris, t.texture, s, state, what.str() + " RGB565 D16", &fast_triangles);
+        state.shade = fxr::ShadeModel::kFlat;
+        expect_fast_equals_general<S, fxr::FormatRgb888, fxr::DepthNone>(
+            tris, t.texture, s, state, what.str() + " RGB888 flat", &fast_triangles);
+        state.shade = fxr::ShadeModel::kGouraud;
+        expect_fast_equals_general<S, fxr::FormatRgb888, fxr::DepthD24>(
+            tris, t.texture, s, state, what.str() + " RGB888 D24", &fast_triangles);
+      }
+    }
+  }
+  // Most of the random triangles take the fast path (the others are clipped by their depth or
+  // are slivers): the comparison is of the two paths, not of one with itself.
+  EXPECT_GT(fast_triangles, triangles / 2) << fast_triangles << " of " << triangles;
+}
+
 TEST(TexturedTriangle, InvalidTextureDrawsNothing) {
   fxr_test::Surface<fxr::FormatRgb888, fxr::DepthNone> surface(8, 8);
   const TexturedVertex tex[3] = {};

@@ -54,6 +54,20 @@ struct VertexVaryings {
   int32_t v[N];
 };
 
+/// The planes of N varyings over a set-up triangle, with kVaryingFracBits extra fraction bits
+/// (what draw_triangle_varying interpolates).
+template <int S, int N>
+void make_varying_planes(const TriangleSetup& setup, const VertexVaryings<N>& a0,
+                         const VertexVaryings<N>& a1, const VertexVaryings<N>& a2,
+                         AttributePlane (&planes)[N]) {
+  for (int i = 0; i < N; ++i) {
+    // |value| < 2^31, so with 8 extra fraction bits < 2^39: inside the plane bound 2^40.
+    planes[i] = make_attribute_plane<S>(setup, int64_t{a0.v[i]} * (1 << kVaryingFracBits),
+                                        int64_t{a1.v[i]} * (1 << kVaryingFracBits),
+                                        int64_t{a2.v[i]} * (1 << kVaryingFracBits));
+  }
+}
+
 /// Draw one triangle whose pixel colour comes from `shader`: it is called once per pixel
 /// that passes the depth test, as shader(const int64_t (&values)[N], uint32_t rgb[3]), with
 /// the N varyings interpolated affinely in screen space at the pixel centre (raw units,
@@ -72,12 +86,7 @@ TriangleResult draw_triangle_varying(const RenderTarget<Format, Depth>& target,
     return result;
   }
   AttributePlane planes[N];
-  for (int i = 0; i < N; ++i) {
-    // |value| < 2^31, so with 8 extra fraction bits < 2^39: inside the plane bound 2^40.
-    planes[i] = make_attribute_plane<S>(setup, int64_t{a0.v[i]} * (1 << kVaryingFracBits),
-                                        int64_t{a1.v[i]} * (1 << kVaryingFracBits),
-                                        int64_t{a2.v[i]} * (1 << kVaryingFracBits));
-  }
+  make_varying_planes<S>(setup, a0, a1, a2, planes);
   scan::VaryingShading<S, N, Shader> shading{setup, planes, shader};
   scan::scan_triangle<S>(target, state, setup, shading, stats);
   return result;

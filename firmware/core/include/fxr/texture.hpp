@@ -173,36 +173,56 @@ constexpr int32_t positive_mod(int32_t a, int32_t m) {
 
 }  // namespace detail
 
+/// The texel at column i, row j (0 <= i < width, 0 <= j < height) of a texture in format F
+/// (t.format == F): the fetch with its format known at compile time.
+template <TexelFormat F>
+inline Texel fetch_texel_as(const Texture& t, uint32_t i, uint32_t j) {
+  const uint8_t* row = t.texels + j * t.row_bytes;
+  if constexpr (F == TexelFormat::kRgb565) {
+    const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
+    return Texel{detail::widen5(p >> 11), detail::widen6((p >> 5) & 63u), detail::widen5(p & 31u),
+                 255};
+  } else if constexpr (F == TexelFormat::kArgb1555) {
+    const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
+    return Texel{detail::widen5((p >> 10) & 31u), detail::widen5((p >> 5) & 31u),
+                 detail::widen5(p & 31u), (p >> 15) != 0 ? 255u : 0u};
+  } else if constexpr (F == TexelFormat::kArgb4444) {
+    const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
+    return Texel{((p >> 8) & 15u) * 17, ((p >> 4) & 15u) * 17, (p & 15u) * 17, (p >> 12) * 17};
+  } else if constexpr (F == TexelFormat::kRgb888) {
+    return Texel{row[3 * i], row[3 * i + 1], row[3 * i + 2], 255};
+  } else if constexpr (F == TexelFormat::kRgba8888) {
+    return Texel{row[4 * i], row[4 * i + 1], row[4 * i + 2], row[4 * i + 3]};
+  } else if constexpr (F == TexelFormat::kGray8) {
+    return Texel{row[i], row[i], row[i], 255};
+  } else if constexpr (F == TexelFormat::kIndex8) {
+    return detail::palette_texel(t.palette, row[i]);
+  } else {
+    static_assert(F == TexelFormat::kIndex4, "every texel format is fetched");
+    const uint32_t byte = row[i >> 1];
+    return detail::palette_texel(t.palette, (i & 1u) == 0 ? byte >> 4 : byte & 15u);
+  }
+}
+
 /// The texel at column i, row j (0 <= i < width, 0 <= j < height).
 inline Texel fetch_texel(const Texture& t, uint32_t i, uint32_t j) {
-  const uint8_t* row = t.texels + j * t.row_bytes;
   switch (t.format) {
-    case TexelFormat::kRgb565: {
-      const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
-      return Texel{detail::widen5(p >> 11), detail::widen6((p >> 5) & 63u), detail::widen5(p & 31u),
-                   255};
-    }
-    case TexelFormat::kArgb1555: {
-      const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
-      return Texel{detail::widen5((p >> 10) & 31u), detail::widen5((p >> 5) & 31u),
-                   detail::widen5(p & 31u), (p >> 15) != 0 ? 255u : 0u};
-    }
-    case TexelFormat::kArgb4444: {
-      const uint32_t p = row[2 * i] | (uint32_t{row[2 * i + 1]} << 8);
-      return Texel{((p >> 8) & 15u) * 17, ((p >> 4) & 15u) * 17, (p & 15u) * 17, (p >> 12) * 17};
-    }
+    case TexelFormat::kRgb565:
+      return fetch_texel_as<TexelFormat::kRgb565>(t, i, j);
+    case TexelFormat::kArgb1555:
+      return fetch_texel_as<TexelFormat::kArgb1555>(t, i, j);
+    case TexelFormat::kArgb4444:
+      return fetch_texel_as<TexelFormat::kArgb4444>(t, i, j);
     case TexelFormat::kRgb888:
-      return Texel{row[3 * i], row[3 * i + 1], row[3 * i + 2], 255};
+      return fetch_texel_as<TexelFormat::kRgb888>(t, i, j);
     case TexelFormat::kRgba8888:
-      return Texel{row[4 * i], row[4 * i + 1], row[4 * i + 2], row[4 * i + 3]};
+      return fetch_texel_as<TexelFormat::kRgba8888>(t, i, j);
     case TexelFormat::kGray8:
-      return Texel{row[i], row[i], row[i], 255};
+      return fetch_texel_as<TexelFormat::kGray8>(t, i, j);
     case TexelFormat::kIndex8:
-      return detail::palette_texel(t.palette, row[i]);
-    case TexelFormat::kIndex4: {
-      const uint32_t byte = row[i >> 1];
-      return detail::palette_texel(t.palette, (i & 1u) == 0 ? byte >> 4 : byte & 15u);
-    }
+      return fetch_texel_as<TexelFormat::kIndex8>(t, i, j);
+    case TexelFormat::kIndex4:
+      return fetch_texel_as<TexelFormat::kIndex4>(t, i, j);
   }
   return Texel{0, 0, 0, 0};
 }
@@ -274,25 +294,45 @@ inline FilteredTexel sample_texture(const Texture& t, const TextureSampler& s, T
                        mix(t00.b, t10.b, t01.b, t11.b), mix(t00.a, t10.a, t01.a, t11.a)};
 }
 
+namespace detail {
+
+constexpr uint32_t kCombineFull = 65280;                // 255.0 in Q8.8
+constexpr uint32_t kCombineDivisor = 255u << 16;        // the product of two Q8.8 in 8-bit units
+constexpr uint32_t kCombineHalf = kCombineDivisor / 2;  // ties up: (n + half) / divisor
+
+}  // namespace detail
+
+/// One channel of combine_texel's replace: the texel channel T (Q8.8) as 8 bits, rounded.
+constexpr uint32_t replace_channel(uint32_t t) { return (t + 128) >> 8; }
+
+/// One channel of combine_texel's modulate: round(T C / (255 2^16)) for the texel channel T
+/// and the shaded channel C (Q8.8, 0..65280 each).
+constexpr uint32_t modulate_channel(uint32_t t, uint32_t c) {
+  // T C <= 65280^2 = 4,261,478,400; + half < 2^32.
+  return (t * c + detail::kCombineHalf) / detail::kCombineDivisor;
+}
+
+/// One channel of combine_texel's decal: round((T A + C (65280 - A)) / (255 2^16)) with A the
+/// texel's alpha (Q8.8).
+constexpr uint32_t decal_channel(uint32_t t, uint32_t a, uint32_t c) {
+  // T A + C (65280 - A) <= 65280^2, as above.
+  return (t * a + c * (detail::kCombineFull - a) + detail::kCombineHalf) / detail::kCombineDivisor;
+}
+
 /// The texel combined with the shaded colour `shaded` (Q8.8, 0..65280 each), as 8-bit
 /// channels in `rgb`.
 inline void combine_texel(TextureCombine mode, const FilteredTexel& t, const uint32_t shaded[3],
                           uint32_t rgb[3]) {
-  constexpr uint32_t kFull = 65280;          // 255.0 in Q8.8
-  constexpr uint32_t kDivisor = 255u << 16;  // the product of two Q8.8 in 8-bit units
-  constexpr uint32_t kHalf = kDivisor / 2;   // ties up: (n + kHalf) / kDivisor
   const uint32_t tc[3] = {t.r, t.g, t.b};
   for (int c = 0; c < 3; ++c) {
     // An if chain, not a switch: every path writes the channel (a value outside the enum
     // modulates), which the optimiser can see.
     if (mode == TextureCombine::kReplace) {
-      rgb[c] = (tc[c] + 128) >> 8;
+      rgb[c] = replace_channel(tc[c]);
     } else if (mode == TextureCombine::kDecal) {
-      // T A + C (65280 - A) <= 65280^2 = 4,261,478,400; + kHalf < 2^32.
-      rgb[c] = (tc[c] * t.a + shaded[c] * (kFull - t.a) + kHalf) / kDivisor;
+      rgb[c] = decal_channel(tc[c], t.a, shaded[c]);
     } else {
-      // T C <= 65280^2, as above.
-      rgb[c] = (tc[c] * shaded[c] + kHalf) / kDivisor;
+      rgb[c] = modulate_channel(tc[c], shaded[c]);
     }
   }
 }

@@ -7,6 +7,8 @@
 
 #include <stdint.h>
 
+#include "fxr/code_size.hpp"
+#include "fxr/scan/textured_spans.hpp"
 #include "fxr/scan_conversion.hpp"
 #include "fxr/texture.hpp"
 #include "fxr/wide_math.hpp"
@@ -109,7 +111,10 @@ struct TextureShader {
 /// coordinates perspective-correctly with the vertices' q; depth is affine either way.
 /// Returns as draw_triangle does; an invalid texture draws nothing (kOutsideTarget).
 /// Cost per pixel: 5 (6) 64-bit adds, 5 divides when perspective, the texel fetches
-/// (1 nearest, 4 bilinear) and the combine.
+/// (1 nearest, 4 bilinear) and the combine; an affine draw sampled nearest from a repeating
+/// power-of-two texture of sides up to 256 (with depth test LESS and writes, or no depth)
+/// takes the fast path of fxr/scan/textured_spans.hpp instead: five 32-bit adds, the fetch
+/// and the combine, the same bytes.
 template <int S = kDefaultSubpixelBits, class Format, class Depth>
 TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
                                       const RasterState& state, const RasterVertex& v0,
@@ -140,12 +145,30 @@ TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
     return draw_triangle_varying<S>(target, state, v0, v1, v2, vv[0], vv[1], vv[2],
                                     scan::TextureShader<true>{texture, sampler}, stats);
   }
-  VertexVaryings<5> vv[3];
+  VertexVaryings<scan::kTexturedVaryings> vv[3];
   for (int i = 0; i < 3; ++i) {
-    vv[i] = VertexVaryings<5>{{channel(i, 0), channel(i, 1), channel(i, 2), tex[i].u, tex[i].v}};
+    vv[i] = VertexVaryings<scan::kTexturedVaryings>{
+        {channel(i, 0), channel(i, 1), channel(i, 2), tex[i].u, tex[i].v}};
   }
-  return draw_triangle_varying<S>(target, state, v0, v1, v2, vv[0], vv[1], vv[2],
-                                  scan::TextureShader<false>{texture, sampler}, stats);
+  TriangleSetup setup{};
+  const TriangleResult result = scan::setup_for_target<S>(target, state, v0, v1, v2, &setup, stats);
+  if (result != TriangleResult::kDrawn) {
+    return result;
+  }
+  AttributePlane planes[scan::kTexturedVaryings];
+  make_varying_planes<S>(setup, vv[0], vv[1], vv[2], planes);
+  if constexpr (kFastPaths) {
+    const int32_t coordinates[6] = {tex[0].u, tex[0].v, tex[1].u, tex[1].v, tex[2].u, tex[2].v};
+    if (scan::textured_spans_apply<Depth>(state, setup, planes, texture, sampler, coordinates)) {
+      scan::scan_textured_triangle<S>(target, setup, planes, texture, sampler.combine, stats);
+      return result;
+    }
+  }
+  const scan::TextureShader<false> shader{texture, sampler};
+  scan::VaryingShading<S, scan::kTexturedVaryings, scan::TextureShader<false>> shading{
+      setup, planes, shader};
+  scan::scan_triangle<S>(target, state, setup, shading, stats);
+  return result;
 }
 
 namespace detail {
