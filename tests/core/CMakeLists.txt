@@ -15,7 +15,8 @@ set(FXR_CORE_TESTS
     bands
     band_bins
     vertex_stage
-    texture)
+    texture
+    blend)
 
 add_custom_target(fxr_core_tests)
 

@@ -7,7 +7,8 @@
 //     and bands of any height give the frame's bytes (contract rules 4 and 8);
 //   - per pixel: the incremental z-buffer (z(x+1, y) = z(x, y) + dz/dx, rounded and
 //     clamped to the depth format; contract rule 5), the shading's colour (span_shading.hpp)
-//     and the compile-time pixel format's store.
+//     and the compile-time pixel format's store; a shading with a blend stage (kBlends,
+//     blend_span.hpp: rule 14) takes the span through blend_span instead.
 // Two hooks try the measured fast paths first, which give the same bytes or refuse:
 // scan_triangle_unclamped (unclamped_triangle.hpp) per triangle, scan_span_fast
 // (fast_span.hpp) per span; a build without fast paths (FXR_FAST_PATHS=0, code_size.hpp)
@@ -25,6 +26,7 @@
 #include "fxr/depth_buffer.hpp"
 #include "fxr/raster_types.hpp"
 #include "fxr/render_target.hpp"
+#include "fxr/scan/blend_span.hpp"
 #include "fxr/scan/covered_span.hpp"
 #include "fxr/scan/fast_span.hpp"
 #include "fxr/scan/span_shading.hpp"
@@ -74,30 +76,35 @@ void scan_triangle(const RenderTarget<Format, Depth>& target, const RasterState&
                                              static_cast<uint32_t>(target.frame_width)
                         : nullptr;
     fragments += static_cast<uint32_t>(hi - lo + 1);
-    if constexpr (Shading::kAffineColour && kFastPaths) {
-      // Fast path (fast_span.hpp): this span when none of its values needs clamping.
-      if (scan_span_fast<Shading, Format, Depth>(state, shading, t.z, z, rows, depth_row, iy, lo,
-                                                 hi, &written)) {
-        continue;
-      }
-    }
-    for (int32_t ix = lo; ix <= hi; ++ix) {
-      bool pass = true;
-      if constexpr (Depth::kEnabled) {
-        const uint32_t zi = round_q16_clamped(z, Depth::kMax);
-        pass = depth_test_passes(state.depth_func, zi, depth_row[ix]);
-        if (pass && state.depth_write) {
-          depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+    if constexpr (blends<Shading>::value) {
+      // The blend stage (blend_span.hpp): depth test, alpha test, read back, blend, store.
+      written += blend_span<Format, Depth>(state, shading, t.z.ddx, z, rows, depth_row, iy, lo, hi);
+    } else {
+      if constexpr (Shading::kAffineColour && kFastPaths) {
+        // Fast path (fast_span.hpp): this span when none of its values needs clamping.
+        if (scan_span_fast<Shading, Format, Depth>(state, shading, t.z, z, rows, depth_row, iy, lo,
+                                                   hi, &written)) {
+          continue;
         }
       }
-      if (pass) {
-        uint32_t rgb[3];
-        shading.colour(rgb);
-        Format::store(rows, ix, iy, rgb[0], rgb[1], rgb[2]);
-        ++written;
+      for (int32_t ix = lo; ix <= hi; ++ix) {
+        bool pass = true;
+        if constexpr (Depth::kEnabled) {
+          const uint32_t zi = round_q16_clamped(z, Depth::kMax);
+          pass = depth_test_passes(state.depth_func, zi, depth_row[ix]);
+          if (pass && state.depth_write) {
+            depth_row[ix] = static_cast<typename Depth::value_type>(zi);
+          }
+        }
+        if (pass) {
+          uint32_t rgb[3];
+          shading.colour(rgb);
+          Format::store(rows, ix, iy, rgb[0], rgb[1], rgb[2]);
+          ++written;
+        }
+        z += t.z.ddx;
+        shading.step();
       }
-      z += t.z.ddx;
-      shading.step();
     }
   }
   add_pixel_counts(stats, PixelCounts{fragments, written});
