@@ -138,6 +138,23 @@ write("raster_core", "fan_s4", bytes([2, 0, 17, 9, 1]) + struct.pack("<6I", 0, 0
 write("raster_core", "grid", bytes([3, 1, 48, 40, 8]) + struct.pack("<4I", 30, 40, 50, 60) + bytes([5, 4]) +
       struct.pack("<40I", *range(1, 41)) + bytes(range(20)))
 
+
+# raster_core case 5 (first byte 0xE8..0xEF): state, gray4 flag, clear colour, then per
+# triangle a mode byte (bit 2: an alpha-test byte follows) and three vertices each with an alpha
+def blended(mode, alphas, test=None):
+    t = bytes([mode]) + (bytes([test]) if test is not None else b"")
+    corners = ((8 << 8, 8 << 8, 1 << 29, 65280, 0, 0), (40 << 8, 12 << 8, 1 << 28, 0, 65280, 0),
+               (20 << 8, 30 << 8, 1 << 27, 0, 0, 65280))
+    for c, a in zip(corners, alphas):
+        t += vertex(*c) + bytes([a])
+    return t
+
+
+layers = blended(0, (255, 255, 255)) + blended(1, (128, 30, 250)) + blended(2, (200, 200, 10)) + \
+    blended(3, (9, 9, 9)) + blended(5, (0, 128, 255), 100)
+write("raster_core", "blended", bytes([0xE8, 1, 40, 30, 7, 0x03, 0, 20, 90, 200]) + layers)
+write("raster_core", "blended_gray4_s4", bytes([0xE9, 0, 33, 21, 3, 0x43, 1, 255, 255, 255]) + layers)
+
 # run_config: the config file's bytes
 write("run_config", "pi_st7789", "# pi-st7789.conf\ndisplay = st7789\nspi = /dev/spidev0.0\nspi-mode = 0\n"
       "speed = 62500000\ndc = gpiochip0:24\nreset = gpiochip0:25\nbacklight = gpiochip0:18\n"

@@ -11,6 +11,9 @@
 //           and q, a fuzzed texture of any texel format and size (bytes and palette from the
 //           input), any filter, wrap, combine; the texture is read-only and bounds-checked
 //           by ASan (its bytes live in a vector of exactly the size the format needs)
+//   case 5  blended triangles (draw_triangle_blended): any vertices, alpha per vertex, blend
+//           mode and alpha test per triangle, over a cleared frame of any colour, into
+//           dithered RGB565 + D16 or Gray4 (two pixels a byte, read back and rewritten) + D24
 // Properties: no store outside the buffers (every row is padded with canary bytes, and the
 // buffers have canary blocks before and after); the frame rendered band by band (any band
 // height) gives the bytes of the whole frame; for the closed meshes every pixel is covered
@@ -23,6 +26,7 @@
 
 #include "fuzz_support.hpp"
 #include "fxr/core.hpp"
+#include "fxr/blended_triangle.hpp"
 #include "fxr/textured_triangle.hpp"
 
 namespace {
@@ -436,6 +440,43 @@ void textured_triangles(ByteReader& in, int32_t w, int32_t h, int32_t band) {
 }
 
 template <int S>
+void blended_triangles(ByteReader& in, int32_t w, int32_t h, int32_t band) {
+  const fxr::RasterState state = raster_state(in);
+  const bool gray4 = (in.u8() & 1) != 0;
+  const fxr::Rgb8 clear{in.u8(), in.u8(), in.u8()};
+  struct Blended {
+    RasterVertex v[3];
+    uint8_t alpha[3];
+    fxr::BlendState blend;
+  };
+  std::vector<Blended> tris;
+  while (in.remaining() >= 8 && tris.size() < 16) {
+    Blended b{};
+    const uint8_t mode = in.u8();
+    b.blend.mode = static_cast<fxr::BlendMode>(mode & 3);
+    b.blend.alpha_test = (mode & 4) != 0 ? in.u8() : 0;
+    for (int k = 0; k < 3; ++k) {
+      b.v[k] = screen_vertex<S>(in, w, h);
+      b.alpha[k] = in.u8();
+    }
+    tris.push_back(b);
+  }
+  auto draw = [&](const auto& target) {
+    fxr::clear_target(target, clear);
+    for (const Blended& b : tris) {
+      fxr::draw_triangle_blended<S>(target, state, b.v[0], b.v[1], b.v[2], b.alpha, b.blend);
+    }
+  };
+  const std::string what = "blended triangles S=" + std::to_string(S);
+  if (gray4) {
+    frame_equals_bands<fxr::FormatGray4<>, fxr::DepthD24>(w, h, band, draw, what);
+  } else {
+    frame_equals_bands<fxr::FormatRgb565<fxr::ByteOrder::kNative, true>, fxr::DepthD16>(
+        w, h, band, draw, what);
+  }
+}
+
+template <int S>
 void run_case(int which, ByteReader& in) {
   const int32_t w = 1 + in.u8() % 48;
   const int32_t h = 1 + in.u8() % 40;
@@ -449,8 +490,10 @@ void run_case(int which, ByteReader& in) {
       return closed_fan<S>(in, w, h, band);
     case 3:
       return closed_grid<S>(in, w, h, band);
-    default:
+    case 4:
       return textured_triangles<S>(in, w, h, band);
+    default:
+      return blended_triangles<S>(in, w, h, band);
   }
 }
 
@@ -461,10 +504,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   ByteReader in(data, size);
-  // Cases 0..3 by the first byte mod 4, as before the textured case; 0xF0..0xFF: case 4
-  // (so the corpus keeps its meaning but for inputs starting with those bytes).
+  // Cases 0..3 by the first byte mod 4, as before the textured case; 0xF0..0xFF: case 4;
+  // 0xE8..0xEF: case 5 (so the corpus keeps its meaning but for inputs starting with those
+  // bytes).
   const uint8_t first = in.u8();
-  const int which = first < 0xF0 ? first % 4 : 4;
+  const int which = first >= 0xF0 ? 4 : first >= 0xE8 ? 5 : first % 4;
   if ((in.u8() & 1) != 0) {
     run_case<8>(which, in);
   } else {

@@ -11,6 +11,8 @@
 #   raycast_test            the ray caster: tie rule, BVH invariants, BVH = brute force
 #   visibility_compare_test core z-buffer vs ray casting: built-in scenes, planted faults
 #   raytrace_test           the ray tracer: the core's Phong frame without occluders, hard shadows
+#   blend_contract_test     blending: the rounded blend over all 256^3 inputs, frames of exact
+#                           triangles equal to the reference byte for byte (rule 14)
 find_package(nlohmann_json CONFIG REQUIRED)  # Debian: nlohmann-json3-dev (JSON report checks)
 
 add_executable(fxr_reference_tests
@@ -24,7 +26,8 @@ add_executable(fxr_reference_tests
   colour_models_test.cpp
   raycast_test.cpp
   visibility_compare_test.cpp
-  raytrace_test.cpp)
+  raytrace_test.cpp
+  blend_contract_test.cpp)
 target_include_directories(fxr_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The documents whose tables vertex_stage_test checks against the shared bounds.
 target_compile_definitions(fxr_reference_tests PRIVATE FXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -94,8 +94,8 @@ TEST(Cli, MalformedFileFailsWithFileLineAndWritesNothing) {
                               dir);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(r.err, tris +
-                       ":4: expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of x y z w r "
-                       "g b u v), found 17\n");
+                       ":4: expected 18 numbers (3 vertices of x y z r g b), 21 (3 of x y z r g b "
+                       "a) or 27 (3 of x y z w r g b u v), found 17\n");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"bad.tris"});
 }
 

@@ -86,6 +86,29 @@ TEST(ExactDecimal, Q8_8Colour) {
   EXPECT_EQ(fixed("127.501953125", 8), 32640);  // 32640.5 -> 32640
 }
 
+TEST(ExactDecimal, TimesAFactorRoundsTheExactProductHalfToEven) {
+  // Every value k / 1000 in [0, 1] (many ties: k / 1000 * 255 = n + 1/2 where 2 * 255 k / 1000
+  // is odd) against integer arithmetic: round(255 k / 1000), half to even.
+  for (int64_t k = 0; k <= 1000; ++k) {
+    const std::string text =
+        std::to_string(k / 1000) + "." + std::to_string(1000 + k % 1000).substr(1);
+    ExactDecimal d;
+    ASSERT_EQ(parse_exact_decimal(text, &d), DecimalError::kOk) << text;
+    const int64_t n = 255 * k;
+    int64_t want = n / 1000;
+    const int64_t r = n % 1000;
+    if (r > 500 || (r == 500 && (want & 1) != 0)) {
+      ++want;
+    }
+    EXPECT_EQ(round_half_even_times(d, 255), want) << text;
+  }
+  ExactDecimal d;
+  ASSERT_EQ(parse_exact_decimal("-2.5", &d), DecimalError::kOk);
+  EXPECT_EQ(round_half_even_times(d, 3), -8);  // -7.5 -> -8
+  ASSERT_EQ(parse_exact_decimal("12.5", &d), DecimalError::kOk);
+  EXPECT_EQ(round_half_even_times(d, 1), 12);
+}
+
 TEST(ExactDecimal, ExponentsAreAcceptedExactly) {
   EXPECT_EQ(fixed("1e2", 8), 25600);
   EXPECT_EQ(fixed("2.5E-1", 8), 64);

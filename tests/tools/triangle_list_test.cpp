@@ -102,9 +102,10 @@ TEST(TriangleList, OneFormPerListAndAPositiveW) {
   p = parse("0 0 0 0.00000762939453125 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0 0\n");
   EXPECT_FALSE(p.status.ok()) << "2^-17 rounds to w = 0";
   p = parse("0 0 0 1 0 0 0 0 0  1 0 0 1 0 0 0 0 0  0 1 0 1 0 0 0 0\n");
-  EXPECT_EQ(p.status.message(),
-            "scene.tris:1: expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of x y z w r g "
-            "b u v), found 26");
+  EXPECT_EQ(
+      p.status.message(),
+      "scene.tris:1: expected 18 numbers (3 vertices of x y z r g b), 21 (3 of x y z r g b a) "
+      "or 27 (3 of x y z w r g b u v), found 26");
 }
 
 TEST(TriangleList, NegativePositionsAndOtherSubpixelBits) {
@@ -158,7 +159,8 @@ void expect_error(const std::string& text, int line, const std::string& what) {
 TEST(TriangleList, WrongCountOfNumbers) {
   expect_error(
       "# c\n\n1 2 3\n", 3,
-      "expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of x y z w r g b u v), found 3");
+      "expected 18 numbers (3 vertices of x y z r g b), 21 (3 of x y z r g b a) or 27 (3 of x y "
+      "z w r g b u v), found 3");
   expect_error(std::string(kValidLine) + "0 0 0 0 0 0 1 0 0 0 0 0 0 1 0 0 0 0 7\n", 2, "found 19");
 }
 
@@ -264,6 +266,57 @@ TEST(TriangleList, LoadStreamsTheFile) {
   s = load_triangle_list(dir.file("a.tris"), 8, &v);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(v.size(), 3000u);
+}
+
+}  // namespace
+}  // namespace fxr::tools
+
+namespace fxr::tools {
+namespace {
+
+TEST(TriangleList, TheAlphaFormCarriesEightBitAlphaRoundedHalfToEven) {
+  // a * 255: 0.5 -> 127.5 -> 128 (even), 0.3 -> 76.5 -> 76 (even), 0.1 -> 25.5 -> 26 (even),
+  // 0.30000000000000000000001 -> just above 76.5 -> 77, 1 -> 255, 0 -> 0, 2e-3 -> 0.51 -> 1.
+  std::istringstream in(
+      "0 0 0.5 10 20 30 0.5  4 0 0.5 0 0 0 0.3  0 4 0.5 0 0 0 1\n"
+      "0 0 0.5 0 0 0 0  4 0 0.5 0 0 0 0.1  0 4 0.5 0 0 0 0.30000000000000000000001\n"
+      "0 0 0.5 0 0 0 2e-3  4 0 0.5 0 0 0 1.0  0 4 0.5 0 0 0 .25\n");
+  TriangleList list;
+  const Result s = parse_triangle_list(in, "scene.tris", 8, &list);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_EQ(list.vertices.size(), 9u);
+  EXPECT_TRUE(list.extras.empty());
+  EXPECT_EQ(list.alpha, (std::vector<uint8_t>{128, 76, 255, 0, 26, 77, 1, 255, 64}));
+  EXPECT_EQ(list.vertices[0].r, 10 * 256);
+  EXPECT_EQ(list.vertices[0].b, 30 * 256);
+}
+
+TEST(TriangleList, AlphaOutsideZeroToOneIsAnError) {
+  expect_error("0 0 0 0 0 0 -0.1  1 0 0 0 0 0 1  0 1 0 0 0 0 1\n", 1,
+               "v0.a = '-0.1': alpha must be in [0, 1]");
+  expect_error("0 0 0 0 0 0 1  1 0 0 0 0 0 1.001  0 1 0 0 0 0 1\n", 1,
+               "v1.a = '1.001': alpha must be in [0, 1]");
+  expect_error("0 0 0 0 0 0 1  1 0 0 0 0 0 1  0 1 0 0 0 0 nan\n", 1,
+               "v2.a = 'nan': NaN and infinity are not allowed");
+  expect_error("0 0 0 0 0 0 1  1 0 0 0 0 0 1  0 1 0 0 0 0 x\n", 1, "v2.a = 'x' is not a number");
+  expect_error("0 0 0 0 0 0 0." + std::string(70, '1') + "  1 0 0 0 0 0 1  0 1 0 0 0 0 1\n", 1,
+               "alpha takes at most 64 digits after the point");
+  const std::string plain = "0 0 0 0 0 0  1 0 0 0 0 0  0 1 0 0 0 0\n";
+  expect_error(plain + "0 0 0 0 0 0 1  1 0 0 0 0 0 1  0 1 0 0 0 0 1\n", 2,
+               "a line of 21 numbers, but line 1 has 18");
+}
+
+TEST(TriangleList, ParseAlphaOfAnOption) {
+  uint8_t a = 0;
+  ASSERT_TRUE(parse_alpha("0.5", "--alpha-test", &a).ok());
+  EXPECT_EQ(a, 128);
+  ASSERT_TRUE(parse_alpha("1", "--alpha-test", &a).ok());
+  EXPECT_EQ(a, 255);
+  for (const char* bad : {"-1", "1.5", "nan", "inf", "", "half"}) {
+    const Result s = parse_alpha(bad, "--alpha-test", &a);
+    EXPECT_EQ(s.message(),
+              std::string("--alpha-test must be a number in [0, 1], got '") + bad + "'");
+  }
 }
 
 }  // namespace

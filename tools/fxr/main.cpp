@@ -209,17 +209,41 @@ CLI::App* add_raster(CLI::App& app, fxr::tools::RasterOptions* o, RawOptions* ra
                 "Perspective-correct colour and texture coordinates (the lines' w)");
   cmd->add_flag("--mipmap", o->mipmap,
                 "Mipmap levels of the texture (sides powers of two), one level a triangle");
+  cmd->add_option_function<std::string>(
+         "--blend",
+         [o](const std::string& name) {
+           o->blend = fxr::tools::blend_mode_names().at(name);  // IsMember checked it
+           o->blend_set = true;
+         },
+         "How the translucent triangles of a list with alpha blend (default alpha)")
+      ->check(CLI::IsMember({"alpha", "add", "multiply", "opaque"}).description(""))
+      ->type_name("alpha|add|multiply|opaque");
+  cmd->add_option("--alpha-test", o->alpha_test,
+                  "Discard fragments whose alpha is below T, T in [0, 1] (cut-out)")
+      ->type_name("T");
+  cmd->add_option("--background", o->background, "Clear colour R,G,B, each 0..255 (default black)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Range(0, 255).description(""))
+      ->type_name("R,G,B");
   cmd->add_flag("-v,--verbose", o->verbose, "Print a one-line summary to stderr");
   cmd->footer(
       "Triangle list: '#' starts a comment; every other non-blank line holds three vertices\n"
-      "of 'x y z r g b' or of 'x y z w r g b u v' (one form a list): x, y in pixels (y down,\n"
+      "of 'x y z r g b', of 'x y z r g b a' or of 'x y z w r g b u v' (one form a list):\n"
+      "a the alpha in [0, 1] (0 transparent; round(a * 255), half to even); x, y in pixels (y "
+      "down,\n"
       "origin top-left; they must snap into [-2048, 2048), or [-1024, 1024) at S = 4), z\n"
       "window depth in [0, 1], r g b in 0..255, w > 0 the clip-space w, u v texture\n"
       "coordinates (texel (i, j) of a WxH texture centred at ((i + 1/2) / W, (j + 1/2) / H),\n"
       "v down the image); decimals and exponents are exact (round half to even: x, y to S\n"
       "bits, z to Q1.30, r g b to Q8.8, w to Q16.16, u v times the texture's side to 2^-16).\n"
-      "Depth test LESS against a cleared depth of 1.0 (D16), no culling, black background,\n"
-      "Gouraud shading, textured with --texture (nearest, repeat, modulate by default).\n\n" +
+      "Depth test LESS against a cleared depth of 1.0 (D16), no culling, black background\n"
+      "(--background),"
+      "Gouraud shading, textured with --texture (nearest, repeat, modulate by default).\n"
+      "Lines with a: a triangle whose three a are 1 is opaque; the others blend (--blend,\n"
+      "default alpha): alpha a*src + (1-a)*dst, add a*src + dst (saturated), multiply\n"
+      "src*dst, opaque src; exact, rounded to nearest (docs/contract.md rule 14). Translucent\n"
+      "triangles are depth-tested but write no depth: list them back to front.\n\n" +
       format_list());
   return cmd;
 }

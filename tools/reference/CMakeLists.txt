@@ -15,7 +15,8 @@ add_library(fxr_reference STATIC
   src/bvh.cpp
   src/screen_raycast.cpp
   src/raytrace.cpp
-  src/texture.cpp)
+  src/texture.cpp
+  src/blend.cpp)
 add_library(fxr::reference ALIAS fxr_reference)
 target_include_directories(fxr_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(fxr_reference PUBLIC cxx_std_17)

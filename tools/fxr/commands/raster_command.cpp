@@ -13,6 +13,15 @@
 #include "render/triangle_list.hpp"
 
 namespace fxr::tools {
+
+const std::map<std::string, BlendMode>& blend_mode_names() {
+  static const std::map<std::string, BlendMode> names = {{"alpha", BlendMode::kAlpha},
+                                                         {"add", BlendMode::kAdd},
+                                                         {"multiply", BlendMode::kMultiply},
+                                                         {"opaque", BlendMode::kOpaque}};
+  return names;
+}
+
 namespace {
 
 /// The image outputs must have an extension whose file type holds the image (RGB for the
@@ -31,6 +40,9 @@ Result check_image_output(const std::string& path, int channels, const char* wha
 }
 
 Result check_options(const RasterOptions& o) {
+  if (o.background.size() != 3) {
+    return Result::error("--background takes three channels R,G,B");
+  }
   if (o.subpixel_bits < 4 || o.subpixel_bits > 8) {
     return Result::error("--subpixel-bits must be 4..8");
   }
@@ -51,6 +63,19 @@ Result check_options(const RasterOptions& o) {
       return Result::error(
           "--reference draws the whole frame: --band-height does not apply "
           "(bands give the same bytes by the contract)");
+    }
+  }
+  if ((o.blend_set || !o.alpha_test.empty()) && (!o.texture.empty() || o.perspective)) {
+    return Result::error(std::string(o.blend_set ? "--blend" : "--alpha-test") +
+                         " does not combine with " +
+                         (o.texture.empty() ? "--perspective" : "--texture") +
+                         ": blended triangles are Gouraud-shaded, affine");
+  }
+  if (!o.alpha_test.empty()) {
+    uint8_t threshold = 0;
+    Result t = parse_alpha(o.alpha_test, "--alpha-test", &threshold);
+    if (!t.ok()) {
+      return t;
     }
   }
   Result s = check_image_output(o.output, 3, "frame output");
@@ -126,11 +151,32 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     }
     draw.vertices = textured_vertices.data();
   }
+  // A list with alpha (the 21-number form) blends its translucent triangles (--blend, alpha
+  // by default); --blend and --alpha-test need such a list.
+  const bool blended = !list.alpha.empty();
+  BlendedDraw blend;
+  // (A list with alpha is never textured: textured_vertices has refused it above.)
+  if (s.ok() && !blended && !vertices.empty() &&
+      (options.blend_set || !options.alpha_test.empty())) {
+    s = Result::error(host_sim::echo_path(options.input) + ": " +
+                      (options.blend_set ? "--blend" : "--alpha-test") +
+                      " needs lines with alpha (21 numbers: x y z r g b a per vertex)");
+  }
+  if (s.ok() && blended) {
+    blend.alpha = list.alpha.data();
+    blend.blend.mode = options.blend;
+    if (!options.alpha_test.empty()) {
+      s = parse_alpha(options.alpha_test, "--alpha-test", &blend.blend.alpha_test);
+    }
+  }
+  const Rgb8 background{static_cast<uint8_t>(options.background[0]),
+                        static_cast<uint8_t>(options.background[1]),
+                        static_cast<uint8_t>(options.background[2])};
   RenderedFrame frame;
   if (s.ok() && options.reference) {
-    s = render_reference_triangles(vertices, options.size.width, options.size.height,
-                                   options.subpixel_bits, options.format, options.dither, &frame,
-                                   textured ? &draw : nullptr);
+    s = render_reference_triangles(
+        vertices, options.size.width, options.size.height, options.subpixel_bits, options.format,
+        options.dither, &frame, textured ? &draw : nullptr, blended ? &blend : nullptr, background);
   } else if (s.ok()) {
     RenderRequest request;
     request.vertices = vertices.data();
@@ -142,6 +188,8 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
     request.band_height = options.band_height;
     request.subpixel_bits = options.subpixel_bits;
     request.textured = textured ? &draw : nullptr;
+    request.blended = blended ? &blend : nullptr;
+    request.background = background;
     s = render_frame(request, &frame);
   }
   if (s.ok()) {

@@ -2,9 +2,12 @@
 #ifndef FXR_TOOLS_RASTER_COMMAND_HPP
 #define FXR_TOOLS_RASTER_COMMAND_HPP
 
+#include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "fxr/blend.hpp"
 #include "fxr/texture.hpp"
 
 #include "options/frame_size.hpp"
@@ -28,7 +31,16 @@ struct RasterOptions {
   TextureSampler sampler;    ///< --filter, --wrap, --combine
   bool perspective = false;  ///< interpolate colour and u, v perspective-correctly with w
   bool mipmap = false;       ///< mipmap levels of the texture, one a triangle
+  /// --blend (or a list of the 21-number form, which blends with kAlpha by default): draw
+  /// every triangle with draw_triangle_blended, in file order.
+  bool blend_set = false;
+  BlendMode blend = BlendMode::kAlpha;
+  std::string alpha_test;  ///< --alpha-test T, T in [0, 1] (text: converted exactly)
+  std::vector<int> background = {0, 0, 0};  ///< --background R,G,B: the clear colour
 };
+
+/// The blend modes by their command-line names (--blend).
+const std::map<std::string, BlendMode>& blend_mode_names();
 
 /// Run the command; errors go to `err` as one line naming the file (and line) at fault.
 /// Nothing is written unless the input parses and every output name is acceptable.

@@ -172,6 +172,23 @@ int64_t round_half_even_to_fixed(const ExactDecimal& value, int frac_bits) {
   return value.negative ? -magnitude : magnitude;
 }
 
+int64_t round_half_even_times(const ExactDecimal& value, uint32_t factor) {
+  // fraction * factor digit by digit from the last: each step < 10 * 10^6 + carry < 2^24.
+  std::string rest = value.fraction;
+  uint64_t carry = 0;
+  for (std::size_t i = rest.size(); i-- > 0;) {
+    const uint64_t v = uint64_t{factor} * static_cast<uint64_t>(rest[i] - '0') + carry;
+    rest[i] = static_cast<char>('0' + v % 10u);
+    carry = v / 10u;
+  }
+  int64_t magnitude = int64_t{value.integer} * int64_t{factor} + static_cast<int64_t>(carry);
+  const int half = compare_with_half(rest, false);
+  if (half > 0 || (half == 0 && (magnitude & 1) != 0)) {
+    ++magnitude;  // above half, or an exact tie with an odd neighbour below: to even
+  }
+  return value.negative ? -magnitude : magnitude;
+}
+
 int compare_with_integer(const ExactDecimal& value, int64_t bound) {
   if (value.is_zero()) {
     return bound > 0 ? -1 : bound < 0 ? 1 : 0;

@@ -47,6 +47,11 @@ DecimalError parse_exact_decimal(std::string_view text, ExactDecimal* out);
 /// to even is symmetric). Requires !too_large and 0 <= frac_bits <= 31, so |result| < 2^61.
 int64_t round_half_even_to_fixed(const ExactDecimal& value, int frac_bits);
 
+/// |value| * factor rounded to nearest, ties to even, with the sign applied, for a value
+/// with no digit beyond the 64 kept (!sticky: the product of the kept digits is then the
+/// exact product) and !too_large, 1 <= factor <= 10^6 (so |result| < 2^50).
+int64_t round_half_even_times(const ExactDecimal& value, uint32_t factor);
+
 /// Compare the exact value with the integer `bound` (|bound| < 10^9): -1, 0 or +1.
 /// too_large values compare by their sign.
 int compare_with_integer(const ExactDecimal& value, int64_t bound);

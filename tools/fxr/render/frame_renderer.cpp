@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "fxr/blended_triangle.hpp"
 #include "render/frame_assembly.hpp"
 
 namespace fxr::tools {
@@ -56,8 +57,8 @@ class TriangleListDrawer {
 
   template <class Format>
   void draw_band(const RenderTarget<Format, DepthD16>& target, RasterStats* /*unused*/) {
-    clear_target(target, Rgb8{0, 0, 0});  // black, depth to the far value 1.0
-    const RasterState state{};            // LESS, depth writes on, no culling, Gouraud
+    clear_target(target, request_.background);  // depth to the far value 1.0
+    const RasterState state{};                  // LESS, depth writes on, no culling, Gouraud
     for (std::size_t i = 0; i + 3 <= request_.vertex_count; i += 3) {
       RasterStats triangle{};  // at most one frame's pixels: no wrap in 32 bits
       outcomes_.record(i / 3, draw_one(target, state, i, &triangle));
@@ -72,6 +73,11 @@ class TriangleListDrawer {
                           std::size_t i, RasterStats* stats) const {
     const RasterVertex* v = request_.vertices;
     const TexturedDraw* t = request_.textured;
+    if (const BlendedDraw* b = request_.blended; b != nullptr) {
+      const uint8_t alpha[3] = {b->alpha[i], b->alpha[i + 1], b->alpha[i + 2]};
+      return draw_triangle_blended<S>(target, state, v[i], v[i + 1], v[i + 2], alpha,
+                                      triangle_blend(*b, i), stats);
+    }
     if (t == nullptr) {
       return draw_triangle<S>(target, state, v[i], v[i + 1], v[i + 2], stats);
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fxr/blend.hpp"
 #include "fxr/host_sim/image.hpp"
 #include "fxr/host_sim/result.hpp"
 #include "fxr/raster_types.hpp"
@@ -21,7 +22,22 @@ namespace fxr::tools {
 
 using host_sim::Result;
 
-/// Black background, depth cleared to 1.0 (D16), test LESS, no culling, Gouraud.
+/// How a list with alpha is drawn: one alpha per vertex (0..255) and the blend of its
+/// translucent triangles.
+struct BlendedDraw {
+  const uint8_t* alpha = nullptr;
+  BlendState blend{};
+};
+
+/// The blend of the triangle of vertices i, i + 1, i + 2: one whose three alphas are 255 is
+/// opaque (BlendMode::kOpaque: not blended, depth written), the others take draw.blend; the
+/// alpha test applies to both.
+inline BlendState triangle_blend(const BlendedDraw& draw, std::size_t i) {
+  const bool opaque = draw.alpha[i] == 255 && draw.alpha[i + 1] == 255 && draw.alpha[i + 2] == 255;
+  return opaque ? BlendState{BlendMode::kOpaque, draw.blend.alpha_test} : draw.blend;
+}
+
+/// Background cleared to `background` (black), depth to 1.0 (D16), test LESS, no culling, Gouraud.
 struct RenderRequest {
   const RasterVertex* vertices = nullptr;  ///< consecutive triples, snapped to subpixel_bits
   std::size_t vertex_count = 0;  ///< a multiple of 3 (a trailing partial triangle is ignored)
@@ -34,6 +50,9 @@ struct RenderRequest {
   /// Textured (or perspective-correct) lists: draw_triangle_textured with these, one
   /// TexturedVertex per vertex; null: draw_triangle's Gouraud.
   const TexturedDraw* textured = nullptr;
+  /// Translucent lists: draw_triangle_blended with these (not with `textured`); null: opaque.
+  const BlendedDraw* blended = nullptr;
+  Rgb8 background{0, 0, 0};  ///< the clear colour
 };
 
 struct RenderedFrame {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fxr/compare/stage_compare.hpp"
+#include "fxr/reference/blend.hpp"
 #include "fxr/reference/pipeline.hpp"
 #include "fxr/reference/raster.hpp"
 #include "fxr/reference/raytrace.hpp"
@@ -123,10 +124,16 @@ Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, F
 
 Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
-                                  RenderedFrame* out, const TexturedDraw* textured) {
+                                  RenderedFrame* out, const TexturedDraw* textured,
+                                  const BlendedDraw* blended, Rgb8 background) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
     return check_reference_format(format);
+  }
+  if (blended != nullptr && format != FormatId::kRgb888 && format != FormatId::kXrgb8888) {
+    return Result::error(
+        "--reference blends in RGB888: use --format rgb888 or xrgb8888 (the core blends with "
+        "the colour each format decodes)");
   }
   if (width < 1 || height < 1 || width > reference::kMaxFrameSide ||
       height > reference::kMaxFrameSide) {
@@ -140,6 +147,21 @@ Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int
   }
   reference::RasterOptions options;  // LESS, depth writes, no culling, Gouraud, black, 1.0
   options.subpixel_bits = subpixel_bits;
+  options.clear_colour = {background.r, background.g, background.b};
+  if (blended != nullptr) {
+    std::vector<reference::TriangleAlpha> alpha;
+    std::vector<BlendState> blend;
+    for (size_t i = 0; i + 3 <= vertices.size(); i += 3) {
+      blend.push_back(triangle_blend(*blended, i));
+      alpha.push_back({static_cast<double>(blended->alpha[i]),
+                       static_cast<double>(blended->alpha[i + 1]),
+                       static_cast<double>(blended->alpha[i + 2])});
+    }
+    const reference::RasterFrame frame =
+        reference::render_snapped_blended(triangles, alpha, width, height, options, blend);
+    finish_frame(frame, f, dither, out);
+    return Result();
+  }
   reference::FragmentShader shader;
   std::vector<reference::TextureImage> levels;
   if (textured != nullptr) {

@@ -42,10 +42,15 @@ Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, F
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions
 /// snapped to `subpixel_bits`, z in Q1.30 and colour in Q8.8, all exact in double.
 /// `textured` (optional): the list's texturing, each fragment's colour then the reference's
-/// exact textured colour (fxr/reference/texture.hpp), rounded.
+/// exact textured colour (fxr/reference/texture.hpp), rounded. `blended` (optional, not with
+/// `textured`): every triangle blended by the reference (fxr/reference/blend.hpp); only into
+/// rgb888 and xrgb8888, which hold the reference's RGB888 frame as it is (the core blends
+/// with the colour the format decodes, which the reference does not model).
 Result render_reference_triangles(const std::vector<RasterVertex>& vertices, int32_t width,
                                   int32_t height, int subpixel_bits, FormatId format, bool dither,
-                                  RenderedFrame* out, const TexturedDraw* textured = nullptr);
+                                  RenderedFrame* out, const TexturedDraw* textured = nullptr,
+                                  const BlendedDraw* blended = nullptr,
+                                  Rgb8 background = Rgb8{0, 0, 0});
 
 }  // namespace fxr::tools
 

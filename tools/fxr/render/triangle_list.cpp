@@ -16,7 +16,7 @@ namespace {
 using Triangle = std::array<RasterVertex, 3>;
 using TriangleExtras = std::array<ListVertexExtras, 3>;
 
-/// The two forms of a line: 6 numbers a vertex, or 9 with w, u and v.
+/// The three forms of a line: 6 numbers a vertex, 9 with w, u and v, or 7 with alpha.
 struct LineForm {
   int per_vertex;
   const char* const* names;
@@ -24,8 +24,10 @@ struct LineForm {
 };
 constexpr const char* kPlainNames[] = {"x", "y", "z", "r", "g", "b"};
 constexpr const char* kTexturedNames[] = {"x", "y", "z", "w", "r", "g", "b", "u", "v"};
+constexpr const char* kTranslucentNames[] = {"x", "y", "z", "r", "g", "b", "a"};
 constexpr LineForm kPlain{6, kPlainNames, "x y z r g b"};
 constexpr LineForm kTextured{9, kTexturedNames, "x y z w r g b u v"};
+constexpr LineForm kTranslucent{7, kTranslucentNames, "x y z r g b a"};
 
 /// "v1.z": which vertex and field number `index` of a line is.
 std::string field_label(const LineForm& form, int index) {
@@ -66,7 +68,10 @@ class LineParser {
 
   /// The line's form from its number count, or null when it has neither.
   static const LineForm* form_of(std::size_t tokens) {
-    return tokens == 18 ? &kPlain : tokens == 27 ? &kTextured : nullptr;
+    return tokens == 18   ? &kPlain
+           : tokens == 27 ? &kTextured
+           : tokens == 21 ? &kTranslucent
+                          : nullptr;
   }
 
   Result parse(const std::vector<std::string_view>& tokens, const LineForm& form, Triangle* out,
@@ -111,6 +116,9 @@ class LineParser {
     if (name == "u" || name == "v") {
       return convert_texture_coordinate(value, label, name == "u" ? &e->u : &e->v);
     }
+    if (name == "a") {
+      return convert_alpha(value, label, &e->alpha);
+    }
     return convert_channel(value, label, name == "r" ? 0 : name == "g" ? 1 : 2, v);
   }
   /// w > 0 after rounding to Q16.16.
@@ -120,6 +128,19 @@ class LineParser {
       return Result::error(label + ": w must be positive, at least 2^-16 and below 10^9");
     }
     *out = raw;
+    return Result();
+  }
+  /// a in [0, 1] exactly (the decimal value), then round(a * 255) half to even: 8 bits.
+  static Result convert_alpha(const ExactDecimal& value, const std::string& label, uint8_t* out) {
+    if (compare_with_integer(value, 0) < 0 || compare_with_integer(value, 1) > 0) {
+      return Result::error(label + ": alpha must be in [0, 1]");
+    }
+    if (value.sticky) {  // the product with 255 is exact only for the digits kept
+      return Result::error(label + ": alpha takes at most " +
+                           std::to_string(ExactDecimal::kFractionDigits) +
+                           " digits after the point");
+    }
+    *out = static_cast<uint8_t>(round_half_even_times(value, 255));
     return Result();
   }
   /// u, v to 2^-31 (|value| < 10^9 here; the texture's size limits it further).
@@ -178,12 +199,14 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
                            TriangleList* out) {
   out->vertices.clear();
   out->extras.clear();
+  out->alpha.clear();
   if (subpixel_bits < 4 || subpixel_bits > 8) {
     return Result::error("subpixel bits must be 4..8, got " + std::to_string(subpixel_bits));
   }
   const LineParser parser(subpixel_bits);
   std::vector<RasterVertex> vertices;
   std::vector<ListVertexExtras> extras;
+  std::vector<uint8_t> alpha;
   const LineForm* list_form = nullptr;  // the first line's
   long first_line = 0;
   std::string line;
@@ -217,8 +240,9 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
     const std::string where = name + ":" + std::to_string(line_number) + ": ";
     const LineForm* form = LineParser::form_of(tokens.size());
     if (form == nullptr) {
-      return Result::error(where + "expected 18 numbers (3 vertices of x y z r g b) or 27 (3 of " +
-                           "x y z w r g b u v), found " + std::to_string(tokens.size()));
+      return Result::error(where + "expected 18 numbers (3 vertices of x y z r g b), 21 (3 of " +
+                           "x y z r g b a) or 27 (3 of x y z w r g b u v), found " +
+                           std::to_string(tokens.size()));
     }
     if (list_form == nullptr) {
       list_form = form;
@@ -239,9 +263,15 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
     if (form == &kTextured) {
       extras.insert(extras.end(), triangle_extras.begin(), triangle_extras.end());
     }
+    if (form == &kTranslucent) {
+      for (const ListVertexExtras& e : triangle_extras) {
+        alpha.push_back(e.alpha);
+      }
+    }
   }
   out->vertices = std::move(vertices);
   out->extras = std::move(extras);
+  out->alpha = std::move(alpha);
   return Result();
 }
 
@@ -251,6 +281,20 @@ Result parse_triangle_list(std::istream& in, const std::string& name, int subpix
   Result s = parse_triangle_list(in, name, subpixel_bits, &list);
   *out = std::move(list.vertices);
   return s;
+}
+
+Result parse_alpha(const std::string& text, const std::string& what, uint8_t* out) {
+  ExactDecimal value;
+  if (parse_exact_decimal(text, &value) != DecimalError::kOk ||
+      compare_with_integer(value, 0) < 0 || compare_with_integer(value, 1) > 0) {
+    return Result::error(what + " must be a number in [0, 1], got '" + text + "'");
+  }
+  if (value.sticky) {
+    return Result::error(what + " takes at most " + std::to_string(ExactDecimal::kFractionDigits) +
+                         " digits after the point");
+  }
+  *out = static_cast<uint8_t>(round_half_even_times(value, 255));
+  return Result();
 }
 
 Result texel_coordinate(int64_t c, uint32_t side, int32_t* out) {
@@ -315,6 +359,7 @@ Result load_triangle_list(const std::string& path, int subpixel_bits,
 Result load_triangle_list(const std::string& path, int subpixel_bits, TriangleList* out) {
   out->vertices.clear();
   out->extras.clear();
+  out->alpha.clear();
   int fd = -1;
   Result s = host_sim::open_regular_file(path, &fd);  // rejects directories and FIFOs
   if (!s.ok()) {
@@ -328,6 +373,7 @@ Result load_triangle_list(const std::string& path, int subpixel_bits, TriangleLi
   if (s.ok() && errnum != 0) {
     out->vertices.clear();
     out->extras.clear();
+    out->alpha.clear();
     return host_sim::os_error(path, "cannot read", errnum);
   }
   return s;

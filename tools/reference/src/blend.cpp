@@ -1,0 +1,98 @@
+#include "fxr/reference/blend.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fxr::reference {
+
+double blend_exact(BlendMode mode, double a, double s, double d) {
+  const double alpha = a / 255.0;
+  switch (mode) {
+    case BlendMode::kOpaque:
+      return s;
+    case BlendMode::kAlpha:
+      return alpha * s + (1.0 - alpha) * d;
+    case BlendMode::kAdd:
+      return std::min(255.0, alpha * s + d);
+    case BlendMode::kMultiply:
+      return s * d / 255.0;
+  }
+  return s;
+}
+
+uint8_t blend_rounded(BlendMode mode, uint32_t a, uint32_t s, uint32_t d) {
+  // The exact value is n / 255 for an integer n: at least 1/510 from any half, far more than
+  // the double's error, so floor(v + 1/2) is the rounding of the exact rational.
+  const double v = std::floor(blend_exact(mode, a, s, d) + 0.5);
+  return static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
+}
+
+RasterFrame render_snapped_blended(const std::vector<SnappedTriangle>& triangles,
+                                   const std::vector<TriangleAlpha>& alpha, int32_t width,
+                                   int32_t height, const RasterOptions& options,
+                                   const std::vector<BlendState>& blend) {
+  RasterFrame frame;
+  const int32_t w = std::clamp(width, 0, max_frame_side(options.subpixel_bits));
+  const int32_t h = std::clamp(height, 0, max_frame_side(options.subpixel_bits));
+  const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
+  frame.image = RgbImage::make(w, h, options.clear_colour);
+  frame.depth.assign(pixels, options.clear_depth);
+  frame.depth_ambiguous.assign(pixels, 0);
+  frame.covered.assign(pixels, 0);
+  draw_snapped_blended(triangles, alpha, options, blend, &frame);
+  return frame;
+}
+
+void draw_snapped_blended(const std::vector<SnappedTriangle>& triangles,
+                          const std::vector<TriangleAlpha>& alpha, const RasterOptions& options,
+                          const std::vector<BlendState>& blend, RasterFrame* out) {
+  RasterFrame& frame = *out;
+  const int32_t w = frame.image.width;
+  const int32_t h = frame.image.height;
+  std::vector<Fragment> fragments;
+  for (size_t ti = 0; ti < triangles.size() && ti < alpha.size() && ti < blend.size(); ++ti) {
+    const SnappedTriangle& t = triangles[ti];
+    const BlendMode mode = blend[ti].mode;
+    const bool writes_depth = mode == BlendMode::kOpaque && options.depth_write;
+    const Outcome o =
+        rasterize_triangle(t, options.subpixel_bits, w, h, options.cull, options.shade, &fragments);
+    RasterCounts& n = frame.counts;
+    n.drawn += o == Outcome::kDrawn ? 1u : 0u;
+    n.culled += o == Outcome::kCulled ? 1u : 0u;
+    n.degenerate += o == Outcome::kDegenerate ? 1u : 0u;
+    n.outside_guard_band += o == Outcome::kOutsideGuardBand ? 1u : 0u;
+    for (const Fragment& f : fragments) {
+      const size_t at =
+          static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x);
+      ++n.fragments;
+      frame.covered[at] = 1;
+      const uint32_t stored = frame.depth[at];
+      const int64_t gap = int64_t{f.depth} - int64_t{stored};
+      if (gap >= -2 && gap <= 2 && options.depth_func != DepthFunc::kAlways &&
+          options.depth_func != DepthFunc::kNever) {
+        frame.depth_ambiguous[at] = 1;
+      }
+      if (!depth_passes(options.depth_func, f.depth, stored)) {
+        continue;
+      }
+      const double exact_alpha =
+          options.shade == ShadeModel::kFlat
+              ? alpha[ti][0]
+              : interpolate_at_pixel(t, options.subpixel_bits, f.x, f.y, alpha[ti].data());
+      const auto a = static_cast<uint32_t>(std::clamp(std::floor(exact_alpha + 0.5), 0.0, 255.0));
+      if (a < blend[ti].alpha_test) {
+        continue;
+      }
+      ++n.written;
+      if (writes_depth) {
+        frame.depth[at] = f.depth;
+      }
+      for (size_t c = 0; c < 3; ++c) {
+        uint8_t& dst = frame.image.rgb[3 * at + c];
+        dst = blend_rounded(mode, a, f.rgb[c], dst);
+      }
+    }
+  }
+}
+
+}  // namespace fxr::reference
