@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -113,7 +114,7 @@ void draw_background(const Surface<Format, Depth>& s) {
 
 /// A flat translucent triangle (colour and alpha constant, so the source is exact).
 struct FlatLayer {
-  RasterVertex v[3];
+  std::array<RasterVertex, 3> v;
   uint8_t alpha;
   uint32_t rgb[3];
 };
@@ -132,7 +133,7 @@ FlatLayer flat_layer() {
 /// Which pixels the triangle covers, by the core's coverage (tested against the reference in
 /// fill_rule_test): a count render.
 template <int S>
-std::vector<uint8_t> covered(const RasterVertex (&v)[3]) {
+std::vector<uint8_t> covered(const std::array<RasterVertex, 3>& v) {
   CountSurface counts(kW, kH);
   fxr::RasterState state;
   state.depth_func = fxr::DepthFunc::kAlways;
@@ -163,7 +164,7 @@ void check_format_read_back(const char* name) {
     uint32_t covered_pixels = 0;
     for (int32_t y = 0; y < kH; ++y) {
       for (int32_t x = 0; x < kW; ++x) {
-        if (cover[static_cast<size_t>(y * kW + x)] == 0) {
+        if (cover[static_cast<size_t>(y) * kW + static_cast<size_t>(x)] == 0) {
           continue;
         }
         ++covered_pixels;
@@ -230,7 +231,9 @@ TYPED_TEST(BlendedDraw, DepthIsTestedButNeverWritten) {
   for (const int32_t z : {1 << 28, 3 << 28}) {
     Target t(kW, kH);
     square(t);
-    const std::vector<uint16_t> depth_before = t.depth();
+    // A copy: the draws below change the buffer t.depth() refers to.
+    const std::vector<uint16_t> depth_before =
+        t.depth();  // NOLINT(performance-unnecessary-copy-initialization)
     const RasterVertex a = coloured(0, 0, z, 0, 0, 255);
     const RasterVertex b = coloured(sub<S>(kW), 0, z, 0, 0, 255);
     const RasterVertex c = coloured(0, sub<S>(kH), z, 0, 0, 255);

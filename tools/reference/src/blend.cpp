@@ -45,8 +45,8 @@ RasterFrame render_snapped_blended(const std::vector<SnappedTriangle>& triangles
 
 void draw_snapped_blended(const std::vector<SnappedTriangle>& triangles,
                           const std::vector<TriangleAlpha>& alpha, const RasterOptions& options,
-                          const std::vector<BlendState>& blend, RasterFrame* out) {
-  RasterFrame& frame = *out;
+                          const std::vector<BlendState>& blend, RasterFrame* frame_out) {
+  RasterFrame& frame = *frame_out;
   const int32_t w = frame.image.width;
   const int32_t h = frame.image.height;
   std::vector<Fragment> fragments;

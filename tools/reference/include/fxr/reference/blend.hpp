@@ -38,11 +38,11 @@ RasterFrame render_snapped_blended(const std::vector<SnappedTriangle>& triangles
                                    int32_t height, const RasterOptions& options,
                                    const std::vector<BlendState>& blend);
 
-/// render_snapped_blended's drawing onto `frame` as it is (made by a render of the same size:
+/// render_snapped_blended's drawing onto `frame_out` as it is (made by a render of the same size:
 /// image, depth, depth_ambiguous and covered of width x height), adding to its counts.
 void draw_snapped_blended(const std::vector<SnappedTriangle>& triangles,
                           const std::vector<TriangleAlpha>& alpha, const RasterOptions& options,
-                          const std::vector<BlendState>& blend, RasterFrame* frame);
+                          const std::vector<BlendState>& blend, RasterFrame* frame_out);
 
 }  // namespace fxr::reference
 
