@@ -169,9 +169,12 @@ int run_raster(const RasterOptions& options, std::ostream& err) {
       s = parse_alpha(options.alpha_test, "--alpha-test", &blend.blend.alpha_test);
     }
   }
-  const Rgb8 background{static_cast<uint8_t>(options.background[0]),
-                        static_cast<uint8_t>(options.background[1]),
-                        static_cast<uint8_t>(options.background[2])};
+  // Three channels in 0..255 (CLI11 checks them; check_options refused any other count).
+  const bool three = options.background.size() == 3;
+  const Rgb8 background = three ? Rgb8{static_cast<uint8_t>(options.background[0]),
+                                       static_cast<uint8_t>(options.background[1]),
+                                       static_cast<uint8_t>(options.background[2])}
+                                : Rgb8{0, 0, 0};
   RenderedFrame frame;
   if (s.ok() && options.reference) {
     s = render_reference_triangles(
