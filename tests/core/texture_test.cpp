@@ -542,6 +542,14 @@ TYPED_TEST(TexturedTriangles, FastPathGivesTheGeneralLoopsBytes) {
   EXPECT_GT(fast_triangles, triangles / 2) << fast_triangles << " of " << triangles;
 }
 
+TEST(TexturedTriangle, AFormatOutsideTheEnumIsAnInvalidTexture) {
+  Rng rng(9);
+  OwnedTexture t = random_texture(rng, TexelFormat::kRgb565, 4, 4);
+  EXPECT_TRUE(t.texture.valid());
+  t.texture.format = static_cast<TexelFormat>(99);
+  EXPECT_FALSE(t.texture.valid());
+}
+
 TEST(TexturedTriangle, InvalidTextureDrawsNothing) {
   fxr_test::Surface<fxr::FormatRgb888, fxr::DepthNone> surface(8, 8);
   const TexturedVertex tex[3] = {};

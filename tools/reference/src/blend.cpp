@@ -31,14 +31,7 @@ RasterFrame render_snapped_blended(const std::vector<SnappedTriangle>& triangles
                                    const std::vector<TriangleAlpha>& alpha, int32_t width,
                                    int32_t height, const RasterOptions& options,
                                    const std::vector<BlendState>& blend) {
-  RasterFrame frame;
-  const int32_t w = std::clamp(width, 0, max_frame_side(options.subpixel_bits));
-  const int32_t h = std::clamp(height, 0, max_frame_side(options.subpixel_bits));
-  const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
-  frame.image = RgbImage::make(w, h, options.clear_colour);
-  frame.depth.assign(pixels, options.clear_depth);
-  frame.depth_ambiguous.assign(pixels, 0);
-  frame.covered.assign(pixels, 0);
+  RasterFrame frame = cleared_frame(width, height, options);
   draw_snapped_blended(triangles, alpha, options, blend, &frame);
   return frame;
 }
@@ -54,27 +47,15 @@ void draw_snapped_blended(const std::vector<SnappedTriangle>& triangles,
     const SnappedTriangle& t = triangles[ti];
     const BlendMode mode = blend[ti].mode;
     const bool writes_depth = mode == BlendMode::kOpaque && options.depth_write;
-    const Outcome o =
-        rasterize_triangle(t, options.subpixel_bits, w, h, options.cull, options.shade, &fragments);
+    count_outcome(frame.counts, rasterize_triangle(t, options.subpixel_bits, w, h, options.cull,
+                                                   options.shade, &fragments));
     RasterCounts& n = frame.counts;
-    n.drawn += o == Outcome::kDrawn ? 1u : 0u;
-    n.culled += o == Outcome::kCulled ? 1u : 0u;
-    n.degenerate += o == Outcome::kDegenerate ? 1u : 0u;
-    n.outside_guard_band += o == Outcome::kOutsideGuardBand ? 1u : 0u;
     for (const Fragment& f : fragments) {
-      const size_t at =
-          static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x);
-      ++n.fragments;
-      frame.covered[at] = 1;
-      const uint32_t stored = frame.depth[at];
-      const int64_t gap = int64_t{f.depth} - int64_t{stored};
-      if (gap >= -2 && gap <= 2 && options.depth_func != DepthFunc::kAlways &&
-          options.depth_func != DepthFunc::kNever) {
-        frame.depth_ambiguous[at] = 1;
-      }
-      if (!depth_passes(options.depth_func, f.depth, stored)) {
+      if (!depth_test_fragment(frame, options, f)) {
         continue;
       }
+      const size_t at =
+          static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x);
       const double exact_alpha =
           options.shade == ShadeModel::kFlat
               ? alpha[ti][0]

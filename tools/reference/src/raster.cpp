@@ -272,9 +272,7 @@ bool depth_passes(DepthFunc func, uint32_t incoming, uint32_t stored) {
   return false;
 }
 
-RasterFrame render_snapped(const std::vector<SnappedTriangle>& triangles, int32_t width,
-                           int32_t height, const RasterOptions& options,
-                           const FragmentShader& shader) {
+RasterFrame cleared_frame(int32_t width, int32_t height, const RasterOptions& options) {
   RasterFrame frame;
   const int32_t w = std::clamp(width, 0, max_frame_side(options.subpixel_bits));
   const int32_t h = std::clamp(height, 0, max_frame_side(options.subpixel_bits));
@@ -283,33 +281,50 @@ RasterFrame render_snapped(const std::vector<SnappedTriangle>& triangles, int32_
   frame.depth.assign(pixels, options.clear_depth);
   frame.depth_ambiguous.assign(pixels, 0);
   frame.covered.assign(pixels, 0);
+  return frame;
+}
+
+void count_outcome(RasterCounts& counts, Outcome outcome) {
+  counts.drawn += outcome == Outcome::kDrawn ? 1u : 0u;
+  counts.culled += outcome == Outcome::kCulled ? 1u : 0u;
+  counts.degenerate += outcome == Outcome::kDegenerate ? 1u : 0u;
+  counts.outside_guard_band += outcome == Outcome::kOutsideGuardBand ? 1u : 0u;
+}
+
+bool depth_test_fragment(RasterFrame& frame, const RasterOptions& options, const Fragment& f) {
+  const size_t at =
+      static_cast<size_t>(f.y) * static_cast<size_t>(frame.image.width) + static_cast<size_t>(f.x);
+  ++frame.counts.fragments;
+  frame.covered[at] = 1;
+  const uint32_t stored = frame.depth[at];
+  const int64_t gap = int64_t{f.depth} - int64_t{stored};
+  if (gap >= -2 && gap <= 2 && options.depth_func != DepthFunc::kAlways &&
+      options.depth_func != DepthFunc::kNever) {
+    frame.depth_ambiguous[at] = 1;
+  }
+  return depth_passes(options.depth_func, f.depth, stored);
+}
+
+RasterFrame render_snapped(const std::vector<SnappedTriangle>& triangles, int32_t width,
+                           int32_t height, const RasterOptions& options,
+                           const FragmentShader& shader) {
+  RasterFrame frame = cleared_frame(width, height, options);
+  const int32_t w = frame.image.width;
+  const int32_t h = frame.image.height;
   std::vector<Fragment> fragments;
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
-    const Outcome o = rasterize_triangle(triangles[ti], options.subpixel_bits, w, h, options.cull,
-                                         options.shade, &fragments);
-    RasterCounts& n = frame.counts;
-    n.drawn += o == Outcome::kDrawn ? 1u : 0u;
-    n.culled += o == Outcome::kCulled ? 1u : 0u;
-    n.degenerate += o == Outcome::kDegenerate ? 1u : 0u;
-    n.outside_guard_band += o == Outcome::kOutsideGuardBand ? 1u : 0u;
+    count_outcome(frame.counts, rasterize_triangle(triangles[ti], options.subpixel_bits, w, h,
+                                                   options.cull, options.shade, &fragments));
     for (Fragment& f : fragments) {
       if (shader) {
         shader(ti, &f);
       }
-      const size_t at =
-          static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x);
-      ++n.fragments;
-      frame.covered[at] = 1;
-      const uint32_t stored = frame.depth[at];
-      const int64_t gap = int64_t{f.depth} - int64_t{stored};
-      if (gap >= -2 && gap <= 2 && options.depth_func != DepthFunc::kAlways &&
-          options.depth_func != DepthFunc::kNever) {
-        frame.depth_ambiguous[at] = 1;
-      }
-      if (!depth_passes(options.depth_func, f.depth, stored)) {
+      if (!depth_test_fragment(frame, options, f)) {
         continue;
       }
-      ++n.written;
+      const size_t at =
+          static_cast<size_t>(f.y) * static_cast<size_t>(w) + static_cast<size_t>(f.x);
+      ++frame.counts.written;
       if (options.depth_write) {
         frame.depth[at] = f.depth;
       }

@@ -38,7 +38,7 @@ TriangleResult draw_triangle_varying_blended(
                                         int64_t{a1.v[i]} * (1 << kVaryingFracBits),
                                         int64_t{a2.v[i]} * (1 << kVaryingFracBits));
   }
-  scan::BlendedShading<S, N, Shader> shading{setup, planes, shader, blend};
+  scan::BlendedShading<S, N, Shader> shading{{setup, planes}, shader, blend};
   scan::scan_triangle<S>(target, state, setup, shading, stats);
   return result;
 }

@@ -87,7 +87,7 @@ TriangleResult draw_triangle_varying(const RenderTarget<Format, Depth>& target,
   }
   AttributePlane planes[N];
   make_varying_planes<S>(setup, a0, a1, a2, planes);
-  scan::VaryingShading<S, N, Shader> shading{setup, planes, shader};
+  scan::VaryingShading<S, N, Shader> shading{{setup, planes}, shader};
   scan::scan_triangle<S>(target, state, setup, shading, stats);
   return result;
 }

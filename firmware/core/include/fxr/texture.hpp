@@ -82,8 +82,10 @@ struct Texture {
   TexelFormat format = TexelFormat::kRgb565;
 
   bool valid() const {
-    return texels != nullptr && width >= 1 && height >= 1 && width <= kMaxTextureSide &&
-           height <= kMaxTextureSide && row_bytes >= (width * texel_bits(format) + 7) / 8 &&
+    // texel_bits is 0 for a value outside TexelFormat: such a texture is invalid.
+    return texels != nullptr && texel_bits(format) != 0 && width >= 1 && height >= 1 &&
+           width <= kMaxTextureSide && height <= kMaxTextureSide &&
+           row_bytes >= (width * texel_bits(format) + 7) / 8 &&
            (palette_entries(format) == 0 || palette != nullptr);
   }
 };
@@ -204,27 +206,40 @@ inline Texel fetch_texel_as(const Texture& t, uint32_t i, uint32_t j) {
   }
 }
 
+/// A texel format as a type, for with_texel_format's callers.
+template <TexelFormat F>
+struct TexelFormatTag {
+  static constexpr TexelFormat kFormat = F;
+};
+
+/// f(TexelFormatTag<format>{}): code instantiated per texel format, chosen once.
+template <class F>
+inline auto with_texel_format(TexelFormat format, F&& f) {
+  switch (format) {
+    case TexelFormat::kArgb1555:
+      return f(TexelFormatTag<TexelFormat::kArgb1555>{});
+    case TexelFormat::kArgb4444:
+      return f(TexelFormatTag<TexelFormat::kArgb4444>{});
+    case TexelFormat::kRgb888:
+      return f(TexelFormatTag<TexelFormat::kRgb888>{});
+    case TexelFormat::kRgba8888:
+      return f(TexelFormatTag<TexelFormat::kRgba8888>{});
+    case TexelFormat::kGray8:
+      return f(TexelFormatTag<TexelFormat::kGray8>{});
+    case TexelFormat::kIndex8:
+      return f(TexelFormatTag<TexelFormat::kIndex8>{});
+    case TexelFormat::kIndex4:
+      return f(TexelFormatTag<TexelFormat::kIndex4>{});
+    case TexelFormat::kRgb565:
+      break;
+  }
+  return f(TexelFormatTag<TexelFormat::kRgb565>{});  // and any value outside the enum
+}
+
 /// The texel at column i, row j (0 <= i < width, 0 <= j < height).
 inline Texel fetch_texel(const Texture& t, uint32_t i, uint32_t j) {
-  switch (t.format) {
-    case TexelFormat::kRgb565:
-      return fetch_texel_as<TexelFormat::kRgb565>(t, i, j);
-    case TexelFormat::kArgb1555:
-      return fetch_texel_as<TexelFormat::kArgb1555>(t, i, j);
-    case TexelFormat::kArgb4444:
-      return fetch_texel_as<TexelFormat::kArgb4444>(t, i, j);
-    case TexelFormat::kRgb888:
-      return fetch_texel_as<TexelFormat::kRgb888>(t, i, j);
-    case TexelFormat::kRgba8888:
-      return fetch_texel_as<TexelFormat::kRgba8888>(t, i, j);
-    case TexelFormat::kGray8:
-      return fetch_texel_as<TexelFormat::kGray8>(t, i, j);
-    case TexelFormat::kIndex8:
-      return fetch_texel_as<TexelFormat::kIndex8>(t, i, j);
-    case TexelFormat::kIndex4:
-      return fetch_texel_as<TexelFormat::kIndex4>(t, i, j);
-  }
-  return Texel{0, 0, 0, 0};
+  return with_texel_format(
+      t.format, [&](auto tag) { return fetch_texel_as<decltype(tag)::kFormat>(t, i, j); });
 }
 
 /// The wrap mode applied to texel index i for a side of `size` texels (1..1024).

@@ -166,7 +166,7 @@ TriangleResult draw_triangle_textured(const RenderTarget<Format, Depth>& target,
   }
   const scan::TextureShader<false> shader{texture, sampler};
   scan::VaryingShading<S, scan::kTexturedVaryings, scan::TextureShader<false>> shading{
-      setup, planes, shader};
+      {setup, planes}, shader};
   scan::scan_triangle<S>(target, state, setup, shading, stats);
   return result;
 }

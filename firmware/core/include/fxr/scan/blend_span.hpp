@@ -35,29 +35,17 @@ template <int S, int N, class Shader>
 struct BlendedShading {
   static constexpr bool kAffineColour = false;
   static constexpr bool kBlends = true;
-  const TriangleSetup& t;
-  const AttributePlane* planes;  // N planes, values carry kVaryingFracBits extra bits
+  VaryingSpan<S, N> span;
   const Shader& shader;
   BlendState blend;
-  int64_t acc[N] = {};
-  void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) {
-    for (int i = 0; i < N; ++i) {
-      acc[i] = evaluate_attribute<S>(planes[i], t, X, Y, w1, w2);
-    }
-  }
+  void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) { span.begin_span(X, Y, w1, w2); }
   /// The pixel's colour in rgb; returns its alpha.
   uint32_t fragment(uint32_t rgb[3]) const {
     int64_t values[N];
-    for (int i = 0; i < N; ++i) {
-      values[i] = shift_round(acc[i], kVaryingFracBits);
-    }
+    span.values(values);
     return shader(values, rgb);
   }
-  void step() {
-    for (int i = 0; i < N; ++i) {
-      acc[i] += planes[i].ddx;
-    }
-  }
+  void step() { span.step(); }
 };
 
 /// True for shading policies with a blend stage (kBlends).

@@ -208,12 +208,22 @@ struct PackedSpans {
   }
 };
 
+/// What a span fill that forms each span from its row and column keeps from row to row:
+/// nothing (walk_rows' Cursor and Steps are empty).
+struct RowFreeSpans {
+  struct Cursor {};
+  struct Steps {};
+  [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
+  [[gnu::always_inline]] Steps row_steps() const { return Steps{}; }
+  [[gnu::always_inline]] void next_row(Cursor& /*c*/, const Steps& /*s*/) const {}
+};
+
 /// Span fill of the unclamped path where a 64-bit add costs two (32-bit cores) or depth
 /// does not fit a lane (D24): each channel its own uint32_t ramp, scaled by 2^8 so the
 /// channel is the top byte (one shift, no mask), and depth its own DepthInt ramp.
 /// kOpaqueRow: each span start multiplies by its row as an opaque value (see fill).
 template <class Format, class Depth, bool kColourRamps, bool kOpaqueRow = false>
-struct ChannelSpans {
+struct ChannelSpans : RowFreeSpans {
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   static constexpr bool kRowUnused = false;  ///< fill() forms each span from its row
   const RenderTarget<Format, Depth>& target;
@@ -223,14 +233,9 @@ struct ChannelSpans {
   DepthInt zc;
   DepthInt zdx;
   DepthInt zdy;
-  /// No state per row: each span start is formed from its row and column (on 32-bit cores
-  /// two multiply-accumulates a channel; a stepped cursor would carry four more values from
-  /// row to row, and this path has not been measured with one).
-  struct Cursor {};
-  struct Steps {};
-  [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
-  [[gnu::always_inline]] Steps row_steps() const { return Steps{}; }
-  [[gnu::always_inline]] void next_row(Cursor& /*c*/, const Steps& /*s*/) const {}
+  // No state per row (RowFreeSpans): each span start is formed from its row and column (on
+  // 32-bit cores two multiply-accumulates a channel; a stepped cursor would carry four more
+  // values from row to row, and this path has not been measured with one).
   /// Fills row iy's span [lo, hi]; adds the pixels it hides to `hidden`.
   [[gnu::always_inline]] void fill(const Cursor& /*c*/, const Steps& /*s*/, int32_t lo, int32_t hi,
                                    int64_t iy, uint32_t& hidden) const {

@@ -82,32 +82,46 @@ struct FlatShading {
   int64_t constant(int c) const { return int64_t{rgb[c]} << 16; }
 };
 
-/// N further varyings (e.g. normals for Phong shading) interpolated like colour and handed
-/// to a shader functor per pixel, which returns the colour.
-template <int S, int N, class Shader>
-struct VaryingShading {
-  static constexpr bool kAffineColour = false;
+/// N varyings interpolated like colour over a span: each plane evaluated at the span's start
+/// and stepped a pixel, the pixel's values rounded to raw units (the shading policies with a
+/// per-pixel shader build on it).
+template <int S, int N>
+struct VaryingSpan {
   const TriangleSetup& t;
   const AttributePlane* planes;  // N planes, values carry kVaryingFracBits extra bits
-  const Shader& shader;
   int64_t acc[N] = {};
   void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) {
     for (int i = 0; i < N; ++i) {
       acc[i] = evaluate_attribute<S>(planes[i], t, X, Y, w1, w2);
     }
   }
-  void colour(uint32_t rgb[3]) const {
-    int64_t values[N];
+  /// The pixel's varyings, rounded to raw units.
+  void values(int64_t (&v)[N]) const {
     for (int i = 0; i < N; ++i) {
-      values[i] = shift_round(acc[i], kVaryingFracBits);
+      v[i] = shift_round(acc[i], kVaryingFracBits);
     }
-    shader(values, rgb);
   }
   void step() {
     for (int i = 0; i < N; ++i) {
       acc[i] += planes[i].ddx;
     }
   }
+};
+
+/// N further varyings (e.g. normals for Phong shading) interpolated like colour and handed
+/// to a shader functor per pixel, which returns the colour.
+template <int S, int N, class Shader>
+struct VaryingShading {
+  static constexpr bool kAffineColour = false;
+  VaryingSpan<S, N> span;
+  const Shader& shader;
+  void begin_span(int64_t X, int64_t Y, int64_t w1, int64_t w2) { span.begin_span(X, Y, w1, w2); }
+  void colour(uint32_t rgb[3]) const {
+    int64_t values[N];
+    span.values(values);
+    shader(values, rgb);
+  }
+  void step() { span.step(); }
 };
 
 /// Q8.8 channel -> 8-bit, nearest, clamped.

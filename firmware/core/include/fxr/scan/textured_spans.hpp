@@ -62,7 +62,7 @@ struct VaryingRamp {
 /// Span fill of the textured fast path (walk_rows' Span): kFormat is the texture's format,
 /// so the texel fetch has no switch.
 template <TexelFormat kFormat, class Format, class Depth>
-struct TexturedSpans {
+struct TexturedSpans : RowFreeSpans {
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   static constexpr bool kRowUnused = false;
   const RenderTarget<Format, Depth>& target;
@@ -74,11 +74,6 @@ struct TexturedSpans {
   DepthInt zc;  ///< depth as ChannelSpans keeps it: Q.16, biased by 2^15
   DepthInt zdx;
   DepthInt zdy;
-  struct Cursor {};
-  struct Steps {};
-  [[gnu::always_inline]] Cursor first_row(int64_t /*iy*/) const { return Cursor{}; }
-  [[gnu::always_inline]] Steps row_steps() const { return Steps{}; }
-  [[gnu::always_inline]] void next_row(Cursor& /*c*/, const Steps& /*s*/) const {}
 
   /// The pixel's colour from its varyings' words (see the top of the file): the combine's
   /// branch once a pixel, each mode's three channels straight.
@@ -242,7 +237,8 @@ void scan_textured_in_format(const RenderTarget<Format, Depth>& target, const Tr
   if constexpr (Depth::kEnabled) {
     z.begin<S>(t.z, t.x0, t.y0);
   }
-  Spans spans{target,
+  Spans spans{{},
+              target,
               texture,
               combine,
               uint32_t{texture.width} - 1u,
@@ -265,32 +261,9 @@ template <int S, class Format, class Depth>
 void scan_textured_triangle(const RenderTarget<Format, Depth>& target, const TriangleSetup& t,
                             const AttributePlane (&planes)[kTexturedVaryings],
                             const Texture& texture, TextureCombine combine, RasterStats* stats) {
-  switch (texture.format) {
-    case TexelFormat::kRgb565:
-      return scan_textured_in_format<S, TexelFormat::kRgb565>(target, t, planes, texture, combine,
-                                                              stats);
-    case TexelFormat::kArgb1555:
-      return scan_textured_in_format<S, TexelFormat::kArgb1555>(target, t, planes, texture, combine,
-                                                                stats);
-    case TexelFormat::kArgb4444:
-      return scan_textured_in_format<S, TexelFormat::kArgb4444>(target, t, planes, texture, combine,
-                                                                stats);
-    case TexelFormat::kRgb888:
-      return scan_textured_in_format<S, TexelFormat::kRgb888>(target, t, planes, texture, combine,
-                                                              stats);
-    case TexelFormat::kRgba8888:
-      return scan_textured_in_format<S, TexelFormat::kRgba8888>(target, t, planes, texture, combine,
-                                                                stats);
-    case TexelFormat::kGray8:
-      return scan_textured_in_format<S, TexelFormat::kGray8>(target, t, planes, texture, combine,
-                                                             stats);
-    case TexelFormat::kIndex8:
-      return scan_textured_in_format<S, TexelFormat::kIndex8>(target, t, planes, texture, combine,
-                                                              stats);
-    case TexelFormat::kIndex4:
-      return scan_textured_in_format<S, TexelFormat::kIndex4>(target, t, planes, texture, combine,
-                                                              stats);
-  }
+  with_texel_format(texture.format, [&](auto tag) {
+    scan_textured_in_format<S, decltype(tag)::kFormat>(target, t, planes, texture, combine, stats);
+  });
 }
 
 }  // namespace scan

@@ -115,7 +115,8 @@ void scan_unclamped_triangle(const RenderTarget<Format, Depth>& target, const Tr
         return u32(ramp[1 + c].c) << 8;
       }
     };
-    const Spans spans{target,
+    const Spans spans{{},
+                      target,
                       {colour_c(0), colour_c(1), colour_c(2)},
                       {u32(ramp[1].ddx) << 8, u32(ramp[2].ddx) << 8, u32(ramp[3].ddx) << 8},
                       {u32(ramp[1].ddy) << 8, u32(ramp[2].ddy) << 8, u32(ramp[3].ddy) << 8},

@@ -180,6 +180,18 @@ bool depth_passes(DepthFunc func, uint32_t incoming, uint32_t stored);
 /// before its depth test; it may replace the fragment's colour (colour and rgb).
 using FragmentShader = std::function<void(size_t triangle, Fragment* fragment)>;
 
+/// A frame of width x height (each clamped to the profile's largest frame side) cleared to
+/// options' colour and depth, nothing covered.
+RasterFrame cleared_frame(int32_t width, int32_t height, const RasterOptions& options);
+
+/// Adds a triangle's outcome to the counts.
+void count_outcome(RasterCounts& counts, Outcome outcome);
+
+/// The depth test of fragment f against the frame (options' function): counts the fragment,
+/// marks its pixel covered (and depth-ambiguous when the two depths are within 2 LSB under a
+/// test that compares them) and returns whether it passes. Writes nothing else.
+bool depth_test_fragment(RasterFrame& frame, const RasterOptions& options, const Fragment& f);
+
 /// Clear, then draw the triangles in order.
 RasterFrame render_snapped(const std::vector<SnappedTriangle>& triangles, int32_t width,
                            int32_t height, const RasterOptions& options,
