@@ -27,13 +27,22 @@
 namespace fxr {
 
 /// An indexed triangle mesh in flash or RAM: counter-clockwise front faces (OpenGL's
-/// convention), positions Q16.16 in model space, unit normals Q1.30.
+/// convention), positions Q16.16 in model space, unit normals Q1.30, and optionally a colour
+/// per vertex.
+///
+/// Vertex colours (contract rule 11) are the surface colour of an unlit draw (MeshDraw without
+/// a lighting model or material): e.g. a radiosity solution baked on the host. Gouraud (and
+/// Phong, which shades an unlit draw as Gouraud) interpolates them, perspective-correctly when
+/// asked; flat shading gives a face the colour of its first vertex. A lit draw never reads
+/// them: its colour is the lighting model's (the tools refuse a lit vertex-coloured object).
 struct MeshView {
   const Vec3* positions = nullptr;
   const Unit3* normals = nullptr;
   uint32_t vertex_count = 0;
   const uint16_t* indices = nullptr;  ///< 3 per triangle
   uint32_t triangle_count = 0;
+  /// Null (unlit vertices are white), or 3 bytes per vertex: red, green, blue (0..255).
+  const uint8_t* colors = nullptr;
 };
 
 /// What the vertex stage leaves per vertex (caller-owned array of vertex_count entries).
@@ -112,14 +121,23 @@ void place_vertex(const MeshView& mesh, const MeshDraw& draw, const Viewport& vp
 }
 
 /// The rest of the vertex stage for vertex i after place_vertex: the view-space normal and
-/// (Gouraud) the lighting model, into the clip and the screen vertex.
+/// (Gouraud) the lighting model, or (unlit) the mesh's vertex colour or white, into the clip
+/// and the screen vertex.
 inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const VertexStageSetup& setup,
                           uint32_t i, ShadedVertex& sv) {
   ClipVertex& cv = sv.clip;
   cv.normal = transform_normal(setup.normal_matrix, mesh.normals[i]);
   ChannelQ8_8 colour[3] = {kChannelFull, kChannelFull, kChannelFull};
-  if (setup.lit && draw.shade == ShadeModel::kGouraud) {
-    light_vertex(*draw.lighting, *draw.material, cv.view, cv.normal, colour, &setup.cache);
+  if (setup.lit) {  // the lit path's tests as before: the colours are not looked at
+    if (draw.shade == ShadeModel::kGouraud) {
+      light_vertex(*draw.lighting, *draw.material, cv.view, cv.normal, colour, &setup.cache);
+    }
+  } else if (mesh.colors != nullptr) {
+    // 8 bits to Q8.8: c << 8, so 255 is kChannelFull and a constant colour draws as given.
+    const uint8_t* const rgb = mesh.colors + 3 * i;  // i < vertex_count < 2^32 / 3 entries
+    colour[0] = static_cast<ChannelQ8_8>(rgb[0] << 8);
+    colour[1] = static_cast<ChannelQ8_8>(rgb[1] << 8);
+    colour[2] = static_cast<ChannelQ8_8>(rgb[2] << 8);
   }
   cv.r = colour[0];
   cv.g = colour[1];
@@ -169,10 +187,13 @@ void place_vertices(const MeshView& mesh, const MeshDraw& draw, const Viewport& 
 namespace pipeline {
 
 /// Flat shading: the lighting model once per face, at the centroid with the face normal.
+/// Unlit, the colour finish_vertex gave the first vertex: white, or its vertex colour.
 inline void light_face(const MeshDraw& draw, const ClipVertex& a, const ClipVertex& b,
                        const ClipVertex& c, ChannelQ8_8 out[3]) {
   if (draw.lighting == nullptr || draw.material == nullptr) {
-    out[0] = out[1] = out[2] = kChannelFull;
+    out[0] = static_cast<ChannelQ8_8>(a.r);  // finish_vertex's, at most kChannelFull
+    out[1] = static_cast<ChannelQ8_8>(a.g);
+    out[2] = static_cast<ChannelQ8_8>(a.b);
     return;
   }
   const Cross64 n = cross_raw(vec3_sub(b.view, a.view), vec3_sub(c.view, a.view));

@@ -11,11 +11,16 @@ namespace fxr::scene {
 
 using Vec3d = std::array<double, 3>;
 
+/// An 8-bit RGB vertex colour (a baked radiosity, or a mesh file's colours).
+using Rgb8Colour = std::array<uint8_t, 3>;
+
 /// An indexed triangle mesh with one unit normal per vertex; counter-clockwise front faces.
 struct MeshData {
   std::vector<Vec3d> positions;
   std::vector<Vec3d> normals;
   std::vector<uint32_t> indices;  ///< 3 per triangle
+  /// Empty, or one colour per vertex: the surface colour of an unlit (vertex-coloured) object.
+  std::vector<Rgb8Colour> colours;
   uint32_t triangle_count() const { return static_cast<uint32_t>(indices.size() / 3); }
 };
 
