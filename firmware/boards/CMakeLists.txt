@@ -46,6 +46,8 @@ add_custom_command(
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_golden> firmware-source
           ${golden_source}
   DEPENDS fxr_golden ${PROJECT_SOURCE_DIR}/tests/golden/manifest.txt ${golden_scenes}
+          ${PROJECT_SOURCE_DIR}/tools/scene/examples/cornell-box-baked.json
+          ${PROJECT_SOURCE_DIR}/tools/scene/examples/meshes/cornell-box-baked.ply
   COMMENT "Generating the golden set's tables for the frame-report firmware"
   VERBATIM)
 add_custom_target(fxr_fw_golden_source DEPENDS ${golden_source})

@@ -15,6 +15,7 @@ set(FXR_CORE_TESTS
     bands
     band_bins
     vertex_stage
+    vertex_colours
     texture)
 
 add_custom_target(fxr_core_tests)

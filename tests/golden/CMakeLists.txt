@@ -26,6 +26,9 @@ add_custom_command(
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:fxr_golden> firmware-source
           ${fxr_golden_generated}
   DEPENDS fxr_golden ${CMAKE_CURRENT_SOURCE_DIR}/manifest.txt
+          # the baked Cornell box entry's scene and mesh live with the examples
+          ${PROJECT_SOURCE_DIR}/tools/scene/examples/cornell-box-baked.json
+          ${PROJECT_SOURCE_DIR}/tools/scene/examples/meshes/cornell-box-baked.ply
   COMMENT "Generating the golden set's firmware tables (host copy)"
   VERBATIM)
 

@@ -69,6 +69,10 @@ std::string mesh_arrays(const scene::FixedMesh& m, const std::string& name) {
   list(m.normals, [](const Unit3& v) { return vec3(v); });
   s << "constexpr uint16_t " << name << "_indices[] = {";
   list(m.indices, [](uint16_t i) { return std::to_string(i); });
+  if (!m.colours.empty()) {
+    s << "constexpr uint8_t " << name << "_colors[] = {";
+    list(m.colours, [](uint8_t c) { return std::to_string(c); });
+  }
   return s.str();
 }
 
@@ -125,16 +129,21 @@ bool write_firmware_source(const std::vector<Entry>& entries, const std::string&
       const std::string& mesh = found->second;
       const Material& m = obj.material;
       const std::string mat = p + "_material" + std::to_string(o);
-      body << "constexpr fxr::Material " << mat << "{" << triple(m.ambient) << ", "
-           << triple(m.diffuse) << ", " << triple(m.specular) << ", " << m.shininess << "};\n";
       const MeshDraw& d = plan.draws[o];
+      if (d.material != nullptr) {  // none for an unlit (vertex-coloured) object
+        body << "constexpr fxr::Material " << mat << "{" << triple(m.ambient) << ", "
+             << triple(m.diffuse) << ", " << triple(m.specular) << ", " << m.shininess << "};\n";
+      }
       const MeshView v = obj.mesh.view();
       objects << "    {fxr::MeshView{" << mesh << "_positions, " << mesh << "_normals, "
-              << v.vertex_count << ", " << mesh << "_indices, " << v.triangle_count << "},\n"
+              << v.vertex_count << ", " << mesh << "_indices, " << v.triangle_count
+              << (v.colors != nullptr ? ", " + mesh + "_colors" : std::string()) << "},\n"
               << "     fxr::MeshDraw{" << mat4(d.model_view) << ",\n                   "
-              << mat4(d.projection) << ",\n                   &" << p << "_lighting, &" << mat
-              << ", " << shade_model(d.shade) << ", " << (d.cull_back_faces ? "true" : "false")
-              << ", " << (d.perspective_correct ? "true" : "false") << "}},\n";
+              << mat4(d.projection) << ",\n                   "
+              << (d.lighting != nullptr ? "&" + p + "_lighting" : std::string("nullptr")) << ", "
+              << (d.material != nullptr ? "&" + mat : std::string("nullptr")) << ", "
+              << shade_model(d.shade) << ", " << (d.cull_back_faces ? "true" : "false") << ", "
+              << (d.perspective_correct ? "true" : "false") << "}},\n";
       vertices += v.vertex_count;
     }
     if (vertices > kFirmwareMaxVertices) {

@@ -27,7 +27,8 @@ gtest_discover_tests(fxr_scene_tests TEST_PREFIX "scene." DISCOVERY_TIMEOUT 60)
 # Mesh headers generated at build time by write_mesh_header, then compiled.
 set(fxr_mesh_header_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(fxr_mesh_headers ${fxr_mesh_header_dir}/torus_2304_mesh.hpp
-                     ${fxr_mesh_header_dir}/ico_flat_mesh.hpp)
+                     ${fxr_mesh_header_dir}/ico_flat_mesh.hpp
+                     ${fxr_mesh_header_dir}/ico_coloured_mesh.hpp)
 foreach(format rgb565 argb1555 argb4444 rgb888 rgba8888 gray8 index8 index4)
   list(APPEND fxr_mesh_headers ${fxr_mesh_header_dir}/texture_${format}.hpp)
 endforeach()

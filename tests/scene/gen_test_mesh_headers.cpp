@@ -61,7 +61,9 @@ int main(int argc, char** argv) {
   const bool ok =
       write(dir + "/torus_2304_mesh.hpp", fxr::scene::test::torus_2304_mesh(), "torus_2304",
             torus) &&
-      write(dir + "/ico_flat_mesh.hpp", fxr::scene::test::ico_flat_mesh(), "ico_flat", ico);
+      write(dir + "/ico_flat_mesh.hpp", fxr::scene::test::ico_flat_mesh(), "ico_flat", ico) &&
+      write(dir + "/ico_coloured_mesh.hpp", fxr::scene::test::ico_coloured_mesh(), "ico_coloured",
+            ico);
   bool textures = true;
   for (const char* format : fxr::scene::test::kTextureFormats) {
     textures = write_texture(dir, format) && textures;

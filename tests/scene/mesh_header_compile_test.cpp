@@ -6,6 +6,7 @@
 
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/texture_header.hpp"
+#include "ico_coloured_mesh.hpp"
 #include "ico_flat_mesh.hpp"
 #include "test_mesh_definitions.hpp"
 #include "texture_argb1555.hpp"
@@ -29,6 +30,11 @@ static_assert(fxr_test::meshes::ico_flat_view().vertex_count == 240, "flat: 3 pe
 // Vertex (0, 0) of the torus is at (1.4, 0, 0), normal +x.
 static_assert(torus_2304_positions[0].x == 91750 && torus_2304_positions[0].y == 0);
 static_assert(torus_2304_normals[0].x == kOneQ30);
+static_assert(torus_2304_view().colors == nullptr, "no vertex colours");
+static_assert(fxr_test::meshes::ico_coloured_view().colors ==
+              fxr_test::meshes::ico_coloured_colors);
+static_assert(sizeof(fxr_test::meshes::ico_coloured_colors) == 3 * 240);
+static_assert(fxr_test::meshes::ico_coloured_colors[3 * 7 + 1] == 255 - 7);
 
 void expect_equal(const MeshView& header, const MeshData& mesh) {
   Scene scene;
@@ -60,6 +66,18 @@ TEST(MeshHeaderCompile, TorusHeaderHoldsTheQuantizedTorus) {
 
 TEST(MeshHeaderCompile, NamespacedIcosphereHeaderHoldsTheQuantizedMesh) {
   expect_equal(fxr_test::meshes::ico_flat_view(), test::ico_flat_mesh());
+}
+
+TEST(MeshHeaderCompile, VertexColoursAreTheMeshBytes) {
+  const MeshData mesh = test::ico_coloured_mesh();
+  const MeshView header = fxr_test::meshes::ico_coloured_view();
+  expect_equal(header, mesh);
+  ASSERT_EQ(header.vertex_count, mesh.colours.size());
+  for (uint32_t i = 0; i < header.vertex_count; ++i) {
+    for (uint32_t c = 0; c < 3; ++c) {
+      EXPECT_EQ(header.colors[3 * i + c], mesh.colours[i][c]) << "vertex " << i << " channel " << c;
+    }
+  }
 }
 
 // Texture headers: usable in constant expressions, and the bytes of encode_texture.

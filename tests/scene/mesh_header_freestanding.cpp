@@ -1,6 +1,7 @@
 // Compile-only check (built with -ffreestanding -fno-exceptions -fno-rtti -nostdinc++ and,
 // where the compiler can, -mgeneral-regs-only): generated mesh headers need nothing but the
 // core. A function with external linkage keeps the arrays referenced.
+#include "ico_coloured_mesh.hpp"
 #include "ico_flat_mesh.hpp"
 #include "texture_index4.hpp"
 #include "texture_rgb565.hpp"
@@ -25,6 +26,8 @@ extern "C" const void* fxr_mesh_header_freestanding_probe(uint32_t which) {
       return fxr_test::textures::texture_rgb565_texture.texels;
     case 6:
       return fxr_test::textures::texture_index4_texture.palette;
+    case 7:
+      return fxr_test::meshes::ico_coloured_view().colors;
     default:
       return ico.indices;
   }

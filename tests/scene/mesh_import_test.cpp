@@ -235,6 +235,78 @@ void expect_import_error(const std::string& path, const std::string& what,
   EXPECT_EQ(m.positions.size(), 1u) << "the output is untouched on failure";
 }
 
+// Two unit quads meeting at x = 1 (both in z = 0, so smoothing joins them by position), each
+// vertex with its quad's colour, as `fxr bake` writes them: the shared edge's two positions
+// come twice, once per colour.
+const char* const kTwoColourQuadsPly = R"(ply
+format ascii 1.0
+element vertex 8
+property float x
+property float y
+property float z
+property uchar red
+property uchar green
+property uchar blue
+element face 2
+property list uchar int vertex_indices
+end_header
+0 0 0 200 10 20
+1 0 0 200 10 20
+1 1 0 200 10 20
+0 1 0 200 10 20
+1 0 0 30 180 40
+2 0 0 30 180 40
+2 1 0 30 181 40
+1 1 0 30 180 40
+4 0 1 2 3
+4 4 5 6 7
+)";
+
+TEST(MeshImportColours, VerticesAreSplitByColourAndKeepTheirBytes) {
+  const ScratchDir dir;
+  const std::string path = dir.write("quads.ply", kTwoColourQuadsPly);
+  ImportOptions options;
+  options.crease_angle_degrees = 180;  // smooth: the normals alone would join the shared edge
+  options.vertex_colours = true;
+  MeshData m;
+  std::string error;
+  ASSERT_TRUE(import_mesh(path, options, &m, &error)) << error;
+  EXPECT_EQ(m.triangle_count(), 4u);
+  ASSERT_EQ(m.positions.size(), 8u) << "the shared edge keeps one vertex per colour";
+  ASSERT_EQ(m.colours.size(), 8u);
+  ASSERT_EQ(m.normals.size(), 8u);
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    const Vec3d& p = m.positions[v];
+    const bool right = p[0] > 1.5 || (p[0] > 0.5 && m.colours[v][0] == 30);
+    const Rgb8Colour want = !right                       ? Rgb8Colour{200, 10, 20}
+                            : (p[0] > 1.5 && p[1] > 0.5) ? Rgb8Colour{30, 181, 40}
+                                                         : Rgb8Colour{30, 180, 40};
+    EXPECT_EQ(m.colours[v], want) << "vertex " << v << " at (" << p[0] << ", " << p[1] << ")";
+    EXPECT_NEAR(m.normals[v][2], 1, 1e-12) << "vertex " << v;
+  }
+  for (size_t t = 0; t < m.triangle_count(); ++t) {  // a triangle lies in one quad, one colour
+    const uint8_t red = m.colours[m.indices[3 * t]][0];
+    EXPECT_EQ(m.colours[m.indices[3 * t + 1]][0], red) << "triangle " << t;
+    EXPECT_EQ(m.colours[m.indices[3 * t + 2]][0], red) << "triangle " << t;
+  }
+
+  // Without asking for them the colours are dropped and the edge is joined, as before.
+  options.vertex_colours = false;
+  ASSERT_TRUE(import_mesh(path, options, &m, &error)) << error;
+  EXPECT_EQ(m.positions.size(), 6u);
+  EXPECT_TRUE(m.colours.empty());
+}
+
+TEST(MeshImportColours, AFileWithoutColoursIsAnError) {
+  const ScratchDir dir;
+  ImportOptions options;
+  options.vertex_colours = true;
+  expect_import_error(dir.write("cube.ply", kCubePly),
+                      "no vertex colours (a vertex-coloured object needs a colour per vertex)",
+                      options);
+  expect_import_error(dir.write("cube.obj", kCubeObj), "no vertex colours", options);
+}
+
 TEST(MeshImportErrors, MissingFile) {
   const ScratchDir dir;
   expect_import_error((dir.path() / "nothing.obj").string(), "no such file");

@@ -280,6 +280,61 @@ TEST(SceneFile, MeshFilesAreFoundRelativeToTheSceneFile) {
   EXPECT_TRUE(fixed.load(s, &error)) << error;
 }
 
+TEST(SceneFile, VertexColouredObjectsAreDrawnUnlit) {
+  const ScratchDir dir;
+  dir.write("tri.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n");
+  const std::string scene_path = dir.write("a.json", R"({"lights": [{"type": "directional"}],
+                    "objects": [{"mesh": "tri.ply", "material": {"vertex_colours": true}},
+                                {"mesh": "tri.ply"}]})");
+  Scene s;
+  std::string error;
+  ASSERT_TRUE(load_scene_file(scene_path, &s, &error)) << error;
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_TRUE(s.objects[0].material.vertex_colours);
+  ASSERT_EQ(s.objects[0].mesh.colours.size(), 3u);
+  EXPECT_EQ(s.objects[0].mesh.colours[1], (Rgb8Colour{0, 255, 0}));
+  EXPECT_TRUE(s.objects[1].mesh.colours.empty()) << "not asked for: dropped";
+  FixedScene fixed;
+  ASSERT_TRUE(fixed.load(s, &error)) << error;
+  const MeshView coloured = fixed.objects()[0].mesh.view();
+  ASSERT_NE(coloured.colors, nullptr);
+  EXPECT_EQ(coloured.colors[3], 0);
+  EXPECT_EQ(coloured.colors[4], 255);
+  EXPECT_EQ(fixed.objects()[1].mesh.view().colors, nullptr);
+  FramePlan plan;
+  fixed.plan_frame(0, &plan);
+  EXPECT_EQ(plan.draws[0].lighting, nullptr) << "the vertex-coloured object is unlit";
+  EXPECT_NE(plan.draws[1].lighting, nullptr) << "the other object is lit";
+
+  const std::string lit_path = dir.write("b.json", R"({"objects": [{"mesh": "tri.ply",
+                                 "material": {"vertex_colours": true, "diffuse": [1, 1, 1]}}]})");
+  EXPECT_FALSE(load_scene_file(lit_path, &s, &error));
+  EXPECT_EQ(error, lit_path +
+                       ": objects[0].material.diffuse: does not apply to a vertex-coloured "
+                       "material (it is drawn unlit, in the mesh's vertex colours)");
+  const std::string cube_path = dir.write(
+      "c.json",
+      R"({"objects": [{"mesh": {"type": "cube"}, "material": {"vertex_colours": true}}]})");
+  EXPECT_FALSE(load_scene_file(cube_path, &s, &error));
+  EXPECT_EQ(error, cube_path +
+                       ": objects[0].material.vertex_colours: needs a mesh file with vertex "
+                       "colours (procedural meshes have none)");
+  dir.write("plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string plain_path = dir.write(
+      "d.json", R"({"objects": [{"mesh": "plain.obj", "material": {"vertex_colours": true}}]})");
+  EXPECT_FALSE(load_scene_file(plain_path, &s, &error));
+  EXPECT_EQ(error, plain_path + ": objects[0].mesh: " + (dir.path() / "plain.obj").string() +
+                       ": no vertex colours (a vertex-coloured object needs a colour per vertex)");
+  const std::string type_path = dir.write(
+      "e.json", R"({"objects": [{"mesh": "tri.ply", "material": {"vertex_colours": 1}}]})");
+  EXPECT_FALSE(load_scene_file(type_path, &s, &error));
+  EXPECT_NE(error.find("objects[0].material.vertex_colours: expected"), std::string::npos) << error;
+}
+
 TEST(SceneFileErrors, MeshFileErrorsCarryThePathOfTheKey) {
   const ScratchDir dir;
   const std::string scene_path = dir.write("s.json", R"({"objects": [{"mesh": "missing.obj"}]})");

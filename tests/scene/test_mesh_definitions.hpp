@@ -2,6 +2,7 @@
 #ifndef FXR_TESTS_SCENE_TEST_MESH_DEFINITIONS_HPP
 #define FXR_TESTS_SCENE_TEST_MESH_DEFINITIONS_HPP
 
+#include <cstddef>
 #include <cstdint>
 
 #include "fxr/scene/mesh_data.hpp"
@@ -12,6 +13,15 @@ namespace fxr::scene::test {
 
 inline MeshData torus_2304_mesh() { return make_torus(1, 0.4, 48, 24); }
 inline MeshData ico_flat_mesh() { return compute_vertex_normals(make_icosphere(1, 1), 0); }
+/// ico_flat_mesh() with a colour per vertex (each byte a different function of the index).
+inline MeshData ico_coloured_mesh() {
+  MeshData m = ico_flat_mesh();
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    m.colours.push_back(Rgb8Colour{static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i),
+                                   static_cast<uint8_t>(i * 37 % 256)});
+  }
+  return m;
+}
 
 /// A 13 x 7 RGB image (an odd width: index4 packs a half byte at each row's end) of 13 * 7 = 91
 /// distinct colours, so index4 must quantise and index8 keeps them all.

@@ -511,6 +511,9 @@ CLI::App* add_convert(CLI::App& app, fxr::tools::ConvertOptions* o) {
                   "Degrees: sharper edges keep one normal per face (0 flat, 180 smooth)")
       ->check(number_range(0.0, 180.0))
       ->capture_default_str();
+  cmd->add_flag("--vertex-colours", o->vertex_colours,
+                "Keep the mesh file's vertex colours (e.g. an `fxr bake` PLY) as <name>_colors, "
+                "to draw unlit; a file without them is an error");
   return cmd;
 }
 

@@ -10,6 +10,7 @@ add_library(fxr_scene STATIC
   src/builtin_scenes.cpp
   src/fixed_scene.cpp
   src/vertex_normals.cpp
+  src/vertex_colours.cpp
   src/mesh_import.cpp
   src/ply_scan.cpp
   src/gltf_scan.cpp

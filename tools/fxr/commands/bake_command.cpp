@@ -25,6 +25,11 @@ std::string check_materials(const scene::Scene& s) {
   bool emits = false;
   for (size_t o = 0; o < s.objects.size(); ++o) {
     const scene::MaterialDesc& m = s.objects[o].material;
+    if (m.vertex_colours) {
+      return "objects[" + std::to_string(o) +
+             "].material.vertex_colours: a vertex-coloured object has no reflectance to bake "
+             "(it is already baked)";
+    }
     for (int c = 0; c < 3; ++c) {
       if (m.diffuse[c] > 1) {
         std::ostringstream text;

@@ -76,11 +76,16 @@ int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
   scene::MeshData mesh;
   std::string name = o.name;
   if (o.mesh == "torus-2304") {
+    if (o.vertex_colours) {
+      err << "torus-2304: --vertex-colours: the procedural torus has no vertex colours\n";
+      return 1;
+    }
     mesh = scene::make_torus(1.0, 0.4, 48, 24);
     name = name.empty() ? "torus_2304" : name;
   } else {
     scene::ImportOptions import;
     import.crease_angle_degrees = o.crease_angle_degrees;
+    import.vertex_colours = o.vertex_colours;
     std::string error;
     if (!scene::import_mesh(o.mesh, import, &mesh, &error)) {
       err << error << "\n";
@@ -108,7 +113,8 @@ int run_convert(const ConvertOptions& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   out << "fxr convert: " << o.header << ": " << name << " (" << mesh.positions.size()
-      << " vertices, " << mesh.triangle_count() << " triangles)\n";
+      << " vertices, " << mesh.triangle_count() << " triangles"
+      << (mesh.colours.empty() ? "" : ", vertex colours") << ")\n";
   return 0;
 }
 

@@ -16,6 +16,7 @@ struct ConvertOptions {
   std::string name;    ///< identifier prefix; default: the mesh file's stem
   std::string name_space;
   double crease_angle_degrees = 60;
+  bool vertex_colours = false;  ///< keep the mesh file's vertex colours (written to the header)
   int subpixel_bits = 0;  ///< --profile: written into the header as <name>_subpixel_bits (0: not)
   std::string texel_format = "rgb565";  ///< images: the texel format's name
 };

@@ -351,13 +351,21 @@ VertexStage run_vertex_stage(const Scene& s, uint32_t frame, int subpixel_bits) 
     os.model_view = multiply(stage.view, multiply(ts, spin));
     const std::array<Vec3d, 3> nm = normal_matrix(os.model_view);
     const bool lit = s.shading == ShadeModel::kGouraud;
+    // A vertex-coloured object is unlit: its vertex colour is its surface colour, whatever
+    // the shading model.
+    const bool coloured =
+        o.material.vertex_colours && o.mesh.colours.size() == o.mesh.positions.size();
     for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
       StageVertex v;
       v.view = transform_point(os.model_view, o.mesh.positions[i]);
       v.clip = transform(stage.projection, Vec4d{v.view[0], v.view[1], v.view[2], 1});
       const Vec3d n0 = i < o.mesh.normals.size() ? normalized(o.mesh.normals[i]) : Vec3d{0, 0, 0};
       v.normal = normalized(Vec3d{dot(nm[0], n0), dot(nm[1], n0), dot(nm[2], n0)});
-      if (lit) {
+      if (coloured) {
+        for (size_t c = 0; c < 3; ++c) {
+          v.colour[c] = o.mesh.colours[i][c];
+        }
+      } else if (lit) {
         v.colour = light(s, lights, o.material, v.view, v.normal);
       }
       v.outcode = outcode(v.clip, guard);
@@ -404,7 +412,9 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
         continue;
       }
       std::array<double, 3> face{255, 255, 255};
-      if (flat) {
+      if (flat && o.material.vertex_colours) {
+        face = a.colour;  // unlit flat: the first vertex's colour
+      } else if (flat) {
         const Vec3d n = normalized(cross(sub(b.view, a.view), sub(c.view, a.view)));
         const Vec3d centroid = scaled(add(add(a.view, b.view), c.view), 1.0 / 3.0);
         face = light(s, lights, o.material, centroid, n);
@@ -457,7 +467,7 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
         x = sum > 0 ? x / sum : 0;
       }
       std::array<double, 3> colour{};
-      if (phong) {
+      if (phong && !s.objects[tv.object].material.vertex_colours) {
         Vec3d n{0, 0, 0};
         Vec3d p{0, 0, 0};
         for (size_t k = 0; k < 3; ++k) {

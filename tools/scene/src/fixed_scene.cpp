@@ -127,6 +127,17 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
       }
       fo.mesh.indices.push_back(static_cast<uint16_t>(m.indices[i]));
     }
+    if (obj.material.vertex_colours) {
+      if (m.colours.size() != m.positions.size()) {
+        return fail(where +
+                    "a vertex-coloured material needs one colour per vertex (the mesh has " +
+                    std::to_string(m.colours.size()) + " for " +
+                    std::to_string(m.positions.size()) + " vertices)");
+      }
+      for (const Rgb8Colour& c : m.colours) {
+        fo.mesh.colours.insert(fo.mesh.colours.end(), c.begin(), c.end());
+      }
+    }
     fo.material = to_material(obj.material);
     fo.translation = to_vec3_q16(obj.translation);
     fo.scale = kOneQ16;  // in the positions
@@ -174,8 +185,10 @@ void FixedScene::plan_frame(uint32_t frame, FramePlan* plan) const {
     MeshDraw d;
     d.model_view = mat4_mul(view_, model);
     d.projection = projection_;
-    d.lighting = &plan->lighting;
-    d.material = &o.material;
+    // A vertex-coloured object is drawn unlit: its colours are its surface colour.
+    const bool lit = o.mesh.colours.empty();
+    d.lighting = lit ? &plan->lighting : nullptr;
+    d.material = lit ? &o.material : nullptr;
     d.shade = desc_.shading;
     d.perspective_correct = desc_.perspective_correct;
     d.cull_back_faces = desc_.cull_back_faces;

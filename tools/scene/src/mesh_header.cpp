@@ -129,6 +129,10 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
   if (mesh.normals.size() != mesh.positions.size()) {
     return fail("not one normal per vertex");
   }
+  const bool coloured = !mesh.colours.empty();
+  if (coloured && mesh.colours.size() != mesh.positions.size()) {
+    return fail("not one colour per vertex");
+  }
   for (size_t i = 0; i < mesh.indices.size(); ++i) {
     if (mesh.indices[i] >= mesh.positions.size()) {
       return fail("index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) +
@@ -139,6 +143,7 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
   Scene scene;
   ObjectDesc object;
   object.mesh = mesh;
+  object.material.vertex_colours = coloured;
   scene.objects.push_back(std::move(object));
   FixedScene fixed;
   std::string why;
@@ -160,7 +165,11 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
   }
   s << "// Vertices: " << vertices << ", triangles: " << triangles
     << ". Positions Q16.16 in model space, unit normals Q1.30,\n"
-    << "// 16-bit indices, counter-clockwise front faces: the formats of fxr::MeshView.\n"
+    << "// 16-bit indices, counter-clockwise front faces"
+    << (coloured ? ", 8-bit RGB vertex colours (draw it unlit:\n"
+                   "// a MeshDraw without lighting)"
+                 : "")
+    << ": the formats of fxr::MeshView.\n"
     << "#ifndef " << guard_clean << "\n"
     << "#define " << guard_clean << "\n\n"
     << "#include <stdint.h>\n\n"
@@ -186,10 +195,20 @@ bool write_mesh_header(const MeshData& mesh, const std::string& name, std::ostre
       << ",\n";
   }
   s << "};\n\n";
+  if (coloured) {
+    s << "inline constexpr uint8_t " << name << "_colors[3 * " << name << "_vertex_count] = {\n";
+    for (size_t i = 0; i < vertices; ++i) {
+      const size_t at = 3 * i;
+      s << "    " << int{q.colours[at]} << ", " << int{q.colours[at + 1]} << ", "
+        << int{q.colours[at + 2]} << ",\n";
+    }
+    s << "};\n\n";
+  }
   s << "constexpr fxr::MeshView " << name << "_view() {\n"
     << "  return fxr::MeshView{" << name << "_positions, " << name << "_normals, " << name
     << "_vertex_count,\n"
-    << "                       " << name << "_indices, " << name << "_triangle_count};\n"
+    << "                       " << name << "_indices, " << name << "_triangle_count"
+    << (coloured ? ", " + name + "_colors" : std::string()) << "};\n"
     << "}\n\n";
   if (options.subpixel_bits != 0) {
     s << "// The numeric profile to draw it in: pass as the core's S ("

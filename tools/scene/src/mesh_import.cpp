@@ -15,6 +15,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "fxr/scene/vertex_colours.hpp"
 #include "gltf_scan.hpp"
 #include "ply_scan.hpp"
 
@@ -147,6 +148,9 @@ std::string check_before_reading(std::istream& in, const std::string& format,
       return problem;
     }
     expected->known = true;
+    if (scan.has_strips && options.vertex_colours) {
+      return "vertex colours are not read with triangle strips (write the triangles as faces)";
+    }
     if (scan.has_strips) {
       *rewritten = detail::ply_from_strips(scan);
       expected->vertices = scan.positions.size();
@@ -199,13 +203,21 @@ std::string count_problem(const aiScene* scene, const ExpectedCounts& expected) 
 constexpr unsigned kImportFlags =
     aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure;
 
-/// Keep positions only, so JoinIdenticalVertices joins by position.
-void configure_importer(Assimp::Importer* importer) {
-  importer->SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+/// Keep positions only (and the colours when asked), so JoinIdenticalVertices joins by
+/// position (and colour).
+void configure_importer(Assimp::Importer* importer, const ImportOptions& options) {
+  importer->SetPropertyInteger(
+      AI_CONFIG_PP_RVC_FLAGS,
+      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+          (options.vertex_colours ? 0 : static_cast<int>(aiComponent_COLORS)) |
+          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+}
+
+/// An assimp colour channel in [0, 1] as 8 bits, nearest (a PLY's uchar c was read as c / 255).
+uint8_t to_byte(float channel) {
+  const double scaled = std::floor(static_cast<double>(channel) * 255.0 + 0.5);
+  return static_cast<uint8_t>(scaled < 0 ? 0 : scaled > 255 ? 255 : scaled);
 }
 
 /// Refuses NaN and infinite positions, then joins identical vertices (see kImportFlags).
@@ -284,7 +296,14 @@ bool convert_scene(Assimp::Importer* importer, const aiScene* read, const Import
     const aiMesh* m = scene->mMeshes[use.mesh];
     const auto base = static_cast<uint64_t>(raw.positions.size());
     const bool identity = is_identity(use.transform);
+    if (options.vertex_colours && !m->HasVertexColors(0)) {
+      return fail("no vertex colours (a vertex-coloured object needs a colour per vertex)");
+    }
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      if (options.vertex_colours) {
+        const aiColor4D& c = m->mColors[0][v];
+        raw.colours.push_back(Rgb8Colour{to_byte(c.r), to_byte(c.g), to_byte(c.b)});
+      }
       const aiVector3D& p = m->mVertices[v];
       const Vec3d file_point{p.x, p.y, p.z};
       const Vec3d point = identity ? file_point : transform_point(use.transform, file_point);
@@ -313,6 +332,9 @@ bool convert_scene(Assimp::Importer* importer, const aiScene* read, const Import
   }
 
   MeshData result = compute_vertex_normals(raw, options.crease_angle_degrees, options.weighting);
+  if (options.vertex_colours && !attach_vertex_colours(raw.colours, raw.indices, &result)) {
+    return fail("the vertex colours do not match the vertices");
+  }
   if (result.positions.size() > options.max_vertices) {
     std::ostringstream s;
     s << result.positions.size() << " vertices (after splitting at creases of "
@@ -363,7 +385,7 @@ bool import_mesh(const std::string& path, const ImportOptions& options, MeshData
     }
   }
   Assimp::Importer importer;
-  configure_importer(&importer);
+  configure_importer(&importer, options);
   const aiScene* scene = nullptr;
   try {
     scene = rewritten.empty()
@@ -405,7 +427,7 @@ bool import_mesh_from_memory(const void* data, size_t size, const std::string& f
     }
   }
   Assimp::Importer importer;
-  configure_importer(&importer);
+  configure_importer(&importer, options);
   const aiScene* scene = nullptr;
   try {
     scene = rewritten.empty()

@@ -401,8 +401,19 @@ LightDesc parse_light(const json& j, const std::string& path) {
 }
 
 MaterialDesc parse_material(const json& j, const std::string& path) {
-  const ObjectReader r(j, path, {"ambient", "diffuse", "specular", "shininess", "emission"});
+  const ObjectReader r(
+      j, path, {"ambient", "diffuse", "specular", "shininess", "emission", "vertex_colours"});
   MaterialDesc m;
+  r.boolean("vertex_colours", &m.vertex_colours);
+  if (m.vertex_colours) {
+    for (const char* key : {"ambient", "diffuse", "specular", "shininess", "emission"}) {
+      if (r.find(key) != nullptr) {
+        fail_at(r.path(key),
+                "does not apply to a vertex-coloured material (it is drawn unlit, in the mesh's "
+                "vertex colours)");
+      }
+    }
+  }
   r.rgb("ambient", &m.ambient);
   r.rgb("diffuse", &m.diffuse);
   r.rgb("specular", &m.specular);
@@ -573,8 +584,15 @@ ObjectDesc parse_object(const json& j, const std::string& path, const Context& c
   ObjectDesc o;
   const json& mesh = r.require("mesh");
   const json* crease = r.find("crease_angle");
+  // Read before the mesh, which keeps its colours only for a vertex-coloured material (the
+  // material's own checks come after the import).
+  const json* material = r.find("material");
+  const bool vertex_colours =
+      material != nullptr && material->is_object() && material->contains("vertex_colours") &&
+      material->at("vertex_colours").is_boolean() && material->at("vertex_colours").get<bool>();
   if (mesh.is_string()) {
     ImportOptions import;
+    import.vertex_colours = vertex_colours;
     import.max_vertices = ctx.options.max_vertices;
     import.max_triangles = ctx.options.max_triangles;
     r.number("crease_angle", Range{0, 180, false, false}, &import.crease_angle_degrees);
@@ -594,6 +612,10 @@ ObjectDesc parse_object(const json& j, const std::string& path, const Context& c
       fail_at(r.path("crease_angle"),
               "applies to meshes read from files only (procedural meshes have exact normals)");
     }
+    if (vertex_colours) {
+      fail_at(member_path(r.path("material"), "vertex_colours"),
+              "needs a mesh file with vertex colours (procedural meshes have none)");
+    }
     o.mesh = parse_procedural_mesh(mesh, r.path("mesh"), ctx.options.max_vertices);
     if (o.mesh.triangle_count() > ctx.options.max_triangles) {
       fail_at(r.path("mesh"), "the mesh has " + std::to_string(o.mesh.triangle_count()) +
@@ -606,8 +628,8 @@ ObjectDesc parse_object(const json& j, const std::string& path, const Context& c
   if (!place_mesh(placement, &o.mesh, &placement_error)) {
     fail_at(path, placement_error);
   }
-  if (const json* m = r.find("material")) {
-    o.material = parse_material(*m, r.path("material"));
+  if (material != nullptr) {
+    o.material = parse_material(*material, r.path("material"));
   }
   r.vec3("translation", kAnyCoordinate, &o.translation);
   r.number("scale", Range{0, 256, true, true}, &o.scale);

@@ -21,6 +21,9 @@
 //   rotation, point and spot positions by the view matrix. No distance attenuation.
 //   Flat shading lights each face once, at the centroid of its view-space vertices with the
 //   normal (b - a) x (c - a) normalized; the vertices are then white.
+// A vertex-coloured object (MaterialDesc::vertex_colours) is unlit: each vertex's colour is
+// its mesh colour (0..255); Gouraud and Phong interpolate it as Gouraud does, flat shading
+// gives each face the colour of its first vertex.
 // Clipping: a triangle whose three vertices lie outside one plane (near z + w >= 0, far
 // w - z >= 0, the frustum's sides |x|, |y| <= w, or the guard band) is dropped; one that
 // crosses near, far or a guard-band plane is clipped (Sutherland-Hodgman, each cut computed
@@ -71,7 +74,8 @@ struct StageVertex {
   Vec3d view{0, 0, 0};                          ///< view-space position
   Vec3d normal{0, 0, 0};                        ///< view-space unit normal
   Vec4d clip{0, 0, 0, 1};                       ///< clip coordinates
-  std::array<double, 3> colour{255, 255, 255};  ///< lit colour, 0..255 (white when unlit)
+  std::array<double, 3> colour{255, 255, 255};  ///< lit colour, 0..255 (white when unlit, or
+                                                ///< the vertex colour of a vertex-coloured object)
   uint16_t outcode = 0;                         ///< OutcodeBit mask
   bool projected = false;                       ///< w > 0: screen_x/y and window_z are defined
   double screen_x = 0;                          ///< pixels, before snapping

@@ -26,9 +26,14 @@ struct FixedMesh {
   std::vector<Vec3> positions;
   std::vector<Unit3> normals;
   std::vector<uint16_t> indices;
+  std::vector<uint8_t> colours;  ///< empty, or red, green, blue per vertex (vertex-coloured)
   MeshView view() const {
-    return MeshView{positions.data(), normals.data(), static_cast<uint32_t>(positions.size()),
-                    indices.data(), static_cast<uint32_t>(indices.size() / 3)};
+    return MeshView{positions.data(),
+                    normals.data(),
+                    static_cast<uint32_t>(positions.size()),
+                    indices.data(),
+                    static_cast<uint32_t>(indices.size() / 3),
+                    colours.empty() ? nullptr : colours.data()};
   }
 };
 

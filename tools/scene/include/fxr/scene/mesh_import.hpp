@@ -25,6 +25,11 @@ struct ImportOptions {
   /// budget is what 16-bit indices can address, as the core's MeshView and FixedScene need.
   uint32_t max_vertices = 65535;
   uint32_t max_triangles = 1000000;
+  /// Keep the file's vertex colours (MeshData::colours; assimp's first colour set, rounded to
+  /// 8 bits): vertices are then joined by position and colour, and split by colour after the
+  /// normals are made, so a position with two colours stays two vertices. A file without
+  /// vertex colours is then an error.
+  bool vertex_colours = false;
 };
 
 /// Read `path` (.obj, .stl, .ply, .gltf or .glb, case-insensitive) into `mesh`. On failure returns

@@ -42,6 +42,9 @@ struct MaterialDesc {
   /// Light the surface gives off by itself, per unit area and channel (radiant exitance). Only
   /// the radiosity bake (`fxr bake`, tools/radiosity) uses it; the renderers ignore it.
   Rgbd emission{0, 0, 0};
+  /// The object is drawn unlit with its mesh's vertex colours (MeshData::colours, e.g. a baked
+  /// radiosity): the lighting model and the coefficients above do not apply to it.
+  bool vertex_colours = false;
 };
 
 /// Rotation per frame k: first `degrees_per_frame_first * k` about `axis_first`, then
