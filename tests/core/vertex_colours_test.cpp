@@ -235,7 +235,9 @@ TYPED_TEST(VertexColours, BandsGiveTheWholeFrame) {
     for (const bool perspective : {false, true}) {
       const MeshDraw draw = unlit_draw(shade, perspective);
       const Frame whole = render<S>(floor.view(), draw);
-      EXPECT_GT(written_colours(whole).size(), 100u) << "a gradient, not one colour";
+      // Flat: one colour per visible triangle (a few dozen); Gouraud: a gradient.
+      EXPECT_GT(written_colours(whole).size(), shade == ShadeModel::kFlat ? 20u : 1000u)
+          << "shade " << static_cast<int>(shade);
       for (const int32_t rows : {16, 7, 1}) {
         const Frame banded = render<S>(floor.view(), draw, rows);
         ASSERT_EQ(banded.rgb.size(), whole.rgb.size());

@@ -222,7 +222,10 @@ uint8_t to_byte(float channel) {
 
 /// Refuses NaN and infinite positions, then joins identical vertices (see kImportFlags).
 /// Returns the joined scene, or nullptr with *problem set (or with assimp's error string).
-const aiScene* join_vertices(Assimp::Importer* importer, const aiScene* scene,
+/// With vertex colours nothing is joined here: assimp 5.2's join merges vertices of one
+/// position whatever their colours; compute_vertex_normals and attach_vertex_colours then
+/// join by position and colour.
+const aiScene* join_vertices(Assimp::Importer* importer, const aiScene* scene, bool keep_colours,
                              std::string* problem) {
   if (scene == nullptr) {
     return nullptr;
@@ -238,6 +241,9 @@ const aiScene* join_vertices(Assimp::Importer* importer, const aiScene* scene,
       }
     }
   }
+  if (keep_colours) {
+    return scene;
+  }
   try {
     return importer->ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
   } catch (const std::exception& e) {  // assimp's assertions throw (see aiAssertViolation)
@@ -251,7 +257,7 @@ template <class Fail>
 bool convert_scene(Assimp::Importer* importer, const aiScene* read, const ImportOptions& options,
                    MeshData* mesh, const Fail& fail) {
   std::string problem;
-  const aiScene* scene = join_vertices(importer, read, &problem);
+  const aiScene* scene = join_vertices(importer, read, options.vertex_colours, &problem);
   if (!problem.empty()) {
     return fail(problem);
   }
