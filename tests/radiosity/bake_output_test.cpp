@@ -5,7 +5,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include "commands/bake_command.hpp"
 #include "fxr/radiosity/form_factors.hpp"
@@ -261,6 +263,63 @@ TEST_F(BakeCommand, BadInputIsOneLineAndNoFile) {
     EXPECT_NE(text.find(c.expected_end + "\n"), std::string::npos) << text;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "out.ply")) << text;
   }
+}
+
+TEST_F(BakeCommand, TheBakedPlyIsAVertexColouredMeshSource) {
+  tools::BakeOptions o = coarse("baked.ply");
+  o.ascii = true;
+  std::ostringstream err;
+  ASSERT_EQ(tools::run_bake(o, err), 0) << err.str();
+  // The file's vertices: x y z (9 significant digits: the floats exactly) and r g b.
+  using Vertex = std::tuple<float, float, float, int, int, int>;
+  std::istringstream in(read_bytes(o.output));
+  std::string line;
+  size_t vertices = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    if (line.rfind("element vertex ", 0) == 0) {
+      vertices = std::stoul(line.substr(15));
+    }
+  }
+  std::set<Vertex> file;
+  std::set<std::tuple<int, int, int>> colours;
+  for (size_t i = 0; i < vertices; ++i) {
+    std::string x, y, z;
+    int r = 0, g = 0, b = 0;
+    in >> x >> y >> z >> r >> g >> b;
+    file.emplace(std::strtof(x.c_str(), nullptr), std::strtof(y.c_str(), nullptr),
+                 std::strtof(z.c_str(), nullptr), r, g, b);
+    colours.emplace(r, g, b);
+  }
+  ASSERT_GT(vertices, 100u);
+  EXPECT_GT(colours.size(), 50u) << "the bake's colours vary";
+
+  const std::string scene = (dir_ / "view.json").string();
+  std::ofstream(scene)
+      << R"({"objects": [{"mesh": "baked.ply", "material": {"vertex_colours": true}}]})";
+  scene::Scene s;
+  std::string error;
+  ASSERT_TRUE(scene::load_scene_file(scene, &s, &error)) << error;
+  ASSERT_EQ(s.objects.size(), 1u);
+  const scene::MeshData& m = s.objects[0].mesh;
+  ASSERT_EQ(m.colours.size(), m.positions.size());
+  std::set<Vertex> imported;
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    imported.emplace(static_cast<float>(m.positions[v][0]), static_cast<float>(m.positions[v][1]),
+                     static_cast<float>(m.positions[v][2]), m.colours[v][0], m.colours[v][1],
+                     m.colours[v][2]);
+  }
+  EXPECT_EQ(imported, file) << "every (position, colour) of the file, and no other ("
+                            << imported.size() << " imported, " << file.size() << " in the file)";
+
+  // Baking it again is refused: it has no reflectance left.
+  tools::BakeOptions again = coarse("again.ply");
+  again.scene = scene;
+  std::ostringstream again_err;
+  EXPECT_EQ(tools::run_bake(again, again_err), 1);
+  EXPECT_EQ(again_err.str(), scene +
+                                 ": objects[0].material.vertex_colours: a vertex-coloured object "
+                                 "has no reflectance to bake (it is already baked)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "again.ply"));
 }
 
 TEST_F(BakeCommand, AnOutputInAMissingFolderIsRefusedBeforeTheWork) {

@@ -336,6 +336,48 @@ TEST(Cli, ConvertWritesAMeshHeader) {
   EXPECT_NE(text.find("namespace m"), std::string::npos);
 }
 
+/// The baked Cornell box (tools/scene/examples), from the test data folder tests/tools/data.
+std::string examples_file(const std::string& name) {
+  return std::string(FXR_TEXTURED_DATA_DIR) + "/../../../../tools/scene/examples/" + name;
+}
+
+TEST(Cli, ConvertWritesVertexColoursWhenAsked) {
+  TempDir dir;
+  const std::string ply = examples_file("meshes/cornell-box-baked.ply");
+  const RunResult r =
+      run_fxr({"convert", ply, "--vertex-colours", "--header", dir.file("baked.hpp")}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(1053 vertices, 1730 triangles, vertex colours)"), std::string::npos)
+      << r.out;
+  const std::string text = read_text(dir.file("baked.hpp"));
+  EXPECT_NE(text.find("inline constexpr uint8_t cornell_box_baked_colors[3 * "
+                      "cornell_box_baked_vertex_count] = {"),
+            std::string::npos);
+  EXPECT_NE(text.find("cornell_box_baked_triangle_count, cornell_box_baked_colors};"),
+            std::string::npos);
+
+  const RunResult plain = run_fxr({"convert", ply, "--header", dir.file("plain.hpp")}, dir);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(read_text(dir.file("plain.hpp")).find("_colors"), std::string::npos)
+      << "colours only when asked";
+
+  const RunResult none = run_fxr(
+      {"convert", "torus-2304", "--vertex-colours", "--header", dir.file("torus.hpp")}, dir);
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_EQ(none.err, "torus-2304: --vertex-colours: the procedural torus has no vertex colours\n");
+  EXPECT_FALSE(file_exists(dir.file("torus.hpp")));
+}
+
+TEST(Cli, RenderDrawsTheBakedCornellBox) {
+  TempDir dir;
+  const RunResult r = run_fxr(
+      {"render", examples_file("cornell-box-baked.json"), "-o", dir.file("baked.png")}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image img = read_ok(dir.file("baked.png"));
+  EXPECT_EQ(img.width, 240);
+  EXPECT_EQ(img.height, 240);
+}
+
 TEST(Cli, ConvertReportsAMissingMeshAndWritesNothing) {
   TempDir dir;
   const RunResult r =
