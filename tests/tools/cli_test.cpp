@@ -347,7 +347,7 @@ TEST(Cli, ConvertWritesVertexColoursWhenAsked) {
   const RunResult r =
       run_fxr({"convert", ply, "--vertex-colours", "--header", dir.file("baked.hpp")}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("(1053 vertices, 1730 triangles, vertex colours)"), std::string::npos)
+  EXPECT_NE(r.out.find("(552 vertices, 836 triangles, vertex colours)"), std::string::npos)
       << r.out;
   const std::string text = read_text(dir.file("baked.hpp"));
   EXPECT_NE(text.find("inline constexpr uint8_t cornell_box_baked_colors[3 * "

@@ -1,6 +1,6 @@
 // Mesh import from Wavefront OBJ, STL (ASCII and binary), PLY (ASCII and binary) and glTF 2.0
 // (.gltf, .glb) through the Open Asset Import Library (assimp). The importer keeps only
-// geometry: assimp
+// geometry (and, when asked, the vertex colours): assimp
 // triangulates polygons and joins identical vertices (by position: normals, colours and
 // texture coordinates are dropped before joining); points and lines are skipped. All meshes
 // of the file, with their node transforms applied, become one MeshData. Vertex normals are
