@@ -120,10 +120,11 @@ endforeach()
 # The core's code in the Cortex-M0+ builds at -Os (fxr_fw_microbit_m0plus_os, and _p32_ for
 # the 32-bit profile, whose demo frames still take the 64-bit profile's 2D path): the functions
 # of namespace fxr outside fxr::app / fxr::boards. Goal 12 KiB in the 32-bit profile; each limit
-# is the latest figure measured (GCC 12.2), so that the code cannot grow: 22,232 B and
-# 24,848 B since these builds leave the fast paths out (FXR_FAST_PATHS=0, fxr/code_size.hpp;
-# 36,970 B and 42,810 B with them, 37,148 B when the first check was added).
-foreach(check IN ITEMS m0plus:m0plus_os:22232 m0plus_p32:p32_m0plus_os:24848)
+# is the latest figure measured (GCC 12.2), so that the code cannot grow: 22,266 B and
+# 24,882 B since these builds leave the fast paths out (FXR_FAST_PATHS=0, fxr/code_size.hpp;
+# 36,970 B and 42,810 B with them, 37,148 B when the first check was added), 34 B of each for
+# the vertex colours of unlit draws (MeshView::colors; 22,232 B and 24,848 B before).
+foreach(check IN ITEMS m0plus:m0plus_os:22266 m0plus_p32:p32_m0plus_os:24882)
   string(REPLACE ":" ";" parts ${check})
   list(GET parts 0 name)
   list(GET parts 1 kind)
