@@ -150,8 +150,9 @@ TYPED_TEST(VertexColours, VertexStageGivesTheByteTimes256) {
   int projected = 0;
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     const ShadedVertex& v = shaded[i];
-    const int want[3] = {floor.colours[3 * i] << 8, floor.colours[3 * i + 1] << 8,
-                         floor.colours[3 * i + 2] << 8};
+    const size_t at = size_t{3} * i;
+    const int want[3] = {floor.colours[at] << 8, floor.colours[at + 1] << 8,
+                         floor.colours[at + 2] << 8};
     EXPECT_EQ(v.clip.r, want[0]) << "vertex " << i;
     EXPECT_EQ(v.clip.g, want[1]) << "vertex " << i;
     EXPECT_EQ(v.clip.b, want[2]) << "vertex " << i;

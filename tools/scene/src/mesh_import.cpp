@@ -203,15 +203,16 @@ std::string count_problem(const aiScene* scene, const ExpectedCounts& expected) 
 constexpr unsigned kImportFlags =
     aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure;
 
-/// Keep positions only (and the colours when asked), so JoinIdenticalVertices joins by
-/// position (and colour).
+/// Keep positions only, so JoinIdenticalVertices joins by position; and the colours when asked
+/// (such meshes are not joined by assimp: join_vertices).
 void configure_importer(Assimp::Importer* importer, const ImportOptions& options) {
-  importer->SetPropertyInteger(
-      AI_CONFIG_PP_RVC_FLAGS,
-      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-          (options.vertex_colours ? 0 : static_cast<int>(aiComponent_COLORS)) |
-          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  unsigned removed = aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                     aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                     aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS;
+  if (!options.vertex_colours) {
+    removed |= aiComponent_COLORS;
+  }
+  importer->SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, static_cast<int>(removed));  // < 2^12
 }
 
 /// An assimp colour channel in [0, 1] as 8 bits, nearest (a PLY's uchar c was read as c / 255).

@@ -134,7 +134,8 @@ inline void finish_vertex(const MeshView& mesh, const MeshDraw& draw, const Vert
     }
   } else if (mesh.colors != nullptr) {
     // 8 bits to Q8.8: c << 8, so 255 is kChannelFull and a constant colour draws as given.
-    const uint8_t* const rgb = mesh.colors + 3 * i;  // i < vertex_count < 2^32 / 3 entries
+    const uint32_t at = 3 * i;  // 3 bytes a vertex; i < vertex_count < 2^32 / 3
+    const uint8_t* const rgb = mesh.colors + at;
     colour[0] = static_cast<ChannelQ8_8>(rgb[0] << 8);
     colour[1] = static_cast<ChannelQ8_8>(rgb[1] << 8);
     colour[2] = static_cast<ChannelQ8_8>(rgb[2] << 8);
