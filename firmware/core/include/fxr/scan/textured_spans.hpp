@@ -59,9 +59,12 @@ struct VaryingRamp {
   }
 };
 
-/// Span fill of the textured fast path (walk_rows' Span): kFormat is the texture's format,
-/// so the texel fetch has no switch.
-template <TexelFormat kFormat, class Format, class Depth>
+/// How the textured fast path fetches a texel: RGB565 with no switch, or any format through
+/// fetch_texel's switch on the texture's format.
+enum class TexturedFetch { kRgb565, kAnyFormat };
+
+/// Span fill of the textured fast path (walk_rows' Span).
+template <TexturedFetch kFetch, class Format, class Depth>
 struct TexturedSpans : RowFreeSpans {
   using DepthInt = typename conditional_int<(Depth::kMax <= 0xFFFFu)>::type;
   static constexpr bool kRowUnused = false;
@@ -78,7 +81,11 @@ struct TexturedSpans : RowFreeSpans {
   /// The pixel's colour from its varyings' words (see the top of the file): the combine's
   /// branch once a pixel, each mode's three channels straight.
   [[gnu::always_inline]] void shade(const uint32_t (&w)[kTexturedVaryings], uint32_t rgb[3]) const {
-    const Texel n = fetch_texel_as<kFormat>(texture, (w[3] >> 24) & u_mask, (w[4] >> 24) & v_mask);
+    const uint32_t i = (w[3] >> 24) & u_mask;
+    const uint32_t j = (w[4] >> 24) & v_mask;
+    const Texel n = kFetch == TexturedFetch::kRgb565
+                        ? fetch_texel_as<TexelFormat::kRgb565>(texture, i, j)
+                        : fetch_texel(texture, i, j);
     if (combine == TextureCombine::kReplace) {
       rgb[0] = n.r;  // replace_channel(n << 8) == n
       rgb[1] = n.g;
@@ -219,8 +226,8 @@ inline bool textured_spans_apply(const RasterState& state, const TriangleSetup& 
   return true;
 }
 
-/// The textured fast path for a triangle textured_spans_apply took, in the texture's format.
-template <int S, TexelFormat kFormat, class Format, class Depth>
+/// The textured fast path for a triangle textured_spans_apply took, fetching as kFetch says.
+template <int S, TexturedFetch kFetch, class Format, class Depth>
 void scan_textured_in_format(const RenderTarget<Format, Depth>& target, const TriangleSetup& t,
                              const AttributePlane (&planes)[kTexturedVaryings],
                              const Texture& texture, TextureCombine combine, RasterStats* stats) {
@@ -231,7 +238,7 @@ void scan_textured_in_format(const RenderTarget<Format, Depth>& target, const Tr
   if (row_first > row_last) {
     return;
   }
-  using Spans = TexturedSpans<kFormat, Format, Depth>;
+  using Spans = TexturedSpans<kFetch, Format, Depth>;
   using DepthInt = typename Spans::DepthInt;
   SpanStartRamp z{0, 0, 0};
   if constexpr (Depth::kEnabled) {
@@ -256,14 +263,20 @@ void scan_textured_in_format(const RenderTarget<Format, Depth>& target, const Tr
   add_pixel_counts(stats, counts);
 }
 
-/// scan_textured_in_format for the texture's format.
+/// scan_textured_in_format: RGB565 textures (the format made for flash) with the fetch
+/// instantiated for it, the other formats through fetch_texel's switch (one instantiation
+/// for all seven: the host tools instantiate every draw for every target format and both
+/// profiles, and a fetch per texel format multiplied their code eightfold).
 template <int S, class Format, class Depth>
 void scan_textured_triangle(const RenderTarget<Format, Depth>& target, const TriangleSetup& t,
                             const AttributePlane (&planes)[kTexturedVaryings],
                             const Texture& texture, TextureCombine combine, RasterStats* stats) {
-  with_texel_format(texture.format, [&](auto tag) {
-    scan_textured_in_format<S, decltype(tag)::kFormat>(target, t, planes, texture, combine, stats);
-  });
+  if (texture.format == TexelFormat::kRgb565) {
+    scan_textured_in_format<S, TexturedFetch::kRgb565>(target, t, planes, texture, combine, stats);
+  } else {
+    scan_textured_in_format<S, TexturedFetch::kAnyFormat>(target, t, planes, texture, combine,
+                                                          stats);
+  }
 }
 
 }  // namespace scan
