@@ -152,7 +152,11 @@ class Surface {
                   static_cast<size_t>(x)];
   }
   fxr::Rgb8 load(int32_t x, int32_t window_y) const {
-    return Format::load(target_.rows_at(window_y - target_.band_y0), x);
+    const fxr::PlaneRows rows = target_.rows_at(window_y - target_.band_y0);
+    if (rows.row[0] == nullptr) {
+      return fxr::Rgb8{};  // an empty surface (rows_at gives null for a missing plane)
+    }
+    return Format::load(rows, x);
   }
 
  private:
