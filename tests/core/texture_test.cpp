@@ -426,6 +426,15 @@ TEST(TexturedBands, EveryBandHeightGivesTheWholeFramesBytes) {
   }
 }
 
+/// An affine textured draw's varyings per vertex: colour (v0's when flat), U, V.
+void affine_varyings(const fxr::RasterState& state, const TexturedTri& t,
+                     fxr::VertexVaryings<5> (&vv)[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const RasterVertex& c = state.shade == fxr::ShadeModel::kFlat ? t.v[0] : t.v[k];
+    vv[k] = {{c.r, c.g, c.b, t.tex[k].u, t.tex[k].v}};
+  }
+}
+
 /// draw_triangle_textured's general loop for an affine draw (what it takes when the fast
 /// path of fxr/scan/textured_spans.hpp does not apply): the varyings through VaryingShading.
 template <int S, class Format, class Depth>
@@ -434,10 +443,7 @@ void draw_general_affine(const fxr::RenderTarget<Format, Depth>& target,
                          const Texture& texture, const TextureSampler& sampler,
                          fxr::RasterStats* stats) {
   fxr::VertexVaryings<5> vv[3];
-  for (int k = 0; k < 3; ++k) {
-    const RasterVertex& c = state.shade == fxr::ShadeModel::kFlat ? t.v[0] : t.v[k];
-    vv[k] = {{c.r, c.g, c.b, t.tex[k].u, t.tex[k].v}};
-  }
+  affine_varyings(state, t, vv);
   fxr::draw_triangle_varying<S>(target, state, t.v[0], t.v[1], t.v[2], vv[0], vv[1], vv[2],
                                 fxr::scan::TextureShader<false>{texture, sampler}, stats);
 }
@@ -453,10 +459,7 @@ bool fast_path_applies(const fxr::RenderTarget<Format, Depth>& target,
     return false;
   }
   fxr::VertexVaryings<5> vv[3];
-  for (int k = 0; k < 3; ++k) {
-    const RasterVertex& c = state.shade == fxr::ShadeModel::kFlat ? t.v[0] : t.v[k];
-    vv[k] = {{c.r, c.g, c.b, t.tex[k].u, t.tex[k].v}};
-  }
+  affine_varyings(state, t, vv);
   fxr::AttributePlane planes[5];
   fxr::make_varying_planes<S>(setup, vv[0], vv[1], vv[2], planes);
   const int32_t uv[6] = {t.tex[0].u, t.tex[0].v, t.tex[1].u, t.tex[1].v, t.tex[2].u, t.tex[2].v};
