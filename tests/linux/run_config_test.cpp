@@ -68,6 +68,29 @@ TEST(RunConfig, WrongValuesNameTheKey) {
   }
 }
 
+TEST(RunConfig, ATextValueWithAControlCharacterIsRefused) {
+  // A NUL would end the name for the calls that open it; written back to a config file the
+  // value would not read the same (a fuzz finding).
+  const std::pair<std::string, std::string> cases[] = {
+      {"display", std::string("2d50:6\0\0", 8)},
+      {"spi", "/dev/spidev0.0\r"},
+      {"firmware", "panel\x7f.bin"},
+  };
+  for (const auto& [key, value] : cases) {
+    DisplaySettings s;
+    std::string error;
+    EXPECT_FALSE(set_display_setting(key, value, &s, &error)) << key;
+    EXPECT_NE(error.find(key + ": the value holds a control character (byte 0x"),
+              std::string::npos)
+        << error;
+    EXPECT_FALSE(s.display.has_value() || s.spi.has_value() || s.firmware.has_value()) << key;
+  }
+  DisplaySettings s;
+  std::string error;
+  ASSERT_FALSE(set_display_setting("display", std::string("file\0", 5), &s, &error));
+  EXPECT_EQ(error, "display: the value holds a control character (byte 0x00 at offset 4)");
+}
+
 TEST(RunConfig, OverlayTakesEverySettingTheTopHas) {
   DisplaySettings base;
   std::string error;

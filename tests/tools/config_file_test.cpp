@@ -132,6 +132,9 @@ TEST(ConfigFile, RefusalsNameTheFileTheLineAndTheKey) {
       {"run.frames = 2\n", "pi.conf:1: unknown key 'run.frames'"},
       {"no-video = true\nvideo-matrix = bt709\n", "pi.conf: --no-video excludes --video-matrix"},
       {"x\n", "pi.conf:1: expected 'key = value', got 'x'"},
+      // An array would run on to the end of the file, the keys between swallowed.
+      {"display = [ file,\nframes = 2\n", "pi.conf:1: display: a list ('[...') is not a value"},
+      {"display = [file, usb]\n", "pi.conf:1: display: a list ('[...') is not a value"},
   };
   for (const auto& c : cases) {
     Command cmd;

@@ -78,18 +78,15 @@ bool scan_key_lines(std::string_view text, const std::string& source, std::vecto
         return false;
       }
     }
-    // A value "[..." continues up to a line ending in ']' (CLI11's multi-line arrays).
+    // CLI11 reads a value "[..." as an array, continued over the lines up to a ']' (and to
+    // the end of the file when there is none, the keys between swallowed). Every key here
+    // takes one value, so an array is refused where it starts.
     std::string value = key.has_value ? trimmed(line.substr(eq + 1)) : "";
-    value = trimmed(value.substr(0, value.find('#')));
-    if (value.size() > 1 && value.front() == '[') {
-      while (value.back() != ']' && std::getline(in, raw)) {
-        ++line_no;
-        value = trimmed(raw);
-        value = trimmed(value.substr(0, value.find('#')));
-        if (value.empty()) {
-          value = "[";
-        }
-      }
+    if (!value.empty() && value.front() == '[') {
+      *error = where + host_sim::echo_input(key.name, kEchoBytes) +
+               ": a list ('[...') is not a value here: every key takes one value (quote a value "
+               "that starts with '[')";
+      return false;
     }
     keys->push_back(key);
   }

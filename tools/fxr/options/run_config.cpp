@@ -1,5 +1,6 @@
 #include "options/run_config.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -58,6 +59,18 @@ bool set_text(const std::string& key, const std::string& value, std::optional<st
   if (value.empty()) {
     *error = key + ": empty value";
     return false;
+  }
+  // A device name or path never holds a control character, and one would garble the
+  // messages that quote the value (a NUL also ends it for the C calls that open it).
+  for (size_t i = 0; i < value.size(); ++i) {
+    const auto c = static_cast<unsigned char>(value[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", c);
+      *error = key + ": the value holds a control character (byte " + code + " at offset " +
+               std::to_string(i) + ")";
+      return false;
+    }
   }
   *field = value;
   return true;
