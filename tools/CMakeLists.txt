@@ -1,4 +1,5 @@
 # The fxr command (build/<preset>/tools/fxr). Host-only C++17.
+#   fxr_cli_inputs  the option and input readers (config file, triangle list)
 #   fxr_cli   the commands as a library (parser, renderer, raster, run), linked by the tests
 #   fxr       main.cpp: CLI11 wiring
 find_package(CLI11 CONFIG REQUIRED)
@@ -13,7 +14,10 @@ add_subdirectory(radiosity)
 configure_file(fxr/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fxr_tools/version.hpp
                @ONLY)
 
-add_library(fxr_cli STATIC
+# The option and input readers alone (no renderer, no commands): what the fuzz targets of
+# the triangle list and the config file link, so that the fuzz build does not compile the
+# frame renderer's templates under the sanitizers for them.
+add_library(fxr_cli_inputs STATIC
   fxr/options/cli_text.cpp
   fxr/options/config_file.cpp
   fxr/options/frame_size.cpp
@@ -22,6 +26,22 @@ add_library(fxr_cli STATIC
   fxr/options/run_config.cpp
   fxr/render/exact_decimal.cpp
   fxr/render/triangle_list.cpp
+)
+target_include_directories(fxr_cli_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
+target_link_libraries(fxr_cli_inputs PUBLIC fxr_core fxr_host_sim CLI11::CLI11)
+
+# render_frame's triangle lists, one translation unit per subpixel precision S = 4..8
+# (render/banded_frame.hpp): together they are the longest compile of the tree, and apart
+# they build in parallel.
+set(fxr_triangle_list_frames)
+foreach(FXR_SUBPIXEL_BITS RANGE 4 8)
+  set(frame_unit ${CMAKE_CURRENT_BINARY_DIR}/generated/triangle_list_frame_s${FXR_SUBPIXEL_BITS}.cpp)
+  configure_file(fxr/render/triangle_list_frame.cpp.in ${frame_unit} @ONLY)
+  list(APPEND fxr_triangle_list_frames ${frame_unit})
+endforeach()
+
+add_library(fxr_cli STATIC
+  ${fxr_triangle_list_frames}
   fxr/render/texture_file.cpp
   fxr/render/textured_draw.cpp
   fxr/render/frame_renderer.cpp
@@ -44,7 +64,7 @@ add_library(fxr_cli STATIC
   fxr/commands/bake_command.cpp
 )
 target_include_directories(fxr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fxr)
-target_link_libraries(fxr_cli PUBLIC fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display
+target_link_libraries(fxr_cli PUBLIC fxr_cli_inputs fxr_core fxr_app fxr_host_sim fxr_scene fxr_simulated_display
                                      fxr_hal_panel_catalog fxr_compare fxr_radiosity CLI11::CLI11)
 # Real displays for `fxr run`, each when its backend was built (hal/linux, hal/usb); without
 # it, a stand-in whose error says what to install. drm_display.cpp needs kernel_display.cpp,

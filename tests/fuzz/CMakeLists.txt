@@ -6,14 +6,14 @@
 set(fxr_fuzz_targets triangle_list scene_file mesh_import mipi_dbi_firmware panel_emulator
                      gud_protocol raster_core run_config mipi_dbi_loader image_file
                      gltf_import)
-set(fxr_fuzz_libs_triangle_list fxr_cli)
+set(fxr_fuzz_libs_triangle_list fxr_cli_inputs)
 set(fxr_fuzz_libs_scene_file fxr_scene)
 set(fxr_fuzz_libs_mesh_import fxr_scene)
 set(fxr_fuzz_libs_mipi_dbi_firmware fxr_mipi_dbi_firmware)
 set(fxr_fuzz_libs_panel_emulator fxr_panel_emulators)
 set(fxr_fuzz_libs_gud_protocol fxr_gud_protocol)
 set(fxr_fuzz_libs_raster_core fxr_core)
-set(fxr_fuzz_libs_run_config fxr_cli)
+set(fxr_fuzz_libs_run_config fxr_cli_inputs)
 set(fxr_fuzz_libs_mipi_dbi_loader fxr_panel_emulators)
 set(fxr_fuzz_libs_image_file fxr_host_sim)
 set(fxr_fuzz_libs_gltf_import fxr_scene)
