@@ -80,8 +80,7 @@ TEST(RunConfig, ATextValueWithAControlCharacterIsRefused) {
     DisplaySettings s;
     std::string error;
     EXPECT_FALSE(set_display_setting(key, value, &s, &error)) << key;
-    EXPECT_NE(error.find(key + ": the value holds a control character (byte 0x"),
-              std::string::npos)
+    EXPECT_NE(error.find(key + ": the value holds a control character (byte 0x"), std::string::npos)
         << error;
     EXPECT_FALSE(s.display.has_value() || s.spi.has_value() || s.firmware.has_value()) << key;
   }

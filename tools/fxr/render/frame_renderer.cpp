@@ -42,8 +42,8 @@ Result render_scene_frame(const SceneRenderRequest& request, RenderedFrame* out)
     return size.ok() ? Result::error("no scene") : size;
   }
   const bool drawn = dispatch_format(request.format, request.dither, [&](auto tag) {
-    return banded_frame::render_banded_frame<decltype(tag)>(request.width, request.height, request.band_height,
-                                              *request.renderer, out);
+    return banded_frame::render_banded_frame<decltype(tag)>(
+        request.width, request.height, request.band_height, *request.renderer, out);
   });
   return drawn ? Result() : Result::error(kNoTarget);
 }
