@@ -13,25 +13,9 @@ namespace {
 
 using test::object_form_factor;
 
+using test::parallel_squares;
 using test::patches_of;
-
-/// Two unit squares facing each other at distance d (object 0 at z = 0 facing +z, object 1
-/// at z = d facing -z).
-scene::Scene parallel_squares(double d) {
-  scene::Scene s;
-  s.objects.push_back(test::rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, 0));
-  s.objects.push_back(test::rectangle({0, 0, d}, {0, 1, 0}, {1, 0, 0}, 0, 0));
-  return s;
-}
-
-/// Unit squares sharing the edge along x: object 0 the floor z = 0 facing +z, object 1 the
-/// wall y = 0 facing +y.
-scene::Scene perpendicular_squares() {
-  scene::Scene s;
-  s.objects.push_back(test::rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, 0));
-  s.objects.push_back(test::rectangle({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 0, 0));
-  return s;
-}
+using test::perpendicular_squares;
 
 TEST(ClosedForms, KnownValuesAndLimits) {
   // Unit squares: both are 0.1998 and 0.2000 to four places in the tables of view factors.

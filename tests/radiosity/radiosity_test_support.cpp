@@ -38,6 +38,20 @@ scene::Scene closed_box(double s, double reflectance, double ceiling_emission) {
   return box;
 }
 
+scene::Scene parallel_squares(double d) {
+  scene::Scene s;
+  s.objects.push_back(rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, 0));
+  s.objects.push_back(rectangle({0, 0, d}, {0, 1, 0}, {1, 0, 0}, 0, 0));
+  return s;
+}
+
+scene::Scene perpendicular_squares() {
+  scene::Scene s;
+  s.objects.push_back(rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, 0));
+  s.objects.push_back(rectangle({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 0, 0));
+  return s;
+}
+
 double parallel_rectangles_form_factor(double a, double b, double c) {
   const double x = a / c;
   const double y = b / c;

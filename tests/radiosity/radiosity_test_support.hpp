@@ -17,6 +17,14 @@ scene::ObjectDesc rectangle(const Vec3d& o, const Vec3d& u, const Vec3d& v, doub
 /// -z, +z (six objects); the +y face (the ceiling) emits `ceiling_emission`.
 scene::Scene closed_box(double size, double reflectance, double ceiling_emission);
 
+/// Two unit squares facing each other at distance d (object 0 at z = 0 facing +z, object 1
+/// at z = d facing -z).
+scene::Scene parallel_squares(double d);
+
+/// Unit squares sharing the edge along x: object 0 the floor z = 0 facing +z, object 1 the
+/// wall y = 0 facing +y.
+scene::Scene perpendicular_squares();
+
 /// The form factor of two parallel, directly opposed rectangles a x b at distance c.
 double parallel_rectangles_form_factor(double a, double b, double c);
 
@@ -40,6 +48,26 @@ double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, 
     for (uint32_t j = 0; j < mesh.patches.size(); ++j) {
       if (mesh.patches[j].object == to) {
         weighted += mesh.patches[i].area * caster->pair(i, j);
+      }
+    }
+  }
+  return weighted / area;
+}
+
+/// object_form_factor from whole rows (FormFactorRows::row), as the hemicube gives them.
+template <typename Rows>
+double object_form_factor_by_rows(const PatchMesh& mesh, Rows* rows, uint32_t from, uint32_t to) {
+  double weighted = 0;
+  double area = 0;
+  for (uint32_t i = 0; i < mesh.patches.size(); ++i) {
+    if (mesh.patches[i].object != from) {
+      continue;
+    }
+    area += mesh.patches[i].area;
+    const std::vector<double> f = rows->row(i, {});
+    for (uint32_t j = 0; j < mesh.patches.size(); ++j) {
+      if (mesh.patches[j].object == to) {
+        weighted += mesh.patches[i].area * f[j];
       }
     }
   }

@@ -565,6 +565,24 @@ CLI::App* add_bake(CLI::App& app, fxr::tools::BakeOptions* o) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the sample points")->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--form-factors", [o](const std::string& method) { o->hemicube = method == "hemicube"; },
+         "How form factors are found: raycast (rays on a BVH, the sample options above) or "
+         "hemicube (each shooting patch's hemicube drawn by the fixed-point core's z-buffer)")
+      ->check(CLI::IsMember({"raycast", "hemicube"}))
+      ->default_str("raycast");
+  cmd->add_option("--hemicube-resolution", o->hemicube_resolution,
+                  "With --form-factors hemicube: pixels on a side of the top face (even)")
+      ->check(CLI::Range(8, 2048))
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return std::stoi(text) % 2 == 0 ? std::string()
+                                            : "a side face is half the top face: give an even "
+                                              "number, got " +
+                                                  text;
+          },
+          "", "even"))
+      ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance,
                   "Stop when the unshot power is below this fraction of the emitted power")
       ->check(number_range(0.0, 1.0))

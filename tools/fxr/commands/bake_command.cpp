@@ -4,12 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/result.hpp"
 #include "fxr/radiosity/form_factors.hpp"
+#include "fxr/radiosity/hemicube.hpp"
 #include "fxr/radiosity/patches.hpp"
 #include "fxr/radiosity/ply_writer.hpp"
 #include "fxr/radiosity/progressive_solver.hpp"
@@ -89,14 +91,20 @@ int run_bake(const BakeOptions& o, std::ostream& err) {
   ff.source_samples = o.source_samples;
   ff.target_samples = o.target_samples;
   ff.seed = o.seed;
-  radiosity::FormFactorCaster caster(mesh, ff);
+  std::unique_ptr<radiosity::FormFactorRows> rows;
+  if (o.hemicube) {
+    rows = std::make_unique<radiosity::HemicubeRenderer>(
+        mesh, radiosity::HemicubeOptions{o.hemicube_resolution, 0});
+  } else {
+    rows = std::make_unique<radiosity::FormFactorCaster>(mesh, ff);
+  }
   radiosity::SolverOptions solver;
   solver.tolerance = o.tolerance;
   solver.max_iterations = o.max_iterations;
   err << "fxr bake: " << shown << ": " << mesh.patches.size() << " patches, "
       << mesh.positions.size() << " vertices\n";
-  const radiosity::Solution solution =
-      radiosity::solve_progressive(mesh, &caster, solver, [&](const radiosity::IterationReport& r) {
+  const radiosity::Solution solution = radiosity::solve_progressive(
+      mesh, rows.get(), solver, [&](const radiosity::IterationReport& r) {
         if (o.progress_every > 0 && r.iteration % o.progress_every == 0) {
           err << "fxr bake: shot " << r.iteration << ": unshot " << std::setprecision(4)
               << r.residual << " of the emitted power\n";
@@ -118,7 +126,7 @@ int run_bake(const BakeOptions& o, std::ostream& err) {
   const double residual = solution.residuals.empty() ? 0 : solution.residuals.back();
   err << "fxr bake: " << host_sim::echo_path(o.output) << ": " << mesh.patches.size()
       << " patches, " << solution.iterations << " shots (" << solution.rows_computed << " rows, "
-      << caster.rays_cast() << " rays), residual " << std::setprecision(4) << residual
+      << rows->work() << "), residual " << std::setprecision(4) << residual
       << (solution.converged ? "" : " (not converged: the shot limit)") << ", " << std::fixed
       << std::setprecision(2) << seconds << " s\n";
   auto total = [](const radiosity::Rgbd& v) { return v[0] + v[1] + v[2]; };

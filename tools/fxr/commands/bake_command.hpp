@@ -1,5 +1,6 @@
 // `fxr bake SCENE -o OUT.ply`: the scene's light transport solved once on the host
-// (tools/radiosity: patches, ray-cast form factors, progressive refinement) and written as
+// (tools/radiosity: patches, form factors by ray casting or by the hemicube drawn with the
+// fixed-point core, progressive refinement) and written as
 // the subdivided mesh with one colour per vertex, for Gouraud shading without lights.
 #ifndef FXR_TOOLS_BAKE_COMMAND_HPP
 #define FXR_TOOLS_BAKE_COMMAND_HPP
@@ -18,6 +19,8 @@ struct BakeOptions {
   int source_samples = 3;  ///< per edge: source_samples^2 points on a shooting patch
   int target_samples = 2;  ///< per edge: target_samples^2 visibility rays per point
   uint64_t seed = 1;
+  bool hemicube = false;          ///< form factors by the hemicube instead of ray casting
+  int hemicube_resolution = 256;  ///< pixels on a side of the hemicube's top face
   double tolerance = 1e-3;
   uint32_t max_iterations = 100000;
   double exposure = 1;

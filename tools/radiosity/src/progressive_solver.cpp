@@ -9,7 +9,7 @@ double channel_sum(const Rgbd& v) { return v[0] + v[1] + v[2]; }
 
 }  // namespace
 
-Solution solve_progressive(const PatchMesh& mesh, FormFactorCaster* caster,
+Solution solve_progressive(const PatchMesh& mesh, FormFactorRows* caster,
                            const SolverOptions& options,
                            const std::function<void(const IterationReport&)>& progress) {
   const size_t n = mesh.patches.size();

@@ -19,8 +19,10 @@
 #define FXR_RADIOSITY_FORM_FACTORS_HPP
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "fxr/radiosity/form_factor_rows.hpp"
 #include "fxr/radiosity/patches.hpp"
 #include "fxr/reference/bvh.hpp"
 
@@ -45,7 +47,7 @@ struct FormFactorOptions {
 double point_to_triangle_form_factor(const Vec3d& x, const Vec3d& n,
                                      const std::array<Vec3d, 3>& triangle);
 
-class FormFactorCaster {
+class FormFactorCaster final : public FormFactorRows {
  public:
   /// `mesh` must outlive the caster. Options out of range are clamped to 1..64.
   FormFactorCaster(const PatchMesh& mesh, const FormFactorOptions& options);
@@ -53,7 +55,8 @@ class FormFactorCaster {
   /// F_ij (0 for i == j and for patches that face away from each other).
   double pair(uint32_t i, uint32_t j);
   /// F_ij for every j; where `skip` (empty, or one flag per patch) is set, 0 and no rays.
-  std::vector<double> row(uint32_t i, const std::vector<bool>& skip = {});
+  std::vector<double> row(uint32_t i, const std::vector<bool>& skip = {}) override;
+  std::string work() const override { return std::to_string(rays_) + " rays"; }
 
   uint64_t rays_cast() const { return rays_; }
   const reference::ray::Bvh& bvh() const { return bvh_; }

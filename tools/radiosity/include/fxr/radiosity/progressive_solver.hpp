@@ -50,7 +50,7 @@ struct Solution {
 };
 
 /// Solve; `progress`, when given, is called after every shot.
-Solution solve_progressive(const PatchMesh& mesh, FormFactorCaster* caster,
+Solution solve_progressive(const PatchMesh& mesh, FormFactorRows* caster,
                            const SolverOptions& options,
                            const std::function<void(const IterationReport&)>& progress = {});
 
