@@ -58,7 +58,7 @@ class HemicubeRenderer final : public FormFactorRows {
   const PatchMesh& mesh_;
   int resolution_;
   int threads_;
-  double scale_;  ///< world to the drawn coordinates: the scene's extent becomes 16 units
+  double scale_ = 1;  ///< world to the drawn coordinates: the scene's extent becomes 16 units
   std::array<std::vector<double>, 5> weights_;
   uint64_t hemicubes_ = 0;
   uint64_t triangles_ = 0;
