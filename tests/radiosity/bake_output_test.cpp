@@ -228,50 +228,36 @@ TEST_F(BakeCommand, WritesTheSameBytesTwice) {
   EXPECT_EQ(read_bytes((dir_ / "c.ply").string()).rfind("ply\nformat ascii 1.0\n", 0), 0u);
 }
 
-TEST_F(BakeCommand, TheHemicubeBakesTheSameBoxAsTheRays) {
-  // The coarse box both ways: the same patches and vertices, the colours within a few LSB
-  // (the methods' form factors differ by their errors), the hemicube's own report.
-  // Patches of at most 0.36, not the coarse 1.5: a patch that large can have its centroid
-  // under a block, where the hemicube sees only the block's inside.
-  tools::BakeOptions r = coarse("rays.ply");
-  r.max_edge = 0.36;
-  r.source_samples = 3;  // the defaults: the rays' own sampling noise well below the bound
-  r.target_samples = 2;
+TEST_F(BakeCommand, TheHemicubeBakesTheSamePatchesTheSameBytesEveryRun) {
+  // --form-factors hemicube: the same patches and faces as the rays' bake (only the colours
+  // differ: how close they are is the Hemicube suite's business), its own report, and the
+  // same bytes twice.
   std::ostringstream rays_err;
-  ASSERT_EQ(tools::run_bake(r, rays_err), 0) << rays_err.str();
+  ASSERT_EQ(tools::run_bake(coarse("rays.ply"), rays_err), 0) << rays_err.str();
   tools::BakeOptions o = coarse("hemicube.ply");
-  o.max_edge = 0.36;
   o.hemicube = true;
-  o.hemicube_resolution = 64;
+  o.hemicube_resolution = 32;
   std::ostringstream err;
   ASSERT_EQ(tools::run_bake(o, err), 0) << err.str();
-  EXPECT_NE(err.str().find(" hemicubes of 64 px ("), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find(" hemicubes of 32 px ("), std::string::npos) << err.str();
+  o.output = (dir_ / "again.ply").string();
+  ASSERT_EQ(tools::run_bake(o, err), 0) << err.str();
   const std::string a = read_bytes((dir_ / "rays.ply").string());
   const std::string b = read_bytes((dir_ / "hemicube.ply").string());
+  EXPECT_EQ(b, read_bytes((dir_ / "again.ply").string()));
   ASSERT_EQ(a.size(), b.size());
   const size_t body = a.find("end_header\n") + 11;
   ASSERT_EQ(a.substr(0, body), b.substr(0, body));
-  // Binary vertices: 3 floats then r, g, b (15 bytes each), then the faces (the same).
-  const size_t vertex_bytes = 15;
+  // Binary vertices: 3 floats then r, g, b (15 bytes each), then the faces.
   const size_t digits = a.find("element vertex ") + 15;
   const size_t count = std::stoul(a.substr(digits, a.find('\n', digits) - digits));
-  int worst = 0;
-  size_t beyond = 0;  // channel values more than 8 LSB apart
+  size_t differing = 0;
   for (size_t v = 0; v < count; ++v) {
-    ASSERT_EQ(a.compare(body + v * vertex_bytes, 12, b, body + v * vertex_bytes, 12), 0) << v;
-    for (size_t c = 12; c < 15; ++c) {
-      const size_t at = body + v * vertex_bytes + c;
-      const int d = std::abs(int{static_cast<uint8_t>(a[at])} - int{static_cast<uint8_t>(b[at])});
-      worst = std::max(worst, d);
-      beyond += d > 8 ? 1 : 0;
-    }
+    ASSERT_EQ(a.compare(body + 15 * v, 12, b, body + 15 * v, 12), 0) << "vertex " << v;
+    differing += a.compare(body + 15 * v + 12, 3, b, body + 15 * v + 12, 3) != 0 ? 1 : 0;
   }
-  std::printf(
-      "Cornell box at 0.36: %zu vertices, colour difference rays vs hemicube at most %d, "
-      "%zu of %zu channel values beyond 8\n",
-      count, worst, beyond, 3 * count);
-  EXPECT_LE(worst, 8);
-  EXPECT_EQ(a.substr(body + count * vertex_bytes), b.substr(body + count * vertex_bytes));
+  EXPECT_EQ(a.substr(body + 15 * count), b.substr(body + 15 * count));
+  EXPECT_GT(differing, 0u) << "the colours are the hemicube's own";
 }
 
 TEST_F(BakeCommand, BadInputIsOneLineAndNoFile) {

@@ -35,9 +35,10 @@ double perpendicular_rectangles_form_factor(double w, double h, double l);
 /// The scene's patches at `max_edge` (a failure is a test failure, with the error).
 PatchMesh patches_of(const scene::Scene& s, double max_edge);
 
-/// F from the patches of object `from` to those of object `to`: sum_i A_i sum_j F_ij / A.
-template <typename Caster>
-double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, uint32_t to) {
+/// F from the patches of object `from` to those of object `to`: sum_i A_i sum_j F_ij / A,
+/// with row_of(i) a function of j giving F_ij.
+template <typename RowOf>
+double object_form_factor_with(const PatchMesh& mesh, uint32_t from, uint32_t to, RowOf row_of) {
   double weighted = 0;
   double area = 0;
   for (uint32_t i = 0; i < mesh.patches.size(); ++i) {
@@ -45,33 +46,30 @@ double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, 
       continue;
     }
     area += mesh.patches[i].area;
+    const auto f = row_of(i);
     for (uint32_t j = 0; j < mesh.patches.size(); ++j) {
       if (mesh.patches[j].object == to) {
-        weighted += mesh.patches[i].area * caster->pair(i, j);
+        weighted += mesh.patches[i].area * f(j);
       }
     }
   }
   return weighted / area;
 }
 
-/// object_form_factor from whole rows (FormFactorRows::row), as the hemicube gives them.
+/// object_form_factor_with pair by pair (the ray caster casts only the pairs asked for).
+template <typename Caster>
+double object_form_factor(const PatchMesh& mesh, Caster* caster, uint32_t from, uint32_t to) {
+  return object_form_factor_with(mesh, from, to, [caster](uint32_t i) {
+    return [caster, i](uint32_t j) { return caster->pair(i, j); };
+  });
+}
+
+/// object_form_factor_with from whole rows (FormFactorRows::row), as the hemicube gives them.
 template <typename Rows>
 double object_form_factor_by_rows(const PatchMesh& mesh, Rows* rows, uint32_t from, uint32_t to) {
-  double weighted = 0;
-  double area = 0;
-  for (uint32_t i = 0; i < mesh.patches.size(); ++i) {
-    if (mesh.patches[i].object != from) {
-      continue;
-    }
-    area += mesh.patches[i].area;
-    const std::vector<double> f = rows->row(i, {});
-    for (uint32_t j = 0; j < mesh.patches.size(); ++j) {
-      if (mesh.patches[j].object == to) {
-        weighted += mesh.patches[i].area * f[j];
-      }
-    }
-  }
-  return weighted / area;
+  return object_form_factor_with(mesh, from, to, [rows](uint32_t i) {
+    return [f = rows->row(i, {})](uint32_t j) { return f[j]; };
+  });
 }
 
 }  // namespace fxr::radiosity::test

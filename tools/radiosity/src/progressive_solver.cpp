@@ -51,14 +51,20 @@ Solution solve_progressive(const PatchMesh& mesh, FormFactorRows* caster,
     auto found = rows.find(shooter);
     if (found == rows.end()) {
       // Where j's row is known, reciprocity gives F_ij = F_ji A_j / A_i without rays: all
-      // rows together cost each pair once.
-      std::vector<bool> known(n, false);
-      for (const auto& [j, row_j] : rows) {
-        known[j] = true;
+      // rows together cost each pair once (for a method whose pairs cost apart).
+      const bool reciprocity = caster->pairs_cost_apart();
+      std::vector<bool> known;
+      if (reciprocity) {
+        known.assign(n, false);
+        for (const auto& [j, row_j] : rows) {
+          known[j] = true;
+        }
       }
       std::vector<double> f = caster->row(shooter, known);
-      for (const auto& [j, row_j] : rows) {
-        f[j] = row_j[shooter] * mesh.patches[j].area / mesh.patches[shooter].area;
+      if (reciprocity) {
+        for (const auto& [j, row_j] : rows) {
+          f[j] = row_j[shooter] * mesh.patches[j].area / mesh.patches[shooter].area;
+        }
       }
       found = rows.emplace(shooter, std::move(f)).first;
     }

@@ -56,6 +56,7 @@ class FormFactorCaster final : public FormFactorRows {
   double pair(uint32_t i, uint32_t j);
   /// F_ij for every j; where `skip` (empty, or one flag per patch) is set, 0 and no rays.
   std::vector<double> row(uint32_t i, const std::vector<bool>& skip = {}) override;
+  bool pairs_cost_apart() const override { return true; }
   std::string work() const override { return std::to_string(rays_) + " rays"; }
 
   uint64_t rays_cast() const { return rays_; }

@@ -48,6 +48,7 @@ class HemicubeRenderer final : public FormFactorRows {
   HemicubeRenderer(const PatchMesh& mesh, const HemicubeOptions& options);
 
   std::vector<double> row(uint32_t i, const std::vector<bool>& skip = {}) override;
+  bool pairs_cost_apart() const override { return false; }
   std::string work() const override;
 
   int resolution() const { return resolution_; }

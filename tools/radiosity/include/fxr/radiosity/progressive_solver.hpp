@@ -3,7 +3,8 @@
 // radiosity), ties to the lower index, to all others:
 //   dB_j += rho_j * unshot_i * F_ij * A_i / A_j   (reciprocity: F_ji = F_ij A_i / A_j)
 // and its unshot radiosity becomes 0. Only the shooters' rows of form factors are computed,
-// and a pair whose other row is known is taken from it by reciprocity (no rays).
+// and a pair whose other row is known is taken from it by reciprocity (no rays), where the
+// method's pairs cost apart (FormFactorRows::pairs_cost_apart: the rays, not the hemicube).
 //
 // Bookkeeping, per channel, as powers (radiosity times area): the power a shot sends that no
 // patch receives (1 - sum_j F_ij of it) has escaped the scene; what a patch receives it
