@@ -27,6 +27,8 @@ add_executable(fxr_reference_tests
   raycast_test.cpp
   visibility_compare_test.cpp
   raytrace_test.cpp
+  raytrace_secondary_test.cpp
+  raytrace_soft_shadow_test.cpp
   blend_contract_test.cpp)
 target_include_directories(fxr_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The documents whose tables vertex_stage_test checks against the shared bounds.

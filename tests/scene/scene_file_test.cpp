@@ -207,6 +207,57 @@ TEST(SceneFileErrors, Ranges) {
             "scene.json: version: expected an integer in 1..1, got 2");
 }
 
+TEST(SceneFile, RayTracedMaterialsAndAreaLights) {
+  const Scene s = parse_ok(R"({"lights": [{"type": "point", "radius": 0.25},
+                                          {"type": "spot", "radius": 2},
+                                          {"type": "point"}],
+                               "objects": [{"mesh": {"type": "cube"},
+                                            "material": {"reflectivity": 0.25,
+                                                         "transmissivity": 0.75, "ior": 1.33}},
+                                           {"mesh": {"type": "cube"}}]})");
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.lights[0].radius, 0.25);
+  EXPECT_EQ(s.lights[1].radius, 2);
+  EXPECT_EQ(s.lights[2].radius, 0) << "a point light by default";
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].material.reflectivity, 0.25);
+  EXPECT_EQ(s.objects[0].material.transmissivity, 0.75);
+  EXPECT_EQ(s.objects[0].material.ior, 1.33);
+  EXPECT_EQ(s.objects[1].material.reflectivity, 0);
+  EXPECT_EQ(s.objects[1].material.transmissivity, 0);
+  EXPECT_EQ(s.objects[1].material.ior, 1.5) << "glass by default";
+}
+
+TEST(SceneFileErrors, RayTracedMaterialsAndAreaLights) {
+  auto material = [](const std::string& members) {
+    return parse_error(R"({"objects": [{"mesh": {"type": "cube"}, "material": {)" + members +
+                       "}}]}");
+  };
+  EXPECT_EQ(material(R"("reflectivity": -0.5)"),
+            "scene.json: objects[0].material.reflectivity: expected a number in [0, 1], got -0.5");
+  EXPECT_EQ(material(R"("reflectivity": 1.5)"),
+            "scene.json: objects[0].material.reflectivity: expected a number in [0, 1], got 1.5");
+  EXPECT_EQ(material(R"("transmissivity": 2)"),
+            "scene.json: objects[0].material.transmissivity: expected a number in [0, 1], got 2");
+  EXPECT_EQ(material(R"("transmissivity": "clear")"),
+            "scene.json: objects[0].material.transmissivity: expected a number");
+  EXPECT_EQ(material(R"("reflectivity": 0.5, "transmissivity": 0.75)"),
+            "scene.json: objects[0].material.transmissivity: reflectivity (0.5) + transmissivity "
+            "(0.75) must be at most 1");
+  EXPECT_EQ(material(R"("ior": 0)"),
+            "scene.json: objects[0].material.ior: expected a number in (0, 16384], got 0");
+  EXPECT_EQ(material(R"("ior": -1.5)"),
+            "scene.json: objects[0].material.ior: expected a number in (0, 16384], got -1.5");
+  // JSON has no NaN: the text is refused by the parser before any key is read.
+  EXPECT_NE(material(R"("ior": NaN)").find("syntax error"), std::string::npos);
+  EXPECT_EQ(parse_error(R"({"lights": [{"type": "point", "radius": -1}]})"),
+            "scene.json: lights[0].radius: expected a number in [0, 16384], got -1");
+  EXPECT_EQ(parse_error(R"({"lights": [{"type": "directional", "radius": 1}]})")
+                .rfind("scene.json: lights[0].radius: unknown key", 0),
+            0u)
+      << "a directional light has no area";
+}
+
 TEST(SceneFile, ShadingModelsAndPerspective) {
   const std::pair<const char*, ShadeModel> cases[] = {{"flat", ShadeModel::kFlat},
                                                       {"gouraud", ShadeModel::kGouraud},

@@ -468,7 +468,8 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
   CLI::Option* reference = add_reference_flag(cmd, &o->reference);
   CLI::Option* raytrace =
       cmd->add_flag("--raytrace", o->raytrace,
-                    "Ray trace with the reference (BVH, hard shadow rays to every light; "
+                    "Ray trace with the reference (BVH, shadow rays to every light, soft for a "
+                    "light with a radius; mirror reflection and refraction by the materials; "
                     "per-pixel lighting, perspective-correct, unsnapped), whole frame; formats "
                     "as --reference")
           ->excludes(reference);
@@ -478,6 +479,22 @@ CLI::App* add_render(CLI::App& app, fxr::tools::RenderOptions* o, RenderRaw* raw
     raytrace->excludes(cmd->get_option(ignored));
   }
   raytrace->excludes(add_profile_option(cmd, &o->subpixel_bits));
+  cmd->add_option("--max-depth", o->max_depth,
+                  "With --raytrace: bounces of reflection and refraction after the primary ray, "
+                  "0.." +
+                      std::to_string(fxr::reference::kMaxRaytraceDepth) + " (0: no secondary rays)")
+      ->check(CLI::Range(0, fxr::reference::kMaxRaytraceDepth).description(""))
+      ->needs(raytrace)
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--shadow-samples", o->shadow_samples,
+                  "With --raytrace: shadow rays per area light (a light with a radius) and hit, "
+                  "1.." +
+                      std::to_string(fxr::reference::kMaxShadowSamples))
+      ->check(CLI::Range(1, fxr::reference::kMaxShadowSamples).description(""))
+      ->needs(raytrace)
+      ->type_name("N")
+      ->capture_default_str();
   cmd->add_option("--band-height", o->band_height,
                   "Render in bands of N rows (same bytes; default: whole frame)")
       ->check(CLI::Range(1, 2048).description(""))

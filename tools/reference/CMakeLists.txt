@@ -15,6 +15,8 @@ add_library(fxr_reference STATIC
   src/bvh.cpp
   src/screen_raycast.cpp
   src/raytrace.cpp
+  src/ray_optics.cpp
+  src/light_samples.cpp
   src/texture.cpp
   src/blend.cpp)
 add_library(fxr::reference ALIAS fxr_reference)

@@ -1,7 +1,9 @@
 #include "commands/render_command.hpp"
 
 #include <filesystem>
+#include <iomanip>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "commands/frame_set.hpp"
@@ -29,6 +31,19 @@ void apply_overrides(const RenderOptions& o, scene::Scene* scene) {
     scene->shading = *o.shading;
   }
   scene->perspective_correct = scene->perspective_correct || o.perspective_correct;
+}
+
+/// The ray tracer's part of the -v line: rays by kind, times and the rate.
+void print_raytrace_summary(std::ostream& err, const RaytraceTotals& t) {
+  const uint64_t rays = t.primary_rays + t.shadow_rays + t.reflection_rays + t.refraction_rays;
+  const double seconds = t.trace_ms / 1000.0;
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(1) << "; BVH of " << t.triangles << " triangles built in "
+       << t.build_ms << " ms; " << t.primary_rays << " primary, " << t.shadow_rays << " shadow, "
+       << t.reflection_rays << " reflection, " << t.refraction_rays << " refraction rays traced in "
+       << t.trace_ms << " ms on " << t.threads << " thread(s) (" << std::setprecision(2)
+       << (seconds > 0 ? static_cast<double>(rays) / seconds / 1e6 : 0.0) << " M rays/s)";
+  err << line.str();
 }
 
 }  // namespace
@@ -162,6 +177,10 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
     interrupts.emplace();
   }
   FrameCounts total{};
+  reference::RaytraceOptions raytrace_options;
+  raytrace_options.max_depth = o.max_depth;
+  raytrace_options.shadow_samples = o.shadow_samples;
+  RaytraceTotals traced;
   uint32_t done = 0;
   for (; s.ok() && done < o.frames && InterruptGuard::signal_received() == 0; ++done) {
     const uint32_t i = done;
@@ -185,7 +204,8 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
         s = render_frame(request, &frame);
       }
     } else if (o.raytrace) {
-      s = render_raytraced_scene_frame(desc, o.first_frame + i, format, o.dither, &frame);
+      s = render_raytraced_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
+                                       raytrace_options, &traced);
     } else if (o.reference) {
       s = render_reference_scene_frame(desc, o.first_frame + i, format, o.dither, &frame,
                                        o.subpixel_bits);
@@ -243,7 +263,11 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err, boo
             : o.raytrace ? " (ray traced)"
                          : "")
         << ", " << o.frames << " frame(s), " << total.fragments << " fragments, " << total.written
-        << " written\n";
+        << " written";
+    if (o.raytrace) {
+      print_raytrace_summary(err, traced);
+    }
+    err << "\n";
   }
   out << "fxr render: wrote "
       << (video || o.frames == 1 ? o.output : numbered_file_name(o.output, 0))

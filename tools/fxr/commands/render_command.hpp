@@ -10,6 +10,7 @@
 
 #include "fxr/host_sim/y4m.hpp"
 #include "fxr/raster_types.hpp"
+#include "fxr/reference/raytrace.hpp"
 #include "options/frame_size.hpp"
 #include "render/format_dispatch.hpp"
 
@@ -30,8 +31,11 @@ struct RenderOptions {
   bool perspective_correct = false;
   int band_height = 0;
   bool reference = false;  ///< draw with the double-precision reference (reference_frames.hpp)
-  /// Ray trace with hard shadows instead (reference/raytrace.hpp; scenes, not the pinwheel).
+  /// Ray trace instead (reference/raytrace.hpp: shadows, reflection, refraction; scenes, not
+  /// the pinwheel), with these bounces and shadow rays per area light.
   bool raytrace = false;
+  int max_depth = reference::RaytraceOptions{}.max_depth;
+  int shadow_samples = reference::RaytraceOptions{}.shadow_samples;
   int subpixel_bits = 8;  ///< the numeric profile (--profile): 8 (64-bit) or 4 (32-bit)
   bool verbose = false;
 };

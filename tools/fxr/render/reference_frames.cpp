@@ -111,13 +111,29 @@ Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, F
   return Result();
 }
 
+void RaytraceTotals::add(const reference::RaytraceFrame& f) {
+  triangles = f.triangles;
+  build_ms += f.build_ms;
+  trace_ms += f.trace_ms;
+  primary_rays += f.primary_rays;
+  shadow_rays += f.shadow_rays;
+  reflection_rays += f.reflection_rays;
+  refraction_rays += f.refraction_rays;
+  threads = f.threads;
+}
+
 Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
-                                    bool dither, RenderedFrame* out) {
+                                    bool dither, RenderedFrame* out,
+                                    const reference::RaytraceOptions& options,
+                                    RaytraceTotals* totals) {
   OutputFormat f{};
   if (!reference_format(format, &f)) {
     return check_reference_format(format);
   }
-  const reference::RaytraceFrame traced = reference::raytrace_scene(scene, frame);
+  const reference::RaytraceFrame traced = reference::raytrace_scene(scene, frame, options);
+  if (totals != nullptr) {
+    totals->add(traced);
+  }
   finish_frame(traced.raster, f, dither, out);
   return Result();
 }

@@ -14,6 +14,7 @@
 
 #include "fxr/raster_types.hpp"
 #include "fxr/reference/formats.hpp"
+#include "fxr/reference/raytrace.hpp"
 #include "fxr/scene/scene.hpp"
 #include "render/format_dispatch.hpp"
 #include "render/frame_renderer.hpp"
@@ -33,10 +34,25 @@ Result check_reference_format(FormatId id);
 Result render_reference_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
                                     bool dither, RenderedFrame* out, int subpixel_bits = 8);
 
-/// Frame k of `scene` ray traced with hard shadows (reference::raytrace_scene), encoded and
-/// decoded like render_reference_scene_frame's.
+/// What the ray tracer did over the frames of a run (`fxr render --raytrace -v`).
+struct RaytraceTotals {
+  uint64_t triangles = 0;  ///< in the last frame's BVH
+  double build_ms = 0;     ///< vertex stage and BVH, all frames
+  double trace_ms = 0;
+  uint64_t primary_rays = 0;
+  uint64_t shadow_rays = 0;
+  uint64_t reflection_rays = 0;
+  uint64_t refraction_rays = 0;
+  int threads = 1;
+  void add(const reference::RaytraceFrame& frame);
+};
+
+/// Frame k of `scene` ray traced (reference::raytrace_scene with `options`), encoded and
+/// decoded like render_reference_scene_frame's; its counts and times added to `totals`.
 Result render_raytraced_scene_frame(const scene::Scene& scene, uint32_t frame, FormatId format,
-                                    bool dither, RenderedFrame* out);
+                                    bool dither, RenderedFrame* out,
+                                    const reference::RaytraceOptions& options = {},
+                                    RaytraceTotals* totals = nullptr);
 
 /// `fxr raster` semantics (black, depth 1.0, LESS, no culling, Gouraud) through the
 /// reference's exact rasterizer, on the same parsed vertices the core draws: positions

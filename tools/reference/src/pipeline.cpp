@@ -99,7 +99,7 @@ std::vector<ViewLight> view_lights(const Scene& s, const Mat4d& view) {
 /// The lighting model at view-space point p with unit normal n; 0..255 per channel.
 std::array<double, 3> light(const Scene& s, const std::vector<ViewLight>& lights,
                             const MaterialDesc& mat, const Vec3d& p, const Vec3d& n,
-                            const std::vector<uint8_t>* shadowed = nullptr) {
+                            const std::vector<double>* visible = nullptr) {
   std::array<double, 3> sum{};
   for (size_t c = 0; c < 3; ++c) {
     sum[c] = mat.ambient[c] * s.ambient_intensity[c];
@@ -107,7 +107,8 @@ std::array<double, 3> light(const Scene& s, const std::vector<ViewLight>& lights
   const Vec3d v = s.viewer_at_infinity ? Vec3d{0, 0, 1} : normalized(scaled(p, -1));
   for (size_t li = 0; li < lights.size(); ++li) {
     const ViewLight& l = lights[li];
-    if (shadowed != nullptr && li < shadowed->size() && (*shadowed)[li] != 0) {
+    const double seen = visible != nullptr && li < visible->size() ? (*visible)[li] : 1.0;
+    if (seen == 0) {
       continue;
     }
     const Vec3d to_light =
@@ -129,8 +130,9 @@ std::array<double, 3> light(const Scene& s, const std::vector<ViewLight>& lights
       spec_base = dot(r, v);
     }
     const double spec = spec_base > 0 ? std::pow(spec_base, mat.shininess) : 0;
+    const double weight = seen * spot;  // exactly spot for a light seen whole (1 * spot)
     for (size_t c = 0; c < 3; ++c) {
-      sum[c] += spot * l.intensity[c] * (mat.diffuse[c] * ndotl + mat.specular[c] * spec);
+      sum[c] += weight * l.intensity[c] * (mat.diffuse[c] * ndotl + mat.specular[c] * spec);
     }
   }
   std::array<double, 3> out{};
@@ -324,9 +326,8 @@ Mat4d rotation(char axis, double degrees) {
 }
 
 std::array<double, 3> light_at(const Scene& s, const Mat4d& view, const MaterialDesc& material,
-                               const Vec3d& p, const Vec3d& n,
-                               const std::vector<uint8_t>* shadowed) {
-  return light(s, view_lights(s, view), material, p, n, shadowed);
+                               const Vec3d& p, const Vec3d& n, const std::vector<double>* visible) {
+  return light(s, view_lights(s, view), material, p, n, visible);
 }
 
 VertexStage run_vertex_stage(const Scene& s, uint32_t frame, int subpixel_bits) {

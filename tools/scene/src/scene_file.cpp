@@ -361,6 +361,12 @@ CameraDesc parse_camera(const json& j, const std::string& path) {
   return c;
 }
 
+/// An area light's radius (the ray tracer's soft shadows): 0 is a point light.
+constexpr Range kLightRadius{0, kMaxCoordinate, false, false};
+/// A material's reflection and refraction weights, and its index of refraction.
+constexpr Range kWeight{0, 1, false, false};
+constexpr Range kIndexOfRefraction{0, kMaxCoordinate, true, false};
+
 LightDesc parse_light(const json& j, const std::string& path) {
   if (!j.is_object()) {
     fail_at(path, "expected an object");
@@ -380,20 +386,22 @@ LightDesc parse_light(const json& j, const std::string& path) {
     }
     case 1: {
       l.type = LightType::kPoint;
-      const ObjectReader r(j, path, {"type", "position", "intensity"});
+      const ObjectReader r(j, path, {"type", "position", "intensity", "radius"});
       r.vec3("position", kAnyCoordinate, &l.position);
       r.rgb("intensity", &l.intensity);
+      r.number("radius", kLightRadius, &l.radius);
       break;
     }
     default: {
       l.type = LightType::kSpot;
-      const ObjectReader r(j, path,
-                           {"type", "position", "direction", "cutoff", "falloff", "intensity"});
+      const ObjectReader r(
+          j, path, {"type", "position", "direction", "cutoff", "falloff", "intensity", "radius"});
       r.vec3("position", kAnyCoordinate, &l.position);
       r.direction("direction", &l.direction);
       r.number("cutoff", Range{0, 180, true, false}, &l.spot_cutoff_degrees);
       r.integer("falloff", 0, 65535, &l.spot_falloff);
       r.rgb("intensity", &l.intensity);
+      r.number("radius", kLightRadius, &l.radius);
       break;
     }
   }
@@ -401,12 +409,14 @@ LightDesc parse_light(const json& j, const std::string& path) {
 }
 
 MaterialDesc parse_material(const json& j, const std::string& path) {
-  const ObjectReader r(
-      j, path, {"ambient", "diffuse", "specular", "shininess", "emission", "vertex_colours"});
+  const ObjectReader r(j, path,
+                       {"ambient", "diffuse", "specular", "shininess", "emission", "vertex_colours",
+                        "reflectivity", "transmissivity", "ior"});
   MaterialDesc m;
   r.boolean("vertex_colours", &m.vertex_colours);
   if (m.vertex_colours) {
-    for (const char* key : {"ambient", "diffuse", "specular", "shininess", "emission"}) {
+    for (const char* key : {"ambient", "diffuse", "specular", "shininess", "emission",
+                            "reflectivity", "transmissivity", "ior"}) {
       if (r.find(key) != nullptr) {
         fail_at(r.path(key),
                 "does not apply to a vertex-coloured material (it is drawn unlit, in the mesh's "
@@ -419,6 +429,15 @@ MaterialDesc parse_material(const json& j, const std::string& path) {
   r.rgb("specular", &m.specular);
   r.integer("shininess", 0, 65535, &m.shininess);
   r.rgb("emission", &m.emission);
+  r.number("reflectivity", kWeight, &m.reflectivity);
+  r.number("transmissivity", kWeight, &m.transmissivity);
+  r.number("ior", kIndexOfRefraction, &m.ior);
+  // 1 - reflectivity - transmissivity is the lit colour's weight: it must not be negative.
+  if (m.reflectivity + m.transmissivity > 1) {
+    fail_at(r.path("transmissivity"), "reflectivity (" + format_number(m.reflectivity) +
+                                          ") + transmissivity (" + format_number(m.transmissivity) +
+                                          ") must be at most 1");
+  }
   return m;
 }
 

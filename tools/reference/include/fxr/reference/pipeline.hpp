@@ -101,11 +101,13 @@ Mat4d rotation(char axis, double degrees);
 Mat4d multiply(const Mat4d& a, const Mat4d& b);
 
 /// The lighting model above at view-space point p with unit normal n (lights carried to
-/// view space by `view`), 0..255 per channel, unrounded. Lights whose entry in `shadowed` is
-/// non-zero add nothing (the ray tracer's hard shadows); the ambient term always counts.
+/// view space by `view`), 0..255 per channel, unrounded. `visible` (the ray tracer's
+/// shadows): per light, the fraction of it that reaches p, which scales its term; 0 (hard
+/// shadow) adds nothing, 1 (or no entry) the whole term, bit for bit. The ambient term
+/// always counts.
 std::array<double, 3> light_at(const scene::Scene& scene, const Mat4d& view,
                                const scene::MaterialDesc& material, const Vec3d& p, const Vec3d& n,
-                               const std::vector<uint8_t>* shadowed = nullptr);
+                               const std::vector<double>* visible = nullptr);
 
 /// The vertex stage of frame k, clipped for the profile of `subpixel_bits`.
 VertexStage run_vertex_stage(const scene::Scene& scene, uint32_t frame, int subpixel_bits = 8);

@@ -32,6 +32,10 @@ struct LightDesc {
   double spot_cutoff_degrees = 30;
   int spot_falloff = 0;
   Rgbd intensity{1, 1, 1};
+  /// Point and spot: > 0 makes the light an area light of this radius (world units) for the
+  /// ray tracer's soft shadows (fxr/reference/raytrace.hpp); 0 is a point. The lighting
+  /// formula and the rasterizers use only `position`.
+  double radius = 0;
 };
 
 struct MaterialDesc {
@@ -45,6 +49,13 @@ struct MaterialDesc {
   /// The object is drawn unlit with its mesh's vertex colours (MeshData::colours, e.g. a baked
   /// radiosity): the lighting model and the coefficients above do not apply to it.
   bool vertex_colours = false;
+  /// Ray tracer only (fxr/reference/raytrace.hpp; the rasterizers ignore them): the weights
+  /// of the mirror reflection and of the refraction in the surface's colour, each in [0, 1]
+  /// with reflectivity + transmissivity <= 1 (the lit colour keeps the rest), and the index
+  /// of refraction of the object's inside (> 0; air outside is 1).
+  double reflectivity = 0;
+  double transmissivity = 0;
+  double ior = 1.5;
 };
 
 /// Rotation per frame k: first `degrees_per_frame_first * k` about `axis_first`, then
