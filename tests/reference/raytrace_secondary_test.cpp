@@ -1,7 +1,7 @@
 // The ray tracer's secondary rays (fxr/reference/raytrace.hpp): a mirror floor shows the
 // object above it, weighted as the material says; glass of index 1 is invisible; total
 // internal reflection happens in glass and not in index-1 glass; max_depth 0 is the frame
-// without secondary rays.
+// without secondary rays; the example scene file uses all of it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "fxr/reference/ray_optics.hpp"
 #include "fxr/reference/raytrace.hpp"
 #include "fxr/scene/scene.hpp"
+#include "fxr/scene/scene_file.hpp"
 #include "raytrace_test_support.hpp"
 
 namespace fxr::reference {
@@ -225,6 +226,28 @@ TEST(RaytraceSecondary, TotalInternalReflectionOnlyInDenserGlass) {
   EXPECT_GT(glass.reflection_rays, 500u);
   EXPECT_EQ(clear.reflection_rays, 0u) << "index 1 never reflects internally";
   EXPECT_GT(clear.refraction_rays, 2000u);
+}
+
+TEST(RaytraceSecondary, TheMirrorAndGlassExampleReflectsAndRefracts) {
+  scene::Scene s;
+  std::string error;
+  ASSERT_TRUE(scene::load_scene_file(
+      std::string(FXR_SOURCE_DIR) + "/tools/scene/examples/mirror-and-glass.json", &s, &error))
+      << error;
+  s.width = 80;  // a quarter of each side: the same picture, 16 times fewer rays
+  s.height = 60;
+  const RaytraceFrame whitted = raytrace_scene(s, 0);
+  RaytraceOptions none;
+  none.max_depth = 0;
+  const RaytraceFrame direct = raytrace_scene(s, 0, none);
+  std::cout << "mirror-and-glass at 80x60: " << whitted.reflection_rays << " reflection, "
+            << whitted.refraction_rays << " refraction, " << whitted.shadow_rays
+            << " shadow rays\n";
+  EXPECT_GT(whitted.reflection_rays, 500u) << "the mirror and the glass";
+  EXPECT_GT(whitted.refraction_rays, 300u) << "the glass sphere, in and out";
+  EXPECT_GT(whitted.shadow_rays, 16 * direct.primary_rays / 2) << "the area light's samples";
+  EXPECT_NE(whitted.raster.image.rgb, direct.raster.image.rgb);
+  EXPECT_EQ(whitted.raster.depth, direct.raster.depth) << "depth is the primary hit's";
 }
 
 }  // namespace
