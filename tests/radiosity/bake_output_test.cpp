@@ -1,6 +1,7 @@
 // Vertex radiosities, PLY bytes, the scene file's `emission`, and `fxr bake` (run_bake).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -258,6 +259,26 @@ TEST_F(BakeCommand, TheHemicubeBakesTheSamePatchesTheSameBytesEveryRun) {
   }
   EXPECT_EQ(a.substr(body + 15 * count), b.substr(body + 15 * count));
   EXPECT_GT(differing, 0u) << "the colours are the hemicube's own";
+}
+
+TEST_F(BakeCommand, OnATerminalAProgressBarInsteadOfResidualLines) {
+  EXPECT_EQ(tools::bake_progress(1, 1e-3), 0);
+  EXPECT_NEAR(tools::bake_progress(std::sqrt(1e-3), 1e-3), 0.5, 1e-12);
+  EXPECT_EQ(tools::bake_progress(1e-3, 1e-3), 1);
+  EXPECT_EQ(tools::bake_progress(0, 0), 1);
+  tools::BakeOptions o = coarse("bar.ply");
+  o.progress_bar = true;
+  o.progress_every = 1;  // the bar replaces these lines
+  std::ostringstream err;
+  ASSERT_EQ(tools::run_bake(o, err), 0) << err.str();
+  const std::string text = err.str();
+  const size_t last = text.rfind("\rbaking [");
+  ASSERT_NE(last, std::string::npos) << text;
+  EXPECT_NE(text.find("\rbaking [##############################] shot ", last), std::string::npos)
+      << "the last bar is full: " << text.substr(last, 80);
+  EXPECT_EQ(text.find("fxr bake: shot "), std::string::npos) << text;
+  // The bar's line ends before the summary.
+  EXPECT_NE(text.find(" of the emitted power \nfxr bake: "), std::string::npos) << text;
 }
 
 TEST_F(BakeCommand, BadInputIsOneLineAndNoFile) {

@@ -919,6 +919,7 @@ int run_cli(int argc, char** argv, int* output_error_status) {
     return fxr::tools::run_convert(convert_options, std::cout, std::cerr);
   }
   if (bake_cmd->parsed()) {
+    bake_options.progress_bar = isatty(2) != 0;
     return fxr::tools::run_bake(bake_options, std::cerr);
   }
   return 2;  // unreachable: require_subcommand(1)

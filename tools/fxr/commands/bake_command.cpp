@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <system_error>
 
 #include "fxr/host_sim/atomic_file.hpp"
@@ -45,7 +46,27 @@ std::string check_materials(const scene::Scene& s) {
   return emits ? std::string() : "no material has an emission: there is no light to bake";
 }
 
+/// "\rbaking [#####     ] shot 1200, unshot 0.0123 of the emitted power" on one line.
+void draw_bake_progress(std::ostream& err, const radiosity::IterationReport& r, double done) {
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(done * kWidth);
+  err << "\rbaking [" << std::string(static_cast<size_t>(filled), '#')
+      << std::string(static_cast<size_t>(kWidth - filled), ' ') << "] shot " << r.iteration
+      << ", unshot " << std::setprecision(3) << r.residual << " of the emitted power "
+      << std::flush;
+}
+
 }  // namespace
+
+double bake_progress(double residual, double tolerance) {
+  if (!(residual > tolerance) || !(tolerance > 0)) {
+    return 1;
+  }
+  if (!(residual < 1)) {
+    return 0;
+  }
+  return std::log(residual) / std::log(tolerance);  // both logs < 0, the ratio in (0, 1)
+}
 
 int run_bake(const BakeOptions& o, std::ostream& err) {
   const std::string shown = host_sim::echo_path(o.scene);
@@ -105,11 +126,21 @@ int run_bake(const BakeOptions& o, std::ostream& err) {
       << mesh.positions.size() << " vertices\n";
   const radiosity::Solution solution = radiosity::solve_progressive(
       mesh, rows.get(), solver, [&](const radiosity::IterationReport& r) {
+        if (o.progress_bar) {
+          constexpr uint32_t kRedrawEvery = 25;  // shots: a row can take milliseconds
+          if (r.iteration % kRedrawEvery == 0 || r.residual < o.tolerance) {
+            draw_bake_progress(err, r, bake_progress(r.residual, o.tolerance));
+          }
+          return;
+        }
         if (o.progress_every > 0 && r.iteration % o.progress_every == 0) {
           err << "fxr bake: shot " << r.iteration << ": unshot " << std::setprecision(4)
               << r.residual << " of the emitted power\n";
         }
       });
+  if (o.progress_bar) {
+    err << "\n";
+  }
   const std::vector<radiosity::Rgb8> colours =
       radiosity::vertex_colours(radiosity::vertex_radiosity(mesh, solution.radiosity), o.exposure);
   const std::vector<uint8_t> bytes = radiosity::ply_bytes(

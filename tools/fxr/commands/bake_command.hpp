@@ -26,7 +26,13 @@ struct BakeOptions {
   double exposure = 1;
   bool ascii = false;
   uint32_t progress_every = 1000;  ///< a residual line on `err` every this many shots (0: none)
+  /// Instead of the residual lines, a progress bar redrawn on one line (stderr a terminal).
+  bool progress_bar = false;
 };
+
+/// How far the solve is, 0..1, from its residual (unshot / emitted power, 1 at the start):
+/// progressive refinement lowers it about geometrically, so log(residual) / log(tolerance).
+double bake_progress(double residual, double tolerance);
 
 /// Returns the process exit status: 0 on success, 1 on any error (one line on `err`, and no
 /// output file). Progress, residuals and a summary go to `err`.
