@@ -9,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "commands/progress_bar.hpp"
 #include "fxr/host_sim/atomic_file.hpp"
 #include "fxr/host_sim/result.hpp"
 #include "fxr/radiosity/form_factors.hpp"
@@ -48,12 +49,9 @@ std::string check_materials(const scene::Scene& s) {
 
 /// "\rbaking [#####     ] shot 1200, unshot 0.0123 of the emitted power" on one line.
 void draw_bake_progress(std::ostream& err, const radiosity::IterationReport& r, double done) {
-  constexpr int kWidth = 30;
-  const int filled = static_cast<int>(done * kWidth);
-  err << "\rbaking [" << std::string(static_cast<size_t>(filled), '#')
-      << std::string(static_cast<size_t>(kWidth - filled), ' ') << "] shot " << r.iteration
-      << ", unshot " << std::setprecision(3) << r.residual << " of the emitted power "
-      << std::flush;
+  err << "\rbaking " << progress_cells(static_cast<int>(done * kProgressCells)) << " shot "
+      << r.iteration << ", unshot " << std::setprecision(3) << r.residual
+      << " of the emitted power " << std::flush;
 }
 
 }  // namespace
