@@ -17,7 +17,8 @@ set(FXR_CORE_TESTS
     vertex_stage
     vertex_colours
     texture
-    blend)
+    blend
+    translucent_mesh)
 
 add_custom_target(fxr_core_tests)
 

@@ -91,11 +91,23 @@ bool write_firmware_source(const std::vector<Entry>& entries, const std::string&
       *error = entry.name + ": " + *error;
       return false;
     }
+    for (const scene::FixedObject& obj : fixed.objects()) {
+      if (obj.translucent) {  // CompiledObject has no blend yet: refuse, never draw it opaque
+        *error = entry.name + ": a translucent object (the firmware tables hold opaque ones)";
+        return false;
+      }
+    }
     scene::FramePlan plan;
     fixed.plan_frame(entry.frame, &plan);
     const std::string p = "e" + std::to_string(e);
     body << "\n// " << entry.name << ": " << entry.scene << " frame " << entry.frame << "\n";
-    if (!plan.lights.empty()) {
+    // The lights and the lighting model only where an object is lit (an unused constant is an
+    // error under clang's -Wunused-const-variable).
+    bool any_lit = false;
+    for (const MeshDraw& d : plan.draws) {
+      any_lit = any_lit || d.lighting != nullptr;
+    }
+    if (any_lit && !plan.lights.empty()) {
       body << "constexpr fxr::Light " << p << "_lights[] = {\n";
       for (const Light& l : plan.lights) {
         body << "    {" << light_type(l.type) << ", " << vec3(l.to_light) << ", "
@@ -105,12 +117,14 @@ bool write_firmware_source(const std::vector<Entry>& entries, const std::string&
       body << "};\n";
     }
     const LightingModel& lm = plan.lighting;
-    body << "constexpr fxr::LightingModel " << p << "_lighting{"
-         << (plan.lights.empty() ? std::string("nullptr") : p + "_lights") << ", " << lm.light_count
-         << ", " << triple(lm.ambient_intensity) << ", "
-         << (lm.specular == SpecularModel::kBlinn ? "fxr::SpecularModel::kBlinn"
-                                                  : "fxr::SpecularModel::kPhong")
-         << ", " << (lm.viewer_at_infinity ? "true" : "false") << "};\n";
+    if (any_lit) {
+      body << "constexpr fxr::LightingModel " << p << "_lighting{"
+           << (plan.lights.empty() ? std::string("nullptr") : p + "_lights") << ", "
+           << lm.light_count << ", " << triple(lm.ambient_intensity) << ", "
+           << (lm.specular == SpecularModel::kBlinn ? "fxr::SpecularModel::kBlinn"
+                                                    : "fxr::SpecularModel::kPhong")
+           << ", " << (lm.viewer_at_infinity ? "true" : "false") << "};\n";
+    }
     std::ostringstream objects;
     uint32_t vertices = 0;
     for (size_t o = 0; o < fixed.objects().size(); ++o) {

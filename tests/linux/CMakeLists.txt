@@ -5,7 +5,8 @@
 # (run_spi_test.cpp) and on an emulated GUD display (gud_device_emulation.hpp, gud_usb_test.cpp);
 # and the sender thread both stream their bands on (threaded_band_sink_test.cpp).
 # The fault tests use the same emulations and their fault hooks. The test re-executes itself with
-# LD_PRELOAD=libumockdev-preload.so.0 (libasan first under FXR_SANITIZE) and a scratch TMPDIR.
+# LD_PRELOAD=libumockdev-preload.so.0 (GCC's libasan first under FXR_SANITIZE) and a scratch
+# TMPDIR.
 #
 #   linux.*   fxr_linux_tests (skipped, with a message, when umockdev or libgpiod is missing);
 #             with fxr_gud_client also the GUD client against an emulated USB GUD display
@@ -22,7 +23,9 @@ if(NOT FXR_UMOCKDEV_FOUND)
                  "no linux.* tests")
   return()
 endif()
-if(FXR_SANITIZE)
+# GCC links the shared ASan runtime, which must come first in the preload list; clang links
+# its runtime into the executable, and a preloaded libasan would be a second, incompatible one.
+if(FXR_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE fxr_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
@@ -34,7 +37,7 @@ if(TARGET fxr_hal_linux_drm)
                                                          PkgConfig::FXR_UMOCKDEV GTest::gtest)
   add_dependencies(fxr_kernel_display_tests fxr)
   target_compile_definitions(fxr_kernel_display_tests PRIVATE FXR_CLI_PATH="$<TARGET_FILE:fxr>")
-  if(FXR_SANITIZE)
+  if(fxr_libasan)
     target_compile_definitions(fxr_kernel_display_tests PRIVATE FXR_LIBASAN="${fxr_libasan}")
   endif()
   gtest_discover_tests(fxr_kernel_display_tests TEST_PREFIX "kernel_display." DISCOVERY_TIMEOUT 60
@@ -64,7 +67,7 @@ if(TARGET fxr_gud_client)
   target_sources(fxr_linux_tests PRIVATE gud_usb_test.cpp)
   target_link_libraries(fxr_linux_tests PRIVATE fxr_gud_client)
 endif()
-if(FXR_SANITIZE)
+if(fxr_libasan)
   target_compile_definitions(fxr_linux_tests PRIVATE FXR_LIBASAN="${fxr_libasan}")
 endif()
 gtest_discover_tests(fxr_linux_tests TEST_PREFIX "linux." DISCOVERY_TIMEOUT 60
@@ -78,7 +81,7 @@ function(fxr_fault_test name)
   add_executable(${name} ${ARGN} umockdev_main.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
   target_link_libraries(${name} PRIVATE PkgConfig::FXR_UMOCKDEV GTest::gtest)
-  if(FXR_SANITIZE)
+  if(fxr_libasan)
     target_compile_definitions(${name} PRIVATE FXR_LIBASAN="${fxr_libasan}")
   endif()
   gtest_discover_tests(${name} TEST_PREFIX "linux_faults." DISCOVERY_TIMEOUT 60

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "fxr/scene/fixed_scene.hpp"
 #include "fxr/scene/scene_file.hpp"
@@ -256,6 +257,70 @@ TEST(SceneFileErrors, RayTracedMaterialsAndAreaLights) {
                 .rfind("scene.json: lights[0].radius: unknown key", 0),
             0u)
       << "a directional light has no area";
+}
+
+TEST(SceneFile, TranslucentMaterials) {
+  const Scene s = parse_ok(R"({"objects": [
+      {"mesh": {"type": "cube"}, "material": {"alpha": 0.4}},
+      {"mesh": {"type": "cube"}, "material": {"alpha": 0.7, "blend": "add", "alpha_test": 0.5}},
+      {"mesh": {"type": "cube"}, "material": {"blend": "multiply"}},
+      {"mesh": {"type": "cube"}, "material": {"alpha": 1, "blend": "alpha"}},
+      {"mesh": {"type": "cube"}}]})");
+  ASSERT_EQ(s.objects.size(), 5u);
+  EXPECT_EQ(s.objects[0].material.alpha, 0.4);
+  EXPECT_EQ(s.objects[0].material.blend, BlendMode::kAlpha);
+  EXPECT_TRUE(s.objects[0].material.translucent());
+  EXPECT_EQ(s.objects[1].material.blend, BlendMode::kAdd);
+  EXPECT_EQ(s.objects[1].material.alpha_test, 0.5);
+  EXPECT_TRUE(s.objects[2].material.translucent()) << "multiply reads the target at alpha 1";
+  EXPECT_FALSE(s.objects[3].material.translucent()) << "alpha 1 with the alpha blend is opaque";
+  EXPECT_FALSE(s.objects[4].material.translucent());
+  EXPECT_EQ(s.objects[4].material.alpha, 1);
+  // Quantized to 8 bits for the core: round(255 x).
+  FixedScene fixed;
+  std::string error;
+  ASSERT_TRUE(fixed.load(s, &error)) << error;
+  EXPECT_EQ(fixed.objects()[0].surface.alpha, 102);
+  EXPECT_EQ(fixed.objects()[1].surface.alpha, 179) << "178.5 rounds up";
+  EXPECT_EQ(fixed.objects()[1].surface.blend.alpha_test, 128) << "127.5 rounds up";
+  EXPECT_EQ(fixed.objects()[1].surface.blend.mode, BlendMode::kAdd);
+  EXPECT_TRUE(fixed.objects()[2].translucent);
+  EXPECT_FALSE(fixed.objects()[3].translucent);
+  // Drawn opaque ones first, then the translucent ones farthest origin first.
+  const Scene placed = parse_ok(R"({"objects": [
+      {"mesh": {"type": "cube"}, "translation": [0, 0, 1], "material": {"alpha": 0.5}},
+      {"mesh": {"type": "cube"}, "translation": [0, 0, -2], "material": {"alpha": 0.5}},
+      {"mesh": {"type": "cube"}, "translation": [0, 0, 0.5]},
+      {"mesh": {"type": "cube"}, "translation": [0, 0, -2], "material": {"blend": "add"}}]})");
+  ASSERT_TRUE(fixed.load(placed, &error)) << error;
+  FramePlan plan;
+  fixed.plan_frame(0, &plan);
+  EXPECT_EQ(plan.drawing_order, (std::vector<size_t>{2, 1, 3, 0}));
+}
+
+TEST(SceneFileErrors, TranslucentMaterials) {
+  auto material = [](const std::string& members) {
+    return parse_error(R"({"objects": [{"mesh": {"type": "cube"}, "material": {)" + members +
+                       "}}]}");
+  };
+  EXPECT_EQ(material(R"("alpha": 1.5)"),
+            "scene.json: objects[0].material.alpha: expected a number in [0, 1], got 1.5");
+  EXPECT_EQ(material(R"("alpha": -0.25)"),
+            "scene.json: objects[0].material.alpha: expected a number in [0, 1], got -0.25");
+  EXPECT_EQ(material(R"("alpha": "half")"),
+            "scene.json: objects[0].material.alpha: expected a number");
+  EXPECT_EQ(material(R"("alpha_test": 2)"),
+            "scene.json: objects[0].material.alpha_test: expected a number in [0, 1], got 2");
+  EXPECT_EQ(material(R"("blend": "screen")").rfind("scene.json: objects[0].material.blend: ", 0),
+            0u);
+  EXPECT_NE(material(R"("blend": "screen")").find(R"("alpha", "add", "multiply")"),
+            std::string::npos);
+  for (const char* options : {R"("shading": "phong")", R"("perspective_correct": true)"}) {
+    const std::string e = parse_error(std::string("{") + options +
+                                      R"(, "objects": [{"mesh": {"type": "cube"},
+                                             "material": {"alpha": 0.5}}]})");
+    EXPECT_EQ(e.rfind("scene.json: objects[0].material: a translucent material", 0), 0u) << e;
+  }
 }
 
 TEST(SceneFile, ShadingModelsAndPerspective) {

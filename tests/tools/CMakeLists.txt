@@ -28,6 +28,7 @@ add_executable(fxr_tools_tests
   textured_raster_test.cpp
   textured_manifest.cpp
   blended_raster_test.cpp
+  translucent_scene_test.cpp
 )
 # fxr_golden_set: the golden manifests the profile tests render against; nlohmann_json reads
 # the JSON reports back.
@@ -42,6 +43,8 @@ target_compile_definitions(fxr_tools_tests PRIVATE
   FXR_TOOL_PATH="$<TARGET_FILE:fxr>"
   FXR_TEXTURED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/textured"
   FXR_BLENDED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/blended"
+  FXR_TRANSLUCENT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/translucent"
+  FXR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/tools/scene/examples"
   FXR_TOOL_EMULATOR="${fxr_test_emulator}"
   FXR_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(fxr_tools_tests fxr)

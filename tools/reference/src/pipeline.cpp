@@ -1,6 +1,10 @@
 #include "fxr/reference/pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "fxr/scene/colour_models.hpp"
 
 namespace fxr::reference {
 namespace {
@@ -384,6 +388,25 @@ VertexStage run_vertex_stage(const Scene& s, uint32_t frame, int subpixel_bits) 
   return stage;
 }
 
+namespace {
+
+/// The opaque objects in scene order, then the translucent ones by the view-space z of their
+/// origin, smallest (farthest) first, equal ones in scene order (contract rule 15).
+std::vector<size_t> drawing_order(const Scene& s, const VertexStage& stage) {
+  std::vector<size_t> order;
+  std::vector<size_t> translucent;
+  for (size_t o = 0; o < s.objects.size(); ++o) {
+    (s.objects[o].material.translucent() ? translucent : order).push_back(o);
+  }
+  std::stable_sort(translucent.begin(), translucent.end(), [&stage](size_t a, size_t b) {
+    return stage.objects[a].model_view[2][3] < stage.objects[b].model_view[2][3];
+  });
+  order.insert(order.end(), translucent.begin(), translucent.end());
+  return order;
+}
+
+}  // namespace
+
 SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
   SceneFrame out;
   out.stage = run_vertex_stage(s, frame, subpixel_bits);
@@ -398,20 +421,36 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
     std::array<ClipVertex, 3> v;
   };
   std::vector<TriangleVaryings> varyings;
-  for (size_t oi = 0; oi < s.objects.size(); ++oi) {
+  // Translucent objects' triangles, drawn after the opaque frame, each with its blend.
+  std::vector<TriangleAlpha> translucent_alpha;
+  std::vector<BlendState> translucent_blend;
+  for (const size_t oi : drawing_order(s, out.stage)) {
     const ObjectDesc& o = s.objects[oi];
     const std::vector<StageVertex>& sv = out.stage.objects[oi].vertices;
+    const bool translucent = o.material.translucent();
+    // The triangles to draw, in mesh order; a translucent object's back to front: the sum
+    // of the view-space z of its vertices, smallest (farthest) first, equal sums in mesh
+    // order (contract rule 15).
+    std::vector<std::pair<double, size_t>> order;
     for (size_t t = 0; t + 2 < o.mesh.indices.size(); t += 3) {
       const uint32_t idx[3] = {o.mesh.indices[t], o.mesh.indices[t + 1], o.mesh.indices[t + 2]};
       if (idx[0] >= sv.size() || idx[1] >= sv.size() || idx[2] >= sv.size()) {
         continue;
       }
-      const StageVertex& a = sv[idx[0]];
-      const StageVertex& b = sv[idx[1]];
-      const StageVertex& c = sv[idx[2]];
-      if ((a.outcode & b.outcode & c.outcode) != 0) {
+      if ((sv[idx[0]].outcode & sv[idx[1]].outcode & sv[idx[2]].outcode) != 0) {
         continue;
       }
+      order.emplace_back(sv[idx[0]].view[2] + sv[idx[1]].view[2] + sv[idx[2]].view[2], t);
+    }
+    if (translucent) {
+      std::stable_sort(order.begin(), order.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
+    }
+    std::vector<SnappedTriangle>& drawn = translucent ? out.translucent : out.triangles;
+    for (const auto& [key, t] : order) {
+      const StageVertex& a = sv[o.mesh.indices[t]];
+      const StageVertex& b = sv[o.mesh.indices[t + 1]];
+      const StageVertex& c = sv[o.mesh.indices[t + 2]];
       std::array<double, 3> face{255, 255, 255};
       if (flat && o.material.vertex_colours) {
         face = a.colour;  // unlit flat: the first vertex's colour
@@ -437,10 +476,17 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
       const SnappedVertex first =
           snap_vertex(project(poly[0].p, poly[0].colour, vp), subpixel_bits);
       for (size_t k = 1; k + 1 < poly.size(); ++k) {
-        out.triangles.push_back(SnappedTriangle{
+        drawn.push_back(SnappedTriangle{
             first, snap_vertex(project(poly[k].p, poly[k].colour, vp), subpixel_bits),
             snap_vertex(project(poly[k + 1].p, poly[k + 1].colour, vp), subpixel_bits)});
-        varyings.push_back(TriangleVaryings{oi, {poly[0], poly[k], poly[k + 1]}});
+        if (translucent) {
+          const double alpha = 255 * o.material.alpha;
+          translucent_alpha.push_back(TriangleAlpha{alpha, alpha, alpha});
+          translucent_blend.push_back(
+              BlendState{o.material.blend, scene::unit_to_8bit(o.material.alpha_test)});
+        } else {
+          varyings.push_back(TriangleVaryings{oi, {poly[0], poly[k], poly[k + 1]}});
+        }
       }
     }
   }
@@ -490,6 +536,10 @@ SceneFrame render_scene(const Scene& s, uint32_t frame, int subpixel_bits) {
     };
   }
   out.raster = render_snapped(out.triangles, s.width, s.height, options, shader);
+  if (!out.translucent.empty()) {
+    draw_snapped_blended(out.translucent, translucent_alpha, options, translucent_blend,
+                         &out.raster);
+  }
   return out;
 }
 

@@ -1,7 +1,10 @@
 #include "fxr/scene/fixed_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "fxr/scene/colour_models.hpp"
 
 namespace fxr::scene {
 namespace {
@@ -139,6 +142,10 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
       }
     }
     fo.material = to_material(obj.material);
+    fo.translucent = obj.material.translucent();
+    fo.surface =
+        TranslucentSurface{BlendState{obj.material.blend, unit_to_8bit(obj.material.alpha_test)},
+                           unit_to_8bit(obj.material.alpha)};
     fo.translation = to_vec3_q16(obj.translation);
     fo.scale = kOneQ16;  // in the positions
     fo.spin = obj.spin;
@@ -194,6 +201,16 @@ void FixedScene::plan_frame(uint32_t frame, FramePlan* plan) const {
     d.cull_back_faces = desc_.cull_back_faces;
     plan->draws.push_back(d);
   }
+  // The opaque objects in scene order, then the translucent ones farthest origin first.
+  plan->drawing_order.clear();
+  std::vector<size_t> translucent;
+  for (size_t o = 0; o < objects_.size(); ++o) {
+    (objects_[o].translucent ? translucent : plan->drawing_order).push_back(o);
+  }
+  std::stable_sort(translucent.begin(), translucent.end(), [plan](size_t a, size_t b) {
+    return plan->draws[a].model_view.m[2][3] < plan->draws[b].model_view.m[2][3];
+  });
+  plan->drawing_order.insert(plan->drawing_order.end(), translucent.begin(), translucent.end());
 }
 
 }  // namespace fxr::scene

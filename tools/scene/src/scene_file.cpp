@@ -411,7 +411,7 @@ LightDesc parse_light(const json& j, const std::string& path) {
 MaterialDesc parse_material(const json& j, const std::string& path) {
   const ObjectReader r(j, path,
                        {"ambient", "diffuse", "specular", "shininess", "emission", "vertex_colours",
-                        "reflectivity", "transmissivity", "ior"});
+                        "reflectivity", "transmissivity", "ior", "alpha", "blend", "alpha_test"});
   MaterialDesc m;
   r.boolean("vertex_colours", &m.vertex_colours);
   if (m.vertex_colours) {
@@ -432,6 +432,12 @@ MaterialDesc parse_material(const json& j, const std::string& path) {
   r.number("reflectivity", kWeight, &m.reflectivity);
   r.number("transmissivity", kWeight, &m.transmissivity);
   r.number("ior", kIndexOfRefraction, &m.ior);
+  r.number("alpha", kWeight, &m.alpha);
+  if (const json* blend = r.find("blend")) {
+    constexpr BlendMode kModes[] = {BlendMode::kAlpha, BlendMode::kAdd, BlendMode::kMultiply};
+    m.blend = kModes[choice_value(*blend, r.path("blend"), {"alpha", "add", "multiply"})];
+  }
+  r.number("alpha_test", kWeight, &m.alpha_test);
   // 1 - reflectivity - transmissivity is the lit colour's weight: it must not be negative.
   if (m.reflectivity + m.transmissivity > 1) {
     fail_at(r.path("transmissivity"), "reflectivity (" + format_number(m.reflectivity) +
@@ -702,6 +708,7 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
                              : ShadeModel::kPhong;
   }
   r.boolean("perspective_correct", &s.perspective_correct);
+  const bool affine_colour = s.shading != ShadeModel::kPhong && !s.perspective_correct;
   r.boolean("cull_back_faces", &s.cull_back_faces);
   if (const json* colour = r.find("clear_colour")) {
     std::string p;
@@ -725,6 +732,14 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
     for (size_t i = 0; i < a.size(); ++i) {
       const std::string p = element_path(r.path("objects"), i);
       s.objects.push_back(parse_object(a[i], p, ctx));
+      if (s.objects.back().material.translucent() && !affine_colour) {
+        fail_at(member_path(p, "material"),
+                "a translucent material (alpha below 1, or blend \"add\" or \"multiply\") is "
+                "drawn with flat or Gouraud shading without perspective correction; this scene "
+                "asks for " +
+                    std::string(s.shading == ShadeModel::kPhong ? "Phong shading"
+                                                                : "perspective correction"));
+      }
       vertices += s.objects.back().mesh.positions.size();
       triangles += s.objects.back().mesh.triangle_count();
       if (vertices > ctx.options.max_scene_vertices) {

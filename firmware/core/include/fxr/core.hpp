@@ -41,6 +41,7 @@
 #include "fxr/scan_conversion.hpp"
 #include "fxr/snap.hpp"
 #include "fxr/transform.hpp"
+#include "fxr/translucent_mesh.hpp"
 #include "fxr/triangle_setup.hpp"
 #include "fxr/trig.hpp"
 #include "fxr/vec_math.hpp"

@@ -18,6 +18,7 @@
 
 #include <stdint.h>
 
+#include "fxr/blended_triangle.hpp"
 #include "fxr/clipping.hpp"
 #include "fxr/lighting.hpp"
 #include "fxr/scan/codegen_hints.hpp"
@@ -66,6 +67,13 @@ struct MeshDraw {
   ShadeModel shade = ShadeModel::kGouraud;
   bool cull_back_faces = true;
   bool perspective_correct = false;  ///< Gouraud colour / Phong varyings divided by w
+};
+
+/// The surface of a translucent draw (fxr/translucent_mesh.hpp, contract rule 15): its blend
+/// and one alpha for every vertex (0 transparent .. 255 opaque).
+struct TranslucentSurface {
+  BlendState blend;
+  uint8_t alpha = 255;
 };
 
 /// What the vertex stage computes once per draw, before its first vertex.
@@ -222,10 +230,19 @@ constexpr int32_t weigh(int32_t a, int64_t q) {
 /// Draw one (possibly clipped) triangle of the pipeline with the draw's shading model.
 /// `area2` is its twice signed area when the caller classified it (dropped_on_snapped), so
 /// the affine shading models' setup skips the classification; 0 when not.
-template <int S, class Format, class Depth>
+/// kTranslucent: blended by `surface` (draw_triangle_blended) with the Gouraud or flat colour in
+/// screen space, whatever the draw's shading model and perspective flag.
+template <int S, bool kTranslucent = false, class Format, class Depth>
 void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                             const MeshDraw& draw, const RasterVertex* const screen[3],
-                            const ClipVertex* const clip[3], int64_t area2, RasterStats* stats) {
+                            const ClipVertex* const clip[3], int64_t area2, RasterStats* stats,
+                            const TranslucentSurface* surface = nullptr) {
+  if constexpr (kTranslucent) {
+    const uint8_t alpha[3] = {surface->alpha, surface->alpha, surface->alpha};
+    draw_triangle_blended<S>(target, state, *screen[0], *screen[1], *screen[2], alpha,
+                             surface->blend, stats);
+    return;
+  }
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
   if (draw.shade == ShadeModel::kPhong && lit) {
     if (draw.perspective_correct) {
@@ -320,11 +337,12 @@ template <int S>
 /// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
 /// colour, then the triangle or its clipped fan. Culling was decided by the caller, and
 /// `area2` is dropped_on_snapped's (0 when clipped or not classified).
-template <int S, class Format, class Depth>
+/// kTranslucent: each triangle blended by `surface` (draw_pipeline_triangle's).
+template <int S, bool kTranslucent = false, class Format, class Depth>
 void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                         const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
                         const ShadedVertex& b, const ShadedVertex& c, bool unclipped, int64_t area2,
-                        RasterStats* stats) {
+                        RasterStats* stats, const TranslucentSurface* surface = nullptr) {
   ChannelQ8_8 face[3] = {0, 0, 0};
   if (draw.shade == ShadeModel::kFlat) {
     light_face(draw, a.clip, b.clip, c.clip, face);
@@ -341,7 +359,8 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
     const RasterVertex first = with_face_colour(a.screen);
     const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
     const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
+    draw_pipeline_triangle<S, kTranslucent>(target, state, draw, screen, clip, area2, stats,
+                                            surface);
     return;
   }
   ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
@@ -356,7 +375,7 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   for (int k = 1; ok && k + 1 < n; ++k) {
     const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
     const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
-    draw_pipeline_triangle<S>(target, state, draw, screen, clip, 0, stats);
+    draw_pipeline_triangle<S, kTranslucent>(target, state, draw, screen, clip, 0, stats, surface);
   }
 }
 
@@ -370,6 +389,10 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   return hi < first_centre || lo > last_centre;
 }
 
+/// A band bin's entry is the triangle's index (other lists' entries overload this, found
+/// by argument-dependent lookup where draw_mesh_triangles is instantiated).
+[[gnu::always_inline]] inline uint32_t listed_triangle(uint16_t entry) { return entry; }
+
 /// draw_shaded_mesh's loop. kBandRows: the target is a band of the frame, and an unclipped
 /// triangle whose vertices lie above or below every pixel centre of the band is skipped
 /// first, before culling and setup: every band meets all of the frame's triangles, and most
@@ -377,14 +400,18 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
 /// instructions). The same bytes (such a triangle covers nothing there); the counts then
 /// leave out what such triangles would have added in the band (culled, outside_target). The
 /// whole frame takes the loop without the test (kBandRows false).
-/// kListed: only the triangles list[0 .. list_count) (ascending indices, binned to this band
-/// by bin_mesh_triangles, fxr/band_bins.hpp), without the row test; otherwise all of them.
-template <int S, bool kBandRows, class Format, class Depth, bool kListed = false>
+/// kListed: only the triangles of list[0 .. list_count), in that order (listed_triangle(entry)
+/// is an entry's index): ascending indices binned to this band by bin_mesh_triangles
+/// (fxr/band_bins.hpp), which need no row test, or a translucent mesh's back-to-front order
+/// (fxr/translucent_mesh.hpp); otherwise all of them in mesh order.
+/// kTranslucent: every triangle blended by `surface` (draw_full_triangle's).
+template <int S, bool kBandRows, class Format, class Depth, bool kListed = false,
+          bool kTranslucent = false, class Entry = uint16_t>
 [[gnu::always_inline]] inline void draw_mesh_triangles(
     const RenderTarget<Format, Depth>& target, const RasterState& base_state, const MeshView& mesh,
     const MeshDraw& draw, const Viewport& vp, ShadedVertex* shaded, RasterStats* stats,
-    const uint16_t* list = nullptr, uint32_t list_count = 0) {
-  static_assert(!(kListed && kBandRows), "a listed band needs no row test");
+    const Entry* list = nullptr, uint32_t list_count = 0,
+    const TranslucentSurface* surface = nullptr) {
   RasterState state = base_state;
   // A front face, counter-clockwise in y-up clip space, still looks counter-clockwise on the
   // screen (y down, shown top row first); back faces look clockwise.
@@ -405,7 +432,7 @@ template <int S, bool kBandRows, class Format, class Depth, bool kListed = false
   const int32_t first_centre = (target.band_y0 << S) + half;
   const int32_t last_centre = ((target.band_end() - 1) << S) + half;
   for (uint32_t n = 0; n < triangle_count; ++n) {
-    const uint32_t t = kListed ? list[n] : n;
+    const uint32_t t = kListed ? listed_triangle(list[n]) : n;
     const uint16_t i0 = indices[3 * t];
     const uint16_t i1 = indices[3 * t + 1];
     const uint16_t i2 = indices[3 * t + 2];
@@ -443,12 +470,13 @@ template <int S, bool kBandRows, class Format, class Depth, bool kListed = false
         finish_vertex(mesh, draw, setup, i2, c);
       }
     }
-    if (direct && area2 != 0) {  // what draw_full_triangle would do, without its dispatch
+    if (!kTranslucent && direct && area2 != 0) {  // draw_full_triangle's, without its dispatch
       scan::draw_classified_triangle<S, true>(target, state, a.screen, b.screen, c.screen, area2,
                                               stats);
       continue;
     }
-    draw_full_triangle<S>(target, state, draw, vp, a, b, c, unclipped, area2, stats);
+    draw_full_triangle<S, kTranslucent>(target, state, draw, vp, a, b, c, unclipped, area2, stats,
+                                        surface);
   }
 }
 

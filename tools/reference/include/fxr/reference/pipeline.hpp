@@ -33,6 +33,10 @@
 // in the 64-bit profile, 1016 px in the 32-bit one, S = 4): the band's edges lie E px right
 // of and below the frame's origin and E px left of and above its far corner.
 // Then snap, cull back faces (clockwise on the screen), and rasterize with depth LESS.
+// Translucent objects (MaterialDesc::translucent, contract rule 15) come after the opaque
+// frame, farthest origin first, each one's triangles back to front by the sum of their
+// vertices' view-space z, blended as blend.hpp says (alpha 255 x the material's, Gouraud or
+// flat colour), depth-tested and writing no depth.
 // Shading (docs/contract.md rule 11): flat lights each face once (above); Gouraud interpolates the
 // vertex colours affinely in screen space; Phong interpolates the view-space normal and position
 // and lights every pixel centre (the normal normalized first). With perspective_correct,
@@ -45,6 +49,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fxr/reference/blend.hpp"
 #include "fxr/reference/raster.hpp"
 #include "fxr/scene/scene.hpp"
 
@@ -114,8 +119,11 @@ VertexStage run_vertex_stage(const scene::Scene& scene, uint32_t frame, int subp
 
 struct SceneFrame {
   VertexStage stage;
-  std::vector<SnappedTriangle> triangles;  ///< after clipping and snapping, before culling
-  RasterFrame raster;                      ///< image, D16 depth, counts
+  std::vector<SnappedTriangle> triangles;  ///< opaque, after clipping and snapping, before culling
+  /// Translucent objects' triangles in drawing order (contract rule 15), drawn blended over
+  /// the opaque frame after it.
+  std::vector<SnappedTriangle> translucent;
+  RasterFrame raster;  ///< image, D16 depth, counts
 };
 
 /// Render frame k of the scene: image (RGB888, the scene's clear colour behind) and D16

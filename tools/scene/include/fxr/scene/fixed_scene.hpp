@@ -43,6 +43,10 @@ struct FixedObject {
   Vec3 translation{0, 0, 0};
   int32_t scale = kOneQ16;  ///< always 1: load() applies the scale to the positions
   SpinDesc spin;
+  /// MaterialDesc::translucent(): drawn after the opaque objects, back to front, with
+  /// `surface` (alpha and alpha test as round(255 x), the blend mode).
+  bool translucent = false;
+  TranslucentSurface surface;
 };
 
 /// Everything one frame's draw needs, per object.
@@ -50,6 +54,10 @@ struct FramePlan {
   std::vector<MeshDraw> draws;  ///< one per object, in scene order
   std::vector<Light> lights;    ///< view space
   LightingModel lighting;       ///< points into `lights`
+  /// Objects in the order they are drawn: the opaque ones in scene order, then the
+  /// translucent ones by the view-space z of their origin (model_view.m[2][3]), smallest
+  /// (farthest) first, equal ones in scene order.
+  std::vector<size_t> drawing_order;
 };
 
 class FixedScene {

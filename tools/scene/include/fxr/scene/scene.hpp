@@ -56,6 +56,15 @@ struct MaterialDesc {
   double reflectivity = 0;
   double transmissivity = 0;
   double ior = 1.5;
+  /// Translucency for the rasterizers (contract rule 15): the surface's alpha in [0, 1] (1
+  /// opaque) and how it meets what is behind it. A material is translucent when its alpha is
+  /// below 1 or its blend is additive or multiply; translucent objects are drawn after the
+  /// opaque ones, back to front, and write no depth. `alpha_test` in [0, 1]: fragments whose
+  /// alpha is below it are discarded (with one alpha per material: the whole object).
+  double alpha = 1;
+  BlendMode blend = BlendMode::kAlpha;
+  double alpha_test = 0;
+  bool translucent() const { return alpha < 1 || blend != BlendMode::kAlpha; }
 };
 
 /// Rotation per frame k: first `degrees_per_frame_first * k` about `axis_first`, then

@@ -21,7 +21,8 @@ class SceneRenderer {
   bool narrow() const { return narrow_; }
 
   /// The vertex stage of frame k for every object: geometry now, normals and lighting by
-  /// the first band that draws the vertex (place_vertices).
+  /// the first band that draws the vertex (place_vertices); a translucent object's
+  /// triangles ordered back to front.
   void prepare(uint32_t frame) {
     if (narrow_) {
       prepare_in<kProfile32>(frame);
@@ -30,8 +31,9 @@ class SceneRenderer {
     }
   }
 
-  /// Clear the band to the scene's background and far depth, then draw every object
-  /// (finishing the vertices it is the first to use).
+  /// Clear the band to the scene's background and far depth, then draw every object in the
+  /// plan's drawing order, the translucent ones back to front (finishing the vertices each
+  /// is the first to use).
   template <class Format, class Depth>
   void draw_band(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
     const auto& bg = scene_.desc().clear_colour;
@@ -49,10 +51,16 @@ class SceneRenderer {
     scene_.plan_frame(frame, &plan_);
     shaded_.resize(scene_.objects().size());
     const Viewport vp = make_viewport<S>(scene_.desc().width, scene_.desc().height);
+    order_.resize(scene_.objects().size());
+    order_count_.assign(scene_.objects().size(), 0);
     for (size_t o = 0; o < scene_.objects().size(); ++o) {
       const MeshView mesh = scene_.objects()[o].mesh.view();
       shaded_[o].resize(mesh.vertex_count);
       place_vertices<S>(mesh, plan_.draws[o], vp, shaded_[o].data());
+      if (scene_.objects()[o].translucent) {
+        order_[o].resize(mesh.triangle_count);
+        order_count_[o] = order_back_to_front(mesh, shaded_[o].data(), order_[o].data());
+      }
     }
   }
 
@@ -60,9 +68,16 @@ class SceneRenderer {
   void draw_in(const RenderTarget<Format, Depth>& band, RasterStats* stats) {
     const RasterState state;  // LESS, depth writes on; cull and shading come from the draw
     const Viewport vp = make_viewport<S>(scene_.desc().width, scene_.desc().height);
-    for (size_t o = 0; o < scene_.objects().size(); ++o) {
-      draw_shaded_mesh<S>(band, state, scene_.objects()[o].mesh.view(), plan_.draws[o], vp,
-                          shaded_[o].data(), stats);
+    for (const size_t o : plan_.drawing_order) {
+      const FixedObject& object = scene_.objects()[o];
+      if (object.translucent) {
+        draw_translucent_mesh<S>(band, state, object.mesh.view(), plan_.draws[o], vp,
+                                 shaded_[o].data(), order_[o].data(), order_count_[o],
+                                 object.surface, stats);
+      } else {
+        draw_shaded_mesh<S>(band, state, object.mesh.view(), plan_.draws[o], vp, shaded_[o].data(),
+                            stats);
+      }
     }
   }
 
@@ -70,6 +85,8 @@ class SceneRenderer {
   bool narrow_;
   FramePlan plan_;
   std::vector<std::vector<ShadedVertex>> shaded_;
+  std::vector<std::vector<DepthOrderEntry>> order_;  ///< translucent objects' triangles
+  std::vector<uint32_t> order_count_;
 };
 
 }  // namespace fxr::scene
