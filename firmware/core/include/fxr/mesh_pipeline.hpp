@@ -230,19 +230,10 @@ constexpr int32_t weigh(int32_t a, int64_t q) {
 /// Draw one (possibly clipped) triangle of the pipeline with the draw's shading model.
 /// `area2` is its twice signed area when the caller classified it (dropped_on_snapped), so
 /// the affine shading models' setup skips the classification; 0 when not.
-/// kTranslucent: blended by `surface` (draw_triangle_blended) with the Gouraud or flat colour in
-/// screen space, whatever the draw's shading model and perspective flag.
-template <int S, bool kTranslucent = false, class Format, class Depth>
+template <int S, class Format, class Depth>
 void draw_pipeline_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
                             const MeshDraw& draw, const RasterVertex* const screen[3],
-                            const ClipVertex* const clip[3], int64_t area2, RasterStats* stats,
-                            const TranslucentSurface* surface = nullptr) {
-  if constexpr (kTranslucent) {
-    const uint8_t alpha[3] = {surface->alpha, surface->alpha, surface->alpha};
-    draw_triangle_blended<S>(target, state, *screen[0], *screen[1], *screen[2], alpha,
-                             surface->blend, stats);
-    return;
-  }
+                            const ClipVertex* const clip[3], int64_t area2, RasterStats* stats) {
   const bool lit = draw.lighting != nullptr && draw.material != nullptr;
   if (draw.shade == ShadeModel::kPhong && lit) {
     if (draw.perspective_correct) {
@@ -334,15 +325,38 @@ template <int S>
   return true;
 }
 
+/// draw_pipeline_triangle, or (kTranslucent) the triangle blended by `surface`
+/// (draw_triangle_blended) with its Gouraud or flat colour in screen space, whatever the
+/// draw's shading model and perspective flag. (Kept apart from draw_pipeline_triangle: a
+/// parameter more there changed GCC's inlining of the opaque path, 220 B more on the M0+.)
+template <int S, bool kTranslucent, class Format, class Depth>
+[[gnu::always_inline]] inline void draw_surface_triangle(
+    const RenderTarget<Format, Depth>& target, const RasterState& state, const MeshDraw& draw,
+    const RasterVertex* const screen[3], const ClipVertex* const clip[3], int64_t area2,
+    RasterStats* stats, const TranslucentSurface* surface) {
+  if constexpr (kTranslucent) {
+    const uint8_t alpha[3] = {surface->alpha, surface->alpha, surface->alpha};
+    draw_triangle_blended<S>(target, state, *screen[0], *screen[1], *screen[2], alpha,
+                             surface->blend, stats);
+  } else {
+    static_cast<void>(surface);
+    draw_pipeline_triangle<S>(target, state, draw, screen, clip, area2, stats);
+  }
+}
+
 /// draw_shaded_mesh's sequence for one triangle from full vertex-stage output: flat face
 /// colour, then the triangle or its clipped fan. Culling was decided by the caller, and
 /// `area2` is dropped_on_snapped's (0 when clipped or not classified).
-/// kTranslucent: each triangle blended by `surface` (draw_pipeline_triangle's).
+/// kTranslucent: each triangle blended by `surface` (draw_surface_triangle's). Out of line: it
+/// is the rare path of the mesh loops (clipped, flat, perspective, Phong), and inlined into
+/// the compact loop (banded_mesh.hpp) it cost the Cortex-M0+ build 220 B more.
 template <int S, bool kTranslucent = false, class Format, class Depth>
-void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterState& state,
-                        const MeshDraw& draw, const Viewport& vp, const ShadedVertex& a,
-                        const ShadedVertex& b, const ShadedVertex& c, bool unclipped, int64_t area2,
-                        RasterStats* stats, const TranslucentSurface* surface = nullptr) {
+[[gnu::noinline]] void draw_full_triangle(const RenderTarget<Format, Depth>& target,
+                                          const RasterState& state, const MeshDraw& draw,
+                                          const Viewport& vp, const ShadedVertex& a,
+                                          const ShadedVertex& b, const ShadedVertex& c,
+                                          bool unclipped, int64_t area2, RasterStats* stats,
+                                          const TranslucentSurface* surface = nullptr) {
   ChannelQ8_8 face[3] = {0, 0, 0};
   if (draw.shade == ShadeModel::kFlat) {
     light_face(draw, a.clip, b.clip, c.clip, face);
@@ -359,8 +373,8 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
     const RasterVertex first = with_face_colour(a.screen);
     const RasterVertex* const screen[3] = {&first, &b.screen, &c.screen};
     const ClipVertex* const clip[3] = {&a.clip, &b.clip, &c.clip};
-    draw_pipeline_triangle<S, kTranslucent>(target, state, draw, screen, clip, area2, stats,
-                                            surface);
+    draw_surface_triangle<S, kTranslucent>(target, state, draw, screen, clip, area2, stats,
+                                           surface);
     return;
   }
   ClipVertex poly[kMaxClippedVertices] = {a.clip, b.clip, c.clip};
@@ -375,7 +389,7 @@ void draw_full_triangle(const RenderTarget<Format, Depth>& target, const RasterS
   for (int k = 1; ok && k + 1 < n; ++k) {
     const RasterVertex* const screen[3] = {&projected[0], &projected[k], &projected[k + 1]};
     const ClipVertex* const clip[3] = {&poly[0], &poly[k], &poly[k + 1]};
-    draw_pipeline_triangle<S, kTranslucent>(target, state, draw, screen, clip, 0, stats, surface);
+    draw_surface_triangle<S, kTranslucent>(target, state, draw, screen, clip, 0, stats, surface);
   }
 }
 
