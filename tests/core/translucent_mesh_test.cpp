@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fxr/blend.hpp"
 #include "fxr/mesh_pipeline.hpp"
 #include "fxr/render_target.hpp"
+#include "fxr/scene/fixed_scene.hpp"
 #include "fxr/translucent_mesh.hpp"
 #include "raster_test_support.hpp"
 
@@ -29,12 +31,7 @@ const fxr::Rgb8 kBackground{10, 200, 30};
 
 /// Unit quads (two triangles each, front faces towards the eye) at view-space depths z, each
 /// of one colour, in the order given; x in [x0, x0 + 1] scaled by `size`.
-struct Layers {
-  std::vector<fxr::Vec3> positions;
-  std::vector<fxr::Unit3> normals;
-  std::vector<uint16_t> indices;
-  std::vector<uint8_t> colours;
-
+struct Layers : fxr::scene::FixedMesh {
   void add_quad(double z, double x0, double size, fxr::Rgb8 colour) {
     const auto base = static_cast<uint16_t>(positions.size());
     const auto q16 = [](double v) { return static_cast<int32_t>(v * fxr::kOneQ16); };
@@ -46,14 +43,6 @@ struct Layers {
     for (const int k : {0, 1, 2, 0, 2, 3}) {
       indices.push_back(static_cast<uint16_t>(base + k));
     }
-  }
-  MeshView view() const {
-    return MeshView{positions.data(),
-                    normals.data(),
-                    static_cast<uint32_t>(positions.size()),
-                    indices.data(),
-                    static_cast<uint32_t>(indices.size() / 3),
-                    colours.data()};
   }
 };
 

@@ -67,13 +67,6 @@ std::vector<std::string> raster_args(const BlendedEntry& c, const std::string& o
   return args;
 }
 
-host_sim::Image read(const std::string& path) {
-  host_sim::Image image;
-  const host_sim::Result s = host_sim::read_image(path, &image);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return image;
-}
-
 class BlendedRaster : public ::testing::TestWithParam<BlendedEntry> {};
 
 TEST_P(BlendedRaster, FrameEqualsItsGoldenAndTheReference) {
@@ -93,12 +86,12 @@ TEST_P(BlendedRaster, FrameEqualsItsGoldenAndTheReference) {
   r = run_fxr(band_args, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const host_sim::Image got = read(core);
-  const host_sim::Image golden = read(kData + "/frames/" + c.name + ".png");
+  const host_sim::Image got = read_test_image(core);
+  const host_sim::Image golden = read_test_image(kData + "/frames/" + c.name + ".png");
   const uint64_t hash = golden::hash_rgb(got.data);
   EXPECT_EQ(golden::hex64(hash), golden::hex64(c.hash)) << c.name;
   EXPECT_EQ(golden::hash_rgb(golden.data), c.hash) << c.name << ": the committed PNG";
-  EXPECT_EQ(read(dir.file("bands.png")).data, got.data) << c.name << ": 7-row bands";
+  EXPECT_EQ(read_test_image(dir.file("bands.png")).data, got.data) << c.name << ": 7-row bands";
   if (hash != c.hash) {
     const std::filesystem::path failures = std::filesystem::current_path() / "failures/blended";
     std::filesystem::create_directories(failures);
@@ -109,7 +102,7 @@ TEST_P(BlendedRaster, FrameEqualsItsGoldenAndTheReference) {
   // (rule 4), so a layer's blend is within 2 LSB (1 from the colour, 1 from the alpha, each
   // weighted by at most 1) before its rounding, and two layers add up. Everywhere else (the
   // backdrop's flat areas, uncovered pixels) the frames agree exactly.
-  const host_sim::Image exact = read(ref);
+  const host_sim::Image exact = read_test_image(ref);
   ASSERT_EQ(exact.data.size(), got.data.size());
   int worst = 0;
   size_t differing = 0;

@@ -15,6 +15,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include <gtest/gtest.h>
+
+#include "fxr/host_sim/image_file.hpp"
+
 extern char** environ;
 
 namespace fxr::test {
@@ -162,6 +166,13 @@ RunResult run_fxr(const std::vector<std::string>& args, const TempDir& scratch) 
 RunResult run_fxr_with_stdout(const std::vector<std::string>& args, const TempDir& scratch,
                               const std::string& stdout_path) {
   return run_fxr_to(args, scratch, &stdout_path);
+}
+
+host_sim::Image read_test_image(const std::string& path) {
+  host_sim::Image image;
+  const host_sim::Result s = host_sim::read_image(path, &image);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return image;
 }
 
 }  // namespace fxr::test

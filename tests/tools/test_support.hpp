@@ -1,4 +1,5 @@
-// Helpers for the tools tests: a private temporary directory and running the fxr binary.
+// Helpers for the tools tests: a private temporary directory, running the fxr binary, and
+// reading back the images it wrote.
 #ifndef FXR_TESTS_TOOLS_TEST_SUPPORT_HPP
 #define FXR_TESTS_TOOLS_TEST_SUPPORT_HPP
 
@@ -7,7 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "fxr/host_sim/image.hpp"
+
 namespace fxr::test {
+
+/// The image at `path` (PNG, PPM or PGM, host_sim::read_image); a failed read is a test
+/// failure with its message, and gives an empty image.
+host_sim::Image read_test_image(const std::string& path);
 
 /// A fresh directory under $TMPDIR (or /tmp), removed with its contents at scope exit.
 class TempDir {

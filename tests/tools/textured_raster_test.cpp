@@ -48,13 +48,6 @@ std::vector<std::string> raster_args(const TexturedCase& c, const std::string& o
   return args;
 }
 
-host_sim::Image read(const std::string& path) {
-  host_sim::Image image;
-  const host_sim::Result s = host_sim::read_image(path, &image);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return image;
-}
-
 /// Largest channel difference, and the count of channels differing by more than 1.
 void difference(const host_sim::Image& a, const host_sim::Image& b, int* max_error,
                 size_t* over_one) {
@@ -92,8 +85,8 @@ TEST_P(TexturedRaster, FrameEqualsItsGoldenAndHoldsTheContract) {
   r = run_fxr(ref_args, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const host_sim::Image got = read(core);
-  const host_sim::Image golden = read(kData + "/frames/" + c.name + ".png");
+  const host_sim::Image got = read_test_image(core);
+  const host_sim::Image golden = read_test_image(kData + "/frames/" + c.name + ".png");
   const uint64_t hash = golden::hash_rgb(got.data);
   EXPECT_EQ(golden::hex64(hash), golden::hex64(c.hash)) << c.name;
   EXPECT_EQ(golden::hash_rgb(golden.data), c.hash) << c.name << ": the committed PNG";
@@ -105,7 +98,7 @@ TEST_P(TexturedRaster, FrameEqualsItsGoldenAndHoldsTheContract) {
   // across a boundary where the exact coordinate lies within 2^-6 texel of it (rare).
   int max_error = 0;
   size_t over_one = 0;
-  difference(got, read(ref), &max_error, &over_one);
+  difference(got, read_test_image(ref), &max_error, &over_one);
   if (nearest(c)) {
     EXPECT_LE(over_one, got.data.size() / 1000)
         << c.name << ": " << over_one << " channels differ from the reference by more than 1";
@@ -136,12 +129,14 @@ TEST(TexturedRasterOptions, PerspectiveWithoutATextureIsTheReferencesColour) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int max_error = 0;
   size_t over_one = 0;
-  difference(read(dir.file("core.png")), read(dir.file("ref.png")), &max_error, &over_one);
+  difference(read_test_image(dir.file("core.png")), read_test_image(dir.file("ref.png")),
+             &max_error, &over_one);
   EXPECT_LE(max_error, 1);
   // And it is not the affine frame: the floor's colour bends with depth.
   r = run_fxr(raster_args(TexturedCase{}, dir.file("affine.png"), false), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  difference(read(dir.file("core.png")), read(dir.file("affine.png")), &max_error, &over_one);
+  difference(read_test_image(dir.file("core.png")), read_test_image(dir.file("affine.png")),
+             &max_error, &over_one);
   EXPECT_GT(over_one, 1000u);
 }
 

@@ -63,13 +63,6 @@ std::vector<std::string> render_args(const std::string& scene, const std::string
   return {"render", scene, "--profile", profile, "--format", "rgb888", "-o", out};
 }
 
-host_sim::Image read(const std::string& path) {
-  host_sim::Image image;
-  const host_sim::Result s = host_sim::read_image(path, &image);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return image;
-}
-
 class TranslucentScene : public ::testing::TestWithParam<TranslucentEntry> {};
 
 TEST_P(TranslucentScene, FrameEqualsItsGoldenAndTheReference) {
@@ -87,12 +80,12 @@ TEST_P(TranslucentScene, FrameEqualsItsGoldenAndTheReference) {
   r = run_fxr(args, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const host_sim::Image got = read(core);
+  const host_sim::Image got = read_test_image(core);
   const uint64_t hash = golden::hash_rgb(got.data);
   EXPECT_EQ(golden::hex64(hash), golden::hex64(c.hash)) << c.name;
-  EXPECT_EQ(golden::hash_rgb(read(kData + "/frames/" + c.name + ".png").data), c.hash)
+  EXPECT_EQ(golden::hash_rgb(read_test_image(kData + "/frames/" + c.name + ".png").data), c.hash)
       << c.name << ": the committed PNG";
-  EXPECT_EQ(read(dir.file("bands.png")).data, got.data) << c.name << ": 7-row bands";
+  EXPECT_EQ(read_test_image(dir.file("bands.png")).data, got.data) << c.name << ": 7-row bands";
   if (hash != c.hash) {
     const std::filesystem::path failures = std::filesystem::current_path() / "failures/translucent";
     std::filesystem::create_directories(failures);
@@ -104,7 +97,7 @@ TEST_P(TranslucentScene, FrameEqualsItsGoldenAndTheReference) {
   // 57,600 differ, each by 1, in the 64-bit profile; 511 in the 32-bit one). The vertices'
   // positions differ by up to the vertex stage's bound (rule 10), so a pixel centre on a
   // silhouette may be covered in one frame and not in the other: 2 pixels in each profile.
-  const host_sim::Image exact = read(dir.file("reference.png"));
+  const host_sim::Image exact = read_test_image(dir.file("reference.png"));
   ASSERT_EQ(exact.data.size(), got.data.size());
   size_t beyond_one = 0;
   size_t differing = 0;
@@ -163,7 +156,7 @@ TEST(TranslucentSceneOrder, TheFileOrderOfTheObjectsDoesNotMatter) {
     const std::string out = dir.file("layers.png");
     const RunResult r = run_fxr(render_args(scene, "64", out), dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    frames.push_back(read(out).data);
+    frames.push_back(read_test_image(out).data);
   }
   EXPECT_EQ(frames[1], frames[0]);
   EXPECT_EQ(frames[2], frames[0]);
