@@ -286,6 +286,11 @@ TEST(SceneFile, TranslucentMaterials) {
   EXPECT_EQ(fixed.objects()[1].surface.blend.mode, BlendMode::kAdd);
   EXPECT_TRUE(fixed.objects()[2].translucent);
   EXPECT_FALSE(fixed.objects()[3].translucent);
+  // A shading the tools set after the file (--shading, --perspective) is checked on load.
+  Scene phong = s;
+  phong.shading = ShadeModel::kPhong;
+  EXPECT_FALSE(fixed.load(phong, &error));
+  EXPECT_EQ(error.rfind("object 0: material: a translucent material", 0), 0u) << error;
   // Drawn opaque ones first, then the translucent ones farthest origin first.
   const Scene placed = parse_ok(R"({"objects": [
       {"mesh": {"type": "cube"}, "translation": [0, 0, 1], "material": {"alpha": 0.5}},

@@ -189,6 +189,17 @@ TEST(TranslucentSceneErrors, BadTranslucencyWritesNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.material;
   }
+  // The command line's --shading and --perspective are checked too.
+  for (const char* option : {"--shading", "--perspective"}) {
+    std::vector<std::string> args = {"render", kScene, "-o", dir.file("bad.png"), option};
+    if (std::string(option) == "--shading") {
+      args.emplace_back("phong");
+    }
+    const RunResult r = run_fxr(args, dir);
+    EXPECT_EQ(r.exit_code, 1) << option;
+    EXPECT_NE(r.err.find("object 1: material: a translucent material"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.png"))) << option;
+  }
   // The stage comparison and the compact renderer say what they do not cover.
   RunResult r = run_fxr({"compare", "--scene", kScene}, dir);
   EXPECT_NE(r.exit_code, 0);

@@ -143,6 +143,10 @@ bool FixedScene::load(const Scene& scene, std::string* error) {
     }
     fo.material = to_material(obj.material);
     fo.translucent = obj.material.translucent();
+    if (const std::string why = translucency_conflict(scene.shading, scene.perspective_correct);
+        fo.translucent && !why.empty()) {
+      return fail(where + "material: " + why);
+    }
     fo.surface =
         TranslucentSurface{BlendState{obj.material.blend, unit_to_8bit(obj.material.alpha_test)},
                            unit_to_8bit(obj.material.alpha)};

@@ -708,7 +708,7 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
                              : ShadeModel::kPhong;
   }
   r.boolean("perspective_correct", &s.perspective_correct);
-  const bool affine_colour = s.shading != ShadeModel::kPhong && !s.perspective_correct;
+  const std::string translucency = translucency_conflict(s.shading, s.perspective_correct);
   r.boolean("cull_back_faces", &s.cull_back_faces);
   if (const json* colour = r.find("clear_colour")) {
     std::string p;
@@ -732,13 +732,8 @@ Scene parse_scene(const json& root, const std::string& default_name, const Conte
     for (size_t i = 0; i < a.size(); ++i) {
       const std::string p = element_path(r.path("objects"), i);
       s.objects.push_back(parse_object(a[i], p, ctx));
-      if (s.objects.back().material.translucent() && !affine_colour) {
-        fail_at(member_path(p, "material"),
-                "a translucent material (alpha below 1, or blend \"add\" or \"multiply\") is "
-                "drawn with flat or Gouraud shading without perspective correction; this scene "
-                "asks for " +
-                    std::string(s.shading == ShadeModel::kPhong ? "Phong shading"
-                                                                : "perspective correction"));
+      if (s.objects.back().material.translucent() && !translucency.empty()) {
+        fail_at(member_path(p, "material"), translucency);
       }
       vertices += s.objects.back().mesh.positions.size();
       triangles += s.objects.back().mesh.triangle_count();

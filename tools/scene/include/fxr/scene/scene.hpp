@@ -100,6 +100,21 @@ struct Scene {
   std::vector<ObjectDesc> objects;
 };
 
+/// Empty when translucent materials can be drawn with this shading, else why not: the blended
+/// path interpolates the Gouraud or flat colour in screen space, so Phong shading and
+/// perspective correction are refused (scene files, and FixedScene::load after the tools'
+/// --shading and --perspective).
+inline std::string translucency_conflict(ShadeModel shading, bool perspective_correct) {
+  if (shading != ShadeModel::kPhong && !perspective_correct) {
+    return "";
+  }
+  return std::string(
+             "a translucent material (alpha below 1, or blend \"add\" or \"multiply\") "
+             "is drawn with flat or Gouraud shading without perspective correction; "
+             "this scene asks for ") +
+         (shading == ShadeModel::kPhong ? "Phong shading" : "perspective correction");
+}
+
 /// The names builtin_scene() knows, for help texts.
 std::vector<std::string> builtin_scene_names();
 
