@@ -91,11 +91,10 @@ bool write_firmware_source(const std::vector<Entry>& entries, const std::string&
       *error = entry.name + ": " + *error;
       return false;
     }
-    for (const scene::FixedObject& obj : fixed.objects()) {
-      if (obj.translucent) {  // CompiledObject has no blend yet: refuse, never draw it opaque
-        *error = entry.name + ": a translucent object (the firmware tables hold opaque ones)";
-        return false;
-      }
+    // CompiledObject has no blend yet: refuse a translucent object, never draw it opaque.
+    if (scene::first_translucent_object(desc)) {
+      *error = entry.name + ": a translucent object (the firmware tables hold opaque ones)";
+      return false;
     }
     scene::FramePlan plan;
     fixed.plan_frame(entry.frame, &plan);

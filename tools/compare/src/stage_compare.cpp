@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core_side.hpp"
 #include "fxr/reference/pipeline.hpp"
@@ -292,15 +293,13 @@ bool compare_scene_stages(const scene::Scene& scene, uint32_t frame, const Stage
     }
     return false;
   }
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    if (scene.objects[i].material.translucent()) {
-      if (error != nullptr) {
-        *error = "scene \"" + scene.name + "\": objects[" + std::to_string(i) +
-                 "] is translucent; the stage comparison covers opaque scenes (compare the "
-                 "frames of fxr render and fxr render --reference instead)";
-      }
-      return false;
+  if (const std::optional<size_t> i = scene::first_translucent_object(scene)) {
+    if (error != nullptr) {
+      *error = "scene \"" + scene.name + "\": objects[" + std::to_string(*i) +
+               "] is translucent; the stage comparison covers opaque scenes (compare the "
+               "frames of fxr render and fxr render --reference instead)";
     }
+    return false;
   }
   SceneStageReport& r = *report;
   r = SceneStageReport{};

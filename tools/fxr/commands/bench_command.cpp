@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "fxr/app/frame_hash.hpp"
@@ -113,11 +114,9 @@ int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     if (renderer.vertex_count() > 65535) {
       return fail("--compact: the scene has more than 65535 vertices in all");
     }
-    for (size_t i = 0; i < fixed.objects().size(); ++i) {
-      if (fixed.objects()[i].translucent) {
-        return fail("--compact: objects[" + std::to_string(i) +
-                    "] is translucent, and the compact renderer draws opaque objects only");
-      }
+    if (const std::optional<size_t> i = scene::first_translucent_object(desc)) {
+      return fail("--compact: objects[" + std::to_string(*i) +
+                  "] is translucent, and the compact renderer draws opaque objects only");
     }
     dispatch_format(o.format, o.dither, [&](auto tag) {
       using Format = typename OutputTraits<decltype(tag)>::RasterFormat;

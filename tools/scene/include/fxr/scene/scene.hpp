@@ -115,6 +115,17 @@ inline std::string translucency_conflict(ShadeModel shading, bool perspective_co
          (shading == ShadeModel::kPhong ? "Phong shading" : "perspective correction");
 }
 
+/// The index of the scene's first translucent object (MaterialDesc::translucent), if any: for
+/// the paths that draw opaque objects only and say so.
+inline std::optional<size_t> first_translucent_object(const Scene& s) {
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    if (s.objects[i].material.translucent()) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
 /// The names builtin_scene() knows, for help texts.
 std::vector<std::string> builtin_scene_names();
 

@@ -52,14 +52,13 @@ class SceneRenderer {
     shaded_.resize(scene_.objects().size());
     const Viewport vp = make_viewport<S>(scene_.desc().width, scene_.desc().height);
     order_.resize(scene_.objects().size());
-    order_count_.assign(scene_.objects().size(), 0);
     for (size_t o = 0; o < scene_.objects().size(); ++o) {
       const MeshView mesh = scene_.objects()[o].mesh.view();
       shaded_[o].resize(mesh.vertex_count);
       place_vertices<S>(mesh, plan_.draws[o], vp, shaded_[o].data());
       if (scene_.objects()[o].translucent) {
         order_[o].resize(mesh.triangle_count);
-        order_count_[o] = order_back_to_front(mesh, shaded_[o].data(), order_[o].data());
+        order_[o].resize(order_back_to_front(mesh, shaded_[o].data(), order_[o].data()));
       }
     }
   }
@@ -72,8 +71,8 @@ class SceneRenderer {
       const FixedObject& object = scene_.objects()[o];
       if (object.translucent) {
         draw_translucent_mesh<S>(band, state, object.mesh.view(), plan_.draws[o], vp,
-                                 shaded_[o].data(), order_[o].data(), order_count_[o],
-                                 object.surface, stats);
+                                 shaded_[o].data(), order_[o].data(),
+                                 static_cast<uint32_t>(order_[o].size()), object.surface, stats);
       } else {
         draw_shaded_mesh<S>(band, state, object.mesh.view(), plan_.draws[o], vp, shaded_[o].data(),
                             stats);
@@ -85,8 +84,8 @@ class SceneRenderer {
   bool narrow_;
   FramePlan plan_;
   std::vector<std::vector<ShadedVertex>> shaded_;
-  std::vector<std::vector<DepthOrderEntry>> order_;  ///< translucent objects' triangles
-  std::vector<uint32_t> order_count_;
+  /// Translucent objects' drawable triangles, back to front (empty for opaque objects).
+  std::vector<std::vector<DepthOrderEntry>> order_;
 };
 
 }  // namespace fxr::scene
